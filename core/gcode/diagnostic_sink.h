@@ -1,6 +1,7 @@
 #pragma once
 
 #include "common/diagnostic.h"
+#include "gcode/diagnostic_codes.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -9,43 +10,6 @@
 #include <vector>
 
 namespace hexamill::gcode {
-
-/// The stable diagnostic codes of the G-code front end (scripts and tests depend on them).
-namespace code {
-inline constexpr std::string_view kUnknownWord
-    = "gcode.unknown-word"; ///< a letter or character that is not G-code
-inline constexpr std::string_view kUnknownCode
-    = "gcode.unknown-code";                                        ///< G number that does not exist
-inline constexpr std::string_view kBadNumber = "gcode.bad-number"; ///< malformed or missing number
-inline constexpr std::string_view kNumberRange
-    = "gcode.number-range"; ///< number out of its sane range
-inline constexpr std::string_view kModalConflict
-    = "gcode.modal-conflict"; ///< codes that exclude each other
-inline constexpr std::string_view kRepeatedWord = "gcode.repeated-word"; ///< the same word twice
-inline constexpr std::string_view kMissingFeed = "gcode.missing-feed";   ///< feed move without F
-inline constexpr std::string_view kMissingAxis = "gcode.missing-axis";   ///< code needs axis words
-inline constexpr std::string_view kMissingWord = "gcode.missing-word"; ///< code needs P, L, Z, ...
-inline constexpr std::string_view kNoMotionMode = "gcode.no-motion-mode"; ///< axis words, no G0-G3
-inline constexpr std::string_view kArcMissingIjkR = "gcode.arc-missing-ijk-r";
-inline constexpr std::string_view kArcBadFormat
-    = "gcode.arc-bad-format"; ///< R with IJK, K in G17, ...
-inline constexpr std::string_view kArcRadiusMismatch = "gcode.arc-radius-mismatch";
-inline constexpr std::string_view kArcImpossibleRadius = "gcode.arc-impossible-radius";
-inline constexpr std::string_view kArcZeroRadius = "gcode.arc-zero-radius";
-inline constexpr std::string_view kLineTooLong = "gcode.line-too-long";
-inline constexpr std::string_view kBinary = "gcode.binary";     ///< NUL or other control characters
-inline constexpr std::string_view kEncoding = "gcode.encoding"; ///< UTF-16, invalid UTF-8
-inline constexpr std::string_view kUnclosedComment = "gcode.unclosed-comment";
-inline constexpr std::string_view kNestedComment = "gcode.nested-comment";
-inline constexpr std::string_view kAfterEnd = "gcode.after-end";             ///< warning
-inline constexpr std::string_view kMissingPercent = "gcode.missing-percent"; ///< warning
-inline constexpr std::string_view kUnsupported = "gcode.unsupported";
-inline constexpr std::string_view kIgnored = "gcode.ignored";          ///< warning: unknown M code
-inline constexpr std::string_view kUnusedWord = "gcode.unused-word";   ///< warning
-inline constexpr std::string_view kUnknownTool = "gcode.unknown-tool"; ///< warning
-inline constexpr std::string_view kTooManyDiagnostics = "gcode.too-many-diagnostics";
-inline constexpr std::string_view kUnreadable = "gcode.unreadable"; ///< the file cannot be read
-} // namespace code
 
 /// Collects the diagnostics of one parse: stores at most `maxDiagnostics`, counts the rest and
 /// adds one final diagnostic with that count (an error when an error was among them, so that

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
 #include "gcode/parser.h"
@@ -30,64 +31,82 @@ public:
     /// Where the machine is (machine coordinates, mm and deg).
     const Position &position() const { return m_position; }
 
-    /// G-code modal groups (LinuxCNC numbering where it has one).
-    enum Group : std::int8_t {
-        kGroupNonModal,    ///< 0: G4 G10 G28 G30 G52 G53 G92
-        kGroupMotion,      ///< 1: G0 G1 G2 G3 G80 (and unsupported cycles)
-        kGroupPlane,       ///< 2: G17 G18 G19
-        kGroupDistance,    ///< 3: G90 G91
-        kGroupArcDistance, ///< 4: G90.1 G91.1
-        kGroupFeedMode,    ///< 5: G93 G94
-        kGroupUnits,       ///< 6: G20 G21
-        kGroupCutterComp,  ///< 7: G40
-        kGroupToolLength,  ///< 8: G43 G43.1 G49
-        kGroupReturnMode,  ///< 10: G98 G99
-        kGroupCoordSystem, ///< 12: G54 ... G59.3
-        kGroupPathMode,    ///< 13: G61 G61.1 G64
-        kGroupSpindleMode, ///< 14: G97
-        kGroupOther,       ///< lathe modes, rotation, polar (all unsupported)
-        kGroupCount
-    };
-    enum MGroup : std::int8_t {
-        kMGroupStop,     ///< M0 M1 M2 M30
-        kMGroupTool,     ///< M6 M61
-        kMGroupSpindle,  ///< M3 M4 M5
-        kMGroupCoolant,  ///< M7 M8 M9
-        kMGroupOverride, ///< M48 ... M53
-        kMGroupCount
-    };
-
 private:
+    /// One modal group's code on a line.
+    struct Slot
+    {
+        std::int32_t code = -1;         ///< G: tenths; M: the M number; -1: none on this line
+        std::uint32_t offset = 0;       ///< byte offset of its word in the line
+        const CodeInfo *info = nullptr; ///< its entry in the code table
+
+        Action action() const { return info ? info->action : Action::None; }
+        bool ownsAxes() const { return info && info->ownsAxes(); }
+    };
     /// The codes of one block sorted by modal group.
     struct Decoded
     {
-        std::array<std::int32_t, kGroupCount> g;
-        std::array<std::uint32_t, kGroupCount> gOffset;
-        std::array<std::int32_t, kMGroupCount> m;
-        std::array<std::uint32_t, kMGroupCount> mOffset;
+        std::array<Slot, kGroupCount> gSlots;
+        std::array<Slot, kMGroupCount> mSlots;
         bool coolant7and8 = false;
         bool ignoredWithWords = false; ///< an ignored M-code that takes P, Q, E or L (M62-M68)
         bool bad = false;
-    };
 
+        Slot &g(Group group) { return gSlots[toIndex(group)]; }
+        const Slot &g(Group group) const { return gSlots[toIndex(group)]; }
+        Slot &m(MGroup group) { return mSlots[toIndex(group)]; }
+        const Slot &m(MGroup group) const { return mSlots[toIndex(group)]; }
+        /// A group-0 code or G43.1 takes the axis words for itself (no motion on that line).
+        bool axesOwned() const
+        {
+            return g(Group::NonModal).ownsAxes() || g(Group::ToolLength).ownsAxes();
+        }
+    };
+    struct ArcFrame;
+
+    // interpreter.cpp: the line as a whole, in LinuxCNC's order of execution
     bool fastMove(const Block &b);
+    void run(const Block &b, const Decoded &d);
+    void emitMessages(const Block &b);
+    void spindleSpeed(const Block &b, const Decoded &d);
+    void toolChange(const Block &b, const Decoded &d);
+    void spindleCodes(const Block &b, const Decoded &d);
+    void dwell(const Block &b, const Decoded &d);
+    void pathMode(const Block &b, const Decoded &d);
+    int resolveMotion(const Block &b, const Decoded &d);
+    void runMotion(const Block &b, const Decoded &d, int motion);
+    void stopCodes(const Block &b, const Decoded &d);
+    void endProgram(std::uint32_t line, std::uint32_t column, std::uint32_t how);
+    std::uint32_t usedWords(const Block &b, const Decoded &d) const;
+    void warnUnused(const Block &b, std::uint32_t used);
+
+    // interpreter_decode.cpp: the code table, modal conflicts, number ranges
     void decode(const Block &b, Decoded &d);
+    void decodeG(const Block &b, std::size_t i, Decoded &d);
+    void decodeM(const Block &b, std::size_t i, Decoded &d);
     bool checkRanges(const Block &b, double unit);
+
+    // interpreter_modal.cpp: modal state, offsets, tools, homes
     void applyModal(const Decoded &d);
     void applyErrorLine(const Block &b, const Decoded &d);
     void setFeed(const Block &b);
-    void run(const Block &b, const Decoded &d);
-
     void toolLengthCodes(const Block &b, const Decoded &d);
     void nonModalCodes(const Block &b, const Decoded &d);
     void setCoordinateSystem(const Block &b, std::uint32_t column);
+    void setAxisOffset(const Block &b, const CodeInfo &info, std::uint32_t column);
     void home(const Block &b, int code, std::uint32_t column);
-    void move(const Block &b, int motion, bool machineCoords, std::uint32_t column);
-    bool arc(const Block &b, bool clockwise, const Position &end, std::uint32_t column,
-             ArcData &out);
     void emitToolOffset(int tool, double lengthMm, std::uint32_t line, std::uint32_t column);
     double toolLength(int tool, std::uint32_t line, std::uint32_t column);
 
+    // interpreter_motion.cpp: moves and arcs
+    void move(const Block &b, int motion, bool machineCoords, std::uint32_t column);
+    bool feedOf(const Block &b, int motion, const Position &end, std::uint32_t column,
+                double &value);
+    bool arc(const Block &b, bool clockwise, const Position &end, std::uint32_t column,
+             ArcData &out);
+    bool centreFromIjk(const Block &b, const ArcFrame &f, std::uint32_t column, double &centre0,
+                       double &centre1);
+    bool centreFromRadius(const Block &b, const ArcFrame &f, bool clockwise, std::uint32_t column,
+                          double &centre0, double &centre1);
     Position target(const Block &b, bool machineCoords) const;
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
     const char *unitName() const { return m_inch ? "in" : "mm"; }

@@ -80,8 +80,15 @@ struct Block
     bool error = false;    ///< a lexical error was reported: the block must not run
     bool nonAscii = false; ///< the line has UTF-8 before some word (columns count code points)
     bool content = false;  ///< any word, code or comment
-    /// Once-per-line errors already reported: kinds of unsupported values, too many codes.
+    /// Once-per-line errors already reported (a bit set of the kOnce... bits below).
     std::uint8_t unsupportedKinds = 0;
+    static constexpr std::uint8_t kOnceParameters = 1u << 0;  ///< "#1", "#<name>"
+    static constexpr std::uint8_t kOnceExpressions = 1u << 1; ///< "[1 + 2]"
+    static constexpr std::uint8_t kOnceUvwAxes = 1u << 2;     ///< U, V and W words
+    static constexpr std::uint8_t kOncePolar = 1u << 3;       ///< "@", "^"
+    static constexpr std::uint8_t kOnceOWords = 1u << 4;      ///< O-words
+    static constexpr std::uint8_t kOnceManyG = 1u << 5;       ///< more than kMaxCodes G codes
+    static constexpr std::uint8_t kOnceManyM = 1u << 6;       ///< more than kMaxCodes M codes
     /// An O-word that opens (+1: sub, if, while, do, repeat) or closes (-1: endsub, endif,
     /// endwhile, endrepeat) a block of lines that may not run as written.
     std::int8_t nesting = 0;
@@ -158,17 +165,42 @@ public:
 
 private:
     [[gnu::always_inline]] inline const char *quickWord(Block &b, const char *q);
+    // lexer.cpp: lines and words
     const char *lexWord(Block &b, const char *q);
+    const char *storeCode(Block &b, char letter, const ScannedNumber &n, std::uint32_t offset);
+    // lexer_comments.cpp
     const char *lexComment(Block &b, const char *q);
     const char *lexLineComment(Block &b, const char *q);
+    // lexer_errors.cpp: what is not a word, and what is not supported
+    const char *numberError(Block &b, char letter, const ScannedNumber &n, std::uint32_t offset);
+    const char *unsupportedAxis(Block &b, const char *start, const char *q, std::uint32_t offset);
     const char *lexOther(Block &b, const char *q);
     const char *unsupported(Block &b, const char *q, std::string_view what);
     const char *unsupportedValue(Block &b, char letter, const char *q);
     const char *skipValue(const char *q) const;
     const char *binary(Block &b, const char *q);
     const char *invalidUtf8(Block &b, const char *q, bool inComment);
-    const char *skipLine(const char *q) const;
-    const char *endLine(const char *q) const;
+    /// The end of the line at q (its line break or the end of the text).
+    const char *skipLine(const char *q) const
+    {
+        while (q < m_end && *q != '\n' && *q != '\r')
+            ++q;
+        return q;
+    }
+    /// After the line break at q (LF, CRLF or CR), if any.
+    const char *endLine(const char *q) const
+    {
+        if (q < m_end) {
+            if (*q == '\r') {
+                ++q;
+                if (q < m_end && *q == '\n')
+                    ++q;
+            } else if (*q == '\n') {
+                ++q;
+            }
+        }
+        return q;
+    }
     void tooLong(Block &b, const char *q);
     std::uint32_t col(const Block &b, const char *q) const
     {

@@ -104,6 +104,78 @@ void shrinkIfWasteful(Vector &v)
         v.shrink_to_fit();
 }
 
+/// How the program is delimited by '%' lines.
+struct Delimiters
+{
+    bool opened = false;          ///< a '%' line before the first block
+    bool closedByPercent = false; ///< a closing '%' line ended the program
+    std::uint32_t openLine = 0;   ///< the opening '%' line
+};
+
+/// The one pass: lexes and executes line by line until the end of the text, the end of the
+/// program, or a cancel from the progress callback (then program.cancelled is set).
+Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &lexer,
+                     Interpreter &interpreter, Program &program)
+{
+    Delimiters delimiters;
+    Block block;
+    bool anyBlock = false;
+    std::uint32_t nextProgress = kProgressLines;
+    while (lexer.next(block)) {
+        if (block.kind == Block::Kind::Percent) {
+            const char *percent = block.lineStart;
+            while (*percent != '%')
+                ++percent;
+            const auto column = block.column(static_cast<std::uint32_t>(percent - block.lineStart));
+            if (!delimiters.opened && !anyBlock) {
+                delimiters.opened = true;
+                delimiters.openLine = block.line;
+            } else {
+                interpreter.endByPercent(block.line, column);
+                delimiters.closedByPercent = true;
+            }
+        } else if (block.kind == Block::Kind::Normal) {
+            anyBlock = anyBlock || block.words || block.gCount || block.mCount;
+            interpreter.execute(block);
+        }
+        if (interpreter.ended())
+            break;
+        if (block.line >= nextProgress) {
+            nextProgress += kProgressLines;
+            if (options.progress
+                && !options.progress(
+                    static_cast<double>(lexer.position())
+                    / static_cast<double>(std::max<std::size_t>(1, text.size())))) {
+                program.cancelled = true;
+                break;
+            }
+        }
+    }
+    return delimiters;
+}
+
+/// The warnings about the program's end: text after it, or an opening '%' never closed.
+void reportEnd(const Delimiters &delimiters, Lexer &lexer, const Interpreter &interpreter,
+               const Program &program, DiagnosticSink &sink)
+{
+    if (interpreter.ended()) {
+        std::uint32_t column = 0;
+        const std::uint32_t line = lexer.findContent(delimiters.closedByPercent, &column);
+        if (line > 0) {
+            const std::uint32_t how = program.commands.back().aux;
+            const std::string end = delimiters.closedByPercent ? std::string("the closing %")
+                                                               : cat("M", std::to_string(how));
+            sink.warning(code::kAfterEnd, line, column,
+                         cat("The program ended with ", end, " on line ",
+                             std::to_string(interpreter.endLine()))
+                             + "; everything after it is ignored.");
+        }
+    } else if (delimiters.opened) {
+        sink.warning(code::kMissingPercent, delimiters.openLine, 1,
+                     "The program starts with a '%' line but has no closing '%' line.");
+    }
+}
+
 Program parseText(std::string_view text, const ParseOptions &options, const std::string &fileName)
 {
     Program program;
@@ -134,61 +206,9 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
     const LexerOptions lexerOptions{options.blockDelete, options.maxLineLength};
     Lexer lexer(text, begin, sink, lexerOptions);
     Interpreter interpreter(options, program, sink);
-    Block block;
-    bool opened = false;
-    bool closedByPercent = false;
-    bool anyBlock = false;
-    std::uint32_t openLine = 0;
-    std::uint32_t nextProgress = kProgressLines;
-
-    while (lexer.next(block)) {
-        if (block.kind == Block::Kind::Percent) {
-            const char *percent = block.lineStart;
-            while (*percent != '%')
-                ++percent;
-            const auto column = block.column(static_cast<std::uint32_t>(percent - block.lineStart));
-            if (!opened && !anyBlock) {
-                opened = true;
-                openLine = block.line;
-            } else {
-                interpreter.endByPercent(block.line, column);
-                closedByPercent = true;
-            }
-        } else if (block.kind == Block::Kind::Normal) {
-            anyBlock = anyBlock || block.words || block.gCount || block.mCount;
-            interpreter.execute(block);
-        }
-        if (interpreter.ended())
-            break;
-        if (block.line >= nextProgress) {
-            nextProgress += kProgressLines;
-            if (options.progress
-                && !options.progress(
-                    static_cast<double>(lexer.position())
-                    / static_cast<double>(std::max<std::size_t>(1, text.size())))) {
-                program.cancelled = true;
-                break;
-            }
-        }
-    }
-
+    const Delimiters delimiters = readLines(text, options, lexer, interpreter, program);
     if (!program.cancelled) {
-        if (interpreter.ended()) {
-            std::uint32_t column = 0;
-            const std::uint32_t line = lexer.findContent(closedByPercent, &column);
-            if (line > 0) {
-                const std::uint32_t how = program.commands.back().aux;
-                const std::string end = closedByPercent ? std::string("the closing %")
-                                                        : cat("M", std::to_string(how));
-                sink.warning(code::kAfterEnd, line, column,
-                             cat("The program ended with ", end, " on line ",
-                                 std::to_string(interpreter.endLine()))
-                                 + "; everything after it is ignored.");
-            }
-        } else if (opened) {
-            sink.warning(code::kMissingPercent, openLine, 1,
-                         "The program starts with a '%' line but has no closing '%' line.");
-        }
+        reportEnd(delimiters, lexer, interpreter, program, sink);
         if (options.progress)
             options.progress(1.0);
     }

@@ -1,0 +1,166 @@
+// The decoder: a line's G and M codes sorted into their modal groups by the code table
+// (code_table.cpp), with the conflicts between them, and the sane ranges of the words.
+
+#include "gcode/interpreter.h"
+#include "gcode/interpreter_internal.h"
+
+namespace hexamill::gcode {
+
+using namespace interp;
+
+void Interpreter::decode(const Block &b, Decoded &d)
+{
+    for (std::size_t i = 0; i < b.gCount; ++i)
+        decodeG(b, i, d);
+    for (std::size_t i = 0; i < b.mCount; ++i)
+        decodeM(b, i, d);
+    // A code that takes the axis words for itself and a motion on one line fight over them.
+    const Slot &motion = d.g(Group::Motion);
+    if (motion.code >= 0 && motion.action() != Action::CancelMotion && d.axesOwned()) {
+        const Slot &nonModal = d.g(Group::NonModal);
+        const int owner = nonModal.code >= 0 && nonModal.action() != Action::MachineCoords
+                              ? nonModal.code
+                              : d.g(Group::ToolLength).code;
+        m_sink.error(code::kModalConflict, b.line, b.column(motion.offset),
+                     cat(gName(owner), " and ", gName(motion.code))
+                         + " both use the axis words; put them on separate lines.");
+        d.bad = true;
+    }
+}
+
+void Interpreter::decodeG(const Block &b, std::size_t i, Decoded &d)
+{
+    const int t = b.g[i];
+    const std::uint32_t off = b.gOffset[i];
+    const CodeInfo *info = findCode('G', t);
+    if (!info) {
+        m_sink.error(code::kUnknownCode, b.line, b.column(off), gName(t) + " is not a G-code.");
+        d.bad = true;
+        return;
+    }
+    if (info->unsupported) {
+        m_sink.error(code::kUnsupported, b.line, b.column(off),
+                     cat("unsupported: ", info->unsupported, " (", gName(t), ")"));
+        d.bad = true; // still takes its group: a second code of the group is a conflict too
+    }
+    Slot &slot = d.g(info->gGroup());
+    if (slot.code >= 0) {
+        m_sink.error(code::kModalConflict, b.line, b.column(off),
+                     slot.code == t ? gName(t) + " appears twice on this line."
+                                    : cat(gName(slot.code), " and ", gName(t))
+                                          + " belong to the same modal group; only one of them "
+                                            "is allowed on a line.");
+        d.bad = true;
+        return;
+    }
+    slot = {t, off, info};
+}
+
+void Interpreter::decodeM(const Block &b, std::size_t i, Decoded &d)
+{
+    const int t = b.m[i];
+    const std::uint32_t off = b.mOffset[i];
+    const std::string name = t % 10 ? cat("M", std::to_string(t / 10), ".", std::to_string(t % 10))
+                                    : cat("M", std::to_string(t / 10));
+    const CodeInfo *info = findCode('M', t);
+    if (info && info->unsupported) {
+        m_sink.error(code::kUnsupported, b.line, b.column(off),
+                     std::string("unsupported: ") + info->unsupported + " (" + name + ")");
+        d.bad = true;
+        return;
+    }
+    if (!info) {
+        // M62-M68 (I/O) and the user M-codes M100-M199 take P, Q, E or L words.
+        if ((t >= 620 && t <= 680) || (t >= 1000 && t <= 1990))
+            d.ignoredWithWords = true;
+        m_sink.warning(
+            code::kIgnored, b.line, b.column(off),
+            name + " is not an M-code HexaMill knows"
+                + (t >= 1000 && t < 2000 ? std::string(" (a user M-code)") : std::string())
+                + "; it was ignored.");
+        return;
+    }
+    Slot &slot = d.m(info->mGroup());
+    if (slot.code >= 0) {
+        // M7 and M8 may be on together (LinuxCNC allows both on one line).
+        const int other = slot.code;
+        if (info->mGroup() == MGroup::Coolant
+            && ((other == 7 && t == 80) || (other == 8 && t == 70))) {
+            d.coolant7and8 = true;
+            return;
+        }
+        m_sink.error(code::kModalConflict, b.line, b.column(off),
+                     other * 10 == t ? name + " appears twice on this line."
+                                     : cat("M", std::to_string(other), " and ", name)
+                                           + " belong to the same modal group; only one of "
+                                             "them is allowed on a line.");
+        d.bad = true;
+        return;
+    }
+    slot = {t / 10, off, info};
+}
+
+bool Interpreter::checkRanges(const Block &b, double unit)
+{
+    bool ok = true;
+    const auto fail = [&](char letter, const std::string &why) {
+        m_sink.error(code::kNumberRange, b.line, b.columnOf(letter),
+                     cat(letter, formatNumber(b.get(letter), 6), " is out of range: ", why));
+        ok = false;
+    };
+    std::uint32_t words = b.words;
+    while (words) {
+        const int i = __builtin_ctz(words);
+        words &= words - 1;
+        const char letter = static_cast<char>('A' + i);
+        const double v = b.get(letter);
+        switch (letter) {
+        case 'X':
+        case 'Y':
+        case 'Z':
+        case 'I':
+        case 'J':
+        case 'K':
+        case 'R':
+            if (std::abs(v * unit) > kMaxLinearMm)
+                fail(letter, "lengths must be within ±1000000 mm.");
+            break;
+        case 'A':
+        case 'B':
+        case 'C':
+            if (std::abs(v) > kMaxAngleDeg)
+                fail(letter, "angles must be within ±1000000°.");
+            break;
+        case 'F':
+            if (v < 0)
+                fail(letter, "a feed rate cannot be negative.");
+            else if (v * (m_inverseTime ? 1.0 : unit) > kMaxFeed)
+                fail(letter, "feed rates must be at most 10000000 mm/min.");
+            break;
+        case 'S':
+            if (v < 0 || v > kMaxSpindleRpm)
+                fail(letter, "spindle speeds must be within 0 ... 1000000 rpm.");
+            break;
+        case 'T':
+        case 'H':
+            if (v < 0 || v > kMaxOther || !isWhole(v))
+                fail(letter, "tool numbers are whole numbers from 0 to 1000000.");
+            break;
+        case 'L':
+            if (v < 0 || v > 1000 || !isWhole(v))
+                fail(letter, "L must be a whole number from 0 to 1000.");
+            break;
+        case 'N':
+            if (v < 0 || v > 1e10)
+                fail(letter, "line numbers must be within 0 ... 10000000000.");
+            break;
+        default: // D P Q
+            if (std::abs(v) > kMaxOther)
+                fail(letter, "it must be within ±1000000.");
+            break;
+        }
+    }
+    return ok;
+}
+
+} // namespace hexamill::gcode
