@@ -47,6 +47,9 @@ constexpr std::size_t toIndex(MGroup group)
 {
     return static_cast<std::size_t>(group);
 }
+static_assert(toIndex(Group::Other) + 1 == kGroupCount
+                  && toIndex(MGroup::Override) + 1 == kMGroupCount,
+              "the group counts must follow the last group");
 
 /// What a code does when its line runs. For a refused code (CodeInfo::unsupported set) it names
 /// what the code would have done, which decides what becomes unknown after its line.

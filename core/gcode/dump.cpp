@@ -81,6 +81,105 @@ std::string_view planeName(Plane plane)
     return "?";
 }
 
+namespace {
+
+/// "rapid X.. Y.. Z.. A.. B.. C.." and, for feeds and arcs, the feed and the centre.
+void appendMotion(std::string &out, const Program &program, const Command &c)
+{
+    out += motionKindName(c.motion);
+    appendPosition(out, c.end);
+    if (c.motion != MotionKind::Rapid) {
+        out += " F";
+        out += formatNumber(c.value, 6);
+    }
+    if (c.isArc() && c.aux < program.arcs.size()) {
+        const ArcData &a = program.arcs[c.aux];
+        out += ' ';
+        out += planeName(c.plane);
+        out += " centre";
+        appendVector(out, a.centre.x(), a.centre.y(), a.centre.z());
+        if (a.extraTurns > 0) {
+            out += " turns ";
+            out += std::to_string(a.extraTurns + 1);
+        }
+    }
+    if (c.flags & kInverseTime)
+        out += " inverse-time";
+    if (c.flags & kHomeMove)
+        out += " home";
+    if (c.flags & kMachineCoords)
+        out += " machine";
+}
+
+/// One command without its "line:column " prefix.
+void appendCommand(std::string &out, const Program &program, const Command &c)
+{
+    switch (c.kind) {
+    case CommandKind::Motion:
+        appendMotion(out, program, c);
+        break;
+    case CommandKind::Dwell:
+        out += "dwell ";
+        out += formatNumber(c.value, 6);
+        break;
+    case CommandKind::ToolOffset:
+        out += "tool-offset";
+        appendVector(out, c.end[0], c.end[1], c.end[2]);
+        out += " T";
+        out += std::to_string(c.aux);
+        out += " length ";
+        out += formatNumber(c.value, 6);
+        break;
+    case CommandKind::PathMode:
+        out += "path-mode ";
+        out += c.value < 0    ? std::string("default")
+               : c.value == 0 ? std::string("exact")
+                              : formatNumber(c.value, 6);
+        out += c.aux == 610 ? " G61" : c.aux == 611 ? " G61.1" : " G64";
+        break;
+    case CommandKind::Stop:
+        out += c.aux == 1 ? "stop M1" : "stop M0";
+        break;
+    case CommandKind::End:
+        out += c.aux == 0 ? std::string("end %") : cat("end M", std::to_string(c.aux));
+        break;
+    case CommandKind::Spindle:
+        out += "spindle M";
+        out += std::to_string(c.aux);
+        out += " S";
+        out += formatNumber(c.value, 6);
+        break;
+    case CommandKind::ToolChange:
+        out += "tool-change T";
+        out += std::to_string(c.aux);
+        break;
+    case CommandKind::Message:
+        out += "message \"";
+        if (c.aux < program.texts.size())
+            out += program.texts[c.aux];
+        out += '"';
+        break;
+    }
+}
+
+void appendDiagnostics(std::string &out, const Program &program)
+{
+    for (const Diagnostic &d : program.diagnostics) {
+        out += severityName(d.severity);
+        out += ' ';
+        out += std::to_string(d.line);
+        out += ':';
+        out += std::to_string(d.column);
+        out += ' ';
+        out += d.code;
+        out += ": ";
+        out += d.message;
+        out += '\n';
+    }
+}
+
+} // namespace
+
 std::string dumpProgram(const Program &program)
 {
     std::string out;
@@ -96,88 +195,10 @@ std::string dumpProgram(const Program &program)
         out += ':';
         out += std::to_string(c.column);
         out += ' ';
-        switch (c.kind) {
-        case CommandKind::Motion:
-            out += motionKindName(c.motion);
-            appendPosition(out, c.end);
-            if (c.motion != MotionKind::Rapid) {
-                out += " F";
-                out += formatNumber(c.value, 6);
-            }
-            if (c.isArc() && c.aux < program.arcs.size()) {
-                const ArcData &a = program.arcs[c.aux];
-                out += ' ';
-                out += planeName(c.plane);
-                out += " centre";
-                appendVector(out, a.centre.x(), a.centre.y(), a.centre.z());
-                if (a.extraTurns > 0) {
-                    out += " turns ";
-                    out += std::to_string(a.extraTurns + 1);
-                }
-            }
-            if (c.flags & kInverseTime)
-                out += " inverse-time";
-            if (c.flags & kHomeMove)
-                out += " home";
-            if (c.flags & kMachineCoords)
-                out += " machine";
-            break;
-        case CommandKind::Dwell:
-            out += "dwell ";
-            out += formatNumber(c.value, 6);
-            break;
-        case CommandKind::ToolOffset:
-            out += "tool-offset";
-            appendVector(out, c.end[0], c.end[1], c.end[2]);
-            out += " T";
-            out += std::to_string(c.aux);
-            out += " length ";
-            out += formatNumber(c.value, 6);
-            break;
-        case CommandKind::PathMode:
-            out += "path-mode ";
-            out += c.value < 0    ? std::string("default")
-                   : c.value == 0 ? std::string("exact")
-                                  : formatNumber(c.value, 6);
-            out += c.aux == 610 ? " G61" : c.aux == 611 ? " G61.1" : " G64";
-            break;
-        case CommandKind::Stop:
-            out += c.aux == 1 ? "stop M1" : "stop M0";
-            break;
-        case CommandKind::End:
-            out += c.aux == 0 ? std::string("end %") : cat("end M", std::to_string(c.aux));
-            break;
-        case CommandKind::Spindle:
-            out += "spindle M";
-            out += std::to_string(c.aux);
-            out += " S";
-            out += formatNumber(c.value, 6);
-            break;
-        case CommandKind::ToolChange:
-            out += "tool-change T";
-            out += std::to_string(c.aux);
-            break;
-        case CommandKind::Message:
-            out += "message \"";
-            if (c.aux < program.texts.size())
-                out += program.texts[c.aux];
-            out += '"';
-            break;
-        }
+        appendCommand(out, program, c);
         out += '\n';
     }
-    for (const Diagnostic &d : program.diagnostics) {
-        out += severityName(d.severity);
-        out += ' ';
-        out += std::to_string(d.line);
-        out += ':';
-        out += std::to_string(d.column);
-        out += ' ';
-        out += d.code;
-        out += ": ";
-        out += d.message;
-        out += '\n';
-    }
+    appendDiagnostics(out, program);
     return out;
 }
 

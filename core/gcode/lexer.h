@@ -80,15 +80,18 @@ struct Block
     bool error = false;    ///< a lexical error was reported: the block must not run
     bool nonAscii = false; ///< the line has UTF-8 before some word (columns count code points)
     bool content = false;  ///< any word, code or comment
-    /// Once-per-line errors already reported (a bit set of the kOnce... bits below).
+    /// Once-per-line errors already reported (a bit set of OnceFlags).
     std::uint8_t unsupportedKinds = 0;
-    static constexpr std::uint8_t kOnceParameters = 1u << 0;  ///< "#1", "#<name>"
-    static constexpr std::uint8_t kOnceExpressions = 1u << 1; ///< "[1 + 2]"
-    static constexpr std::uint8_t kOnceUvwAxes = 1u << 2;     ///< U, V and W words
-    static constexpr std::uint8_t kOncePolar = 1u << 3;       ///< "@", "^"
-    static constexpr std::uint8_t kOnceOWords = 1u << 4;      ///< O-words
-    static constexpr std::uint8_t kOnceManyG = 1u << 5;       ///< more than kMaxCodes G codes
-    static constexpr std::uint8_t kOnceManyM = 1u << 6;       ///< more than kMaxCodes M codes
+    /// Bits of `unsupportedKinds` (the same form as MotionFlags: named bits over a byte).
+    enum OnceFlags : std::uint8_t {
+        kOnceParameters = 1 << 0,  ///< "#1", "#<name>"
+        kOnceExpressions = 1 << 1, ///< "[1 + 2]"
+        kOnceUvwAxes = 1 << 2,     ///< U, V and W words
+        kOncePolar = 1 << 3,       ///< "@", "^"
+        kOnceOWords = 1 << 4,      ///< O-words
+        kOnceManyG = 1 << 5,       ///< more than kMaxCodes G codes
+        kOnceManyM = 1 << 6,       ///< more than kMaxCodes M codes
+    };
     /// An O-word that opens (+1: sub, if, while, do, repeat) or closes (-1: endsub, endif,
     /// endwhile, endrepeat) a block of lines that may not run as written.
     std::int8_t nesting = 0;
