@@ -1,6 +1,8 @@
-// The interpreter's line as a whole: the fast path for plain moves, and the full path that runs
-// a decoded line in LinuxCNC's order of execution. The decoder is in interpreter_decode.cpp,
-// the modal state in interpreter_modal.cpp, moves and arcs in interpreter_motion.cpp.
+// The interpreter's line as a whole: the fast path for plain moves, the sane ranges of the
+// words, and the full path that runs a decoded line in LinuxCNC's order of execution (these
+// share one translation unit so that the fast path keeps its helpers inlined). The decoder is in
+// interpreter_decode.cpp, the modal state in interpreter_modal.cpp, moves and arcs in
+// interpreter_motion.cpp.
 
 #include "gcode/interpreter.h"
 
@@ -105,6 +107,78 @@ bool Interpreter::fastMove(const Block &b)
     m_motion = motion;
     move(b, motion, false, b.column(offset));
     return true;
+}
+
+void Interpreter::setFeed(const Block &b)
+{
+    const double f = b.get('F');
+    m_feedWord = f;
+    m_feedMmPerMin = m_inverseTime ? f : f * m_unit;
+    m_feedUnknown = false;
+    m_feedClearedByG94 = false;
+}
+
+bool Interpreter::checkRanges(const Block &b, double unit)
+{
+    bool ok = true;
+    const auto fail = [&](char letter, const std::string &why) {
+        m_sink.error(code::kNumberRange, b.line, b.columnOf(letter),
+                     cat(letter, formatNumber(b.get(letter), 6), " is out of range: ", why));
+        ok = false;
+    };
+    std::uint32_t words = b.words;
+    while (words) {
+        const int i = __builtin_ctz(words);
+        words &= words - 1;
+        const char letter = static_cast<char>('A' + i);
+        const double v = b.get(letter);
+        switch (letter) {
+        case 'X':
+        case 'Y':
+        case 'Z':
+        case 'I':
+        case 'J':
+        case 'K':
+        case 'R':
+            if (std::abs(v * unit) > kMaxLinearMm)
+                fail(letter, "lengths must be within ±1000000 mm.");
+            break;
+        case 'A':
+        case 'B':
+        case 'C':
+            if (std::abs(v) > kMaxAngleDeg)
+                fail(letter, "angles must be within ±1000000°.");
+            break;
+        case 'F':
+            if (v < 0)
+                fail(letter, "a feed rate cannot be negative.");
+            else if (v * (m_inverseTime ? 1.0 : unit) > kMaxFeed)
+                fail(letter, "feed rates must be at most 10000000 mm/min.");
+            break;
+        case 'S':
+            if (v < 0 || v > kMaxSpindleRpm)
+                fail(letter, "spindle speeds must be within 0 ... 1000000 rpm.");
+            break;
+        case 'T':
+        case 'H':
+            if (v < 0 || v > kMaxOther || !isWhole(v))
+                fail(letter, "tool numbers are whole numbers from 0 to 1000000.");
+            break;
+        case 'L':
+            if (v < 0 || v > 1000 || !isWhole(v))
+                fail(letter, "L must be a whole number from 0 to 1000.");
+            break;
+        case 'N':
+            if (v < 0 || v > 1e10)
+                fail(letter, "line numbers must be within 0 ... 10000000000.");
+            break;
+        default: // D P Q
+            if (std::abs(v) > kMaxOther)
+                fail(letter, "it must be within ±1000000.");
+            break;
+        }
+    }
+    return ok;
 }
 
 void Interpreter::run(const Block &b, const Decoded &d)

@@ -65,6 +65,8 @@ private:
 
     // interpreter.cpp: the line as a whole, in LinuxCNC's order of execution
     bool fastMove(const Block &b);
+    void setFeed(const Block &b);
+    bool checkRanges(const Block &b, double unit);
     void run(const Block &b, const Decoded &d);
     void emitMessages(const Block &b);
     void spindleSpeed(const Block &b, const Decoded &d);
@@ -79,16 +81,14 @@ private:
     std::uint32_t usedWords(const Block &b, const Decoded &d) const;
     void warnUnused(const Block &b, std::uint32_t used);
 
-    // interpreter_decode.cpp: the code table, modal conflicts, number ranges
+    // interpreter_decode.cpp: the code table, modal conflicts
     void decode(const Block &b, Decoded &d);
     void decodeG(const Block &b, std::size_t i, Decoded &d);
     void decodeM(const Block &b, std::size_t i, Decoded &d);
-    bool checkRanges(const Block &b, double unit);
 
     // interpreter_modal.cpp: modal state, offsets, tools, homes
     void applyModal(const Decoded &d);
     void applyErrorLine(const Block &b, const Decoded &d);
-    void setFeed(const Block &b);
     void toolLengthCodes(const Block &b, const Decoded &d);
     void nonModalCodes(const Block &b, const Decoded &d);
     void setCoordinateSystem(const Block &b, std::uint32_t column);
@@ -99,8 +99,8 @@ private:
 
     // interpreter_motion.cpp: moves and arcs
     void move(const Block &b, int motion, bool machineCoords, std::uint32_t column);
-    bool feedOf(const Block &b, int motion, const Position &end, std::uint32_t column,
-                double &value);
+    [[gnu::always_inline]] inline bool feedOf(const Block &b, int motion, const Position &end,
+                                              std::uint32_t column, double &value);
     bool arc(const Block &b, bool clockwise, const Position &end, std::uint32_t column,
              ArcData &out);
     bool centreFromIjk(const Block &b, const ArcFrame &f, std::uint32_t column, double &centre0,

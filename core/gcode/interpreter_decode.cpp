@@ -1,5 +1,5 @@
 // The decoder: a line's G and M codes sorted into their modal groups by the code table
-// (code_table.cpp), with the conflicts between them, and the sane ranges of the words.
+// (code_table.cpp), with the conflicts between them.
 
 #include "gcode/interpreter.h"
 #include "gcode/interpreter_internal.h"
@@ -98,69 +98,6 @@ void Interpreter::decodeM(const Block &b, std::size_t i, Decoded &d)
         return;
     }
     slot = {t / 10, off, info};
-}
-
-bool Interpreter::checkRanges(const Block &b, double unit)
-{
-    bool ok = true;
-    const auto fail = [&](char letter, const std::string &why) {
-        m_sink.error(code::kNumberRange, b.line, b.columnOf(letter),
-                     cat(letter, formatNumber(b.get(letter), 6), " is out of range: ", why));
-        ok = false;
-    };
-    std::uint32_t words = b.words;
-    while (words) {
-        const int i = __builtin_ctz(words);
-        words &= words - 1;
-        const char letter = static_cast<char>('A' + i);
-        const double v = b.get(letter);
-        switch (letter) {
-        case 'X':
-        case 'Y':
-        case 'Z':
-        case 'I':
-        case 'J':
-        case 'K':
-        case 'R':
-            if (std::abs(v * unit) > kMaxLinearMm)
-                fail(letter, "lengths must be within ±1000000 mm.");
-            break;
-        case 'A':
-        case 'B':
-        case 'C':
-            if (std::abs(v) > kMaxAngleDeg)
-                fail(letter, "angles must be within ±1000000°.");
-            break;
-        case 'F':
-            if (v < 0)
-                fail(letter, "a feed rate cannot be negative.");
-            else if (v * (m_inverseTime ? 1.0 : unit) > kMaxFeed)
-                fail(letter, "feed rates must be at most 10000000 mm/min.");
-            break;
-        case 'S':
-            if (v < 0 || v > kMaxSpindleRpm)
-                fail(letter, "spindle speeds must be within 0 ... 1000000 rpm.");
-            break;
-        case 'T':
-        case 'H':
-            if (v < 0 || v > kMaxOther || !isWhole(v))
-                fail(letter, "tool numbers are whole numbers from 0 to 1000000.");
-            break;
-        case 'L':
-            if (v < 0 || v > 1000 || !isWhole(v))
-                fail(letter, "L must be a whole number from 0 to 1000.");
-            break;
-        case 'N':
-            if (v < 0 || v > 1e10)
-                fail(letter, "line numbers must be within 0 ... 10000000000.");
-            break;
-        default: // D P Q
-            if (std::abs(v) > kMaxOther)
-                fail(letter, "it must be within ±1000000.");
-            break;
-        }
-    }
-    return ok;
 }
 
 } // namespace hexamill::gcode

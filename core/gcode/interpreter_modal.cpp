@@ -10,15 +10,6 @@ namespace hexamill::gcode {
 
 using namespace interp;
 
-void Interpreter::setFeed(const Block &b)
-{
-    const double f = b.get('F');
-    m_feedWord = f;
-    m_feedMmPerMin = m_inverseTime ? f : f * m_unit;
-    m_feedUnknown = false;
-    m_feedClearedByG94 = false;
-}
-
 void Interpreter::applyErrorLine(const Block &b, const Decoded &d)
 {
     applyModal(d);

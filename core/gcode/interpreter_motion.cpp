@@ -28,7 +28,7 @@ constexpr double kTiny = 1e-12;
 /// the start and end point in them.
 struct Interpreter::ArcFrame
 {
-    std::string name; ///< "G2" or "G3"
+    const char *name = "G2"; ///< or "G3"
     int a0 = 0, a1 = 1, normal = 2;
     char c0 = 'I', c1 = 'J', wrong = 'K';
     const char *planeName = "XY plane (G17)";
@@ -150,6 +150,7 @@ bool Interpreter::arc(const Block &b, bool clockwise, const Position &end, std::
 {
     ArcFrame f;
     f.name = clockwise ? "G2" : "G3";
+    const std::string name = f.name;
     if (m_otherPlane) {
         m_sink.error(code::kUnsupported, b.line, column,
                      "unsupported: arcs in the UV, UW and VW planes (G17.1, G18.1, G19.1)");
@@ -159,12 +160,12 @@ bool Interpreter::arc(const Block &b, bool clockwise, const Position &end, std::
     const bool hasCentre = (b.words & kCentreWords) != 0;
     if (!(b.words & gCode(clockwise ? 20 : 30).needs)) {
         m_sink.error(code::kArcMissingIjkR, b.line, column,
-                     f.name + " needs either a radius (R) or a centre (I, J, K).");
+                     name + " needs either a radius (R) or a centre (I, J, K).");
         return false;
     }
     if (hasR && hasCentre) {
         m_sink.error(code::kArcBadFormat, b.line, b.columnOf('R'),
-                     f.name + " cannot have both a radius (R) and a centre (I, J, K).");
+                     name + " cannot have both a radius (R) and a centre (I, J, K).");
         return false;
     }
     if (m_plane == Plane::ZX) {
@@ -216,7 +217,7 @@ bool Interpreter::centreFromIjk(const Block &b, const ArcFrame &f, std::uint32_t
         for (char l : {f.c0, f.c1}) {
             if (!b.has(l)) {
                 m_sink.error(code::kArcMissingIjkR, b.line, column,
-                             f.name + " needs both " + f.c0 + " and " + f.c1
+                             std::string(f.name) + " needs both " + f.c0 + " and " + f.c1
                                  + " in absolute centre mode (G90.1); " + l + " is missing.");
                 return false;
             }
@@ -264,8 +265,8 @@ bool Interpreter::centreFromRadius(const Block &b, const ArcFrame &f, bool clock
     const char l0 = kAxisLetters[f.a0], l1 = kAxisLetters[f.a1];
     if (!b.has(l0) && !b.has(l1)) {
         m_sink.error(code::kMissingAxis, b.line, column,
-                     f.name + " with a radius (R) needs an end point: " + l0 + " or " + l1
-                         + " (a full circle needs I, J or K).");
+                     std::string(f.name) + " with a radius (R) needs an end point: " + l0 + " or "
+                         + l1 + " (a full circle needs I, J or K).");
         return false;
     }
     const double radius = b.get('R') * unit;
