@@ -2,6 +2,7 @@
 // LinuxCNC's tolerances, feeds), every diagnostic with its line and column, encodings, limits,
 // progress and cancellation, and the memory the program takes.
 
+#include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/dump.h"
 #include "gcode/parser.h"
@@ -99,6 +100,9 @@ private slots:
     void startState();
     void memoryPerMotionBlock();
     void randomInputNeverCrashes();
+    void codeTable();
+    void refusedCodesNameWhatTheyAre_data();
+    void refusedCodesNameWhatTheyAre();
 };
 
 void TestGcodeParser::diagnostics_data()
@@ -744,6 +748,65 @@ void TestGcodeParser::randomInputNeverCrashes()
                     QVERIFY(std::isfinite(v));
         }
     }
+}
+
+void TestGcodeParser::codeTable()
+{
+    // The index finds exactly the listed codes, each under its own letter and number.
+    int g = 0, m = 0;
+    for (int t = -1; t <= 70000; ++t) {
+        for (char letter : {'G', 'M'}) {
+            const CodeInfo *c = findCode(letter, t);
+            if (!c)
+                continue;
+            QCOMPARE(c->letter, letter);
+            QCOMPARE(int(c->tenths), t);
+            QVERIFY(c->group >= 0 || c->unsupported);
+            ++(letter == 'G' ? g : m);
+        }
+    }
+    QCOMPARE(g, 91);
+    QCOMPARE(m, 24);
+    QVERIFY(!findCode('G', 11));   // G1.1
+    QVERIFY(!findCode('M', 65));   // M6.5
+    QVERIFY(!findCode('M', 1000)); // M100: a user M-code, not in the table
+    // The codes that take the axis words for themselves.
+    for (int t : {100, 280, 300, 520, 920, 431})
+        QVERIFY2(findCode('G', t)->ownsAxes(), qPrintable(QString::number(t)));
+    for (int t : {0, 10, 20, 30, 530, 281, 921, 430, 490})
+        QVERIFY2(!findCode('G', t)->ownsAxes(), qPrintable(QString::number(t)));
+    QVERIFY(findCode('G', 591)->action == Action::CoordSystem);
+    QCOMPARE(int(findCode('G', 591)->param), 6);
+    QVERIFY(findCode('M', 300)->action == Action::End);
+}
+
+void TestGcodeParser::refusedCodesNameWhatTheyAre_data()
+{
+    QTest::addColumn<QString>("line");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("G81") << "G81 X1 Y1 Z-1 R1"
+                         << "unsupported: canned cycle, drilling (G81)";
+    QTest::newRow("G84.2") << "G84.2 X1"
+                           << "unsupported: canned cycle, tapping (G84.2)";
+    QTest::newRow("G41.1") << "G41.1 D1"
+                           << "unsupported: cutter radius compensation (G41.1)";
+    QTest::newRow("G95") << "G95"
+                         << "unsupported: feed per revolution (G95)";
+    QTest::newRow("M98") << "M98 P100"
+                         << "unsupported: subprogram calls (M98)";
+    QTest::newRow("M72") << "M72"
+                         << "unsupported: saving and restoring the modal state (M72)";
+}
+
+void TestGcodeParser::refusedCodesNameWhatTheyAre()
+{
+    QFETCH(QString, line);
+    QFETCH(QString, message);
+    const Program p = parse(line.toStdString() + "\n");
+    QVERIFY(!p.diagnostics.empty());
+    QCOMPARE(QString::fromStdString(p.diagnostics.front().code),
+             QStringLiteral("gcode.unsupported"));
+    QCOMPARE(QString::fromStdString(p.diagnostics.front().message), message);
 }
 
 QTEST_GUILESS_MAIN(TestGcodeParser)
