@@ -1,7 +1,5 @@
 #include "ui/analysis.h"
 
-#include "common/units.h"
-
 #include <QElapsedTimer>
 #include <QPromise>
 #include <QtConcurrent/QtConcurrent>
@@ -74,14 +72,15 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
     validate::ValidateOptions vo;
     vo.strict = in.strict;
     vo.progress = [&](double f) { return progress(0.25 + 0.7 * f); };
-    result->report = validate::validateProgram(program, in.machine, vo);
-    if (result->report.cancelled)
+    validate::Validation validation = validate::validateProgram(program, in.machine, vo);
+    if (validation.report.cancelled)
         return nullptr;
+    result->trajectory = std::move(validation.trajectory);
+    result->report = std::move(validation.report);
     // Workspace at the mid orientation of the program, for the 3D view.
     validate::WorkspaceOptions wo;
     const validate::Summary &s = result->report.summary;
-    const Eigen::Vector3d midDeg = 0.5 * (s.anglesMinDeg + s.anglesMaxDeg);
-    wo.angles = midDeg.unaryExpr([](double x) { return degToRad(x); });
+    wo.angles = 0.5 * (s.anglesMinRad + s.anglesMaxRad);
     wo.stepMm = 10.0;
     wo.toolOffset = in.machine.toolOffset;
     result->workspace = validate::computeWorkspace(in.machine, wo);

@@ -24,10 +24,12 @@ struct AnalysisInput
     bool strict = false;
 };
 
-/// The outcome: the validation report (program, trajectory, diagnostics, summary, path margins)
-/// and the workspace at the program's mid orientation for the 3D view.
+/// The outcome: motion's trajectory (what a run executes and the 3D view draws), the
+/// validation report on it (program, diagnostics, summary, path margins) and the workspace at
+/// the program's mid orientation for the 3D view.
 struct AnalysisResult
 {
+    std::shared_ptr<const motion::Trajectory> trajectory; ///< never null in a delivered result
     validate::Report report;
     validate::Workspace workspace;
     double seconds = 0.0;

@@ -108,8 +108,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_sim, &SimulationController::runReset, this, [this] {
         m_charts->clear();
         setExecutingLine(0);
-        if (m_result && m_result->report.trajectory)
-            m_view->resetToPose(m_result->report.trajectory->startPose());
+        if (m_result && m_result->trajectory)
+            m_view->resetToPose(m_result->trajectory->startPose());
         m_alarmShown = false;
     });
 
@@ -855,9 +855,9 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
         m_largeView->setDiagnostics(r.diagnostics); // (again when the text arrives)
     else
         m_editor->setDiagnostics(r.diagnostics);
-    m_view->setTrajectory(r.trajectory, r.pieceStrokeMargin);
+    m_view->setTrajectory(result->trajectory, r.pieceStrokeMargin);
     m_view->setWorkspace(result->workspace);
-    if (m_fitPathOnLoad && r.trajectory) {
+    if (m_fitPathOnLoad && result->trajectory) {
         // A newly opened program is shown framed (large paths are built in the background);
         // later re-validations after edits keep the operator's camera.
         m_fitPathOnLoad = false;
@@ -867,9 +867,9 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
             connect(m_view, &MachineView3D::pathReady, m_view, &MachineView3D::showProgram,
                     Qt::SingleShotConnection);
     }
-    if (r.trajectory) {
-        const Pose start = r.trajectory->startPose();
-        m_dro->setPose(start, inverseKinematics(r.trajectory->geometry(0), start));
+    if (result->trajectory) {
+        const Pose start = result->trajectory->startPose();
+        m_dro->setPose(start, inverseKinematics(result->trajectory->geometry(0), start));
     }
     statusBar()->showMessage(tr("Validated in %1 s").arg(result->seconds, 0, 'f', 2), 4000);
     loadSimulation();
@@ -885,9 +885,9 @@ void MainWindow::loadSimulation()
     }
     m_pendingLoad = false;
     m_runLoaded = false;
-    if (m_result && m_result->report.valid() && m_result->report.trajectory) {
+    if (m_result && m_result->report.valid() && m_result->trajectory) {
         control::SimulationOptions so;
-        m_runLoaded = m_sim->load(m_machine, m_result->report.trajectory, so);
+        m_runLoaded = m_sim->load(m_machine, m_result->trajectory, so);
         m_sim->setFeedOverride(m_run->feedOverride());
         m_sim->setSpeed(m_run->speed());
         m_sim->setSingleBlock(m_run->singleBlock()->isChecked());
@@ -1082,11 +1082,11 @@ void MainWindow::runFromLine()
     }
     auto program = std::make_shared<gcode::Program>(*r.program);
     const MachineModel machine = m_machine;
-    auto *watcher = new QFutureWatcher<validate::Report>(this);
+    auto *watcher = new QFutureWatcher<validate::Validation>(this);
     connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, line] {
         watcher->deleteLater();
-        const validate::Report report = watcher->result();
-        if (!report.valid() || !report.trajectory) {
+        const auto [trajectory, report] = watcher->result();
+        if (!report.valid() || !trajectory) {
             QString first;
             for (const Diagnostic &d : report.diagnostics)
                 if (d.severity == Severity::Error) {
@@ -1098,9 +1098,9 @@ void MainWindow::runFromLine()
                 tr("Starting at line %1 is not possible:\n\n%2").arg(line).arg(first));
             return;
         }
-        if (!m_sim->load(m_machine, report.trajectory, {}))
+        if (!m_sim->load(m_machine, trajectory, {}))
             return;
-        m_view->setTrajectory(report.trajectory, report.pieceStrokeMargin);
+        m_view->setTrajectory(trajectory, report.pieceStrokeMargin);
         m_runLoaded = true;
         m_charts->clear();
         m_sim->cycleStart();

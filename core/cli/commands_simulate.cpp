@@ -60,8 +60,9 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
     vo.paperMode = so.paperMode;
     gcode::ParseOptions po = validate::parseOptionsFor(*machine, workOffset);
     po.fileName = file;
-    const validate::Report report = validate::validateFile(file, *machine, po, vo);
-    if (!report.valid() || !report.trajectory) {
+    const validate::Validation validation = validate::validateFile(file, *machine, po, vo);
+    const validate::Report &report = validation.report;
+    if (!report.valid() || !validation.trajectory) {
         for (const Diagnostic &d : report.diagnostics)
             if (d.severity == Severity::Error)
                 err << formatDiagnostic(d) << '\n';
@@ -78,7 +79,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
             return kExitUsage;
         }
     }
-    control::MachineSimulation sim(*machine, report.trajectory, so);
+    control::MachineSimulation sim(*machine, validation.trajectory, so);
     sim.start();
     control::ControlSample sample;
     std::string buffer;

@@ -43,11 +43,12 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
     auto note = [&](const std::string &code, const std::string &text) {
         out << file << ": note: " << code << ": " << text << '\n';
     };
+    auto deg = [](double rad) { return formatFixed(radToDeg(rad), 3); };
     note("summary", std::string(s.valid ? "valid" : "invalid") + " (" + std::to_string(s.errors)
                         + " errors, " + std::to_string(s.warnings) + " warnings; "
                         + std::to_string(s.lines) + " lines, " + std::to_string(s.motions)
                         + " moves)");
-    if (!r.trajectory)
+    if (!r.planned)
         return;
     note("summary.cycle-time", duration(s.cycleTimeS));
     note("summary.path-length", formatFixed(s.pathLengthMm, 3) + " mm");
@@ -55,11 +56,10 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
          "X [" + formatFixed(s.envelopeMin.x(), 3) + ", " + formatFixed(s.envelopeMax.x(), 3)
              + "] Y [" + formatFixed(s.envelopeMin.y(), 3) + ", "
              + formatFixed(s.envelopeMax.y(), 3) + "] Z [" + formatFixed(s.envelopeMin.z(), 3)
-             + ", " + formatFixed(s.envelopeMax.z(), 3) + "] mm; A ["
-             + formatFixed(s.anglesMinDeg.x(), 3) + ", " + formatFixed(s.anglesMaxDeg.x(), 3)
-             + "] B [" + formatFixed(s.anglesMinDeg.y(), 3) + ", "
-             + formatFixed(s.anglesMaxDeg.y(), 3) + "] C [" + formatFixed(s.anglesMinDeg.z(), 3)
-             + ", " + formatFixed(s.anglesMaxDeg.z(), 3) + "] deg");
+             + ", " + formatFixed(s.envelopeMax.z(), 3) + "] mm; A [" + deg(s.anglesMinRad.x())
+             + ", " + deg(s.anglesMaxRad.x()) + "] B [" + deg(s.anglesMinRad.y()) + ", "
+             + deg(s.anglesMaxRad.y()) + "] C [" + deg(s.anglesMinRad.z()) + ", "
+             + deg(s.anglesMaxRad.z()) + "] deg");
     std::string legs;
     for (int i = 0; i < 6; ++i)
         legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatFixed(s.legs[i].minMm, 3)
@@ -68,7 +68,7 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
     note("summary.margins",
          "stroke " + formatFixed(s.worstStrokeMarginMm, 3) + " mm (actuator "
              + std::to_string(s.worstStrokeLeg + 1) + ", line " + std::to_string(s.worstStrokeLine)
-             + "); joints " + formatFixed(s.worstJointMarginDeg, 2) + " deg (line "
+             + "); joints " + formatFixed(radToDeg(s.worstJointMarginRad), 2) + " deg (line "
              + std::to_string(s.worstJointLine) + "); condition number "
              + formatFixed(s.maxConditionNumber, 2) + " (line " + std::to_string(s.maxConditionLine)
              + "); leg clearance " + formatFixed(s.minLegClearanceMm, 1) + " mm (actuators "
@@ -76,10 +76,11 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
              + std::to_string(s.minLegClearancePair[1] + 1) + ")");
     std::string limits;
     double total = 0.0;
-    for (const auto &[name, use] : s.bindingLimits)
+    const auto uses = validate::bindingLimitsInReportOrder(s);
+    for (const auto &[key, use] : uses)
         total += use.seconds;
-    for (const auto &[name, use] : s.bindingLimits)
-        limits += (limits.empty() ? "" : ", ") + name + " "
+    for (const auto &[key, use] : uses)
+        limits += (limits.empty() ? "" : ", ") + motion::limitName(key) + " "
                   + formatFixed(total > 0 ? 100.0 * use.seconds / total : 0.0, 1) + " %";
     if (!limits.empty())
         note("summary.limits", "time bound by " + limits);
@@ -188,7 +189,7 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
         po.workOffsets[0] = place.offset;
     }
 
-    const validate::Report report = validate::validateFile(file, *machine, po, vo);
+    const validate::Report report = validate::validateFile(file, *machine, po, vo).report;
 
     if (args->has("--json")) {
         nlohmann::json j = nlohmann::json::parse(validate::reportToJson(report));

@@ -2,8 +2,10 @@
 
 #include "common/units.h"
 #include "kinematics/rotation.h"
+#include "motion/codes.h"
 #include "motion/legs.h"
 #include "motion/segment.h"
+#include "motion/trajectory_builder.h"
 
 #include <algorithm>
 #include <atomic>
@@ -50,73 +52,6 @@ void parallelFor(std::size_t count, unsigned threads,
                        [&fn](unsigned, std::size_t begin, std::size_t end) { fn(begin, end); });
 }
 
-/// Builds a Trajectory (friend of the class). One instance per planTrajectory() call.
-class TrajectoryBuilder
-{
-public:
-    TrajectoryBuilder(std::shared_ptr<const gcode::Program> program, const MachineModel &machine,
-                      const PlanOptions &options)
-        : m_machine(machine)
-        , m_options(options)
-    {
-        m_traj = std::make_shared<Trajectory>();
-        m_traj->m_program = std::move(program);
-    }
-
-    PlanResult run();
-
-private:
-    /// Per-segment data needed while planning (transient).
-    struct SegmentInfo
-    {
-        double length = 0.0;
-        double feed = 0.0;      ///< parameter units per second
-        double tolerance = 0.0; ///< blend tolerance at its end [mm], 0 = exact stop
-        double trimStart = 0.0, trimEnd = 0.0;
-        LimitKind feedKind = LimitKind::Feed;
-        std::uint16_t tool = 0;
-        bool rotaryOnly = false;
-        bool breakBefore = true;      ///< no blend with the previous segment possible
-        std::int32_t blendAfter = -1; ///< index of the blend to the next segment
-    };
-    /// Per-piece planning bounds (transient).
-    struct PieceBound
-    {
-        double v = 0.0;         ///< speed bound
-        double scale = 1.0;     ///< d(arclength)/d(piece parameter) at both ends
-        float a = 0.f, j = 0.f; ///< acceleration, jerk bounds (floats, as the profile stores)
-        /// Feed-override headroom at the speed bound: cruising, and accelerating at (a, j).
-        float headCruise = 1.f, headAccel = 1.f;
-    };
-
-    void collectSegments();
-    void computeBlends();
-    void buildPieces();
-    void computeBounds();
-    void planSpeeds();
-    bool progress(double fraction)
-    {
-        if (!m_options.progress)
-            return true;
-        if (!m_options.progress(fraction))
-            m_cancelled = true;
-        return !m_cancelled;
-    }
-    std::uint16_t toolIndex(const Eigen::Vector3d &c);
-    void warn(std::uint32_t command, const std::string &code, const std::string &message);
-    PieceBound boundsFor(Piece &piece, std::size_t index, unsigned worker) const;
-
-    const MachineModel &m_machine;
-    PlanOptions m_options;
-    std::shared_ptr<Trajectory> m_traj;
-    std::vector<SegmentInfo> m_segments;
-    /// Non-motion pieces to insert before segment k (k = segment count: after the last).
-    std::vector<std::pair<std::uint32_t, Piece>> m_events;
-    std::vector<PieceBound> m_bounds;
-    std::vector<Diagnostic> m_diagnostics;
-    bool m_cancelled = false;
-};
-
 std::uint16_t TrajectoryBuilder::toolIndex(const Eigen::Vector3d &c)
 {
     auto &offsets = m_traj->m_toolOffsets;
@@ -138,121 +73,133 @@ void TrajectoryBuilder::warn(std::uint32_t command, const std::string &code,
     m_diagnostics.push_back({p.fileName, c.line, c.column, Severity::Warning, code, message});
 }
 
-void TrajectoryBuilder::collectSegments()
+void TrajectoryBuilder::addEvent(std::uint32_t index, PieceKind kind, double seconds,
+                                 std::uint16_t tool)
+{
+    Piece p;
+    p.kind = kind;
+    p.command = index;
+    p.tool = tool;
+    p.profile.tCruise = std::max(0.0, seconds);
+    m_events.emplace_back(std::uint32_t(m_segments.size()), p);
+}
+
+void TrajectoryBuilder::addSegment(std::uint32_t index, const gcode::Command &cmd,
+                                   CollectState &state)
 {
     const gcode::Program &prog = *m_traj->m_program;
     const PlannerParameters &pp = m_machine.planner;
-    gcode::Position pos = prog.start;
+    const Curve curve = makeSegmentCurve(prog, state.pos, cmd);
+    if (curve.length <= kMinParameterLength) {
+        state.pos = cmd.end;
+        return;
+    }
+    SegmentInfo s;
+    s.length = curve.length;
+    s.rotaryOnly = curve.rotaryOnly;
+    s.tool = state.tool;
+    s.breakBefore = state.broken;
+    s.tolerance = state.tolerance;
+    const bool rapid = cmd.motion == gcode::MotionKind::Rapid;
+    if (rapid) {
+        s.feed = pp.rapidFeedMmPerMin / 60.0;
+        s.feedKind = LimitKind::Rapid;
+    } else if (cmd.flags & gcode::kInverseTime) {
+        // G93: the move takes 1/F minutes.
+        s.feed = cmd.value > 0.0 ? curve.length * cmd.value / 60.0 : 0.0;
+        s.feedKind = LimitKind::Feed;
+    } else {
+        s.feed = cmd.value / 60.0;
+        s.feedKind = LimitKind::Feed;
+    }
+    if (!rapid && s.feed > pp.maxFeedMmPerMin / 60.0 && !curve.rotaryOnly
+        && !(cmd.flags & gcode::kInverseTime)) {
+        s.feed = pp.maxFeedMmPerMin / 60.0;
+        s.feedKind = LimitKind::MaxFeed;
+    }
+    if (!(s.feed > 0.0)) {
+        // A feed move without a feed is a parse error; plan it at a crawl rather than
+        // divide by zero (such a program cannot be started anyway).
+        s.feed = 1.0 / 60.0;
+    }
+    if (state.pendingOverride) {
+        m_traj->m_startOverrides.emplace_back(std::uint32_t(m_segments.size()), state.pos);
+        state.pendingOverride = false;
+    }
+    m_traj->m_segmentCommands.push_back(index);
+    m_segments.push_back(s);
+    if (!curve.rotaryOnly)
+        m_traj->m_pathLengthMm += curve.length;
+    state.broken = false;
+    state.pos = cmd.end;
+}
+
+void TrajectoryBuilder::changeToolOffset(std::uint32_t index, const gcode::Command &cmd,
+                                         CollectState &state)
+{
+    gcode::Position &pos = state.pos;
+    const Eigen::Vector3d newC = cmd.toolOffset();
+    const Eigen::Vector3d oldC = m_traj->m_toolOffsets[state.tool];
+    const Pose here = toPose(pos);
+    // The platform does not move: the tool tip it carries is now somewhere else.
+    const Eigen::Vector3d shift = rotationMatrix(here.angles) * (oldC - newC);
+    const bool tilted = here.angles.cwiseAbs().maxCoeff() > 1e-9;
+    if (tilted && (shift - Eigen::Vector3d(0, 0, shift.z())).norm() > 1e-6) {
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "tool offset changed while the platform is tilted (A" << pos[3] << " B" << pos[4]
+            << " C" << pos[5] << "): the tool tip moves by (" << shift.x() << ", " << shift.y()
+            << ", " << shift.z() << ") mm, not only along Z; change tools with the platform level";
+        warn(index, codes::kToolOffsetTilted, msg.str());
+    }
+    for (int k = 0; k < 3; ++k)
+        pos[k] += shift[k];
+    state.tool = toolIndex(newC);
+    state.pendingOverride = true;
+    addEvent(index, PieceKind::Event, 0.0, state.tool);
+    state.broken = true;
+}
+
+void TrajectoryBuilder::collectSegments()
+{
+    const gcode::Program &prog = *m_traj->m_program;
+    CollectState state;
+    state.pos = prog.start;
     m_traj->m_startPose = toPose(prog.start);
-    std::uint16_t tool = toolIndex(prog.startToolOffset);
-    double tolerance = 0.0; // G61 until the program says G64
-    bool broken = true;     // the next segment cannot blend with the previous
-    bool pendingOverride = false;
+    state.tool = toolIndex(prog.startToolOffset);
     m_traj->m_segmentCommands.reserve(prog.motionCount());
     m_segments.reserve(prog.motionCount());
-
-    auto event = [&](std::uint32_t index, PieceKind kind, double seconds) {
-        Piece p;
-        p.kind = kind;
-        p.command = index;
-        p.tool = tool;
-        p.profile.tCruise = std::max(0.0, seconds);
-        m_events.emplace_back(std::uint32_t(m_segments.size()), p);
-    };
 
     for (std::uint32_t i = 0; i < prog.commands.size(); ++i) {
         const gcode::Command &cmd = prog.commands[i];
         if ((i & 0xFFFF) == 0 && !progress(0.2 * double(i) / double(prog.commands.size())))
             return;
+        // Commands that stop the motion (dwell, stop, tool change, ...) break the blending.
         switch (cmd.kind) {
-        case gcode::CommandKind::Motion: {
-            const Curve curve = makeSegmentCurve(prog, pos, cmd);
-            if (curve.length <= kMinParameterLength) {
-                pos = cmd.end;
-                continue;
-            }
-            SegmentInfo s;
-            s.length = curve.length;
-            s.rotaryOnly = curve.rotaryOnly;
-            s.tool = tool;
-            s.breakBefore = broken;
-            s.tolerance = tolerance;
-            const bool rapid = cmd.motion == gcode::MotionKind::Rapid;
-            if (rapid) {
-                s.feed = pp.rapidFeedMmPerMin / 60.0;
-                s.feedKind = LimitKind::Rapid;
-            } else if (cmd.flags & gcode::kInverseTime) {
-                // G93: the move takes 1/F minutes.
-                s.feed = cmd.value > 0.0 ? curve.length * cmd.value / 60.0 : 0.0;
-                s.feedKind = LimitKind::Feed;
-            } else {
-                s.feed = cmd.value / 60.0;
-                s.feedKind = LimitKind::Feed;
-            }
-            if (!rapid && s.feed > pp.maxFeedMmPerMin / 60.0 && !curve.rotaryOnly
-                && !(cmd.flags & gcode::kInverseTime)) {
-                s.feed = pp.maxFeedMmPerMin / 60.0;
-                s.feedKind = LimitKind::MaxFeed;
-            }
-            if (!(s.feed > 0.0)) {
-                // A feed move without a feed is a parse error; plan it at a crawl rather than
-                // divide by zero (such a program cannot be started anyway).
-                s.feed = 1.0 / 60.0;
-            }
-            if (pendingOverride) {
-                m_traj->m_startOverrides.emplace_back(std::uint32_t(m_segments.size()), pos);
-                pendingOverride = false;
-            }
-            m_traj->m_segmentCommands.push_back(i);
-            m_segments.push_back(s);
-            if (!curve.rotaryOnly)
-                m_traj->m_pathLengthMm += curve.length;
-            broken = false;
-            pos = cmd.end;
+        case gcode::CommandKind::Motion:
+            addSegment(i, cmd, state);
             break;
-        }
-        case gcode::CommandKind::ToolOffset: {
-            const Eigen::Vector3d newC = cmd.toolOffset();
-            const Eigen::Vector3d oldC = m_traj->m_toolOffsets[tool];
-            const Pose here = toPose(pos);
-            // The platform does not move: the tool tip it carries is now somewhere else.
-            const Eigen::Vector3d shift = rotationMatrix(here.angles) * (oldC - newC);
-            const bool tilted = here.angles.cwiseAbs().maxCoeff() > 1e-9;
-            if (tilted && (shift - Eigen::Vector3d(0, 0, shift.z())).norm() > 1e-6) {
-                std::ostringstream msg;
-                msg.precision(4);
-                msg << "tool offset changed while the platform is tilted (A" << pos[3] << " B"
-                    << pos[4] << " C" << pos[5] << "): the tool tip moves by (" << shift.x() << ", "
-                    << shift.y() << ", " << shift.z()
-                    << ") mm, not only along Z; change tools with the platform level";
-                warn(i, "path.tool-offset-tilted", msg.str());
-            }
-            for (int k = 0; k < 3; ++k)
-                pos[k] += shift[k];
-            tool = toolIndex(newC);
-            pendingOverride = true;
-            event(i, PieceKind::Event, 0.0);
-            broken = true;
+        case gcode::CommandKind::ToolOffset:
+            changeToolOffset(i, cmd, state);
             break;
-        }
         case gcode::CommandKind::PathMode:
-            tolerance = cmd.value < 0.0 ? pp.blendToleranceMm : cmd.value;
+            state.tolerance = cmd.value < 0.0 ? m_machine.planner.blendToleranceMm : cmd.value;
             break;
         case gcode::CommandKind::Dwell:
-            event(i, PieceKind::Dwell, cmd.value);
-            broken = true;
+            addEvent(i, PieceKind::Dwell, cmd.value, state.tool);
+            state.broken = true;
             break;
         case gcode::CommandKind::Stop:
-            event(i, PieceKind::Stop, 0.0);
-            broken = true;
+            addEvent(i, PieceKind::Stop, 0.0, state.tool);
+            state.broken = true;
             break;
         case gcode::CommandKind::End:
-            event(i, PieceKind::End, 0.0);
+            addEvent(i, PieceKind::End, 0.0, state.tool);
             return;
         case gcode::CommandKind::Spindle:
         case gcode::CommandKind::ToolChange:
-            event(i, PieceKind::Event, 0.0);
-            broken = true;
+            addEvent(i, PieceKind::Event, 0.0, state.tool);
+            state.broken = true;
             break;
         case gcode::CommandKind::Message:
             // Messages do not stop the motion (the text is in the program listing).
@@ -262,6 +209,9 @@ void TrajectoryBuilder::collectSegments()
 }
 
 namespace {
+
+/// Corners turning by more than this are not blended [rad] (120°, 2π/3 exactly as before).
+constexpr double kMaxBlendedTurnRad = 2.0 * kPi / 3.0;
 
 /// The part [ua, ub] of a curve as a polyline (chords; arcs also remember their sagitta), to
 /// measure distances to it quickly and without underestimating them.
@@ -344,7 +294,7 @@ void TrajectoryBuilder::computeBlends()
             // would be a tiny loop taken at a crawl, no faster than stopping.
             const Eigen::Vector3d tIn = from.jet(from.length).dp.normalized();
             const Eigen::Vector3d tOut = to.jet(0.0).dp.normalized();
-            if (tIn.dot(tOut) < std::cos(degToRad(120.0)))
+            if (tIn.dot(tOut) < std::cos(kMaxBlendedTurnRad))
                 continue;
             const double tol = a.tolerance;
             const double angleTol = tol / 50.0; // a point 50 mm up the tool stays within tol
@@ -429,239 +379,22 @@ void TrajectoryBuilder::buildPieces()
     flushEvents(std::numeric_limits<std::size_t>::max());
 }
 
-TrajectoryBuilder::PieceBound TrajectoryBuilder::boundsFor(Piece &piece, std::size_t index,
-                                                           unsigned worker) const
-{
-    PieceBound out;
-    const LegGeometry &g = m_traj->m_geometries[piece.tool];
-    const SegmentInfo *seg = nullptr;
-    Curve curve;
-    Blend blend;
-    JetBounds jb;
-    double feed = 0.0;
-    LimitKind feedKind = LimitKind::Feed;
-    if (piece.kind == PieceKind::Segment) {
-        seg = &m_segments[piece.curve];
-        curve = m_traj->segmentCurve(piece.curve);
-        jb = curve.bounds();
-        feed = seg->feed;
-        feedKind = seg->feedKind;
-    } else {
-        const BlendRef &ref = m_traj->m_blends[piece.curve];
-        const Curve from = m_traj->segmentCurve(ref.from);
-        const Curve to = m_traj->segmentCurve(ref.to);
-        blend = makeCornerBlend(from, ref.trimFrom, to, ref.trimTo);
-        const double scale = blendScale(from, ref.trimFrom, to, ref.trimTo);
-        out.scale = scale;
-        jb = blend.bounds();
-        const SegmentInfo &a = m_segments[ref.from];
-        const SegmentInfo &b = m_segments[ref.to];
-        feed = std::min(a.feed, b.feed);
-        feedKind = a.feed <= b.feed ? a.feedKind : b.feedKind;
-    }
-    // The piece's curve, for the samples here and the visitor's checks.
-    struct JetSource
-    {
-        bool segment;
-        const Curve *curve;
-        const Blend *blend;
-        PoseJet operator()(double u) const { return segment ? curve->jet(u) : blend->jet(u); }
-    } const jetAt{piece.kind == PieceKind::Segment, &curve, &blend};
-
-    const double h = piece.u1 - piece.u0;
-    const int maxIntervals = 64;
-    int intervals = 2;
-    thread_local std::vector<PieceSample> samples; // reused: no allocation per piece
-    LegVector maxRate, minLength;
-    double maxSpeed = 0.0; // max |dp/du| on the samples
-    LegCurvatureBounds cb;
-    const std::array<double, 3> w = rotationDerivativeBounds(jb);
-    for (;;) {
-        maxRate.setZero();
-        minLength.setConstant(std::numeric_limits<double>::infinity());
-        maxSpeed = 0.0;
-        samples.resize(std::size_t(intervals) + 1);
-        for (int k = 0; k <= intervals; ++k) {
-            PieceSample &s = samples[std::size_t(k)];
-            s.u = k == intervals ? piece.u1 : piece.u0 + h * double(k) / intervals;
-            const PoseJet jet = jetAt(s.u);
-            s.p = jet.p;
-            s.th = jet.th;
-            legRates(g, jet, s.legs);
-            maxRate = maxRate.cwiseMax(s.legs.dl.cwiseAbs());
-            minLength = minLength.cwiseMin(s.legs.l);
-            maxSpeed = std::max(maxSpeed, jet.dp.norm());
-        }
-        const double spacing = h / intervals;
-        LegVector lower;
-        for (int i = 0; i < kLegCount; ++i)
-            lower[i] = minLength[i] - (jb.dp[0] + w[0] * g.platform[i].norm()) * 0.5 * spacing;
-        cb = legCurvatureBounds(g, jb, lower);
-        // max |l'| ≤ max of the samples + K3 h²/8 (l' has |l'''| ≤ K3 between samples).
-        // Sample more finely only while that slack lowers an actuator speed bound that decides
-        // the piece's speed by more than 0.5 %: elsewhere a loose bound costs nothing.
-        const double slackFactor = spacing * spacing / 8.0;
-        double accRatio = std::numeric_limits<double>::infinity(), jerkRatio = accRatio;
-        for (int i = 0; i < kLegCount; ++i) {
-            const ActuatorLimits &lim = m_machine.actuators[i];
-            if (cb.d2[i] > 0.0)
-                accRatio = std::min(accRatio, lim.maxAccelerationMmPerS2 / cb.d2[i]);
-            if (cb.d3[i] > 0.0)
-                jerkRatio = std::min(jerkRatio, lim.maxJerkMmPerS3 / cb.d3[i]);
-        }
-        const double others
-            = std::min({piece.kind == PieceKind::Blend && maxSpeed > 0.0 ? feed / maxSpeed : feed,
-                        std::sqrt(0.7 * accRatio), std::cbrt(0.6 * jerkRatio)});
-        double vSampled = others, vBound = others;
-        for (int i = 0; i < kLegCount; ++i) {
-            const double vmax = m_machine.actuators[i].maxVelocityMmPerS;
-            if (maxRate[i] > 0.0)
-                vSampled = std::min(vSampled, vmax / maxRate[i]);
-            vBound = std::min(vBound, vmax / (maxRate[i] + cb.d3[i] * slackFactor));
-        }
-        if (vBound >= 0.995 * vSampled || intervals >= maxIntervals || m_options.paperMode) {
-            for (int i = 0; i < kLegCount; ++i)
-                maxRate[i] += cb.d3[i] * slackFactor;
-            maxSpeed += jb.dp[1] * 0.5 * spacing;
-            break;
-        }
-        intervals *= 2;
-    }
-    if (m_options.pieceVisitor) {
-        // One pointer captured: std::function keeps it inline (no allocation per piece).
-        const std::function<PoseJet(double)> jet
-            = [source = &jetAt](double u) { return (*source)(u); };
-        PieceVisit visit;
-        visit.index = index;
-        visit.worker = worker;
-        visit.piece = &piece;
-        visit.geometry = &g;
-        visit.jet = &jet;
-        visit.bounds = &jb;
-        visit.rotationBounds = &w;
-        visit.curvature = &cb;
-        visit.samples = samples.data();
-        visit.sampleCount = samples.size();
-        visit.curveLength = piece.kind == PieceKind::Segment ? curve.length : 0.0;
-        m_options.pieceVisitor(visit);
-    }
-
-    // Feed: tool-tip speed |dp/du| u̇ ≤ F (segments are parameterised by arclength: 1).
-    double v = feed;
-    if (piece.kind == PieceKind::Blend)
-        v = maxSpeed > 0.0 ? feed / maxSpeed : feed;
-    const double feedBound = v;
-    LimitKind limit = feedKind;
-    int actuator = 0;
-    if (m_options.paperMode) {
-        out.v = v;
-        out.a = out.j = std::numeric_limits<double>::infinity();
-        piece.limit = LimitKind::Unlimited;
-        return out;
-    }
-    // Share of each actuator's acceleration and jerk given to the path terms (d2l*v^2,
-    // d3l*v^3) versus the tangential ones (dl*a, dl*j). Blends are short and taken at nearly
-    // constant speed, so they give most to the path; segments keep more for speed changes.
-    const bool isBlend = piece.kind == PieceKind::Blend;
-    const double pathAccShare = isBlend ? 0.7 : 0.5;
-    const double pathJerkShare = isBlend ? 0.6 : 0.25;
-    const double crossJerkShare = isBlend ? 0.2 : 0.25;
-    auto lower = [&](double candidate, LimitKind kind, int leg) {
-        if (candidate < v) {
-            v = candidate;
-            limit = kind;
-            actuator = leg;
-        }
-    };
-    // The tightest leg for each kind of limit first, so only one root is taken per kind.
-    double accRatio = std::numeric_limits<double>::infinity(), jerkRatio = accRatio;
-    int accLeg = 0, jerkLeg = 0;
-    for (int i = 0; i < kLegCount; ++i) {
-        const ActuatorLimits &lim = m_machine.actuators[i];
-        if (maxRate[i] > 0.0)
-            lower(lim.maxVelocityMmPerS / maxRate[i], LimitKind::ActuatorSpeed, i);
-        if (cb.d2[i] > 0.0 && lim.maxAccelerationMmPerS2 / cb.d2[i] < accRatio) {
-            accRatio = lim.maxAccelerationMmPerS2 / cb.d2[i];
-            accLeg = i;
-        }
-        if (cb.d3[i] > 0.0 && lim.maxJerkMmPerS3 / cb.d3[i] < jerkRatio) {
-            jerkRatio = lim.maxJerkMmPerS3 / cb.d3[i];
-            jerkLeg = i;
-        }
-    }
-    if (std::isfinite(accRatio))
-        lower(std::sqrt(pathAccShare * accRatio), LimitKind::ActuatorAcceleration, accLeg);
-    if (std::isfinite(jerkRatio))
-        lower(std::cbrt(pathJerkShare * jerkRatio), LimitKind::ActuatorJerk, jerkLeg);
-    v = std::max(v, 1e-9);
-    double a = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kLegCount; ++i) {
-        const ActuatorLimits &lim = m_machine.actuators[i];
-        if (maxRate[i] > 0.0)
-            a = std::min(a, (lim.maxAccelerationMmPerS2 - cb.d2[i] * v * v) / maxRate[i]);
-        if (cb.d2[i] > 0.0)
-            a = std::min(a, crossJerkShare * lim.maxJerkMmPerS3 / (3.0 * cb.d2[i] * v));
-    }
-    if (!std::isfinite(a))
-        a = 1e9;
-    a = std::max(a, 1e-9);
-    double j = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kLegCount; ++i) {
-        const ActuatorLimits &lim = m_machine.actuators[i];
-        if (maxRate[i] > 0.0)
-            j = std::min(j, (lim.maxJerkMmPerS3 - cb.d3[i] * v * v * v - 3.0 * cb.d2[i] * v * a)
-                                / maxRate[i]);
-    }
-    if (!std::isfinite(j))
-        j = 1e12;
-    j = std::max(j, 1e-9);
-    out.v = v;
-    out.a = floatBelow(a); // the profiles store floats: plan with exactly those
-    out.j = floatBelow(j);
-    // Feed-override headroom: time scaling by k multiplies each actuator's speed use by k, its
-    // acceleration use by k², its jerk use by k³. Use at the speed bound (≥ the profile's
-    // peak), relative to each limit, cruising and accelerating.
-    double usedV = 0.0, usedA = 0.0, usedAacc = 0.0, usedJ = 0.0, usedJacc = 0.0;
-    for (int i = 0; i < kLegCount; ++i) {
-        const ActuatorLimits &lim = m_machine.actuators[i];
-        usedV = std::max(usedV, maxRate[i] * v / lim.maxVelocityMmPerS);
-        usedA = std::max(usedA, cb.d2[i] * v * v / lim.maxAccelerationMmPerS2);
-        usedAacc
-            = std::max(usedAacc, (cb.d2[i] * v * v + maxRate[i] * a) / lim.maxAccelerationMmPerS2);
-        usedJ = std::max(usedJ, cb.d3[i] * v * v * v / lim.maxJerkMmPerS3);
-        usedJacc
-            = std::max(usedJacc, (cb.d3[i] * v * v * v + 3.0 * cb.d2[i] * v * a + maxRate[i] * j)
-                                     / lim.maxJerkMmPerS3);
-    }
-    auto headroom = [&](double ua, double uj) {
-        double head = 2.0;
-        if (usedV > 0.0)
-            head = std::min(head, 1.0 / usedV);
-        if (ua > 0.0)
-            head = std::min(head, 1.0 / std::sqrt(ua));
-        if (uj > 0.0)
-            head = std::min(head, 1.0 / std::cbrt(uj));
-        return float(std::max(1.0, head * (1.0 - 1e-6)));
-    };
-    out.headCruise = headroom(usedA, usedJ);
-    out.headAccel = headroom(usedAacc, usedJacc);
-    piece.limit = limit;
-    piece.actuator = std::uint8_t(actuator);
-    piece.feedRatio = float(std::min(1.0, v / std::max(feedBound, 1e-300)));
-    return out;
-}
-
 void TrajectoryBuilder::computeBounds()
 {
     auto &pieces = m_traj->m_pieces;
     m_bounds.assign(pieces.size(), PieceBound{});
+    // One checker per worker, made here on the planning thread (PlanOptions::checkerFor).
+    std::vector<PieceChecker *> checkers(workerCount(pieces.size(), m_options.threads), nullptr);
+    if (m_options.checkerFor)
+        for (unsigned w = 0; w < checkers.size(); ++w)
+            checkers[w] = &m_options.checkerFor(w);
     std::atomic<std::size_t> done{0};
     std::atomic<bool> cancel{false};
     parallelForWorkers(
         pieces.size(), m_options.threads, [&](unsigned worker, std::size_t begin, std::size_t end) {
             for (std::size_t p = begin; p < end && !cancel; ++p) {
                 if (pieces[p].moves())
-                    m_bounds[p] = boundsFor(pieces[p], p, worker);
+                    m_bounds[p] = boundsFor(pieces[p], p, checkers[worker]);
                 if (((p - begin) & 0x3FFF) == 0x3FFF) {
                     const std::size_t d = done.fetch_add(0x4000) + 0x4000;
                     if (begin == 0 && !progress(0.3 + 0.5 * double(d) / double(pieces.size())))
@@ -671,6 +404,82 @@ void TrajectoryBuilder::computeBounds()
         });
     if (cancel)
         m_cancelled = true;
+}
+
+void TrajectoryBuilder::planPaperSpeeds()
+{
+    // The paper: constant programmed speed on every segment, velocity jumps between.
+    auto &pieces = m_traj->m_pieces;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        Piece &piece = pieces[p];
+        if (!piece.moves())
+            continue;
+        const double v = m_bounds[p].v;
+        Profile &pr = piece.profile;
+        pr.length = piece.u1 - piece.u0;
+        pr.v0 = pr.vp = pr.v1 = v;
+        pr.amax = pr.jmax = 0.0f;
+
+        pr.tCruise = pr.length / v;
+    }
+}
+
+void TrajectoryBuilder::lookAhead(std::vector<double> &junction,
+                                  const std::vector<double> &kappa) const
+{
+    const auto &pieces = m_traj->m_pieces;
+    const std::size_t n = pieces.size();
+    auto length = [&](std::size_t p) { return pieces[p].u1 - pieces[p].u0; };
+    // Backward: every piece must be able to slow down to what follows.
+    for (std::size_t p = n; p-- > 0;) {
+        if (!pieces[p].moves())
+            continue;
+        const PieceBound &b = m_bounds[p];
+        const double out = junction[p] / kappa[p];
+        const double in = reachableVelocity(out, length(p), b.a, b.j, b.v);
+        if (p > 0)
+            junction[p - 1] = std::min(junction[p - 1], in);
+    }
+    // Forward: and speed up only as far as it can.
+    for (std::size_t p = 0; p < n; ++p) {
+        if (!pieces[p].moves())
+            continue;
+        const PieceBound &b = m_bounds[p];
+        const double in = p > 0 ? junction[p - 1] : 0.0;
+        const double out = reachableVelocity(in, length(p), b.a, b.j, b.v);
+        junction[p] = std::min(junction[p], out * kappa[p]);
+    }
+}
+
+void TrajectoryBuilder::planProfiles(const std::vector<double> &junction,
+                                     const std::vector<double> &kappa)
+{
+    auto &pieces = m_traj->m_pieces;
+    std::atomic<bool> infeasible{false};
+    parallelFor(pieces.size(), m_options.threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) {
+            Piece &piece = pieces[p];
+            if (!piece.moves())
+                continue;
+            const PieceBound &b = m_bounds[p];
+            const double in = p > 0 ? junction[p - 1] : 0.0;
+            const double out = junction[p] / kappa[p];
+            bool ok = true;
+            piece.profile = planProfile(piece.u1 - piece.u0, in, out, b.v, b.a, b.j, &ok);
+            if (!ok)
+                infeasible = true;
+            // Feed-override headroom: a piece that changes speed uses its (a, j) bounds.
+            const Profile &pr = piece.profile;
+            const bool accelerates = pr.vp != pr.v0 || pr.vp != pr.v1;
+            piece.overrideHeadroom = accelerates ? b.headAccel : b.headCruise;
+        }
+    });
+    if (infeasible) {
+        m_diagnostics.push_back({m_traj->m_program->fileName, 0, 0, Severity::Error,
+                                 codes::kInternal,
+                                 "internal planner error: a profile could not meet its end "
+                                 "speed (please report this program)"});
+    }
 }
 
 void TrajectoryBuilder::planSpeeds()
@@ -699,65 +508,10 @@ void TrajectoryBuilder::planSpeeds()
     junction[n - 1] = 0.0;
 
     if (m_options.paperMode) {
-        // The paper: constant programmed speed on every segment, velocity jumps between.
-        for (std::size_t p = 0; p < n; ++p) {
-            Piece &piece = pieces[p];
-            if (!piece.moves())
-                continue;
-            const double v = m_bounds[p].v;
-            Profile &pr = piece.profile;
-            pr.length = piece.u1 - piece.u0;
-            pr.v0 = pr.vp = pr.v1 = v;
-            pr.amax = pr.jmax = 0.0f;
-
-            pr.tCruise = pr.length / v;
-        }
+        planPaperSpeeds();
     } else {
-        auto length = [&](std::size_t p) { return pieces[p].u1 - pieces[p].u0; };
-        // Backward: every piece must be able to slow down to what follows.
-        for (std::size_t p = n; p-- > 0;) {
-            if (!pieces[p].moves())
-                continue;
-            const PieceBound &b = m_bounds[p];
-            const double out = junction[p] / kappa[p];
-            const double in = reachableVelocity(out, length(p), b.a, b.j, b.v);
-            if (p > 0)
-                junction[p - 1] = std::min(junction[p - 1], in);
-        }
-        // Forward: and speed up only as far as it can.
-        for (std::size_t p = 0; p < n; ++p) {
-            if (!pieces[p].moves())
-                continue;
-            const PieceBound &b = m_bounds[p];
-            const double in = p > 0 ? junction[p - 1] : 0.0;
-            const double out = reachableVelocity(in, length(p), b.a, b.j, b.v);
-            junction[p] = std::min(junction[p], out * kappa[p]);
-        }
-        std::atomic<bool> infeasible{false};
-        parallelFor(n, m_options.threads, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p) {
-                Piece &piece = pieces[p];
-                if (!piece.moves())
-                    continue;
-                const PieceBound &b = m_bounds[p];
-                const double in = p > 0 ? junction[p - 1] : 0.0;
-                const double out = junction[p] / kappa[p];
-                bool ok = true;
-                piece.profile = planProfile(length(p), in, out, b.v, b.a, b.j, &ok);
-                if (!ok)
-                    infeasible = true;
-                // Feed-override headroom: a piece that changes speed uses its (a, j) bounds.
-                const Profile &pr = piece.profile;
-                const bool accelerates = pr.vp != pr.v0 || pr.vp != pr.v1;
-                piece.overrideHeadroom = accelerates ? b.headAccel : b.headCruise;
-            }
-        });
-        if (infeasible) {
-            m_diagnostics.push_back({m_traj->m_program->fileName, 0, 0, Severity::Error,
-                                     "plan.internal",
-                                     "internal planner error: a profile could not meet its end "
-                                     "speed (please report this program)"});
-        }
+        lookAhead(junction, kappa);
+        planProfiles(junction, kappa);
     }
     double t = 0.0;
     for (Piece &piece : pieces) {

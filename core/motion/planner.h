@@ -23,11 +23,11 @@ struct PieceSample
 
 /// What the planner knows about a moving piece when it has bounded it: its curve, the curve's
 /// derivative bounds and the samples it took (first at u0, last at u1, increasing). Lets the
-/// validator check the piece without building its curve or sampling it again.
+/// validator check the piece without building its curve or sampling it again. Every pointer is
+/// valid during the PieceChecker::checkPiece() call only.
 struct PieceVisit
 {
     std::size_t index = 0; ///< piece index in the trajectory being built
-    unsigned worker = 0;   ///< 0 ... threads − 1: the calling worker (for per-thread state)
     const Piece *piece = nullptr;
     const LegGeometry *geometry = nullptr;
     const std::function<PoseJet(double)> *jet = nullptr;
@@ -41,21 +41,39 @@ struct PieceVisit
     double curveLength = 0.0; ///< length of a segment piece's whole segment curve (blends: 0)
 };
 
+/// Checks that run inside the planner on its own samples of every moving piece (validation
+/// checks strokes, joints and rates there: no second pass over the path). One object per
+/// worker thread, holding that worker's state; see PlanOptions::checkerFor.
+class PieceChecker
+{
+public:
+    virtual ~PieceChecker() = default;
+    /// One moving piece, just bounded. Called from the worker's own thread only, once for each
+    /// moving piece of the worker's contiguous chunk, in increasing piece order.
+    virtual void checkPiece(const PieceVisit &visit) = 0;
+
+protected:
+    PieceChecker() = default;
+    PieceChecker(const PieceChecker &) = default;
+    PieceChecker &operator=(const PieceChecker &) = default;
+};
+
 struct PlanOptions
 {
     /// The paper's set-up: the plain interpolated profile at the programmed feed, no actuator
     /// limits, no blending, instant velocity changes. For comparison only.
     bool paperMode = false;
-    /// Worker threads for the per-piece work (0 = all cores).
+    /// Worker threads for the per-piece work (0 = all cores; at most this many checkers).
     unsigned threads = 0;
     /// Longest piece a segment is planned as [mm or deg]; longer ones are split so that each
     /// part runs as fast as its own kinematics allow.
     double maxPieceLength = 25.0;
     /// Called now and then with the fraction done; return false to cancel.
     std::function<bool(double)> progress;
-    /// Called for every moving piece, from the worker threads (concurrently: it must only touch
-    /// state of its own worker or of its own piece).
-    std::function<void(const PieceVisit &)> pieceVisitor;
+    /// The checker of worker `w` (0 ... workerCount(pieces, threads) − 1), owned by the caller
+    /// and alive until planTrajectory() returns. Asked once per worker, on the calling thread,
+    /// before any piece is bounded; empty: no checks. The trajectory does not depend on it.
+    std::function<PieceChecker &(unsigned worker)> checkerFor;
 };
 
 /// The number of workers parallelFor() uses for `count` items on `threads` (0 = all cores).

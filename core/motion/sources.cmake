@@ -5,5 +5,6 @@ set(HEXAMILL_MOTION_SOURCES
     motion/segment.cpp
     motion/trajectory.cpp
     motion/planner.cpp
+    motion/planner_bounds.cpp
     motion/run_from_line.cpp
 )

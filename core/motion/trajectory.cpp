@@ -32,6 +32,11 @@ std::string limitName(LimitKind kind, int actuator)
     return "none";
 }
 
+std::string limitName(const LimitKey &key)
+{
+    return limitName(key.kind, key.actuator);
+}
+
 Curve Trajectory::segmentCurve(std::size_t segment) const
 {
     const gcode::Program &p = *m_program;

@@ -6,6 +6,7 @@
 #include "motion/curve.h"
 #include "motion/scurve.h"
 
+#include <compare>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,6 +28,32 @@ enum class LimitKind : std::uint8_t {
 
 /// "F", "actuator 4 speed", ... for reports. `actuator` is 0-based.
 std::string limitName(LimitKind kind, int actuator);
+
+/// True for the kinds that name an actuator (speed, acceleration, jerk).
+constexpr bool isActuatorLimit(LimitKind kind)
+{
+    return kind == LimitKind::ActuatorSpeed || kind == LimitKind::ActuatorAcceleration
+           || kind == LimitKind::ActuatorJerk;
+}
+
+/// What bound a piece's speed, as a key (no display text): the kind and, for an actuator's
+/// limit, which actuator (0-based; always 0 for the other kinds). Ordered by kind, then
+/// actuator. Reports and the UI turn it into words at their edge (limitName(), tr()).
+struct LimitKey
+{
+    LimitKind kind = LimitKind::None;
+    std::uint8_t actuator = 0;
+
+    constexpr LimitKey() = default;
+    constexpr LimitKey(LimitKind k, int leg)
+        : kind(k)
+        , actuator(isActuatorLimit(k) ? std::uint8_t(leg) : std::uint8_t(0))
+    {}
+    friend constexpr auto operator<=>(const LimitKey &, const LimitKey &) = default;
+};
+
+/// limitName(key.kind, key.actuator).
+std::string limitName(const LimitKey &key);
 
 enum class PieceKind : std::uint8_t {
     Segment, ///< part of a program line or arc

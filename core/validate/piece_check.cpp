@@ -99,12 +99,116 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
     return checkPiece(g, axes, jet, bounds, ends.data(), ends.size(), lim);
 }
 
-PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
-                      const std::function<motion::PoseJet(double)> &jet,
-                      const motion::JetBounds &bounds, const motion::PieceSample *samples,
-                      std::size_t sampleCount, const CheckLimits &lim,
-                      const std::array<double, 3> *rotationBounds,
-                      const motion::LegCurvatureBounds *curvature)
+namespace {
+
+/// What the interval checks compare with, over the whole piece: |l''| ≤ K2, |l'''| ≤ K3 (from
+/// a lower bound of l on the piece), |dθ/du| ≤ Lip for the joint angles, the limits' cosines.
+struct IntervalBounds
+{
+    motion::LegCurvatureBounds cb;
+    LegVector lipBase, lipPlatform;
+    double cosBaseLimit = 0.0, cosPlatformLimit = 0.0;
+};
+
+IntervalBounds intervalBounds(const LegGeometry &g, const motion::JetBounds &bounds,
+                              const CheckLimits &lim, const LegVector &minLength, double spacing,
+                              const std::array<double, 3> *rotationBounds,
+                              const motion::LegCurvatureBounds *curvature)
+{
+    IntervalBounds b;
+    const std::array<double, 3> w
+        = rotationBounds ? *rotationBounds : motion::rotationDerivativeBounds(bounds);
+    LegVector lower;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double dL = bounds.dp[0] + w[0] * g.platform[i].norm();
+        lower[i] = minLength[i] - dL * 0.5 * spacing;
+        const double l = std::max(lower[i], 1e-6);
+        b.lipBase[i] = dL / l;
+        b.lipPlatform[i] = w[0] + dL / l;
+    }
+    b.cb = curvature ? *curvature : motion::legCurvatureBounds(g, bounds, lower);
+    b.cosBaseLimit = std::isnan(lim.cosBaseMax) ? std::cos(lim.baseMaxRad) : lim.cosBaseMax;
+    b.cosPlatformLimit
+        = std::isnan(lim.cosPlatformMax) ? std::cos(lim.platformMaxRad) : lim.cosPlatformMax;
+    return b;
+}
+
+/// Marks what the interval's end points violate; true when a limit is neither proven to hold
+/// on the interval nor violated (subdivide it).
+bool checkInterval(const Point &pa, const Point &pb, const IntervalBounds &b,
+                   const CheckLimits &lim, PieceCheck &out)
+{
+    const double width = pb.u - pa.u;
+    const double sq = width * width / 8.0;
+    bool unresolved = false;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double hiL = std::max(pa.l[i], pb.l[i]);
+        const double loL = std::min(pa.l[i], pb.l[i]);
+        if (hiL > lim.strokeMax[i])
+            out.overStroke[i] = true;
+        else if (!out.overStroke[i] && hiL + b.cb.d2[i] * sq > lim.strokeMax[i])
+            unresolved = true;
+        if (loL < lim.strokeMin[i])
+            out.underStroke[i] = true;
+        else if (!out.underStroke[i] && loL - b.cb.d2[i] * sq < lim.strokeMin[i])
+            unresolved = true;
+
+        // |d cos θ/du| ≤ |dθ/du| ≤ Lip: the same bound on the cosines, no angles needed.
+        const double loB = std::min(pa.cosBase[i], pb.cosBase[i]);
+        if (loB < b.cosBaseLimit)
+            out.baseJointOver[i] = true;
+        else if (!out.baseJointOver[i] && loB - b.lipBase[i] * 0.5 * width < b.cosBaseLimit)
+            unresolved = true;
+        const double loP = std::min(pa.cosPlatform[i], pb.cosPlatform[i]);
+        if (loP < b.cosPlatformLimit)
+            out.platformJointOver[i] = true;
+        else if (!out.platformJointOver[i]
+                 && loP - b.lipPlatform[i] * 0.5 * width < b.cosPlatformLimit)
+            unresolved = true;
+
+        if (lim.feed > 0.0) {
+            const double hiR = std::max(std::abs(pa.dl[i]), std::abs(pb.dl[i])) * lim.feed;
+            if (hiR > lim.maxRate[i])
+                out.rateOver[i] = true;
+            else if (!out.rateOver[i] && hiR + b.cb.d3[i] * sq * lim.feed > lim.maxRate[i])
+                unresolved = true;
+        }
+    }
+    return unresolved;
+}
+
+/// Could not prove the limits hold this close to them: report them as violated, with the
+/// bound as the value (conservative: never accept an unproven program).
+void markUnproven(const Point &pa, const Point &pb, const IntervalBounds &b, const CheckLimits &lim,
+                  PieceCheck &out)
+{
+    const double width = pb.u - pa.u;
+    const double sq = width * width / 8.0;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double hiL = std::max(pa.l[i], pb.l[i]) + b.cb.d2[i] * sq;
+        const double loL = std::min(pa.l[i], pb.l[i]) - b.cb.d2[i] * sq;
+        if (hiL > lim.strokeMax[i]) {
+            out.overStroke[i] = true;
+            out.maxLength[i] = std::max(out.maxLength[i], hiL);
+        }
+        if (loL < lim.strokeMin[i]) {
+            out.underStroke[i] = true;
+            out.minLength[i] = std::min(out.minLength[i], loL);
+        }
+        if (std::min(pa.cosBase[i], pb.cosBase[i]) - b.lipBase[i] * 0.5 * width < b.cosBaseLimit)
+            out.baseJointOver[i] = true;
+        if (std::min(pa.cosPlatform[i], pb.cosPlatform[i]) - b.lipPlatform[i] * 0.5 * width
+            < b.cosPlatformLimit)
+            out.platformJointOver[i] = true;
+        if (lim.feed > 0.0
+            && (std::max(std::abs(pa.dl[i]), std::abs(pb.dl[i])) + b.cb.d3[i] * sq) * lim.feed
+                   > lim.maxRate[i])
+            out.rateOver[i] = true;
+    }
+}
+
+/// Nothing found yet: extremes at their identities.
+PieceCheck emptyCheck()
 {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     PieceCheck out;
@@ -117,6 +221,19 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
     out.envelopeMax.setConstant(-kInf);
     out.anglesMin.setConstant(kInf);
     out.anglesMax.setConstant(-kInf);
+    return out;
+}
+
+} // namespace
+
+PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
+                      const std::function<motion::PoseJet(double)> &jet,
+                      const motion::JetBounds &bounds, const motion::PieceSample *samples,
+                      std::size_t sampleCount, const CheckLimits &lim,
+                      const std::array<double, 3> *rotationBounds,
+                      const motion::LegCurvatureBounds *curvature)
+{
+    PieceCheck out = emptyCheck();
     if (sampleCount < 2)
         return out;
 
@@ -135,95 +252,18 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
     for (std::size_t k = sampleCount - 1; k > 0; --k)
         stack.emplace_back(initial[k - 1], initial[k]);
     const double u1 = samples[sampleCount - 1].u;
+    const IntervalBounds b
+        = intervalBounds(g, bounds, lim, out.minLength, spacing, rotationBounds, curvature);
 
-    // Bounds over the piece: |l''| ≤ K2, |l'''| ≤ K3 (from a lower bound of l on the piece),
-    // |dθ/du| ≤ Lip for the joint angles.
-    const std::array<double, 3> w
-        = rotationBounds ? *rotationBounds : motion::rotationDerivativeBounds(bounds);
-    LegVector lower, lipBase, lipPlatform;
-    for (int i = 0; i < kLegCount; ++i) {
-        const double dL = bounds.dp[0] + w[0] * g.platform[i].norm();
-        lower[i] = out.minLength[i] - dL * 0.5 * spacing;
-        const double l = std::max(lower[i], 1e-6);
-        lipBase[i] = dL / l;
-        lipPlatform[i] = w[0] + dL / l;
-    }
-    const motion::LegCurvatureBounds cb
-        = curvature ? *curvature : motion::legCurvatureBounds(g, bounds, lower);
-
-    const double cosBaseLimit
-        = std::isnan(lim.cosBaseMax) ? std::cos(lim.baseMaxRad) : lim.cosBaseMax;
-    const double cosPlatformLimit
-        = std::isnan(lim.cosPlatformMax) ? std::cos(lim.platformMaxRad) : lim.cosPlatformMax;
-    // Unresolved checks per interval, subdivided depth first with an explicit stack.
     const double minWidth = std::max(1e-6, 1e-12 * std::abs(u1));
     constexpr int kMaxEvaluations = 4096;
     while (!stack.empty()) {
         const auto [pa, pb] = stack.back();
         stack.pop_back();
-        const double width = pb.u - pa.u;
-        const double sq = width * width / 8.0;
-        bool unresolved = false;
-        for (int i = 0; i < kLegCount; ++i) {
-            const double hiL = std::max(pa.l[i], pb.l[i]);
-            const double loL = std::min(pa.l[i], pb.l[i]);
-            if (hiL > lim.strokeMax[i])
-                out.overStroke[i] = true;
-            else if (!out.overStroke[i] && hiL + cb.d2[i] * sq > lim.strokeMax[i])
-                unresolved = true;
-            if (loL < lim.strokeMin[i])
-                out.underStroke[i] = true;
-            else if (!out.underStroke[i] && loL - cb.d2[i] * sq < lim.strokeMin[i])
-                unresolved = true;
-
-            // |d cos θ/du| ≤ |dθ/du| ≤ Lip: the same bound on the cosines, no angles needed.
-            const double loB = std::min(pa.cosBase[i], pb.cosBase[i]);
-            if (loB < cosBaseLimit)
-                out.baseJointOver[i] = true;
-            else if (!out.baseJointOver[i] && loB - lipBase[i] * 0.5 * width < cosBaseLimit)
-                unresolved = true;
-            const double loP = std::min(pa.cosPlatform[i], pb.cosPlatform[i]);
-            if (loP < cosPlatformLimit)
-                out.platformJointOver[i] = true;
-            else if (!out.platformJointOver[i]
-                     && loP - lipPlatform[i] * 0.5 * width < cosPlatformLimit)
-                unresolved = true;
-
-            if (lim.feed > 0.0) {
-                const double hiR = std::max(std::abs(pa.dl[i]), std::abs(pb.dl[i])) * lim.feed;
-                if (hiR > lim.maxRate[i])
-                    out.rateOver[i] = true;
-                else if (!out.rateOver[i] && hiR + cb.d3[i] * sq * lim.feed > lim.maxRate[i])
-                    unresolved = true;
-            }
-        }
-        if (!unresolved)
+        if (!checkInterval(pa, pb, b, lim, out))
             continue;
-        if (width <= minWidth || out.evaluations >= kMaxEvaluations) {
-            // Could not prove the limit holds this close to it: report it as violated, with
-            // the bound as the value (conservative: never accept an unproven program).
-            for (int i = 0; i < kLegCount; ++i) {
-                const double hiL = std::max(pa.l[i], pb.l[i]) + cb.d2[i] * sq;
-                const double loL = std::min(pa.l[i], pb.l[i]) - cb.d2[i] * sq;
-                if (hiL > lim.strokeMax[i]) {
-                    out.overStroke[i] = true;
-                    out.maxLength[i] = std::max(out.maxLength[i], hiL);
-                }
-                if (loL < lim.strokeMin[i]) {
-                    out.underStroke[i] = true;
-                    out.minLength[i] = std::min(out.minLength[i], loL);
-                }
-                if (std::min(pa.cosBase[i], pb.cosBase[i]) - lipBase[i] * 0.5 * width
-                    < cosBaseLimit)
-                    out.baseJointOver[i] = true;
-                if (std::min(pa.cosPlatform[i], pb.cosPlatform[i]) - lipPlatform[i] * 0.5 * width
-                    < cosPlatformLimit)
-                    out.platformJointOver[i] = true;
-                if (lim.feed > 0.0
-                    && (std::max(std::abs(pa.dl[i]), std::abs(pb.dl[i])) + cb.d3[i] * sq) * lim.feed
-                           > lim.maxRate[i])
-                    out.rateOver[i] = true;
-            }
+        if (pb.u - pa.u <= minWidth || out.evaluations >= kMaxEvaluations) {
+            markUnproven(pa, pb, b, lim, out);
             continue;
         }
         const Point mid = fromSample(axes, sampleAt(g, jet, 0.5 * (pa.u + pb.u)), out);
@@ -231,7 +271,7 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
         stack.emplace_back(pa, mid);
     }
 
-    out.minMargin = kInf;
+    out.minMargin = std::numeric_limits<double>::infinity();
     for (int i = 0; i < kLegCount; ++i)
         out.minMargin = std::min({out.minMargin, out.minLength[i] - lim.strokeMin[i],
                                   lim.strokeMax[i] - out.maxLength[i]});

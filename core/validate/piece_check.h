@@ -76,7 +76,7 @@ PieceCheck checkPiece(const LegGeometry &geometry, const JointAxes &axes,
                       const CheckLimits &limits);
 
 /// The same, starting from samples already taken on the piece (at least two: the first at u0,
-/// the last at u1, increasing), as the planner hands them to PlanOptions::pieceVisitor.
+/// the last at u1, increasing), as the planner hands them to a motion::PieceChecker.
 /// `rotationBounds` and `curvature`, when given, are what the function would compute from
 /// `bounds` and the samples (PieceVisit carries them).
 PieceCheck checkPiece(const LegGeometry &geometry, const JointAxes &axes,

@@ -192,47 +192,43 @@ std::string placementGcode(const gcode::Position &offset)
     return s;
 }
 
-Placement placeProgram(const gcode::Program &program, const MachineModel &machine,
-                       const PlacementOptions &options)
-{
-    Placement result;
-    std::vector<LegGeometry> geometries;
-    bool offPlaneArcs = false;
-    std::vector<Sample> samples
-        = collectSamples(program, machine, geometries, options.maxSamples, offPlaneArcs);
-    result.samples = samples.size();
-    if (samples.empty()) {
-        result.found = true;
-        result.obstacle = "the program has no moves in work coordinates";
-        return result;
-    }
-    const bool rotate = options.rotateAboutZ && !offPlaneArcs;
+namespace {
 
-    Eigen::Vector3d envMin = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector3d envMax = -envMin;
+/// An offset (X Y Z [mm], rotation about Z [rad]) and the objective's value there.
+struct Candidate
+{
+    double value;
+    Eigen::Vector4d x;
+};
+
+/// The offsets the search may take: the program's envelope inside the machine's box (centred
+/// on an axis where it does not fit).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> searchBox(const MachineModel &machine,
+                                                      const std::vector<Sample> &samples,
+                                                      Eigen::Vector3d &envMin,
+                                                      Eigen::Vector3d &envMax)
+{
+    envMin = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    envMax = -envMin;
     for (const Sample &s : samples) {
         envMin = envMin.cwiseMin(s.p);
         envMax = envMax.cwiseMax(s.p);
     }
-    const Objective f(machine, samples, geometries);
-
-    // Search box for the offset: keep the program's envelope inside the machine's box.
     const auto box = defaultWorkspaceBox(machine);
     Eigen::Vector3d lo = box.first - envMin, hi = box.second - envMax;
     for (int k = 0; k < 3; ++k)
         if (lo[k] > hi[k])
             lo[k] = hi[k] = 0.5 * (box.first[k] + box.second[k]) - 0.5 * (envMin[k] + envMax[k]);
+    return {lo, hi};
+}
 
-    // Coarse grid (in parallel), then pattern search from the best few.
+/// The objective on a coarse grid over the box (and `angles` rotations), best first.
+std::vector<Candidate> coarseGrid(const Objective &f, const Eigen::Vector3d &lo,
+                                  const Eigen::Vector3d &hi, int angles, unsigned threads)
+{
     const int n = 9;
-    const int angles = rotate ? 8 : 1;
-    struct Candidate
-    {
-        double value;
-        Eigen::Vector4d x;
-    };
     std::vector<Candidate> grid(std::size_t(n) * n * n * angles);
-    motion::parallelFor(grid.size(), options.threads, [&](std::size_t begin, std::size_t end) {
+    motion::parallelFor(grid.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             std::size_t r = k;
             const int ix = int(r % n);
@@ -251,11 +247,17 @@ Placement placeProgram(const gcode::Program &program, const MachineModel &machin
     });
     std::sort(grid.begin(), grid.end(),
               [](const Candidate &a, const Candidate &b) { return a.value > b.value; });
+    return grid;
+}
+
+/// Pattern search from the best few grid points (in parallel): the best result.
+Candidate refineBest(const Objective &f, const std::vector<Candidate> &grid, bool rotate,
+                     unsigned threads)
+{
     Candidate best{-std::numeric_limits<double>::infinity(), Eigen::Vector4d::Zero()};
     const std::size_t starts = std::min<std::size_t>(4, grid.size());
     std::mutex mutex;
-    motion::parallelFor(starts,
-                        std::min<unsigned>(options.threads ? options.threads : 2, unsigned(starts)),
+    motion::parallelFor(starts, std::min<unsigned>(threads ? threads : 2, unsigned(starts)),
                         [&](std::size_t begin, std::size_t end) {
                             for (std::size_t k = begin; k < end; ++k) {
                                 double fx = grid[k].value;
@@ -265,38 +267,71 @@ Placement placeProgram(const gcode::Program &program, const MachineModel &machin
                                     best = {fx, x};
                             }
                         });
+    return best;
+}
 
+/// When no offset works: the lines still out of reach at the best one, in words.
+void describeObstacle(const Objective &f, const MachineModel &machine,
+                      const std::vector<LegGeometry> &geometries, const Candidate &best,
+                      const Eigen::Vector3d &span, Placement &result)
+{
+    std::set<std::uint32_t> lines;
+    double worst = std::numeric_limits<double>::infinity();
+    std::uint32_t worstLine = 0;
+    for (const Sample &s : f.samples()) {
+        const Objective one(machine, {s}, geometries);
+        const double m = one(best.x);
+        if (m < 0.0 && lines.size() < 20)
+            lines.insert(s.line);
+        if (m < worst) {
+            worst = m;
+            worstLine = s.line;
+        }
+    }
+    result.obstacleLines.assign(lines.begin(), lines.end());
+    std::ostringstream msg;
+    msg.setf(std::ios::fixed);
+    msg.precision(1);
+    msg << "no work offset in the searched range reaches every point: the program spans "
+        << span.x() << " x " << span.y() << " x " << span.z()
+        << " mm; at the best offset found the worst point (line " << worstLine << ") is " << -worst
+        << " mm beyond a limit";
+    result.obstacle = msg.str();
+}
+
+} // namespace
+
+Placement placeProgram(const gcode::Program &program, const MachineModel &machine,
+                       const PlacementOptions &options)
+{
+    Placement result;
+    std::vector<LegGeometry> geometries;
+    bool offPlaneArcs = false;
+    std::vector<Sample> samples
+        = collectSamples(program, machine, geometries, options.maxSamples, offPlaneArcs);
+    result.samples = samples.size();
+    if (samples.empty()) {
+        result.found = true;
+        result.obstacle = "the program has no moves in work coordinates";
+        return result;
+    }
+    const bool rotate = options.rotateAboutZ && !offPlaneArcs;
+    Eigen::Vector3d envMin, envMax;
+    const auto [lo, hi] = searchBox(machine, samples, envMin, envMax);
+    const Objective f(machine, samples, geometries);
+
+    // Coarse grid (in parallel), then pattern search from the best few.
+    const std::vector<Candidate> grid = coarseGrid(f, lo, hi, rotate ? 8 : 1, options.threads);
+    const Candidate best = refineBest(f, grid, rotate, options.threads);
+
+    // The offset as G-code gives it: rotation in degrees within ±180.
     result.offset = {best.x[0], best.x[1], best.x[2], 0.0, 0.0, radToDeg(best.x[3])};
     if (std::abs(result.offset[5]) > 180.0)
         result.offset[5] -= 360.0 * std::round(result.offset[5] / 360.0);
     result.marginMm = best.value;
     result.found = best.value >= 0.0;
-    if (!result.found) {
-        // The obstacle: the lines still out of reach at the best offset found.
-        std::set<std::uint32_t> lines;
-        double worst = std::numeric_limits<double>::infinity();
-        std::uint32_t worstLine = 0;
-        for (const Sample &s : f.samples()) {
-            const Objective one(machine, {s}, geometries);
-            const double m = one(best.x);
-            if (m < 0.0 && lines.size() < 20)
-                lines.insert(s.line);
-            if (m < worst) {
-                worst = m;
-                worstLine = s.line;
-            }
-        }
-        result.obstacleLines.assign(lines.begin(), lines.end());
-        const Eigen::Vector3d span = envMax - envMin;
-        std::ostringstream msg;
-        msg.setf(std::ios::fixed);
-        msg.precision(1);
-        msg << "no work offset in the searched range reaches every point: the program spans "
-            << span.x() << " x " << span.y() << " x " << span.z()
-            << " mm; at the best offset found the worst point (line " << worstLine << ") is "
-            << -worst << " mm beyond a limit";
-        result.obstacle = msg.str();
-    }
+    if (!result.found)
+        describeObstacle(f, machine, geometries, best, envMax - envMin, result);
     return result;
 }
 

@@ -1,3 +1,4 @@
+#include "common/units.h"
 #include "validate/validator.h"
 
 #include <cmath>
@@ -18,6 +19,12 @@ json number(double v)
 json vec3(const Eigen::Vector3d &v)
 {
     return json::array({number(v.x()), number(v.y()), number(v.z())});
+}
+
+/// Angles [rad] as JSON degrees (the report's unit).
+json degrees3(const Eigen::Vector3d &rad)
+{
+    return vec3(rad.unaryExpr([](double x) { return radToDeg(x); }));
 }
 
 } // namespace
@@ -44,8 +51,8 @@ std::string reportToJson(const Report &r)
                         {"marginLine", l.marginLine}});
     }
     json limits = json::object();
-    for (const auto &[name, use] : s.bindingLimits)
-        limits[name] = {{"pieces", use.pieces}, {"seconds", number(use.seconds)}};
+    for (const auto &[key, use] : bindingLimitsInReportOrder(s))
+        limits[motion::limitName(key)] = {{"pieces", use.pieces}, {"seconds", number(use.seconds)}};
     json summary = {
         {"valid", s.valid},
         {"errors", s.errors},
@@ -55,13 +62,14 @@ std::string reportToJson(const Report &r)
         {"cycleTimeS", number(s.cycleTimeS)},
         {"pathLengthMm", number(s.pathLengthMm)},
         {"envelopeMm", {{"min", vec3(s.envelopeMin)}, {"max", vec3(s.envelopeMax)}}},
-        {"anglesDeg", {{"min", vec3(s.anglesMinDeg)}, {"max", vec3(s.anglesMaxDeg)}}},
+        {"anglesDeg", {{"min", degrees3(s.anglesMinRad)}, {"max", degrees3(s.anglesMaxRad)}}},
         {"legs", legs},
         {"worstStrokeMargin",
          {{"mm", number(s.worstStrokeMarginMm)},
           {"actuator", s.worstStrokeLeg + 1},
           {"line", s.worstStrokeLine}}},
-        {"worstJointMargin", {{"deg", number(s.worstJointMarginDeg)}, {"line", s.worstJointLine}}},
+        {"worstJointMargin",
+         {{"deg", number(radToDeg(s.worstJointMarginRad))}, {"line", s.worstJointLine}}},
         {"maxConditionNumber",
          {{"value", number(s.maxConditionNumber)}, {"line", s.maxConditionLine}}},
         {"minLegClearance",

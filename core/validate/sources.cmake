@@ -4,5 +4,6 @@ set(HEXAMILL_VALIDATE_SOURCES
     validate/placement.cpp
     validate/report_json.cpp
     validate/validator.cpp
+    validate/worker_checks.cpp
     validate/workspace.cpp
 )

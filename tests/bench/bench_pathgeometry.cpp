@@ -46,9 +46,10 @@ const Fixture &fixture()
             gcode::parseProgram(text, validate::parseOptionsFor(defaultMachine())));
         validate::ValidateOptions options;
         options.maxDiagnosticsPerCode = 10;
-        validate::Report report = validate::validateProgram(program, defaultMachine(), options);
-        out.trajectory = report.trajectory;
-        out.margins = std::move(report.pieceStrokeMargin);
+        validate::Validation validation
+            = validate::validateProgram(program, defaultMachine(), options);
+        out.trajectory = validation.trajectory;
+        out.margins = std::move(validation.report.pieceStrokeMargin);
         out.setupSeconds
             = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return out;

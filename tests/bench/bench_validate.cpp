@@ -46,9 +46,9 @@ void BM_Validate(benchmark::State &state)
         auto prog = std::make_shared<gcode::Program>(gcode::parseProgram(text, po));
         validate::ValidateOptions vo;
         vo.threads = 0; // both cores
-        const validate::Report r = validate::validateProgram(prog, m, vo);
+        const auto [trajectory, r] = validate::validateProgram(prog, m, vo);
         errors = r.summary.errors;
-        pieces = r.trajectory ? r.trajectory->pieces().size() : 0;
+        pieces = trajectory ? trajectory->pieces().size() : 0;
         benchmark::DoNotOptimize(r.summary.cycleTimeS);
     }
     state.counters["lines"] = double(lines);

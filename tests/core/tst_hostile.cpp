@@ -272,7 +272,8 @@ validate::Report validateText(const gcode::Program &program)
     validate::ValidateOptions vo;
     vo.threads = 2;
     return validate::validateProgram(std::make_shared<gcode::Program>(program), defaultMachine(),
-                                     vo);
+                                     vo)
+        .report;
 }
 
 } // namespace
@@ -353,7 +354,7 @@ void TestHostile::programs()
     QCOMPARE(report.valid(), !sidecar.expectsErrors());
     for (const Diagnostic &d : report.diagnostics)
         QVERIFY2(printable(d.message), describe(d).c_str());
-    if (report.trajectory) {
+    if (report.planned) {
         const validate::Summary &s = report.summary;
         QVERIFY(std::isfinite(s.cycleTimeS) && s.cycleTimeS >= 0.0);
         QVERIFY(std::isfinite(s.pathLengthMm) && s.pathLengthMm >= 0.0);

@@ -321,7 +321,8 @@ void TestMotion::verbatimPaperProgramIsRejected()
 {
     const std::string path = HEXAMILL_SOURCE_DIR "/resources/examples/paper-square.nc";
     const validate::Report r = validate::validateFile(path, defaultMachine(),
-                                                      validate::parseOptionsFor(defaultMachine()));
+                                                      validate::parseOptionsFor(defaultMachine()))
+                                   .report;
     QVERIFY(!r.valid());
     const Diagnostic *first = nullptr;
     for (const Diagnostic &d : r.diagnostics)
@@ -348,9 +349,11 @@ void TestMotion::verbatimPaperProgramIsRejected()
              first->message.c_str());
     QVERIFY(first->message.find("beyond its stroke maximum 740") != std::string::npos);
     // The reachable variant passes.
-    const validate::Report ok = validate::validateFile(
-        HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc", defaultMachine(),
-        validate::parseOptionsFor(defaultMachine()));
+    const validate::Report ok
+        = validate::validateFile(HEXAMILL_SOURCE_DIR
+                                 "/resources/examples/paper-square-reachable.nc",
+                                 defaultMachine(), validate::parseOptionsFor(defaultMachine()))
+              .report;
     QVERIFY(ok.valid());
 }
 

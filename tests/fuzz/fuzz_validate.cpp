@@ -40,7 +40,7 @@ extern "C" int HEXAMILL_FUZZ_ENTRY(const std::uint8_t *data, std::size_t size)
     auto program = std::make_shared<gcode::Program>(gcode::parseProgram(text, parse));
     validate::ValidateOptions options;
     options.threads = 1;
-    const validate::Report report = validate::validateProgram(program, machine, options);
+    const auto [trajectory, report] = validate::validateProgram(program, machine, options);
 
     FUZZ_CHECK(!report.cancelled);
     fuzz::checkDiagnostics(report.diagnostics, program->lineCount);
@@ -51,10 +51,10 @@ extern "C" int HEXAMILL_FUZZ_ENTRY(const std::uint8_t *data, std::size_t size)
     FUZZ_CHECK(s.valid == (s.errors == 0));
     if (program->hasErrors())
         FUZZ_CHECK(!s.valid);
-    if (report.trajectory) {
+    if (trajectory) {
         FUZZ_CHECK(std::isfinite(s.cycleTimeS) && s.cycleTimeS >= 0.0);
         FUZZ_CHECK(std::isfinite(s.pathLengthMm) && s.pathLengthMm >= 0.0);
-        FUZZ_CHECK(report.pieceStrokeMargin.size() == report.trajectory->pieces().size());
+        FUZZ_CHECK(report.pieceStrokeMargin.size() == trajectory->pieces().size());
     }
     // The JSON report must always be writable (it is what scripts read).
     FUZZ_CHECK(!validate::reportToJson(report).empty());

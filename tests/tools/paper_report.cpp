@@ -40,13 +40,13 @@ Run simulate(const std::string &path, bool paper, double followingLimit)
     const MachineModel &m = defaultMachine();
     validate::ValidateOptions vo;
     vo.paperMode = paper;
-    const validate::Report report
-        = validate::validateFile(path, m, validate::parseOptionsFor(m), vo);
+    const auto trajectory
+        = validate::validateFile(path, m, validate::parseOptionsFor(m), vo).trajectory;
     control::SimulationOptions so;
     so.paperMode = paper;
     so.followingErrorLimitMm = followingLimit;
     so.holdAtProgramStops = false;
-    control::MachineSimulation sim(m, report.trajectory, so);
+    control::MachineSimulation sim(m, trajectory, so);
     sim.start();
     Run run;
     control::ControlSample s;

@@ -692,14 +692,14 @@ void TestCharts::realRunEndToEnd()
     hexamill::validate::ValidateOptions vo;
     vo.paperMode = true;
     const std::string file = HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc";
-    const auto report = hexamill::validate::validateFile(
+    const auto [trajectory, report] = hexamill::validate::validateFile(
         file, machine, hexamill::validate::parseOptionsFor(machine), vo);
-    if (!report.valid() || !report.trajectory)
+    if (!report.valid() || !trajectory)
         QSKIP("the example program does not validate (G-code front end under work?)");
     hexamill::control::SimulationOptions so;
     so.paperMode = true;
     so.holdAtProgramStops = false;
-    hexamill::control::MachineSimulation sim(machine, report.trajectory, so);
+    hexamill::control::MachineSimulation sim(machine, trajectory, so);
     sim.start();
 
     const QByteArray shot = qgetenv("HEXAMILL_CHARTS_SCREENSHOT");

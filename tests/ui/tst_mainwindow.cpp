@@ -272,12 +272,12 @@ void TestMainWindow::runTheSquareToCompletion()
     const control::Metrics gui = w.simulation()->status().metrics;
 
     // The same program through the batch path of `hexamill simulate`.
-    const validate::Report report = validate::validateFile(
+    const validate::Validation validation = validate::validateFile(
         (kExamples + QStringLiteral("paper-square-reachable.nc")).toStdString(), defaultMachine(),
         validate::parseOptionsFor(defaultMachine()));
     control::SimulationOptions so;
     so.holdAtProgramStops = false;
-    control::MachineSimulation batch(defaultMachine(), report.trajectory, so);
+    control::MachineSimulation batch(defaultMachine(), validation.trajectory, so);
     batch.runToEnd();
     const control::Metrics ref = batch.metrics();
     QCOMPARE(gui.samples, ref.samples);

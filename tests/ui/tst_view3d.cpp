@@ -134,11 +134,11 @@ void TestView3D::initTestCase()
     QVERIFY(!text.empty());
     validate::ValidateOptions options;
     options.threads = 2;
-    const validate::Report report
+    const validate::Validation validation
         = validate::validateProgram(parse(text), defaultMachine(), options);
-    QVERIFY(report.trajectory);
-    m_example = report.trajectory;
-    m_exampleMargins = report.pieceStrokeMargin;
+    QVERIFY(validation.trajectory);
+    m_example = validation.trajectory;
+    m_exampleMargins = validation.report.pieceStrokeMargin;
 }
 
 void TestView3D::sceneHasEveryPart()
@@ -463,11 +463,11 @@ void TestView3D::colourClassesMatchValidation()
         = test::readFile(HEXAMILL_SOURCE_DIR "/resources/examples/paper-square.nc");
     validate::ValidateOptions options;
     options.threads = 2;
-    const validate::Report report
+    const auto [trajectory, report]
         = validate::validateProgram(parse(text), defaultMachine(), options);
-    QVERIFY(report.trajectory);
-    QCOMPARE(report.pieceStrokeMargin.size(), report.trajectory->pieces().size());
-    const PathGeometry g = buildPathGeometry(*report.trajectory, report.pieceStrokeMargin);
+    QVERIFY(trajectory);
+    QCOMPARE(report.pieceStrokeMargin.size(), trajectory->pieces().size());
+    const PathGeometry g = buildPathGeometry(*trajectory, report.pieceStrokeMargin);
     std::size_t violating = 0, redVertices = 0, totalRed = 0;
     for (std::size_t p = 0; p < g.pieces.size(); ++p) {
         const PieceVertices &v = g.pieces[p];

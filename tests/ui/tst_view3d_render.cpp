@@ -131,15 +131,15 @@ void TestView3DRender::rendersTheMachineAndThePath()
     auto program = std::make_shared<gcode::Program>(gcode::parseProgram(text, parseOptions));
     validate::ValidateOptions options;
     options.threads = 2;
-    const validate::Report report = validate::validateProgram(program, machine, options);
-    QVERIFY(report.trajectory);
+    const auto [trajectory, report] = validate::validateProgram(program, machine, options);
+    QVERIFY(trajectory);
 
     MachineView3D view;
     QVERIFY(view.hasScene());
     view.setWindowFlag(Qt::FramelessWindowHint);
     view.setGeometry(0, 0, 1280, 800);
     view.setMachine(machine);
-    view.setTrajectory(report.trajectory, report.pieceStrokeMargin);
+    view.setTrajectory(trajectory, report.pieceStrokeMargin);
     QVERIFY(view.isPathReady());
     validate::WorkspaceOptions wsOptions;
     wsOptions.stepMm = 10.0;
@@ -153,8 +153,8 @@ void TestView3DRender::rendersTheMachineAndThePath()
     // Half-way through the program: part of the path executed, the platform tilted.
     motion::TrajectoryCursor cursor;
     motion::TrajectorySample planned;
-    const double t = 0.55 * report.trajectory->duration();
-    report.trajectory->sample(t, planned, cursor);
+    const double t = 0.55 * trajectory->duration();
+    trajectory->sample(t, planned, cursor);
     control::ControlSample sample;
     sample.plannedTime = t;
     sample.poseDesired = sample.poseActual = planned.pose;

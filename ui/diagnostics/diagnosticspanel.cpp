@@ -1,8 +1,10 @@
 #include "ui/diagnostics/diagnosticspanel.h"
 
+#include "common/units.h"
 #include "ui/diagnostics/diagnosticsmodel.h"
 #include "ui/format.h"
 
+#include <QCoreApplication>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -116,7 +118,7 @@ void DiagnosticsPanel::showSummary()
 
 QString DiagnosticsPanel::summaryHtml(const validate::Report &r)
 {
-    return summaryHtml(r.summary, r.trajectory != nullptr);
+    return summaryHtml(r.summary, r.planned);
 }
 
 QString DiagnosticsPanel::summaryHtml(const validate::Summary &s, bool planned)
@@ -163,30 +165,73 @@ QString DiagnosticsPanel::summaryHtml(const validate::Summary &s, bool planned)
                 .arg(s.worstStrokeMarginMm, 0, 'f', 2)
                 .arg(s.worstStrokeLeg + 1)
                 .arg(s.worstStrokeLine)
-                .arg(s.worstJointMarginDeg, 0, 'f', 1)
+                .arg(radToDeg(s.worstJointMarginRad), 0, 'f', 1)
                 .arg(s.maxConditionNumber, 0, 'f', 1)
                 .arg(s.minLegClearanceMm, 0, 'f', 1);
-    double total = 0;
-    for (const auto &[name, use] : s.bindingLimits)
-        total += use.seconds;
-    if (total > 0) {
-        QStringList parts;
-        for (const auto &[name, use] : s.bindingLimits)
-            if (use.seconds / total >= 0.005)
-                parts << QStringLiteral("%1 %2 %")
-                             .arg(limitText(name))
-                             .arg(100.0 * use.seconds / total, 0, 'f', 0);
-        html += QStringLiteral("<br>")
-                + tr("Speed bound by: %1").arg(parts.join(QStringLiteral(", ")));
-    }
+    html += bindingLimitsHtml(s);
     return html;
+}
+
+QString DiagnosticsPanel::bindingLimitsHtml(const validate::Summary &s)
+{
+    // In the order of the reports (JSON, CLI), whatever the language.
+    const auto uses = validate::bindingLimitsInReportOrder(s);
+    double total = 0;
+    for (const auto &[key, use] : uses)
+        total += use.seconds;
+    if (!(total > 0))
+        return {};
+    QStringList parts;
+    for (const auto &[key, use] : uses)
+        if (use.seconds / total >= 0.005)
+            parts << QStringLiteral("%1 %2 %")
+                         .arg(limitText(key))
+                         .arg(100.0 * use.seconds / total, 0, 'f', 0);
+    return QStringLiteral("<br>") + tr("Speed bound by: %1").arg(parts.join(QStringLiteral(", ")));
+}
+
+QString DiagnosticsPanel::limitText(const motion::LimitKey &key)
+{
+    using motion::LimitKind;
+    // The context "hexamill::ui::Limit" and the texts of the translations as they were; written
+    // out in full, so that lupdate finds them.
+    const int leg = key.actuator + 1;
+    switch (key.kind) {
+    case LimitKind::Feed: // the G-code word F stays F in every language
+        return QString::fromStdString(motion::limitName(key));
+    case LimitKind::Rapid:
+        return QCoreApplication::translate("hexamill::ui::Limit", "rapid rate",
+                                           "speed bound by: G0");
+    case LimitKind::MaxFeed:
+        return QCoreApplication::translate("hexamill::ui::Limit", "maximum feed",
+                                           "speed bound by: the machine's maximum feed");
+    case LimitKind::Unlimited:
+        return QCoreApplication::translate("hexamill::ui::Limit", "F (actuator limits ignored)",
+                                           "speed bound by: the programmed feed, strict mode off");
+    case LimitKind::None:
+        return QCoreApplication::translate("hexamill::ui::Limit", "none",
+                                           "speed bound by: nothing");
+    case LimitKind::ActuatorSpeed:
+        return QCoreApplication::translate("hexamill::ui::Limit", "actuator %1 speed",
+                                           "speed bound by: an actuator's velocity limit")
+            .arg(leg);
+    case LimitKind::ActuatorAcceleration:
+        return QCoreApplication::translate("hexamill::ui::Limit", "actuator %1 acceleration",
+                                           "speed bound by: an actuator's acceleration limit")
+            .arg(leg);
+    case LimitKind::ActuatorJerk:
+        return QCoreApplication::translate("hexamill::ui::Limit", "actuator %1 jerk",
+                                           "speed bound by: an actuator's jerk limit")
+            .arg(leg);
+    }
+    return QString::fromStdString(motion::limitName(key));
 }
 
 void DiagnosticsPanel::setReport(const validate::Report &report)
 {
     m_model->setDiagnostics(report.diagnostics);
     m_shown = report.summary;
-    m_planned = report.trajectory != nullptr;
+    m_planned = report.planned;
     m_busy = false;
     showSummary();
     updateCounts();

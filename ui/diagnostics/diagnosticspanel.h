@@ -38,6 +38,8 @@ public:
     /// Summary of a report as rich text (also for the status bar tooltip).
     static QString summaryHtml(const validate::Report &report);
     static QString summaryHtml(const validate::Summary &summary, bool planned);
+    /// What bounds the speed, in words of the UI's language ("actuator 4 speed"; F stays F).
+    static QString limitText(const motion::LimitKey &key);
 
 signals:
     void lineActivated(int line, int column);
@@ -49,10 +51,12 @@ private:
     void retranslate();
     void updateCounts();
     void showSummary();
+    /// "Speed bound by: F 60 %, actuator 2 speed 40 %" (empty when nothing moved).
+    static QString bindingLimitsHtml(const validate::Summary &summary);
 
     /// The summary shown, kept to show it again in another language (none: no program).
     std::optional<validate::Summary> m_shown;
-    bool m_planned = false; ///< the shown report has a trajectory
+    bool m_planned = false; ///< the shown report's program was planned
     bool m_busy = false;    ///< the summary line shows setBusy()'s text
 
     DiagnosticsModel *m_model;
