@@ -1,5 +1,6 @@
 #include "validate/piece_check.h"
 
+#include "common/units.h"
 #include "kinematics/rotation.h"
 #include "motion/legs.h"
 
@@ -9,6 +10,11 @@
 #include <vector>
 
 namespace hexamill::validate {
+
+JointLimitsRad jointLimitsRad(const MachineModel &machine)
+{
+    return {degToRad(machine.jointLimits.baseMaxDeg), degToRad(machine.jointLimits.platformMaxDeg)};
+}
 
 JointAxes jointAxes(const MachineModel &machine)
 {

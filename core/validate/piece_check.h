@@ -49,6 +49,15 @@ struct PieceCheck
     static double cosineToAngle(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
 };
 
+/// The machine's joint angle limits [rad]. The machine model keeps them in its file's unit
+/// (degrees): this is validation's one conversion, its maths work in radians.
+struct JointLimitsRad
+{
+    double base = 0.0;     ///< universal joints at the base [rad]
+    double platform = 0.0; ///< spherical joints at the platform [rad]
+};
+JointLimitsRad jointLimitsRad(const MachineModel &machine);
+
 struct CheckLimits
 {
     std::array<double, 6> strokeMin{}, strokeMax{};

@@ -41,8 +41,9 @@ public:
         , m_geometries(std::move(geometries))
         , m_axes(jointAxes(m))
     {
-        m_baseMax = degToRad(m.jointLimits.baseMaxDeg);
-        m_platMax = degToRad(m.jointLimits.platformMaxDeg);
+        const JointLimitsRad joints = jointLimitsRad(m);
+        m_baseMax = joints.base;
+        m_platMax = joints.platform;
     }
 
     /// Worst margin over all samples at offset (x, y, z, ψ); stops early below `floor`.

@@ -52,9 +52,8 @@ CheckContext checkContext(const gcode::Program &program, const MachineModel &mac
         c.limits.strokeMax[i] = machine.actuators[i].strokeMaxMm;
         c.limits.maxRate[i] = machine.actuators[i].maxVelocityMmPerS;
     }
-    // The machine model keeps the joint limits in its file's unit: radians from here on.
-    c.limits.setJointLimits(degToRad(machine.jointLimits.baseMaxDeg),
-                            degToRad(machine.jointLimits.platformMaxDeg));
+    const JointLimitsRad joints = jointLimitsRad(machine);
+    c.limits.setJointLimits(joints.base, joints.platform);
     c.lengthScale = characteristicLengthMm(machine);
     c.legGap = machine.planner.legDiameterMm + machine.planner.minLegClearanceMm;
     c.strict = options.strict;

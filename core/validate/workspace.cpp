@@ -59,8 +59,9 @@ Workspace computeWorkspace(const MachineModel &machine, const WorkspaceOptions &
     for (int i = 0; i < kLegCount; ++i)
         armMinusBase[i] = r * g.platform[i] - g.base[i];
     const JointAxes axes = jointAxes(machine);
-    const double baseCos = std::cos(degToRad(machine.jointLimits.baseMaxDeg));
-    const double platCos = std::cos(degToRad(machine.jointLimits.platformMaxDeg));
+    const JointLimitsRad joints = jointLimitsRad(machine);
+    const double baseCos = std::cos(joints.base);
+    const double platCos = std::cos(joints.platform);
     std::array<Eigen::Vector3d, 6> platformAxisInMachine;
     for (int i = 0; i < kLegCount; ++i)
         platformAxisInMachine[i] = r * axes.platform[i];
@@ -125,15 +126,15 @@ OrientationRange orientationRange(const MachineModel &machine, const Eigen::Vect
     const LegGeometry g = legGeometry(machine);
     const JointAxes axes = jointAxes(machine);
     const int half = out.n / 2;
+    const JointLimitsRad joints = jointLimitsRad(machine);
     auto ok = [&](double aDeg, double bDeg) {
         const Pose pose{position, {degToRad(aDeg), degToRad(bDeg), cRad}};
         LegVector base, plat, l;
         jointAngles(g, axes, pose, base, plat, &l);
         for (int i = 0; i < kLegCount; ++i) {
             const ActuatorLimits &a = machine.actuators[i];
-            if (l[i] < a.strokeMinMm || l[i] > a.strokeMaxMm
-                || base[i] > degToRad(machine.jointLimits.baseMaxDeg)
-                || plat[i] > degToRad(machine.jointLimits.platformMaxDeg))
+            if (l[i] < a.strokeMinMm || l[i] > a.strokeMaxMm || base[i] > joints.base
+                || plat[i] > joints.platform)
                 return false;
         }
         return true;
