@@ -49,6 +49,15 @@ struct PieceCheck
     static double cosineToAngle(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
 };
 
+/// The machine's joint angle limits [rad]. The machine model keeps them in its file's unit
+/// (degrees): this is validation's one conversion, its maths work in radians.
+struct JointLimitsRad
+{
+    double base = 0.0;     ///< universal joints at the base [rad]
+    double platform = 0.0; ///< spherical joints at the platform [rad]
+};
+JointLimitsRad jointLimitsRad(const MachineModel &machine);
+
 struct CheckLimits
 {
     std::array<double, 6> strokeMin{}, strokeMax{};
@@ -76,7 +85,7 @@ PieceCheck checkPiece(const LegGeometry &geometry, const JointAxes &axes,
                       const CheckLimits &limits);
 
 /// The same, starting from samples already taken on the piece (at least two: the first at u0,
-/// the last at u1, increasing), as the planner hands them to PlanOptions::pieceVisitor.
+/// the last at u1, increasing), as the planner hands them to a motion::PieceChecker.
 /// `rotationBounds` and `curvature`, when given, are what the function would compute from
 /// `bounds` and the samples (PieceVisit carries them).
 PieceCheck checkPiece(const LegGeometry &geometry, const JointAxes &axes,
