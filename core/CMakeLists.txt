@@ -23,6 +23,7 @@ add_library(hexamill_core STATIC
     ${HEXAMILL_VALIDATE_SOURCES}
     ${HEXAMILL_CONTROL_SOURCES}
     common/diagnostic.cpp
+    common/parallel.cpp
     machine/machine_model.cpp
     machine/machine_io.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/generated/default_machine_json.cpp"

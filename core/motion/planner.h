@@ -58,13 +58,6 @@ struct PlanOptions
     std::function<void(const PieceVisit &)> pieceVisitor;
 };
 
-/// The number of workers parallelFor() uses for `count` items on `threads` (0 = all cores).
-unsigned workerCount(std::size_t count, unsigned threads);
-
-/// Like parallelFor(), also telling each chunk its worker index (0 ... workerCount − 1).
-void parallelForWorkers(std::size_t count, unsigned threads,
-                        const std::function<void(unsigned, std::size_t, std::size_t)> &fn);
-
 struct PlanResult
 {
     std::shared_ptr<const Trajectory> trajectory;
@@ -79,10 +72,5 @@ struct PlanResult
 /// rigorous, not sampled).
 PlanResult planTrajectory(std::shared_ptr<const gcode::Program> program,
                           const MachineModel &machine, const PlanOptions &options = {});
-
-/// Runs `fn(begin, end)` over [0, count) split into contiguous chunks on `threads` threads
-/// (0 = all cores); the calling thread takes the first chunk.
-void parallelFor(std::size_t count, unsigned threads,
-                 const std::function<void(std::size_t, std::size_t)> &fn);
 
 } // namespace hexamill::motion

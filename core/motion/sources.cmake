@@ -4,6 +4,7 @@ set(HEXAMILL_MOTION_SOURCES
     motion/scurve.cpp
     motion/segment.cpp
     motion/trajectory.cpp
+    motion/path_sampler.cpp
     motion/planner.cpp
     motion/run_from_line.cpp
 )

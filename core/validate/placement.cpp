@@ -1,5 +1,6 @@
 #include "validate/placement.h"
 
+#include "common/parallel.h"
 #include "common/units.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/rotation.h"
@@ -232,7 +233,7 @@ Placement placeProgram(const gcode::Program &program, const MachineModel &machin
         Eigen::Vector4d x;
     };
     std::vector<Candidate> grid(std::size_t(n) * n * n * angles);
-    motion::parallelFor(grid.size(), options.threads, [&](std::size_t begin, std::size_t end) {
+    parallelFor(grid.size(), options.threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             std::size_t r = k;
             const int ix = int(r % n);
@@ -254,17 +255,16 @@ Placement placeProgram(const gcode::Program &program, const MachineModel &machin
     Candidate best{-std::numeric_limits<double>::infinity(), Eigen::Vector4d::Zero()};
     const std::size_t starts = std::min<std::size_t>(4, grid.size());
     std::mutex mutex;
-    motion::parallelFor(starts,
-                        std::min<unsigned>(options.threads ? options.threads : 2, unsigned(starts)),
-                        [&](std::size_t begin, std::size_t end) {
-                            for (std::size_t k = begin; k < end; ++k) {
-                                double fx = grid[k].value;
-                                const Eigen::Vector4d x = refine(f, grid[k].x, fx, rotate);
-                                std::lock_guard lock(mutex);
-                                if (fx > best.value)
-                                    best = {fx, x};
-                            }
-                        });
+    parallelFor(starts, std::min<unsigned>(options.threads ? options.threads : 2, unsigned(starts)),
+                [&](std::size_t begin, std::size_t end) {
+                    for (std::size_t k = begin; k < end; ++k) {
+                        double fx = grid[k].value;
+                        const Eigen::Vector4d x = refine(f, grid[k].x, fx, rotate);
+                        std::lock_guard lock(mutex);
+                        if (fx > best.value)
+                            best = {fx, x};
+                    }
+                });
 
     result.offset = {best.x[0], best.x[1], best.x[2], 0.0, 0.0, radToDeg(best.x[3])};
     if (std::abs(result.offset[5]) > 180.0)

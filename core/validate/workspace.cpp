@@ -1,5 +1,6 @@
 #include "validate/workspace.h"
 
+#include "common/parallel.h"
 #include "common/units.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/rotation.h"
@@ -68,7 +69,7 @@ Workspace computeWorkspace(const MachineModel &machine, const WorkspaceOptions &
     std::mutex merge;
     ws.min.setConstant(std::numeric_limits<double>::infinity());
     ws.max.setConstant(-std::numeric_limits<double>::infinity());
-    motion::parallelFor(std::size_t(ws.nz), options.threads, [&](std::size_t z0, std::size_t z1) {
+    parallelFor(std::size_t(ws.nz), options.threads, [&](std::size_t z0, std::size_t z1) {
         std::uint64_t count = 0;
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
         Eigen::Vector3d hi = -lo;

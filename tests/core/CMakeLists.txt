@@ -3,6 +3,7 @@ hexamill_add_test(tst_machine SOURCES tst_machine.cpp LABELS core)
 hexamill_add_test(tst_cli SOURCES tst_cli.cpp LABELS core cli)
 hexamill_add_test(tst_scurve SOURCES tst_scurve.cpp LABELS core motion)
 hexamill_add_test(tst_motion SOURCES tst_motion.cpp LABELS core motion TIMEOUT 900)
+hexamill_add_test(tst_path_sampler SOURCES tst_path_sampler.cpp LABELS core motion)
 hexamill_add_test(tst_control SOURCES tst_control.cpp LABELS core control TIMEOUT 600)
 # Under the sanitizers the stress test outlasts Qt Test's 5-minute limit per function.
 hexamill_add_test(tst_runner SOURCES tst_runner.cpp LABELS core control threads TIMEOUT 900

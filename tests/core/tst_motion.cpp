@@ -2,6 +2,7 @@
 // 1 ms sample by finite differences of the sampled lengths, independently of the planner's
 // own bounds), near-optimal cycle times, blending, and the trajectory's consistency.
 
+#include "common/parallel.h"
 #include "gcode/parser.h"
 #include "kinematics/inverse_kinematics.h"
 #include "machine/machine_model.h"

@@ -23,23 +23,6 @@ namespace hexamill::ui {
 
 namespace {
 
-enum Role {
-    FrameRole,
-    BedRole,
-    TableRole,
-    SlotRole,
-    PlateRole,
-    JointRole,
-    BodyRole,
-    RodRole,
-    PlatformRole,
-    SpindleRole,
-    NutRole,
-    ToolRole,
-    MotorRole,
-    RoleCount
-};
-
 // Drawn sizes [mm]. The kinematic points (joint centres, tool tip) come from the machine;
 // these only give the parts some body around them.
 constexpr double kPostSection = 80.0;
@@ -187,10 +170,28 @@ double legBodyLength(const MachineModel &machine)
     return std::clamp(stroke + 60.0, std::min(upper, 0.35 * strokeMin), upper);
 }
 
+/// What a part is made of: one material each.
+enum class MachineScene::Role : std::uint8_t {
+    Frame,    ///< posts, beams, brackets, joint housings: painted steel
+    Bed,      ///< the bed and the table's pedestal
+    Table,    ///< the table top
+    Slot,     ///< the table's T-slots
+    Plate,    ///< the base ring: aluminium
+    Joint,    ///< universal and spherical joint balls
+    Body,     ///< leg cylinder bodies
+    Rod,      ///< leg rods: chrome
+    Platform, ///< the platform disc and its joint posts
+    Spindle,  ///< the spindle body
+    Nut,      ///< the collet nut
+    Tool,     ///< the tool: TiN coated
+    Motor,    ///< the leg motors
+};
+
 MachineScene::MachineScene(const MachineModel &machine, Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent)
 {
-    const QColor colors[RoleCount] = {
+    static_assert(int(Role::Motor) + 1 == kRoleCount);
+    const QColor colors[kRoleCount] = {
         QColor(96, 108, 128),  // frame: painted steel
         QColor(70, 76, 88),    // bed
         QColor(158, 164, 172), // table
@@ -205,10 +206,11 @@ MachineScene::MachineScene(const MachineModel &machine, Qt3DCore::QNode *parent)
         QColor(222, 178, 62),  // tool: TiN coated
         QColor(46, 78, 128),   // motors
     };
-    const float shininess[RoleCount] = {20, 10, 40, 10, 60, 50, 30, 120, 60, 40, 80, 90, 40};
-    for (int r = 0; r < RoleCount; ++r)
-        m_materials[r] = makeSolidMaterial(colors[r], shininess[r], this,
-                                           r == RodRole || r == ToolRole ? 0.8f : 0.3f);
+    const float shininess[kRoleCount] = {20, 10, 40, 10, 60, 50, 30, 120, 60, 40, 80, 90, 40};
+    for (int r = 0; r < kRoleCount; ++r) {
+        const bool shiny = Role(r) == Role::Rod || Role(r) == Role::Tool;
+        m_materials[r] = makeSolidMaterial(colors[r], shininess[r], this, shiny ? 0.8f : 0.3f);
+    }
     m_machine = machine;
     m_pose = machine.home;
     m_toolOffset = machine.toolOffset;
@@ -217,9 +219,9 @@ MachineScene::MachineScene(const MachineModel &machine, Qt3DCore::QNode *parent)
 
 MachineScene::~MachineScene() = default;
 
-Qt3DRender::QMaterial *MachineScene::material(int role) const
+Qt3DRender::QMaterial *MachineScene::material(Role role) const
 {
-    return m_materials[role];
+    return m_materials[std::size_t(role)];
 }
 
 void MachineScene::setMachine(const MachineModel &machine)
@@ -261,6 +263,9 @@ void MachineScene::build()
     m_bodyLength = legBodyLength(m_machine);
     m_model = new Qt3DCore::QEntity(this);
     buildFrame(m_model);
+    buildTable(m_model);
+    buildGrid(m_model);
+    buildAxes(m_model);
     buildBase(m_model);
     buildPlatform(m_model);
     buildLegs(m_model);
@@ -287,24 +292,24 @@ void MachineScene::buildFrame(Qt3DCore::QEntity *parent)
     // Frame: bed, four posts, four top beams, brackets to the base ring.
     m_frame = new Qt3DCore::QEntity(parent);
     const double span = 2.0 * w + kPostSection;
-    makeEntity(m_frame,
-               {box(span + 60.0, span + 60.0, kBedThickness, m_frame),
-                translation(vec(cx, cy, bedTop - kBedThickness / 2), m_frame), material(BedRole)});
+    makeEntity(m_frame, {box(span + 60.0, span + 60.0, kBedThickness, m_frame),
+                         translation(vec(cx, cy, bedTop - kBedThickness / 2), m_frame),
+                         material(Role::Bed)});
     auto *post = box(kPostSection, kPostSection, top - bedTop, m_frame);
     for (int i = 0; i < 4; ++i) {
         const double x = cx + (i & 1 ? w : -w), y = cy + (i & 2 ? w : -w);
         makeEntity(m_frame, {post, translation(vec(x, y, 0.5 * (top + bedTop)), m_frame),
-                             material(FrameRole)});
+                             material(Role::Frame)});
     }
     auto *beamX = box(span, kPostSection, kBeamHeight, m_frame);
     auto *beamY = box(kPostSection, span, kBeamHeight, m_frame);
     for (const double s : {-1.0, 1.0}) {
         makeEntity(m_frame,
                    {beamX, translation(vec(cx, cy + s * w, beamLo + kBeamHeight / 2), m_frame),
-                    material(FrameRole)});
+                    material(Role::Frame)});
         makeEntity(m_frame,
                    {beamY, translation(vec(cx + s * w, cy, beamLo + kBeamHeight / 2), m_frame),
-                    material(FrameRole)});
+                    material(Role::Frame)});
     }
     const double ringOut = rb + 60.0;
     const double bracketLen = w - ringOut + 30.0;
@@ -314,49 +319,59 @@ void MachineScene::buildFrame(Qt3DCore::QEntity *parent)
     auto *bracketY = box(90.0, bracketLen, kPlateThickness, m_frame);
     for (const double s : {-1.0, 1.0}) {
         makeEntity(m_frame, {bracketX, translation(vec(cx + s * bracketMid, cy, plateMid), m_frame),
-                             material(FrameRole)});
+                             material(Role::Frame)});
         makeEntity(m_frame, {bracketY, translation(vec(cx, cy + s * bracketMid, plateMid), m_frame),
-                             material(FrameRole)});
+                             material(Role::Frame)});
     }
+}
 
+void MachineScene::buildTable(Qt3DCore::QEntity *parent)
+{
     // Table (top at z = 0) with T-slots, on a pedestal.
+    const double w = m_frameHalfWidth;
     m_table = new Qt3DCore::QEntity(parent);
     const double half = std::clamp(0.62 * w, 150.0, 450.0);
     makeEntity(m_table,
                {box(2 * half, 2 * half, kTableThickness, m_table),
-                translation(vec(0, 0, -kTableThickness / 2), m_table), material(TableRole)});
+                translation(vec(0, 0, -kTableThickness / 2), m_table), material(Role::Table)});
     const double pedestalHeight = -kTableThickness - kPedestalBottom;
     makeEntity(m_table, {box(1.3 * half, 1.3 * half, pedestalHeight, m_table),
                          translation(vec(0, 0, kPedestalBottom + pedestalHeight / 2), m_table),
-                         material(BedRole)});
+                         material(Role::Bed)});
     auto *slot = box(2 * half, 14.0, 1.2, m_table);
     for (int i = -2; i <= 2; ++i)
-        makeEntity(m_table,
-                   {slot, translation(vec(0, i * half * 0.38, 0.3), m_table), material(SlotRole)});
+        makeEntity(m_table, {slot, translation(vec(0, i * half * 0.38, 0.3), m_table),
+                             material(Role::Slot)});
+}
 
+void MachineScene::buildGrid(Qt3DCore::QEntity *parent)
+{
     // Floor grid, 100 mm pitch, around the machine.
-    {
-        const double extent = std::ceil((w + 700.0) / 100.0) * 100.0;
-        std::vector<float> lines;
-        const float z = float(m_floorZ + 0.5);
-        for (double g = -extent; g <= extent + 1e-9; g += 100.0) {
-            lines.insert(lines.end(), {float(cx + g), float(cy - extent), z, 0, 0});
-            lines.insert(lines.end(), {float(cx + g), float(cy + extent), z, 0, 0});
-            lines.insert(lines.end(), {float(cx - extent), float(cy + g), z, 0, 0});
-            lines.insert(lines.end(), {float(cx + extent), float(cy + g), z, 0, 0});
-        }
-        auto *renderer = new Qt3DRender::QGeometryRenderer(parent);
-        auto *buffer = new Qt3DCore::QBuffer(renderer);
-        buffer->setData(floatBytes(lines));
-        const std::size_t count = lines.size() / kPathFloatsPerVertex;
-        renderer->setGeometry(makePathGeometry(buffer, count, renderer));
-        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
-        renderer->setVertexCount(int(count));
-        auto *gridMaterial = new LineMaterial(false, parent);
-        gridMaterial->setFlatColor(QColor(74, 82, 96));
-        m_grid = makeEntity(parent, {renderer, gridMaterial});
+    const double w = m_frameHalfWidth;
+    const double cx = m_machine.machineOffset.x(), cy = m_machine.machineOffset.y();
+    const double extent = std::ceil((w + 700.0) / 100.0) * 100.0;
+    std::vector<float> lines;
+    const float z = float(m_floorZ + 0.5);
+    for (double g = -extent; g <= extent + 1e-9; g += 100.0) {
+        lines.insert(lines.end(), {float(cx + g), float(cy - extent), z, 0, 0});
+        lines.insert(lines.end(), {float(cx + g), float(cy + extent), z, 0, 0});
+        lines.insert(lines.end(), {float(cx - extent), float(cy + g), z, 0, 0});
+        lines.insert(lines.end(), {float(cx + extent), float(cy + g), z, 0, 0});
     }
+    auto *renderer = new Qt3DRender::QGeometryRenderer(parent);
+    auto *buffer = new Qt3DCore::QBuffer(renderer);
+    buffer->setData(floatBytes(lines));
+    const std::size_t count = lines.size() / kPathFloatsPerVertex;
+    renderer->setGeometry(makePathGeometry(buffer, count, renderer));
+    renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Lines);
+    renderer->setVertexCount(int(count));
+    auto *gridMaterial = new LineMaterial(false, parent);
+    gridMaterial->setFlatColor(QColor(74, 82, 96));
+    m_grid = makeEntity(parent, {renderer, gridMaterial});
+}
 
+void MachineScene::buildAxes(Qt3DCore::QEntity *parent)
+{
     // Axes at the machine origin (table top centre): X red, Y green, Z blue.
     m_axes = new Qt3DCore::QEntity(parent);
     const double axisLength = 110.0;
@@ -395,7 +410,7 @@ void MachineScene::buildBase(Qt3DCore::QEntity *parent)
     makeEntity(m_base, {surfaceRenderer(tubeMesh(rIn, rOut, baseZ + kPlateGap,
                                                  baseZ + kPlateGap + kPlateThickness, 96),
                                         m_base),
-                        material(PlateRole)});
+                        material(Role::Plate)});
     auto *ball = sphere(kBaseJointRadius, m_base);
     auto *housing = cylinder(0.7 * kBaseJointRadius, kPlateGap + 2.0, m_base, 20);
     for (int i = 0; i < kLegCount; ++i) {
@@ -403,10 +418,10 @@ void MachineScene::buildBase(Qt3DCore::QEntity *parent)
         auto *joint = new Qt3DCore::QEntity(m_base);
         joint->setObjectName(QStringLiteral("baseJoint%1").arg(i + 1));
         joint->addComponent(translation(vec(b.x(), b.y(), b.z()), joint));
-        makeEntity(joint, {ball, material(JointRole)});
+        makeEntity(joint, {ball, material(Role::Joint)});
         auto *t = new Qt3DCore::QTransform(joint);
         placeAlong(t, Eigen::Vector3d(0, 0, kPlateGap / 2 + 1.0), Eigen::Vector3d::UnitZ());
-        makeEntity(joint, {housing, t, material(FrameRole)});
+        makeEntity(joint, {housing, t, material(Role::Frame)});
         m_baseJoints[i] = joint;
     }
 }
@@ -428,7 +443,7 @@ void MachineScene::buildPlatform(Qt3DCore::QEntity *parent)
     auto *discT = new Qt3DCore::QTransform(m_platform);
     placeAlong(discT, Eigen::Vector3d(0, 0, discTop - kPlatformThickness / 2),
                Eigen::Vector3d::UnitZ());
-    makeEntity(m_platform, {disc, discT, material(PlatformRole)});
+    makeEntity(m_platform, {disc, discT, material(Role::Platform)});
 
     auto *ball = sphere(kPlatformJointRadius, m_platform);
     auto *post = cylinder(0.7 * kPlatformJointRadius, kPlatformGap + 2.0, m_platform, 20);
@@ -437,11 +452,11 @@ void MachineScene::buildPlatform(Qt3DCore::QEntity *parent)
         auto *joint = new Qt3DCore::QEntity(m_platform);
         joint->setObjectName(QStringLiteral("platformJoint%1").arg(i + 1));
         joint->addComponent(translation(vec(t.x(), t.y(), t.z()), joint));
-        makeEntity(joint, {ball, material(JointRole)});
+        makeEntity(joint, {ball, material(Role::Joint)});
         auto *pt = new Qt3DCore::QTransform(joint);
         placeAlong(pt, Eigen::Vector3d(0, 0, discTop - t.z() + kPlatformGap / 2 - 1.0),
                    Eigen::Vector3d::UnitZ());
-        makeEntity(joint, {post, pt, material(PlatformRole)});
+        makeEntity(joint, {post, pt, material(Role::Platform)});
         m_platformJoints[i] = joint;
     }
 
@@ -449,7 +464,7 @@ void MachineScene::buildPlatform(Qt3DCore::QEntity *parent)
     m_spindle = new Qt3DCore::QEntity(m_platform);
     m_spindleTransform = new Qt3DCore::QTransform(m_spindle);
     makeEntity(m_spindle, {cylinder(kSpindleRadius, 1.0, m_spindle, 48), m_spindleTransform,
-                           material(SpindleRole)});
+                           material(Role::Spindle)});
     auto *nut = new Qt3DExtras::QConeMesh(m_spindle);
     nut->setTopRadius(float(0.55 * kSpindleRadius));
     nut->setBottomRadius(float(3.5 * kToolRadius));
@@ -458,12 +473,12 @@ void MachineScene::buildPlatform(Qt3DCore::QEntity *parent)
     nut->setHasTopEndcap(true);
     nut->setHasBottomEndcap(true);
     m_nutTransform = new Qt3DCore::QTransform(m_spindle);
-    makeEntity(m_spindle, {nut, m_nutTransform, material(NutRole)});
+    makeEntity(m_spindle, {nut, m_nutTransform, material(Role::Nut)});
     m_tool = new Qt3DCore::QEntity(m_platform);
     m_toolTransform = new Qt3DCore::QTransform(m_tool);
     m_tool->addComponent(cylinder(kToolRadius, 1.0, m_tool, 16));
     m_tool->addComponent(m_toolTransform);
-    m_tool->addComponent(material(ToolRole));
+    m_tool->addComponent(material(Role::Tool));
 }
 
 void MachineScene::placeTool()
@@ -498,10 +513,10 @@ void MachineScene::buildLegs(Qt3DCore::QEntity *parent)
         Leg &leg = m_legs[i];
         leg.bodyTransform = new Qt3DCore::QTransform(parent);
         leg.rodTransform = new Qt3DCore::QTransform(parent);
-        leg.body = makeEntity(parent, {body, leg.bodyTransform, material(BodyRole)});
+        leg.body = makeEntity(parent, {body, leg.bodyTransform, material(Role::Body)});
         makeEntity(leg.body,
-                   {motor, translation(vec(0, motorCentre, 0), leg.body), material(MotorRole)});
-        leg.rod = makeEntity(parent, {rod, leg.rodTransform, material(RodRole)});
+                   {motor, translation(vec(0, motorCentre, 0), leg.body), material(Role::Motor)});
+        leg.rod = makeEntity(parent, {rod, leg.rodTransform, material(Role::Rod)});
         leg.body->setObjectName(QStringLiteral("legBody%1").arg(i + 1));
         leg.rod->setObjectName(QStringLiteral("legRod%1").arg(i + 1));
     }

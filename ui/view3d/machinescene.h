@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <utility>
 
 namespace Qt3DCore {
@@ -100,14 +101,21 @@ public:
     double toolLength() const { return m_toolLength; }
 
 private:
+    enum class Role : std::uint8_t; ///< what a part is made of (defined in the .cpp)
+    static constexpr int kRoleCount = 13;
+
     void build();
+    /// Bed, posts, beams and brackets; sets the frame's size (m_frameHalfWidth, ...).
     void buildFrame(Qt3DCore::QEntity *parent);
+    void buildTable(Qt3DCore::QEntity *parent);
+    void buildGrid(Qt3DCore::QEntity *parent);
+    void buildAxes(Qt3DCore::QEntity *parent);
     void buildBase(Qt3DCore::QEntity *parent);
     void buildPlatform(Qt3DCore::QEntity *parent);
     void buildLegs(Qt3DCore::QEntity *parent);
     void placeTool();
     void updateTransforms();
-    Qt3DRender::QMaterial *material(int role) const;
+    Qt3DRender::QMaterial *material(Role role) const;
 
     MachineModel m_machine;
     LegGeometry m_geometry;
@@ -118,7 +126,7 @@ private:
     double m_frameHalfWidth = 0.0, m_frameTop = 0.0, m_floorZ = 0.0;
 
     Qt3DCore::QEntity *m_model = nullptr; ///< everything built from the machine
-    std::array<Qt3DRender::QMaterial *, 13> m_materials{};
+    std::array<Qt3DRender::QMaterial *, kRoleCount> m_materials{}; ///< per Role
     std::array<Leg, 6> m_legs{};
     std::array<LegPlacement, 6> m_placements{};
     std::array<Qt3DCore::QEntity *, 6> m_baseJoints{};

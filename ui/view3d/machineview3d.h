@@ -28,8 +28,18 @@ class MachineView3D : public QWidget
     Q_OBJECT
 
 public:
-    enum class ViewPreset { Iso, Top, Front, Side };
-    enum class FitTarget { Program, Machine };
+    /// Camera directions of setViewPreset().
+    enum class ViewPreset {
+        Iso,   ///< from the front left and above
+        Top,   ///< from above, looking down
+        Front, ///< the operator's view: from −Y, looking along +Y
+        Side,  ///< from +X
+    };
+    /// What zoomToFit() frames.
+    enum class FitTarget {
+        Program, ///< the tool path (the machine when there is none)
+        Machine, ///< the machine's frame
+    };
     /// How the workspace is drawn.
     enum class WorkspaceStyle {
         Hull,          ///< translucent surface

@@ -1,6 +1,7 @@
 #include "ui/view3d/pathgeometry.h"
 
-#include "motion/planner.h"
+#include "common/parallel.h"
+#include "motion/path_sampler.h"
 #include "motion/scurve.h"
 
 #include <algorithm>
@@ -52,99 +53,6 @@ PathClass classifyMargin(float marginMm, double smallMarginMm)
 
 namespace {
 
-/// Evaluates pieces' curves, keeping the last two segment curves: a blend needs the segments
-/// on both sides, and the pieces around it use the same ones.
-class PieceSampler
-{
-public:
-    PieceSampler(const motion::Trajectory &trajectory, const PathGeometryOptions &options)
-        : m_traj(trajectory)
-        , m_tolerance(std::max(1e-6, options.chordToleranceMm))
-        , m_maxChords(std::max(1, options.maxChordsPerPiece))
-    {}
-
-    /// Calls `point(u, position)` for the chord end points of a moving piece (chords + 1 of
-    /// them, the start first; u in the curve's parameter) and returns its length along the
-    /// path [mm]: the parameter length for segments (0 for rotary-only moves), the chord sum
-    /// for blends.
-    template<typename Point>
-    double sample(const motion::Piece &piece, Point &&point)
-    {
-        const double du = piece.u1 - piece.u0;
-        if (piece.kind == motion::PieceKind::Segment) {
-            const motion::Curve &c = segment(piece.curve);
-            int chords = 1;
-            if (c.kind == motion::Curve::Kind::Arc && c.length > 0.0) {
-                const double span = std::abs(c.sweep) * du / c.length;
-                const double ratio
-                    = std::clamp(1.0 - m_tolerance / std::max(c.radius, 1e-9), -1.0, 1.0);
-                const double step = 2.0 * std::acos(ratio);
-                chords = step > 0.0 ? int(std::min<double>(m_maxChords, std::ceil(span / step)))
-                                    : m_maxChords;
-                chords = std::max(1, chords);
-            }
-            for (int i = 0; i <= chords; ++i) {
-                const double u = i == chords ? piece.u1 : piece.u0 + du * double(i) / chords;
-                point(u, c.position(u));
-            }
-            return c.rotaryOnly ? 0.0 : du;
-        }
-        const motion::BlendRef &ref = m_traj.blends()[piece.curve];
-        const motion::Blend blend
-            = motion::makeCornerBlend(segment(ref.from), ref.trimFrom, segment(ref.to), ref.trimTo);
-        // |p(u) − chord| ≤ max|p''| h² / 8 over a chord of parameter length h.
-        const double curvature = blend.bounds().dp[1];
-        const double h = std::sqrt(8.0 * m_tolerance / std::max(curvature, 1e-12));
-        const int chords = std::clamp(int(std::ceil(du / h)), 1, m_maxChords);
-        double length = 0.0;
-        Eigen::Vector3d previous;
-        for (int i = 0; i <= chords; ++i) {
-            const double u = i == chords ? piece.u1 : piece.u0 + du * double(i) / chords;
-            const Eigen::Vector3d p = blend.position(u);
-            if (i > 0)
-                length += (p - previous).norm();
-            previous = p;
-            point(u, p);
-        }
-        return length;
-    }
-
-    /// Tool tip at the end of a moving piece.
-    Eigen::Vector3d endPoint(const motion::Piece &piece)
-    {
-        if (piece.kind == motion::PieceKind::Segment)
-            return segment(piece.curve).position(piece.u1);
-        const motion::BlendRef &ref = m_traj.blends()[piece.curve];
-        return motion::makeCornerBlend(segment(ref.from), ref.trimFrom, segment(ref.to), ref.trimTo)
-            .position(piece.u1);
-    }
-
-private:
-    const motion::Curve &segment(std::uint32_t index)
-    {
-        for (Slot &s : m_slots) {
-            if (s.index == index)
-                return s.curve;
-        }
-        Slot &s = m_slots[m_next];
-        m_next ^= 1;
-        s.index = index;
-        s.curve = m_traj.segmentCurve(index);
-        return s.curve;
-    }
-
-    struct Slot
-    {
-        std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
-        motion::Curve curve;
-    };
-    const motion::Trajectory &m_traj;
-    double m_tolerance;
-    int m_maxChords;
-    Slot m_slots[2];
-    int m_next = 0;
-};
-
 PathBufferKind bufferOf(const motion::Trajectory &trajectory, const motion::Piece &piece)
 {
     if (!piece.moves())
@@ -164,75 +72,154 @@ int kindIndex(PathBufferKind kind)
     return kind == PathBufferKind::Rapid ? 0 : 1;
 }
 
-} // namespace
-
-PathGeometry buildPathGeometry(const motion::Trajectory &trajectory,
-                               const std::vector<float> &pieceStrokeMargin,
-                               const PathGeometryOptions &options)
+/// A box growing over float positions [mm].
+struct Bounds
 {
-    PathGeometry g;
-    const auto &pieces = trajectory.pieces();
-    const std::size_t n = pieces.size();
-    if (n == 0)
-        return g;
-    const auto &commands = trajectory.program().commands;
-    const bool haveMargins = pieceStrokeMargin.size() == n;
-    auto lineOf = [&](std::size_t p) {
-        return pieces[p].command < commands.size() ? commands[pieces[p].command].line : 0u;
-    };
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = -lo;
 
-    // Pass 1: per piece its buffer, chords, length and whether it continues the strip of the
-    // previous moving piece (kept in `prefix` until the layout). Also the source lines.
-    g.pieces.resize(n);
-    g.pieceLine.resize(n);
+    void add(const Eigen::Vector3f &q)
+    {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+    }
+    void add(const Bounds &b)
+    {
+        lo = lo.cwiseMin(b.lo);
+        hi = hi.cwiseMax(b.hi);
+    }
+};
+
+/// Appends interleaved vertices (kPathFloatsPerVertex floats each) at `out`.
+struct VertexWriter
+{
+    float *out;
+
+    void put(const Eigen::Vector3f &q, float distance, float cls)
+    {
+        out[0] = q.x();
+        out[1] = q.y();
+        out[2] = q.z();
+        out[3] = distance;
+        out[4] = cls;
+        out += kPathFloatsPerVertex;
+    }
+};
+
+/// Builds a PathGeometry in three steps, each over all pieces: measure() (parallel: per piece
+/// its buffer, chords, length and whether it continues the strip), layout() (serial, light:
+/// vertex ranges, start distances, runs) and write() (parallel: the vertices). Both parallel
+/// steps sample the pieces with motion::PathSampler, one per chunk.
+class GeometryBuilder
+{
+public:
+    GeometryBuilder(const motion::Trajectory &trajectory,
+                    const std::vector<float> &pieceStrokeMargin, const PathGeometryOptions &options,
+                    PathGeometry &geometry)
+        : m_traj(trajectory)
+        , m_pieces(trajectory.pieces())
+        , m_commands(trajectory.program().commands)
+        , m_margins(pieceStrokeMargin)
+        , m_haveMargins(pieceStrokeMargin.size() == m_pieces.size())
+        , m_options(options)
+        , m_g(geometry)
+    {}
+
+    void measure();
+    void layout();
+    void write();
+
+private:
+    motion::PathSampler makeSampler() const
+    {
+        return motion::PathSampler(m_traj, m_options.chordToleranceMm, m_options.maxChordsPerPiece);
+    }
+    std::uint32_t lineOf(std::size_t p) const
+    {
+        return m_pieces[p].command < m_commands.size() ? m_commands[m_pieces[p].command].line : 0u;
+    }
+    /// Measures pieces [begin, end); false when their lines decrease somewhere.
+    bool measureChunk(std::size_t begin, std::size_t end);
+    /// `previousKind`/`previousEnd` (in/out): the buffer and end of the last moving piece.
+    void measurePiece(std::size_t p, motion::PathSampler &sampler, PathBufferKind &previousKind,
+                      Eigen::Vector3d &previousEnd);
+    void writePiece(std::size_t p, motion::PathSampler &sampler, Bounds &bounds);
+
+    const motion::Trajectory &m_traj;
+    const std::vector<motion::Piece> &m_pieces;
+    const std::vector<gcode::Command> &m_commands;
+    const std::vector<float> &m_margins;
+    const bool m_haveMargins;
+    const PathGeometryOptions &m_options;
+    PathGeometry &m_g;
+};
+
+void GeometryBuilder::measure()
+{
+    const std::size_t n = m_pieces.size();
+    m_g.pieces.resize(n);
+    m_g.pieceLine.resize(n);
     std::atomic<bool> unsorted{false};
-    motion::parallelFor(n, options.threads, [&](std::size_t begin, std::size_t end) {
-        PieceSampler sampler(trajectory, options);
-        // The moving piece before this chunk: where the strip stands.
-        PathBufferKind previousKind = PathBufferKind::None;
-        Eigen::Vector3d previousEnd = Eigen::Vector3d::Zero();
-        for (std::size_t q = begin; q-- > 0;) {
-            if (pieces[q].moves()) {
-                previousKind = bufferOf(trajectory, pieces[q]);
-                previousEnd = sampler.endPoint(pieces[q]);
-                break;
-            }
-        }
-        bool sorted = begin == 0 || lineOf(begin - 1) <= lineOf(begin);
-        for (std::size_t p = begin; p < end; ++p) {
-            g.pieceLine[p] = lineOf(p);
-            if (p > begin && g.pieceLine[p] < g.pieceLine[p - 1])
-                sorted = false;
-            PieceVertices &v = g.pieces[p];
-            v = PieceVertices{0, 0, 0.0f, bufferOf(trajectory, pieces[p]), 0};
-            if (v.buffer == PathBufferKind::None)
-                continue;
-            std::uint32_t points = 0;
-            Eigen::Vector3d start = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
-            const double length
-                = sampler.sample(pieces[p], [&](double, const Eigen::Vector3d &position) {
-                      if (points++ == 0)
-                          start = position;
-                      last = position;
-                  });
-            v.count = points - 1;
-            v.distanceMm = float(length);
-            v.prefix = v.buffer != previousKind
-                       || (start - previousEnd).squaredNorm() > kJoinToleranceSq;
-            previousKind = v.buffer;
-            previousEnd = last;
-        }
-        if (!sorted)
+    parallelFor(n, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        if (!measureChunk(begin, end))
             unsorted = true;
     });
-    g.linesSorted = !unsorted;
+    m_g.linesSorted = !unsorted;
+}
 
-    // Layout (serial, light): vertex ranges, start distances, runs.
+bool GeometryBuilder::measureChunk(std::size_t begin, std::size_t end)
+{
+    motion::PathSampler sampler = makeSampler();
+    // The moving piece before this chunk: where the strip stands.
+    PathBufferKind previousKind = PathBufferKind::None;
+    Eigen::Vector3d previousEnd = Eigen::Vector3d::Zero();
+    for (std::size_t q = begin; q-- > 0;) {
+        if (m_pieces[q].moves()) {
+            previousKind = bufferOf(m_traj, m_pieces[q]);
+            previousEnd = sampler.endPoint(m_pieces[q]);
+            break;
+        }
+    }
+    bool sorted = begin == 0 || lineOf(begin - 1) <= lineOf(begin);
+    for (std::size_t p = begin; p < end; ++p) {
+        m_g.pieceLine[p] = lineOf(p);
+        if (p > begin && m_g.pieceLine[p] < m_g.pieceLine[p - 1])
+            sorted = false;
+        measurePiece(p, sampler, previousKind, previousEnd);
+    }
+    return sorted;
+}
+
+void GeometryBuilder::measurePiece(std::size_t p, motion::PathSampler &sampler,
+                                   PathBufferKind &previousKind, Eigen::Vector3d &previousEnd)
+{
+    PieceVertices &v = m_g.pieces[p];
+    v = PieceVertices{0, 0, 0.0f, bufferOf(m_traj, m_pieces[p]), 0};
+    if (v.buffer == PathBufferKind::None)
+        return;
+    std::uint32_t points = 0;
+    Eigen::Vector3d start = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
+    const double length
+        = sampler.samplePiece(m_pieces[p], [&](double, const Eigen::Vector3d &position) {
+              if (points++ == 0)
+                  start = position;
+              last = position;
+          });
+    // Until layout(): the piece's length, and in `prefix` whether it breaks the strip.
+    v.count = points - 1;
+    v.distanceMm = float(length);
+    v.prefix = v.buffer != previousKind || (start - previousEnd).squaredNorm() > kJoinToleranceSq;
+    previousKind = v.buffer;
+    previousEnd = last;
+}
+
+void GeometryBuilder::layout()
+{
     std::size_t counter[2] = {0, 0};
     PathBufferKind lastKind = PathBufferKind::None;
     double distance = 0.0;
-    for (std::size_t p = 0; p < n; ++p) {
-        PieceVertices &v = g.pieces[p];
+    for (std::size_t p = 0; p < m_pieces.size(); ++p) {
+        PieceVertices &v = m_g.pieces[p];
         if (v.buffer == PathBufferKind::None) {
             v.first = std::uint32_t(
                 lastKind == PathBufferKind::None ? 0 : counter[kindIndex(lastKind)]);
@@ -241,7 +228,7 @@ PathGeometry buildPathGeometry(const motion::Trajectory &trajectory,
         }
         const int k = kindIndex(v.buffer);
         if (v.buffer != lastKind)
-            (k == 0 ? g.rapidRuns : g.feedRuns).push_back(std::uint32_t(p));
+            (k == 0 ? m_g.rapidRuns : m_g.feedRuns).push_back(std::uint32_t(p));
         const bool breaks = v.prefix != 0;
         v.prefix = counter[k] == 0 ? 1 : (breaks ? 3 : 0);
         v.first = std::uint32_t(counter[k] + v.prefix);
@@ -251,82 +238,91 @@ PathGeometry buildPathGeometry(const motion::Trajectory &trajectory,
         distance += length;
         lastKind = v.buffer;
     }
-    g.totalDistanceMm = distance;
-    g.rapids.data.resize(counter[0] * kPathFloatsPerVertex);
-    g.feeds.data.resize(counter[1] * kPathFloatsPerVertex);
+    m_g.totalDistanceMm = distance;
+    m_g.rapids.data.resize(counter[0] * kPathFloatsPerVertex);
+    m_g.feeds.data.resize(counter[1] * kPathFloatsPerVertex);
+}
 
-    // Pass 2: the vertices (each piece writes its own slots, prefix included).
+void GeometryBuilder::write()
+{
+    // Each piece writes its own slots, prefix included.
     std::mutex boundsMutex;
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-    Eigen::Vector3f hi = -lo;
-    motion::parallelFor(n, options.threads, [&](std::size_t begin, std::size_t end) {
-        PieceSampler sampler(trajectory, options);
-        Eigen::Vector3f chunkLo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-        Eigen::Vector3f chunkHi = -chunkLo;
+    Bounds all;
+    parallelFor(m_pieces.size(), m_options.threads, [&](std::size_t begin, std::size_t end) {
+        motion::PathSampler sampler = makeSampler();
+        Bounds chunk;
         for (std::size_t p = begin; p < end; ++p) {
-            const PieceVertices &v = g.pieces[p];
-            if (v.buffer == PathBufferKind::None)
-                continue;
-            const motion::Piece &piece = pieces[p];
-            const float cls = float(
-                haveMargins ? int(classifyMargin(pieceStrokeMargin[p], options.smallMarginMm))
-                            : int(PathClass::Normal));
-            PathBuffer &buffer = v.buffer == PathBufferKind::Rapid ? g.rapids : g.feeds;
-            float *out
-                = buffer.data.data() + std::size_t(v.first - v.prefix) * kPathFloatsPerVertex;
-            const double du = piece.u1 - piece.u0;
-            const double d0 = double(v.distanceMm);
-            const double length
-                = (p + 1 < n ? double(g.pieces[p + 1].distanceMm) : g.totalDistanceMm) - d0;
-            const double perU = du > 0.0 ? length / du : 0.0;
-            auto put = [&out](const Eigen::Vector3f &q, float d, float c) {
-                out[0] = q.x();
-                out[1] = q.y();
-                out[2] = q.z();
-                out[3] = d;
-                out[4] = c;
-                out += kPathFloatsPerVertex;
-            };
-            if (v.prefix == 3) {
-                // Gap: a copy of the previous end of this buffer, then of this start, both
-                // hidden; the chords into and out of them have no length.
-                Eigen::Vector3d previousEnd = Eigen::Vector3d::Zero();
-                for (std::size_t q = p; q-- > 0;) {
-                    if (g.pieces[q].buffer == v.buffer) {
-                        previousEnd = sampler.endPoint(pieces[q]);
-                        break;
-                    }
-                }
-                put(previousEnd.cast<float>(), float(d0), float(int(PathClass::Gap)));
-            }
-            std::uint32_t index = 0;
-            sampler.sample(piece, [&](double u, const Eigen::Vector3d &position) {
-                const Eigen::Vector3f q = position.cast<float>();
-                const float d = float(d0 + (u - piece.u0) * perU);
-                if (index == 0) {
-                    if (v.prefix == 3)
-                        put(q, d, float(int(PathClass::Gap)));
-                    if (v.prefix != 0) {
-                        put(q, d, cls);
-                        chunkLo = chunkLo.cwiseMin(q);
-                        chunkHi = chunkHi.cwiseMax(q);
-                    }
-                } else {
-                    put(q, d, cls);
-                    chunkLo = chunkLo.cwiseMin(q);
-                    chunkHi = chunkHi.cwiseMax(q);
-                }
-                ++index;
-            });
+            if (m_g.pieces[p].buffer != PathBufferKind::None)
+                writePiece(p, sampler, chunk);
         }
         std::lock_guard lock(boundsMutex);
-        lo = lo.cwiseMin(chunkLo);
-        hi = hi.cwiseMax(chunkHi);
+        all.add(chunk);
     });
-    if (!g.empty()) {
-        g.boundsMin = lo;
-        g.boundsMax = hi;
+    if (!m_g.empty()) {
+        m_g.boundsMin = all.lo;
+        m_g.boundsMax = all.hi;
     }
+}
+
+void GeometryBuilder::writePiece(std::size_t p, motion::PathSampler &sampler, Bounds &bounds)
+{
+    const PieceVertices &v = m_g.pieces[p];
+    const motion::Piece &piece = m_pieces[p];
+    const float cls
+        = float(m_haveMargins ? int(classifyMargin(m_margins[p], m_options.smallMarginMm))
+                              : int(PathClass::Normal));
+    constexpr float kGap = float(int(PathClass::Gap));
+    PathBuffer &buffer = v.buffer == PathBufferKind::Rapid ? m_g.rapids : m_g.feeds;
+    VertexWriter out{buffer.data.data() + std::size_t(v.first - v.prefix) * kPathFloatsPerVertex};
+    // Distances run linearly in u from this piece's start distance to the next one's.
+    const double du = piece.u1 - piece.u0;
+    const double d0 = double(v.distanceMm);
+    const double length
+        = (p + 1 < m_pieces.size() ? double(m_g.pieces[p + 1].distanceMm) : m_g.totalDistanceMm)
+          - d0;
+    const double perU = du > 0.0 ? length / du : 0.0;
+    if (v.prefix == 3) {
+        // Gap: a copy of the previous end of this buffer, then of this start, both hidden; the
+        // chords into and out of them have no length.
+        Eigen::Vector3d previousEnd = Eigen::Vector3d::Zero();
+        for (std::size_t q = p; q-- > 0;) {
+            if (m_g.pieces[q].buffer == v.buffer) {
+                previousEnd = sampler.endPoint(m_pieces[q]);
+                break;
+            }
+        }
+        out.put(previousEnd.cast<float>(), float(d0), kGap);
+    }
+    bool first = true;
+    sampler.samplePiece(piece, [&](double u, const Eigen::Vector3d &position) {
+        const Eigen::Vector3f q = position.cast<float>();
+        const float d = float(d0 + (u - piece.u0) * perU);
+        if (first) {
+            // The start point: drawn only when this piece starts a stretch.
+            first = false;
+            if (v.prefix == 3)
+                out.put(q, d, kGap);
+            if (v.prefix == 0)
+                return;
+        }
+        out.put(q, d, cls);
+        bounds.add(q);
+    });
+}
+
+} // namespace
+
+PathGeometry buildPathGeometry(const motion::Trajectory &trajectory,
+                               const std::vector<float> &pieceStrokeMargin,
+                               const PathGeometryOptions &options)
+{
+    PathGeometry g;
+    if (trajectory.pieces().empty())
+        return g;
+    GeometryBuilder builder(trajectory, pieceStrokeMargin, options, g);
+    builder.measure();
+    builder.layout();
+    builder.write();
     return g;
 }
 
@@ -419,87 +415,93 @@ double PathGeometry::distanceAt(const motion::Trajectory &trajectory, double pla
     return d0 + std::clamp(s / du, 0.0, 1.0) * (d1 - d0);
 }
 
-PathPick pickPath(const PathGeometry &geometry, const Eigen::Matrix4f &viewProjection, double width,
-                  double height, double cursorX, double cursorY, double tolerancePx,
-                  bool includeRapids)
+namespace {
+
+/// What pickPath() looks for, in screen terms.
+struct PickQuery
 {
-    struct Best
+    const Eigen::Matrix4f &viewProjection;
+    float halfW, halfH; ///< half the viewport [px]
+    float cx, cy;       ///< the cursor [px]
+    float tol;          ///< tolerancePx as a float (quick reject)
+    double tolerancePx;
+};
+
+/// The nearest chord found so far (buffer None: none).
+struct PickCandidate
+{
+    double distance = std::numeric_limits<double>::infinity();
+    double depth = std::numeric_limits<double>::infinity();
+    double t = 0.0;
+    std::size_t chord = 0;
+    PathBufferKind buffer = PathBufferKind::None;
+
+    void offer(const PickCandidate &o)
     {
-        double distance = std::numeric_limits<double>::infinity();
-        double depth = std::numeric_limits<double>::infinity();
-        double t = 0.0;
-        std::size_t chord = 0;
-        PathBufferKind buffer = PathBufferKind::None;
-
-        void offer(const Best &o)
-        {
-            // Nearest on the screen; within half a pixel, nearest to the camera.
-            if (o.distance < distance - 0.5 || (o.distance <= distance + 0.5 && o.depth < depth))
-                *this = o;
-        }
-    };
-    Best best;
-    std::mutex mutex;
-    const float cx = float(cursorX), cy = float(cursorY);
-    const float halfW = float(width) * 0.5f, halfH = float(height) * 0.5f;
-    const float tol = float(tolerancePx);
-
-    for (const PathBufferKind kind : {PathBufferKind::Feed, PathBufferKind::Rapid}) {
-        if (kind == PathBufferKind::Rapid && !includeRapids)
-            continue;
-        const PathBuffer &b = geometry.buffer(kind);
-        const std::size_t chords = b.vertexCount() > 0 ? b.vertexCount() - 1 : 0;
-        constexpr float kGap = float(int(PathClass::Gap));
-        motion::parallelFor(chords, 0, [&](std::size_t begin, std::size_t end) {
-            Best local;
-            for (std::size_t c = begin; c < end; ++c) {
-                float sx[2], sy[2], sz[2];
-                bool visible = true;
-                for (int e = 0; e < 2; ++e) {
-                    const float *v = b.data.data() + (c + e) * kPathFloatsPerVertex;
-                    if (v[4] == kGap) {
-                        visible = false;
-                        break;
-                    }
-                    const Eigen::Vector4f clip
-                        = viewProjection * Eigen::Vector4f(v[0], v[1], v[2], 1.0f);
-                    if (clip.w() <= 1e-6f) {
-                        visible = false;
-                        break;
-                    }
-                    sx[e] = (clip.x() / clip.w() + 1.0f) * halfW;
-                    sy[e] = (1.0f - clip.y() / clip.w()) * halfH;
-                    sz[e] = clip.z() / clip.w();
-                }
-                if (!visible)
-                    continue;
-                // Quick reject: the cursor is outside the chord's box grown by the tolerance.
-                if (cx < std::min(sx[0], sx[1]) - tol || cx > std::max(sx[0], sx[1]) + tol
-                    || cy < std::min(sy[0], sy[1]) - tol || cy > std::max(sy[0], sy[1]) + tol)
-                    continue;
-                const float dx = sx[1] - sx[0], dy = sy[1] - sy[0];
-                const float len2 = dx * dx + dy * dy;
-                float t = len2 > 0.0f ? ((cx - sx[0]) * dx + (cy - sy[0]) * dy) / len2 : 0.0f;
-                t = std::clamp(t, 0.0f, 1.0f);
-                const float px = sx[0] + t * dx - cx, py = sy[0] + t * dy - cy;
-                const double d = std::sqrt(double(px * px + py * py));
-                if (d > tolerancePx)
-                    continue;
-                Best candidate;
-                candidate.distance = d;
-                candidate.depth = sz[0] + t * (sz[1] - sz[0]);
-                candidate.t = t;
-                candidate.chord = c;
-                candidate.buffer = kind;
-                local.offer(candidate);
-            }
-            if (local.buffer != PathBufferKind::None) {
-                std::lock_guard lock(mutex);
-                best.offer(local);
-            }
-        });
+        // Nearest on the screen; within half a pixel, nearest to the camera.
+        if (o.distance < distance - 0.5 || (o.distance <= distance + 0.5 && o.depth < depth))
+            *this = o;
     }
+};
 
+/// Vertex `v` on the screen [px] and its depth: false for a gap vertex or one behind the camera.
+bool projectVertex(const float *v, const PickQuery &q, float &sx, float &sy, float &sz)
+{
+    constexpr float kGap = float(int(PathClass::Gap));
+    if (v[4] == kGap)
+        return false;
+    const Eigen::Vector4f clip = q.viewProjection * Eigen::Vector4f(v[0], v[1], v[2], 1.0f);
+    if (clip.w() <= 1e-6f)
+        return false;
+    sx = (clip.x() / clip.w() + 1.0f) * q.halfW;
+    sy = (1.0f - clip.y() / clip.w()) * q.halfH;
+    sz = clip.z() / clip.w();
+    return true;
+}
+
+/// Chord `c` of `b` as a candidate (chord, distance, depth, t): false when it is hidden or
+/// farther than the tolerance from the cursor.
+bool chordCandidate(const PathBuffer &b, std::size_t c, const PickQuery &q, PickCandidate &out)
+{
+    float sx[2], sy[2], sz[2];
+    for (int e = 0; e < 2; ++e) {
+        if (!projectVertex(b.data.data() + (c + e) * kPathFloatsPerVertex, q, sx[e], sy[e], sz[e]))
+            return false;
+    }
+    // Quick reject: the cursor is outside the chord's box grown by the tolerance.
+    if (q.cx < std::min(sx[0], sx[1]) - q.tol || q.cx > std::max(sx[0], sx[1]) + q.tol
+        || q.cy < std::min(sy[0], sy[1]) - q.tol || q.cy > std::max(sy[0], sy[1]) + q.tol)
+        return false;
+    const float dx = sx[1] - sx[0], dy = sy[1] - sy[0];
+    const float len2 = dx * dx + dy * dy;
+    float t = len2 > 0.0f ? ((q.cx - sx[0]) * dx + (q.cy - sy[0]) * dy) / len2 : 0.0f;
+    t = std::clamp(t, 0.0f, 1.0f);
+    const float px = sx[0] + t * dx - q.cx, py = sy[0] + t * dy - q.cy;
+    const double d = std::sqrt(double(px * px + py * py));
+    if (d > q.tolerancePx)
+        return false;
+    out.distance = d;
+    out.depth = sz[0] + t * (sz[1] - sz[0]);
+    out.t = t;
+    out.chord = c;
+    return true;
+}
+
+/// The nearest of chords [begin, end) of buffer `kind`.
+PickCandidate nearestChord(const PathBuffer &b, PathBufferKind kind, const PickQuery &q,
+                           std::size_t begin, std::size_t end)
+{
+    PickCandidate best, candidate;
+    candidate.buffer = kind;
+    for (std::size_t c = begin; c < end; ++c) {
+        if (chordCandidate(b, c, q, candidate))
+            best.offer(candidate);
+    }
+    return best;
+}
+
+PathPick toPick(const PathGeometry &geometry, const PickCandidate &best)
+{
     PathPick pick;
     if (best.buffer == PathBufferKind::None)
         return pick;
@@ -513,6 +515,32 @@ PathPick pickPath(const PathGeometry &geometry, const Eigen::Matrix4f &viewProje
     const Eigen::Vector3f a = b.position(best.chord), e = b.position(best.chord + 1);
     pick.point = a + float(best.t) * (e - a);
     return pick;
+}
+
+} // namespace
+
+PathPick pickPath(const PathGeometry &geometry, const Eigen::Matrix4f &viewProjection, double width,
+                  double height, double cursorX, double cursorY, double tolerancePx,
+                  bool includeRapids)
+{
+    const PickQuery query{viewProjection, float(width) * 0.5f, float(height) * 0.5f, float(cursorX),
+                          float(cursorY), float(tolerancePx),  tolerancePx};
+    PickCandidate best;
+    std::mutex mutex;
+    for (const PathBufferKind kind : {PathBufferKind::Feed, PathBufferKind::Rapid}) {
+        if (kind == PathBufferKind::Rapid && !includeRapids)
+            continue;
+        const PathBuffer &b = geometry.buffer(kind);
+        const std::size_t chords = b.vertexCount() > 0 ? b.vertexCount() - 1 : 0;
+        parallelFor(chords, 0, [&](std::size_t begin, std::size_t end) {
+            const PickCandidate local = nearestChord(b, kind, query, begin, end);
+            if (local.buffer != PathBufferKind::None) {
+                std::lock_guard lock(mutex);
+                best.offer(local);
+            }
+        });
+    }
+    return toPick(geometry, best);
 }
 
 } // namespace hexamill::ui

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "motion/path_sampler.h"
 #include "motion/trajectory.h"
 
 #include <Eigen/Core>
@@ -32,9 +33,10 @@ enum class PathBufferKind : std::uint8_t {
 struct PathGeometryOptions
 {
     double chordToleranceMm = 0.01; ///< max distance of a chord from an arc or blend [mm]
-    int maxChordsPerPiece = 128;    ///< upper bound on the chords of one piece
-    double smallMarginMm = 5.0;     ///< stroke margin below which a piece is amber [mm]
-    unsigned threads = 0;           ///< 0 = all cores
+    /// Upper bound on the chords of one piece.
+    int maxChordsPerPiece = motion::kMaxChordsPerPiece;
+    double smallMarginMm = 5.0; ///< stroke margin below which a piece is amber [mm]
+    unsigned threads = 0;       ///< 0 = all cores
 };
 
 /// Floats per vertex in a PathBuffer, interleaved:
@@ -128,9 +130,10 @@ struct VertexRange
 };
 
 /// The tool path of a trajectory as two merged line-strip vertex arrays (rapids, feeds), plus
-/// the maps from pieces and source lines to vertex ranges. Lines are one chord; arcs and blends
-/// are sampled so that no chord is farther than the chord tolerance from the curve (or at most
-/// maxChordsPerPiece chords). No Qt3D in here: the view uploads `rapids.data`/`feeds.data`.
+/// the maps from pieces and source lines to vertex ranges. The points are motion::PathSampler's:
+/// lines are one chord; arcs and blends are sampled so that no chord is farther than the chord
+/// tolerance from the curve (or at most maxChordsPerPiece chords). No Qt3D in here: the view
+/// uploads `rapids.data`/`feeds.data`.
 struct PathGeometry
 {
     PathBuffer rapids, feeds;
@@ -170,7 +173,7 @@ struct PathGeometry
 };
 
 /// Builds the path geometry of `trajectory`; `pieceStrokeMargin` (one per piece, mm; may be
-/// empty) gives the colour classes. Parallel over pieces (motion::parallelFor).
+/// empty) gives the colour classes. Parallel over pieces (hexamill::parallelFor).
 PathGeometry buildPathGeometry(const motion::Trajectory &trajectory,
                                const std::vector<float> &pieceStrokeMargin,
                                const PathGeometryOptions &options = {});
