@@ -1,5 +1,6 @@
 #include "validate/placement.h"
 
+#include "common/parallel.h"
 #include "common/units.h"
 #include "kinematics/inverse_kinematics.h"
 #include "kinematics/rotation.h"
@@ -229,7 +230,7 @@ std::vector<Candidate> coarseGrid(const Objective &f, const Eigen::Vector3d &lo,
 {
     const int n = 9;
     std::vector<Candidate> grid(std::size_t(n) * n * n * angles);
-    motion::parallelFor(grid.size(), threads, [&](std::size_t begin, std::size_t end) {
+    parallelFor(grid.size(), threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             std::size_t r = k;
             const int ix = int(r % n);
@@ -258,16 +259,16 @@ Candidate refineBest(const Objective &f, const std::vector<Candidate> &grid, boo
     Candidate best{-std::numeric_limits<double>::infinity(), Eigen::Vector4d::Zero()};
     const std::size_t starts = std::min<std::size_t>(4, grid.size());
     std::mutex mutex;
-    motion::parallelFor(starts, std::min<unsigned>(threads ? threads : 2, unsigned(starts)),
-                        [&](std::size_t begin, std::size_t end) {
-                            for (std::size_t k = begin; k < end; ++k) {
-                                double fx = grid[k].value;
-                                const Eigen::Vector4d x = refine(f, grid[k].x, fx, rotate);
-                                std::lock_guard lock(mutex);
-                                if (fx > best.value)
-                                    best = {fx, x};
-                            }
-                        });
+    parallelFor(starts, std::min<unsigned>(threads ? threads : 2, unsigned(starts)),
+                [&](std::size_t begin, std::size_t end) {
+                    for (std::size_t k = begin; k < end; ++k) {
+                        double fx = grid[k].value;
+                        const Eigen::Vector4d x = refine(f, grid[k].x, fx, rotate);
+                        std::lock_guard lock(mutex);
+                        if (fx > best.value)
+                            best = {fx, x};
+                    }
+                });
     return best;
 }
 
