@@ -9,8 +9,13 @@ add_library(hexamill_ui STATIC
     application.cpp application.h
     dropanel.cpp dropanel.h
     format.cpp format.h
-    mainwindow.cpp mainwindow.h
+    large_file_reader.cpp large_file_reader.h
+    mainwindow.cpp mainwindow.h main_window_files.cpp main_window_layout.cpp
+    placement_controller.cpp placement_controller.h
+    program_session.cpp program_session.h
     programdocument.cpp programdocument.h
+    prompter.cpp prompter.h
+    run_from_line_controller.cpp run_from_line_controller.h
     runcontrols.cpp runcontrols.h
     simulationcontroller.cpp simulationcontroller.h
     diagnostics/diagnosticsmodel.cpp diagnostics/diagnosticsmodel.h

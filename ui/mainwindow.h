@@ -3,8 +3,8 @@
 #include "control/runner.h"
 #include "gcode/parser.h"
 #include "machine/machine_model.h"
+#include "ui/prompter.h"
 
-#include <QFuture>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -13,11 +13,17 @@
 #include <vector>
 
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
 class QStackedWidget;
+class QToolBar;
 class QToolButton;
+
+namespace hexamill::validate {
+struct Placement;
+}
 
 namespace hexamill::ui {
 
@@ -26,23 +32,31 @@ struct AnalysisResult;
 class ChartsPanel;
 class DiagnosticsPanel;
 class DroPanel;
+class LargeFileReader;
 class LargeProgramView;
 struct LineIndexedText;
 class MachineView3D;
+class PlacementController;
 class ProgramDocument;
 class ProgramEditor;
+class ProgramSession;
 class RunControls;
+struct RunFromLineResult;
+class RunFromLineController;
 class SimulationController;
 
 /// The operator's main window. It wires the panels - program editor and diagnostics (left),
-/// 3D view (centre), read-out (right), charts (bottom) - to the program document, the
-/// background analysis and the simulation worker; each panel is its own class.
+/// 3D view (centre), read-out (right), charts (bottom) - to the program document, the session
+/// state (ProgramSession: machine, offsets, tools, the analysis result, readiness), the
+/// background work (analysis, placement, run from line, large-file reads) and the simulation
+/// worker; each panel is its own class. Questions to the operator go through a Prompter.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    /// `prompter` asks the operator (null: Qt's dialogs, DialogPrompter).
+    explicit MainWindow(QWidget *parent = nullptr, std::unique_ptr<Prompter> prompter = nullptr);
     ~MainWindow() override;
 
     /// Opens a program (asks about unsaved changes first); false if it was not opened.
@@ -62,18 +76,17 @@ public:
     RunControls *runControls() const { return m_run; }
     SimulationController *simulation() const { return m_sim; }
     AnalysisController *analysis() const { return m_analysis; }
-    const MachineModel &machine() const { return m_machine; }
-    std::shared_ptr<const AnalysisResult> analysisResult() const { return m_result; }
+    ProgramSession *session() const { return m_session; }
+    Prompter &prompter() const { return *m_prompter; }
+    const MachineModel &machine() const;
+    std::shared_ptr<const AnalysisResult> analysisResult() const;
     /// A valid program is analysed, unchanged since, and loaded into the simulation.
     bool programReady() const;
     /// Why Cycle Start is disabled (empty when it is not).
     QString notReadyReason() const;
     /// Whether opening a dropped file with this name is allowed.
     static bool isProgramFile(const QString &path);
-    /// The answer the unsaved-changes prompt gets without asking (tests): -1 ask.
-    void setUnsavedAnswerForTests(int standardButton) { m_testAnswer = standardButton; }
-    int unsavedPromptCount() const { return m_promptCount; }
-    gcode::Position workOffset() const { return m_workOffset; }
+    gcode::Position workOffset() const;
     void setWorkOffset(const gcode::Position &offset);
 
 signals:
@@ -91,11 +104,23 @@ private:
     /// language change.
     void addTranslated(std::function<void()> setTexts);
     void retranslate();
+    void connectWorkers();
+    // Panels, menus and the toolbar (main_window_layout.cpp).
     void createPanels();
+    QDockWidget *createProgramDock();
+    void createStatusBar();
     void createActions();
+    QAction *createFileMenu(QAction **saveOut);
+    void createEditMenu();
+    QAction *createProgramMenu();
+    void createMachineMenu();
+    void createViewMenu();
+    void createToolbar(QAction *open, QAction *save, QAction *validate);
+    void onMachineSelected(int index);
     void restoreSettings();
     void saveSettings();
 
+    // Files (main_window_files.cpp).
     void newFile();
     void openDialog();
     bool save();
@@ -103,11 +128,14 @@ private:
     bool maybeSave();
     void addRecent(const QString &path);
     void rebuildRecentMenu();
+    void rebuildMachineBox();
     void updateTitle();
+    /// The document emptied and the panels cleared (a new file, or a large file that failed).
+    void resetProgram();
 
     bool openLarge(const QString &path);
-    void onLargeRead(quint64 serial, const QString &path,
-                     const std::shared_ptr<const LineIndexedText> &text, const QString &error);
+    void onLargeRead(const QString &path, const std::shared_ptr<const LineIndexedText> &text,
+                     const QString &error);
     void showProgramPage();
     void goToProgramLine(int line, int column = 1);
     void setExecutingLine(int line);
@@ -117,13 +145,16 @@ private:
     void onTextChanged();
     void onSamples(const std::vector<control::ControlSample> &samples);
     void onStatus(const control::RunnerStatus &status);
+    void showAlarm(const control::RunnerStatus &status);
     void updateStatusLabels(const control::RunnerStatus &status);
     void updateRunState();
     void loadSimulation();
 
     void cycleStart();
     void runFromLine();
+    void onRunFromLineFinished(const std::shared_ptr<const RunFromLineResult> &result);
     void placeProgram();
+    void onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement);
     void editWorkOffset();
     void editMachine();
     void editTools();
@@ -133,35 +164,27 @@ private:
     void exportCharts(bool csv);
     void showAbout();
 
+    std::unique_ptr<Prompter> m_prompter;
+    ProgramSession *m_session = nullptr;
     ProgramDocument *m_document = nullptr;
     ProgramEditor *m_editor = nullptr;
     LargeProgramView *m_largeView = nullptr;
     QStackedWidget *m_programStack = nullptr; ///< the editor, or the large-program page
     QLabel *m_largeBanner = nullptr;
-    quint64 m_openSerial = 0;       ///< the large file being read (older reads are dropped)
-    QList<QFuture<void>> m_readers; ///< reads of large files (waited for on destruction)
     DiagnosticsPanel *m_diagnostics = nullptr;
     DroPanel *m_dro = nullptr;
     ChartsPanel *m_charts = nullptr;
     MachineView3D *m_view = nullptr;
-    SimulationController *m_sim = nullptr;
-    AnalysisController *m_analysis = nullptr;
     RunControls *m_run = nullptr;
 
-    MachineModel m_machine;
-    QString m_machineFile;
-    gcode::Position m_workOffset{};
-    gcode::ToolTable m_tools;
-    bool m_strict = false;
+    SimulationController *m_sim = nullptr;
+    AnalysisController *m_analysis = nullptr;
+    LargeFileReader *m_reader = nullptr;
+    PlacementController *m_placement = nullptr;
+    RunFromLineController *m_fromLine = nullptr;
 
-    std::shared_ptr<const AnalysisResult> m_result;
-    quint64 m_textRevision = 0;         ///< bumped by every edit
-    quint64 m_analysedRevision = ~0ull; ///< the revision the shown result belongs to
-    quint64 m_requestedRevision = ~0ull;
-    bool m_runLoaded = false;
-    bool m_pendingLoad = false; ///< a result waits for the running program to end
-    bool m_loading = false;
-    bool m_alarmShown = false;
+    bool m_loading = false;       ///< the document is being replaced (not an edit)
+    bool m_alarmShown = false;    ///< the alarm of this run was shown
     bool m_fitPathOnLoad = false; ///< frame the path in 3D once the opened file is analysed
     QTimer m_revalidate;
 
@@ -177,8 +200,6 @@ private:
     bool m_statusShown = false;    ///< the state and time labels show a status
     bool m_lineShown = false;      ///< the line label shows m_shownLine
     std::uint32_t m_shownLine = 0; ///< the line of the last sample
-    int m_testAnswer = -1;
-    int m_promptCount = 0;
 };
 
 } // namespace hexamill::ui

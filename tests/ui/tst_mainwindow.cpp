@@ -15,6 +15,7 @@
 #include "ui/editor/programeditor.h"
 #include "ui/mainwindow.h"
 #include "ui/programdocument.h"
+#include "ui/prompter.h"
 #include "ui/runcontrols.h"
 #include "ui/settings/machinedialog.h"
 #include "ui/simulationcontroller.h"
@@ -38,6 +39,90 @@ using namespace hexamill;
 using namespace hexamill::ui;
 
 namespace {
+
+/// Answers every prompt at once and records it: questions get Yes, the unsaved-changes
+/// warning gets `choice`, file dialogs and number prompts are cancelled.
+class FakePrompter final : public Prompter
+{
+public:
+    struct Prompt
+    {
+        QString kind, title, text;
+    };
+
+    QMessageBox::StandardButton choice = QMessageBox::Discard;
+    QList<Prompt> prompts;
+
+    /// Prompts with this title so far.
+    int count(const QString &title) const
+    {
+        return int(std::count_if(prompts.begin(), prompts.end(),
+                                 [&](const Prompt &p) { return p.title == title; }));
+    }
+
+    QMessageBox::StandardButton question(QWidget *, const QString &title, const QString &text,
+                                         QMessageBox::StandardButtons,
+                                         QMessageBox::StandardButton) override
+    {
+        prompts.append({QStringLiteral("question"), title, text});
+        return QMessageBox::Yes;
+    }
+    QMessageBox::StandardButton warning(QWidget *, const QString &title, const QString &text,
+                                        QMessageBox::StandardButtons buttons,
+                                        QMessageBox::StandardButton) override
+    {
+        prompts.append({QStringLiteral("warning"), title, text});
+        return buttons.testFlag(choice) ? choice : QMessageBox::Ok;
+    }
+    void information(QWidget *, const QString &title, const QString &text) override
+    {
+        prompts.append({QStringLiteral("information"), title, text});
+    }
+    void alarm(QWidget *, const QString &title, const QString &text) override
+    {
+        prompts.append({QStringLiteral("alarm"), title, text});
+    }
+    void about(QWidget *, const QString &title, const QString &text) override
+    {
+        prompts.append({QStringLiteral("about"), title, text});
+    }
+    QString openFileName(QWidget *, const QString &caption, const QString &,
+                         const QString &) override
+    {
+        prompts.append({QStringLiteral("open"), caption, {}});
+        return {};
+    }
+    QString saveFileName(QWidget *, const QString &caption, const QString &,
+                         const QString &) override
+    {
+        prompts.append({QStringLiteral("save"), caption, {}});
+        return {};
+    }
+    std::optional<int> integer(QWidget *, const QString &title, const QString &label, int, int,
+                               int) override
+    {
+        prompts.append({QStringLiteral("integer"), title, label});
+        return std::nullopt;
+    }
+};
+
+/// A main window whose prompts `fake` answers (owned by the window).
+struct TestWindow
+{
+    FakePrompter *fake;
+    MainWindow *window;
+
+    explicit TestWindow(QMessageBox::StandardButton choice = QMessageBox::Discard)
+        : fake(new FakePrompter)
+        , window(nullptr)
+    {
+        fake->choice = choice;
+        window = new MainWindow(nullptr, std::unique_ptr<Prompter>(fake));
+    }
+    ~TestWindow() { delete window; }
+    TestWindow(const TestWindow &) = delete;
+    TestWindow &operator=(const TestWindow &) = delete;
+};
 
 const QString kExamples = QStringLiteral(HEXAMILL_SOURCE_DIR "/resources/examples/");
 
@@ -95,8 +180,8 @@ void TestMainWindow::initTestCase()
 
 void TestMainWindow::openByDrop()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     w.show();
     drop(w, kExamples + QStringLiteral("paper-square-reachable.nc"));
     QVERIFY(waitForAnalysis(w));
@@ -135,8 +220,8 @@ void TestMainWindow::largeProgramOpensReadOnly()
     }
     QVERIFY(ProgramDocument::opensReadOnly(path));
 
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     w.show();
     drop(w, path);
     QVERIFY(w.document()->isLarge());
@@ -206,8 +291,8 @@ void TestMainWindow::lineIndexMatchesTheParser()
 
 void TestMainWindow::refuseOtherFiles()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     QTemporaryDir dir;
     const QString pdf = dir.filePath(QStringLiteral("drawing.pdf"));
     QFile f(pdf);
@@ -216,14 +301,15 @@ void TestMainWindow::refuseOtherFiles()
     f.close();
     drop(w, pdf);
     QVERIFY(w.document()->filePath().isEmpty());
+    QCOMPARE(tw.fake->count(QStringLiteral("Open")), 1); // told why, not opened
     QVERIFY(!MainWindow::isProgramFile(pdf));
     QVERIFY(MainWindow::isProgramFile(QStringLiteral("a.NGC")));
 }
 
 void TestMainWindow::paperProgramIsRejectedAtItsLine()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     QVERIFY(w.openFile(kExamples + QStringLiteral("paper-square.nc")));
     QVERIFY(waitForAnalysis(w));
     const validate::Report &r = w.analysisResult()->report;
@@ -259,8 +345,8 @@ void TestMainWindow::paperProgramIsRejectedAtItsLine()
 
 void TestMainWindow::runTheSquareToCompletion()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     w.show();
     QVERIFY(w.openFile(kExamples + QStringLiteral("paper-square-reachable.nc")));
     QVERIFY(waitForAnalysis(w));
@@ -295,8 +381,8 @@ void TestMainWindow::runTheSquareToCompletion()
 
 void TestMainWindow::randomRunCommandsNeverDeadlock()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     QVERIFY(w.openFile(kExamples + QStringLiteral("five-axis-tilt.nc")));
     QVERIFY(waitForAnalysis(w));
     QTRY_VERIFY(w.programReady());
@@ -329,8 +415,8 @@ void TestMainWindow::randomRunCommandsNeverDeadlock()
 
 void TestMainWindow::closeMidRun()
 {
-    auto *w = new MainWindow;
-    w->setUnsavedAnswerForTests(QMessageBox::Discard);
+    auto *fake = new FakePrompter;
+    auto *w = new MainWindow(nullptr, std::unique_ptr<Prompter>(fake));
     QVERIFY(w->openFile(kExamples + QStringLiteral("paper-square-reachable.nc")));
     QVERIFY(waitForAnalysis(*w));
     QTRY_VERIFY(w->programReady());
@@ -338,7 +424,8 @@ void TestMainWindow::closeMidRun()
     w->runControls()->cycleStart()->trigger();
     QTRY_COMPARE(state(*w), control::MachineState::Running);
     QVERIFY(w->close()); // asks "stop and quit?": the test answers yes
-    delete w;            // joins the worker thread mid-run
+    QCOMPARE(fake->count(QStringLiteral("Quit")), 1);
+    delete w; // joins the worker thread mid-run
 }
 
 void TestMainWindow::unsavedChangesPrompt()
@@ -347,30 +434,31 @@ void TestMainWindow::unsavedChangesPrompt()
     const QString path = dir.filePath(QStringLiteral("edit.nc"));
     QVERIFY(QFile::copy(kExamples + QStringLiteral("paper-square-reachable.nc"), path));
     QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Cancel);
+    TestWindow tw(QMessageBox::Cancel);
+    MainWindow &w = *tw.window;
     QVERIFY(w.openFile(path));
     QVERIFY(waitForAnalysis(w));
     w.editor()->moveCursor(QTextCursor::End);
     w.editor()->insertPlainText(QStringLiteral("\n(an edit)"));
     QVERIFY(w.document()->isModified());
-    const int before = w.unsavedPromptCount();
+    const QString unsaved = QStringLiteral("Unsaved changes");
+    const int before = tw.fake->count(unsaved);
     // Cancel keeps the edit: another program is not opened, the window does not close.
     QVERIFY(!w.openFile(kExamples + QStringLiteral("arcs-helix.nc")));
-    QCOMPARE(w.unsavedPromptCount(), before + 1);
+    QCOMPARE(tw.fake->count(unsaved), before + 1);
     QVERIFY(w.document()->textDocument()->toPlainText().contains(QStringLiteral("(an edit)")));
     QVERIFY(!w.close());
-    QCOMPARE(w.unsavedPromptCount(), before + 2);
+    QCOMPARE(tw.fake->count(unsaved), before + 2);
     // Save writes atomically and clears the flag.
-    w.setUnsavedAnswerForTests(QMessageBox::Save);
+    tw.fake->choice = QMessageBox::Save;
     QVERIFY(w.openFile(kExamples + QStringLiteral("arcs-helix.nc")));
     QVERIFY(test::readFile(path.toStdString()).find("(an edit)") != std::string::npos);
 }
 
 void TestMainWindow::editingRevalidates()
 {
-    MainWindow w;
-    w.setUnsavedAnswerForTests(QMessageBox::Discard);
+    TestWindow tw;
+    MainWindow &w = *tw.window;
     QVERIFY(w.openFile(kExamples + QStringLiteral("paper-square-reachable.nc")));
     QVERIFY(waitForAnalysis(w));
     QTRY_VERIFY(w.programReady());

@@ -36,95 +36,120 @@ struct Binding
     bool degrees = false; ///< stored in radians, shown in degrees
 };
 
+void addGeometryBindings(std::vector<Binding> &b)
+{
+    b.push_back({"base.radiusMm", [](MachineModel &m) -> double & { return m.base.radiusMm; }});
+    b.push_back({"base.zMm", [](MachineModel &m) -> double & { return m.base.zMm; }});
+    b.push_back(
+        {"platform.radiusMm", [](MachineModel &m) -> double & { return m.platform.radiusMm; }});
+    b.push_back({"platform.zMm", [](MachineModel &m) -> double & { return m.platform.zMm; }});
+    static const char *baseAngles[6] = {"base.angle1", "base.angle2", "base.angle3",
+                                        "base.angle4", "base.angle5", "base.angle6"};
+    static const char *platAngles[6] = {"platform.angle1", "platform.angle2", "platform.angle3",
+                                        "platform.angle4", "platform.angle5", "platform.angle6"};
+    for (int i = 0; i < 6; ++i) {
+        b.push_back(
+            {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesDeg[i]; }});
+        b.push_back(
+            {platAngles[i], [i](MachineModel &m) -> double & { return m.platform.anglesDeg[i]; }});
+    }
+    static const char *mo[3] = {"machineOffset.x", "machineOffset.y", "machineOffset.z"};
+    static const char *to[3] = {"toolOffset.x", "toolOffset.y", "toolOffset.z"};
+    static const char *hp[3] = {"home.x", "home.y", "home.z"};
+    static const char *ha[3] = {"home.a", "home.b", "home.c"};
+    for (int k = 0; k < 3; ++k) {
+        b.push_back({mo[k], [k](MachineModel &m) -> double & { return m.machineOffset[k]; }});
+        b.push_back({to[k], [k](MachineModel &m) -> double & { return m.toolOffset[k]; }});
+        b.push_back({hp[k], [k](MachineModel &m) -> double & { return m.home.position[k]; }});
+        b.push_back({ha[k], [k](MachineModel &m) -> double & { return m.home.angles[k]; }, true});
+    }
+}
+
+void addActuatorBindings(std::vector<Binding> &b)
+{
+    b.push_back({"actuators.strokeMinMm",
+                 [](MachineModel &m) -> double & { return m.actuators[0].strokeMinMm; }});
+    b.push_back({"actuators.strokeMaxMm",
+                 [](MachineModel &m) -> double & { return m.actuators[0].strokeMaxMm; }});
+    b.push_back({"actuators.maxVelocityMmPerS",
+                 [](MachineModel &m) -> double & { return m.actuators[0].maxVelocityMmPerS; }});
+    b.push_back({"actuators.maxAccelerationMmPerS2", [](MachineModel &m) -> double & {
+                     return m.actuators[0].maxAccelerationMmPerS2;
+                 }});
+    b.push_back({"actuators.maxJerkMmPerS3",
+                 [](MachineModel &m) -> double & { return m.actuators[0].maxJerkMmPerS3; }});
+}
+
+void addDriveBindings(std::vector<Binding> &b)
+{
+    auto motor = [&b](const char *n, double MotorParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.drive.motor.*p; }});
+    };
+    motor("drive.motor.resistanceOhm", &MotorParameters::resistanceOhm);
+    motor("drive.motor.inductanceH", &MotorParameters::inductanceH);
+    motor("drive.motor.viscousFrictionNmsPerRad", &MotorParameters::viscousFrictionNmsPerRad);
+    motor("drive.motor.inertiaKgM2", &MotorParameters::inertiaKgM2);
+    motor("drive.motor.torqueConstantNmPerA", &MotorParameters::torqueConstantNmPerA);
+    motor("drive.motor.backEmfConstantVsPerRad", &MotorParameters::backEmfConstantVsPerRad);
+    b.push_back({"drive.screwLeadMmPerRad",
+                 [](MachineModel &m) -> double & { return m.drive.screwLeadMmPerRad; }});
+    b.push_back({"drive.supplyVoltageV",
+                 [](MachineModel &m) -> double & { return m.drive.supplyVoltageV; }});
+    b.push_back({"drive.coulombFrictionNm",
+                 [](MachineModel &m) -> double & { return m.drive.coulombFrictionNm; }});
+    b.push_back(
+        {"drive.loadTorqueNm", [](MachineModel &m) -> double & { return m.drive.loadTorqueNm; }});
+}
+
+void addControlBindings(std::vector<Binding> &b)
+{
+    b.push_back({"sensor.offsetMm", [](MachineModel &m) -> double & { return m.sensor.offsetMm; }});
+    b.push_back(
+        {"sensor.gainError", [](MachineModel &m) -> double & { return m.sensor.gainError; }});
+    b.push_back({"sensor.noiseStdDevMm",
+                 [](MachineModel &m) -> double & { return m.sensor.noiseStdDevMm; }});
+    auto ctl = [&b](const char *n, double ControllerParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.control.*p; }});
+    };
+    ctl("control.controlPeriodS", &ControllerParameters::controlPeriodS);
+    ctl("control.lengthKp", &ControllerParameters::lengthKp);
+    ctl("control.lengthKi", &ControllerParameters::lengthKi);
+    ctl("control.rateKp", &ControllerParameters::rateKp);
+    ctl("control.rateKi", &ControllerParameters::rateKi);
+    ctl("control.followingErrorLimitMm", &ControllerParameters::followingErrorLimitMm);
+}
+
+void addCheckBindings(std::vector<Binding> &b)
+{
+    b.push_back({"jointLimits.baseMaxDeg",
+                 [](MachineModel &m) -> double & { return m.jointLimits.baseMaxDeg; }});
+    b.push_back({"jointLimits.platformMaxDeg",
+                 [](MachineModel &m) -> double & { return m.jointLimits.platformMaxDeg; }});
+    auto pl = [&b](const char *n, double PlannerParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.planner.*p; }});
+    };
+    pl("planner.rapidFeedMmPerMin", &PlannerParameters::rapidFeedMmPerMin);
+    pl("planner.maxFeedMmPerMin", &PlannerParameters::maxFeedMmPerMin);
+    pl("planner.blendToleranceMm", &PlannerParameters::blendToleranceMm);
+    pl("planner.legDiameterMm", &PlannerParameters::legDiameterMm);
+    pl("planner.minLegClearanceMm", &PlannerParameters::minLegClearanceMm);
+    pl("planner.maxConditionNumber", &PlannerParameters::maxConditionNumber);
+}
+
+std::vector<Binding> makeBindings()
+{
+    std::vector<Binding> b;
+    addGeometryBindings(b);
+    addActuatorBindings(b);
+    addDriveBindings(b);
+    addControlBindings(b);
+    addCheckBindings(b);
+    return b;
+}
+
 const std::vector<Binding> &bindings()
 {
-    static const std::vector<Binding> list = [] {
-        std::vector<Binding> b;
-        b.push_back({"base.radiusMm", [](MachineModel &m) -> double & { return m.base.radiusMm; }});
-        b.push_back({"base.zMm", [](MachineModel &m) -> double & { return m.base.zMm; }});
-        b.push_back(
-            {"platform.radiusMm", [](MachineModel &m) -> double & { return m.platform.radiusMm; }});
-        b.push_back({"platform.zMm", [](MachineModel &m) -> double & { return m.platform.zMm; }});
-        static const char *baseAngles[6] = {"base.angle1", "base.angle2", "base.angle3",
-                                            "base.angle4", "base.angle5", "base.angle6"};
-        static const char *platAngles[6]
-            = {"platform.angle1", "platform.angle2", "platform.angle3",
-               "platform.angle4", "platform.angle5", "platform.angle6"};
-        for (int i = 0; i < 6; ++i) {
-            b.push_back(
-                {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesDeg[i]; }});
-            b.push_back({platAngles[i],
-                         [i](MachineModel &m) -> double & { return m.platform.anglesDeg[i]; }});
-        }
-        static const char *mo[3] = {"machineOffset.x", "machineOffset.y", "machineOffset.z"};
-        static const char *to[3] = {"toolOffset.x", "toolOffset.y", "toolOffset.z"};
-        static const char *hp[3] = {"home.x", "home.y", "home.z"};
-        static const char *ha[3] = {"home.a", "home.b", "home.c"};
-        for (int k = 0; k < 3; ++k) {
-            b.push_back({mo[k], [k](MachineModel &m) -> double & { return m.machineOffset[k]; }});
-            b.push_back({to[k], [k](MachineModel &m) -> double & { return m.toolOffset[k]; }});
-            b.push_back({hp[k], [k](MachineModel &m) -> double & { return m.home.position[k]; }});
-            b.push_back(
-                {ha[k], [k](MachineModel &m) -> double & { return m.home.angles[k]; }, true});
-        }
-        b.push_back({"actuators.strokeMinMm",
-                     [](MachineModel &m) -> double & { return m.actuators[0].strokeMinMm; }});
-        b.push_back({"actuators.strokeMaxMm",
-                     [](MachineModel &m) -> double & { return m.actuators[0].strokeMaxMm; }});
-        b.push_back({"actuators.maxVelocityMmPerS",
-                     [](MachineModel &m) -> double & { return m.actuators[0].maxVelocityMmPerS; }});
-        b.push_back({"actuators.maxAccelerationMmPerS2", [](MachineModel &m) -> double & {
-                         return m.actuators[0].maxAccelerationMmPerS2;
-                     }});
-        b.push_back({"actuators.maxJerkMmPerS3",
-                     [](MachineModel &m) -> double & { return m.actuators[0].maxJerkMmPerS3; }});
-        auto motor = [&b](const char *n, double MotorParameters::*p) {
-            b.push_back({n, [p](MachineModel &m) -> double & { return m.drive.motor.*p; }});
-        };
-        motor("drive.motor.resistanceOhm", &MotorParameters::resistanceOhm);
-        motor("drive.motor.inductanceH", &MotorParameters::inductanceH);
-        motor("drive.motor.viscousFrictionNmsPerRad", &MotorParameters::viscousFrictionNmsPerRad);
-        motor("drive.motor.inertiaKgM2", &MotorParameters::inertiaKgM2);
-        motor("drive.motor.torqueConstantNmPerA", &MotorParameters::torqueConstantNmPerA);
-        motor("drive.motor.backEmfConstantVsPerRad", &MotorParameters::backEmfConstantVsPerRad);
-        b.push_back({"drive.screwLeadMmPerRad",
-                     [](MachineModel &m) -> double & { return m.drive.screwLeadMmPerRad; }});
-        b.push_back({"drive.supplyVoltageV",
-                     [](MachineModel &m) -> double & { return m.drive.supplyVoltageV; }});
-        b.push_back({"drive.coulombFrictionNm",
-                     [](MachineModel &m) -> double & { return m.drive.coulombFrictionNm; }});
-        b.push_back({"drive.loadTorqueNm",
-                     [](MachineModel &m) -> double & { return m.drive.loadTorqueNm; }});
-        b.push_back(
-            {"sensor.offsetMm", [](MachineModel &m) -> double & { return m.sensor.offsetMm; }});
-        b.push_back(
-            {"sensor.gainError", [](MachineModel &m) -> double & { return m.sensor.gainError; }});
-        b.push_back({"sensor.noiseStdDevMm",
-                     [](MachineModel &m) -> double & { return m.sensor.noiseStdDevMm; }});
-        auto ctl = [&b](const char *n, double ControllerParameters::*p) {
-            b.push_back({n, [p](MachineModel &m) -> double & { return m.control.*p; }});
-        };
-        ctl("control.controlPeriodS", &ControllerParameters::controlPeriodS);
-        ctl("control.lengthKp", &ControllerParameters::lengthKp);
-        ctl("control.lengthKi", &ControllerParameters::lengthKi);
-        ctl("control.rateKp", &ControllerParameters::rateKp);
-        ctl("control.rateKi", &ControllerParameters::rateKi);
-        ctl("control.followingErrorLimitMm", &ControllerParameters::followingErrorLimitMm);
-        b.push_back({"jointLimits.baseMaxDeg",
-                     [](MachineModel &m) -> double & { return m.jointLimits.baseMaxDeg; }});
-        b.push_back({"jointLimits.platformMaxDeg",
-                     [](MachineModel &m) -> double & { return m.jointLimits.platformMaxDeg; }});
-        auto pl = [&b](const char *n, double PlannerParameters::*p) {
-            b.push_back({n, [p](MachineModel &m) -> double & { return m.planner.*p; }});
-        };
-        pl("planner.rapidFeedMmPerMin", &PlannerParameters::rapidFeedMmPerMin);
-        pl("planner.maxFeedMmPerMin", &PlannerParameters::maxFeedMmPerMin);
-        pl("planner.blendToleranceMm", &PlannerParameters::blendToleranceMm);
-        pl("planner.legDiameterMm", &PlannerParameters::legDiameterMm);
-        pl("planner.minLegClearanceMm", &PlannerParameters::minLegClearanceMm);
-        pl("planner.maxConditionNumber", &PlannerParameters::maxConditionNumber);
-        return b;
-    }();
+    static const std::vector<Binding> list = makeBindings();
     return list;
 }
 
@@ -153,6 +178,26 @@ QDoubleSpinBox *MachineDialog::field(const QString &name) const
     return nullptr;
 }
 
+namespace {
+
+/// Units, like G-code words, are the same in every language.
+const QString kMm = QStringLiteral(" mm");
+const QString kDeg = QStringLiteral(" °");
+
+/// A scrolling tab page of `tabs`; its layout.
+QVBoxLayout *addPage(QTabWidget *tabs, const QString &title)
+{
+    auto *w = new QWidget;
+    auto *scroll = new QScrollArea;
+    scroll->setWidget(w);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    tabs->addTab(scroll, title);
+    return new QVBoxLayout(w);
+}
+
+} // namespace
+
 MachineDialog::MachineDialog(const MachineModel &machine, QWidget *parent)
     : QDialog(parent)
     , m_base(machine)
@@ -160,199 +205,10 @@ MachineDialog::MachineDialog(const MachineModel &machine, QWidget *parent)
 {
     setWindowTitle(tr("Machine settings"));
     auto *tabs = new QTabWidget(this);
-    // Units, like G-code words, are the same in every language.
-    const QString mm = QStringLiteral(" mm"), deg = QStringLiteral(" °");
-
-    auto page = [&](const QString &title) {
-        auto *w = new QWidget;
-        auto *scroll = new QScrollArea;
-        scroll->setWidget(w);
-        scroll->setWidgetResizable(true);
-        scroll->setFrameShape(QFrame::NoFrame);
-        tabs->addTab(scroll, title);
-        return new QVBoxLayout(w);
-    };
-
-    // Geometry.
-    {
-        QVBoxLayout *v = page(tr("Geometry"));
-        auto *nameBox = new QFormLayout;
-        m_name = new QLineEdit(this);
-        nameBox->addRow(tr("Name", "name of the machine"), m_name);
-        v->addLayout(nameBox);
-        for (const QString &body : {QStringLiteral("base"), QStringLiteral("platform")}) {
-            auto *g = new QGroupBox(body == QLatin1String("base")
-                                        ? tr("Base joints (universal, in the base frame)")
-                                        : tr("Platform joints (spherical, in the platform frame)"),
-                                    this);
-            auto *grid = new QGridLayout(g);
-            grid->addWidget(new QLabel(tr("Radius"), g), 0, 0);
-            grid->addWidget(addField(body + QStringLiteral(".radiusMm"), 0.001, 1e5, 3, mm), 0, 1);
-            grid->addWidget(new QLabel(tr("Height z", "z of the joint circle"), g), 0, 2);
-            grid->addWidget(addField(body + QStringLiteral(".zMm"), -1e5, 1e5, 3, mm), 0, 3);
-            for (int i = 0; i < 6; ++i) {
-                grid->addWidget(new QLabel(tr("Angle %1").arg(i + 1), g), 1 + i / 3, (i % 3) * 2);
-                grid->addWidget(
-                    addField(body + QStringLiteral(".angle%1").arg(i + 1), -360, 360, 3, deg),
-                    1 + i / 3, (i % 3) * 2 + 1);
-            }
-            const bool explicitPoints = body == QLatin1String("base")
-                                            ? machine.base.explicitPoints
-                                            : machine.platform.explicitPoints;
-            if (explicitPoints) {
-                g->setEnabled(false);
-                g->setToolTip(tr("This machine gives the joints as explicit points; edit them in "
-                                 "the machine file."));
-            }
-            v->addWidget(g);
-        }
-        auto *off = new QGroupBox(tr("Offsets and home"), this);
-        auto *grid = new QGridLayout(off);
-        const char *xyz[3] = {"x", "y", "z"};
-        grid->addWidget(new QLabel(tr("Machine offset M (base origin)"), off), 0, 0);
-        grid->addWidget(new QLabel(tr("Tool offset C (tip to platform)"), off), 1, 0);
-        grid->addWidget(new QLabel(tr("Home position"), off), 2, 0);
-        grid->addWidget(new QLabel(tr("Home orientation A B C"), off), 3, 0);
-        for (int k = 0; k < 3; ++k) {
-            grid->addWidget(addField(QStringLiteral("machineOffset.%1").arg(QLatin1String(xyz[k])),
-                                     -1e5, 1e5, 3, mm),
-                            0, k + 1);
-            grid->addWidget(addField(QStringLiteral("toolOffset.%1").arg(QLatin1String(xyz[k])),
-                                     -1e5, 1e5, 3, mm),
-                            1, k + 1);
-            grid->addWidget(
-                addField(QStringLiteral("home.%1").arg(QLatin1String(xyz[k])), -1e5, 1e5, 3, mm), 2,
-                k + 1);
-        }
-        const char *abc[3] = {"a", "b", "c"};
-        for (int k = 0; k < 3; ++k)
-            grid->addWidget(
-                addField(QStringLiteral("home.%1").arg(QLatin1String(abc[k])), -90, 90, 3, deg), 3,
-                k + 1);
-        v->addWidget(off);
-        v->addStretch(1);
-    }
-    // Actuators and drive.
-    {
-        QVBoxLayout *v = page(tr("Actuators", "tab"));
-        auto *g = new QGroupBox(tr("Stroke and limits (all six actuators)"), this);
-        auto *f = new QFormLayout(g);
-        f->addRow(tr("Shortest length"),
-                  addField(QStringLiteral("actuators.strokeMinMm"), 0.001, 1e5, 3, mm));
-        f->addRow(tr("Longest length"),
-                  addField(QStringLiteral("actuators.strokeMaxMm"), 0.001, 1e5, 3, mm));
-        f->addRow(tr("Max speed"), addField(QStringLiteral("actuators.maxVelocityMmPerS"), 0.001,
-                                            1e6, 3, QStringLiteral(" mm/s")));
-        f->addRow(tr("Max acceleration"),
-                  addField(QStringLiteral("actuators.maxAccelerationMmPerS2"), 0.001, 1e9, 1,
-                           QStringLiteral(" mm/s²")));
-        f->addRow(tr("Max jerk"), addField(QStringLiteral("actuators.maxJerkMmPerS3"), 0.001, 1e12,
-                                           0, QStringLiteral(" mm/s³")));
-        auto *derive = new QPushButton(tr("Derive limits from the drive"), g);
-        connect(derive, &QPushButton::clicked, this, &MachineDialog::deriveLimits);
-        m_derived = new QLabel(g);
-        m_derived->setWordWrap(true);
-        f->addRow(derive, m_derived);
-        v->addWidget(g);
-        auto *d = new QGroupBox(tr("DC motor (paper, Equation 17) and ball screw"), this);
-        auto *df = new QFormLayout(d);
-        df->addRow(tr("Armature resistance R_a"),
-                   addField(QStringLiteral("drive.motor.resistanceOhm"), 1e-6, 1e4, 4,
-                            QStringLiteral(" Ω")));
-        df->addRow(
-            tr("Armature inductance L_a"),
-            addField(QStringLiteral("drive.motor.inductanceH"), 1e-9, 10, 6, QStringLiteral(" H")));
-        df->addRow(tr("Viscous friction B_m"),
-                   addField(QStringLiteral("drive.motor.viscousFrictionNmsPerRad"), 0, 1e3, 6,
-                            QStringLiteral(" N·m·s/rad")));
-        df->addRow(tr("Rotor inertia J_m"), addField(QStringLiteral("drive.motor.inertiaKgM2"),
-                                                     1e-9, 1e3, 7, QStringLiteral(" kg·m²")));
-        df->addRow(tr("Torque constant K_t"),
-                   addField(QStringLiteral("drive.motor.torqueConstantNmPerA"), 1e-6, 1e3, 4,
-                            QStringLiteral(" N·m/A")));
-        df->addRow(tr("Back-EMF constant K_v"),
-                   addField(QStringLiteral("drive.motor.backEmfConstantVsPerRad"), 1e-6, 1e3, 4,
-                            QStringLiteral(" V·s/rad")));
-        df->addRow(tr("Screw lead r_bs"), addField(QStringLiteral("drive.screwLeadMmPerRad"), 1e-6,
-                                                   1e3, 5, QStringLiteral(" mm/rad")));
-        df->addRow(tr("Supply voltage"), addField(QStringLiteral("drive.supplyVoltageV"), 0.001,
-                                                  1e4, 2, QStringLiteral(" V")));
-        df->addRow(tr("Dry friction"), addField(QStringLiteral("drive.coulombFrictionNm"), 0, 1e3,
-                                                4, QStringLiteral(" N·m")));
-        df->addRow(tr("Load torque"), addField(QStringLiteral("drive.loadTorqueNm"), -1e3, 1e3, 4,
-                                               QStringLiteral(" N·m")));
-        v->addWidget(d);
-        v->addStretch(1);
-    }
-    // Control and sensor.
-    {
-        QVBoxLayout *v = page(tr("Control", "tab: controller and sensor"));
-        auto *g = new QGroupBox(tr("Cascade PI per actuator"), this);
-        auto *f = new QFormLayout(g);
-        f->addRow(tr("Control period"), addField(QStringLiteral("control.controlPeriodS"), 1e-5,
-                                                 0.1, 5, QStringLiteral(" s")));
-        m_substeps = new QSpinBox(g);
-        m_substeps->setRange(1, 1000);
-        f->addRow(tr("Plant steps per period"), m_substeps);
-        f->addRow(tr("Length loop Kp"),
-                  addField(QStringLiteral("control.lengthKp"), 0, 1e6, 3, QStringLiteral(" 1/s")));
-        f->addRow(tr("Length loop Ki"),
-                  addField(QStringLiteral("control.lengthKi"), 0, 1e9, 3, QStringLiteral(" 1/s²")));
-        f->addRow(tr("Rate loop Kp"),
-                  addField(QStringLiteral("control.rateKp"), 0, 1e6, 4, QStringLiteral(" V·s/mm")));
-        f->addRow(tr("Rate loop Ki"),
-                  addField(QStringLiteral("control.rateKi"), 0, 1e9, 3, QStringLiteral(" V/mm")));
-        m_rateFF = new QCheckBox(tr("Feed forward the planned rate"), g);
-        m_voltageFF = new QCheckBox(tr("Feed forward the drive's model voltage"), g);
-        f->addRow(m_rateFF);
-        f->addRow(m_voltageFF);
-        f->addRow(tr("Following-error limit"),
-                  addField(QStringLiteral("control.followingErrorLimitMm"), 0.0001, 1e4, 4, mm));
-        auto *tune = new QPushButton(tr("Tune the gains for this drive"), g);
-        tune->setToolTip(tr("Cascade design: the fastest loops with a gain margin of 2, damping "
-                            "0.5 and at most 10 % overshoot"));
-        connect(tune, &QPushButton::clicked, this, &MachineDialog::tuneGains);
-        f->addRow(tune);
-        v->addWidget(g);
-        auto *s = new QGroupBox(tr("Linear potentiometer"), this);
-        auto *sf = new QFormLayout(s);
-        sf->addRow(tr("Offset", "sensor zero offset"),
-                   addField(QStringLiteral("sensor.offsetMm"), -1e3, 1e3, 4, mm));
-        sf->addRow(tr("Gain error"),
-                   addField(QStringLiteral("sensor.gainError"), -0.5, 0.5, 5, QString()));
-        sf->addRow(tr("Noise (std. dev.)"),
-                   addField(QStringLiteral("sensor.noiseStdDevMm"), 0, 100, 5, mm));
-        m_adcBits = new QSpinBox(s);
-        m_adcBits->setRange(0, 32);
-        m_adcBits->setSpecialValueText(tr("ideal", "ADC resolution 0: no quantisation"));
-        sf->addRow(tr("ADC resolution"), m_adcBits);
-        v->addWidget(s);
-        v->addStretch(1);
-    }
-    // Checks.
-    {
-        QVBoxLayout *v = page(tr("Checks", "tab: validation and planning limits"));
-        auto *g = new QGroupBox(tr("Validation and planning"), this);
-        auto *f = new QFormLayout(g);
-        f->addRow(tr("Base joint limit"),
-                  addField(QStringLiteral("jointLimits.baseMaxDeg"), 0.1, 179.9, 2, deg));
-        f->addRow(tr("Platform joint limit"),
-                  addField(QStringLiteral("jointLimits.platformMaxDeg"), 0.1, 179.9, 2, deg));
-        f->addRow(tr("Rapid feed"), addField(QStringLiteral("planner.rapidFeedMmPerMin"), 0.001,
-                                             1e6, 1, QStringLiteral(" mm/min")));
-        f->addRow(tr("Maximum feed"), addField(QStringLiteral("planner.maxFeedMmPerMin"), 0.001,
-                                               1e6, 1, QStringLiteral(" mm/min")));
-        f->addRow(tr("Default G64 tolerance"),
-                  addField(QStringLiteral("planner.blendToleranceMm"), 0, 100, 4, mm));
-        f->addRow(tr("Leg diameter"),
-                  addField(QStringLiteral("planner.legDiameterMm"), 0, 1e3, 2, mm));
-        f->addRow(tr("Minimum leg gap"),
-                  addField(QStringLiteral("planner.minLegClearanceMm"), 0, 1e3, 2, mm));
-        f->addRow(tr("Max condition number"), addField(QStringLiteral("planner.maxConditionNumber"),
-                                                       1.001, 1e12, 2, QString()));
-        v->addWidget(g);
-        v->addStretch(1);
-    }
+    buildGeometryPage(addPage(tabs, tr("Geometry")), machine);
+    buildActuatorsPage(addPage(tabs, tr("Actuators", "tab")));
+    buildControlPage(addPage(tabs, tr("Control", "tab: controller and sensor")));
+    buildChecksPage(addPage(tabs, tr("Checks", "tab: validation and planning limits")));
 
     m_problems = new QListWidget(this);
     m_problems->setMaximumHeight(90);
@@ -371,6 +227,190 @@ MachineDialog::MachineDialog(const MachineModel &machine, QWidget *parent)
     layout->addWidget(buttons);
     resize(720, 640);
     setFields(machine);
+}
+
+void MachineDialog::buildGeometryPage(QVBoxLayout *v, const MachineModel &machine)
+{
+    auto *nameBox = new QFormLayout;
+    m_name = new QLineEdit(this);
+    nameBox->addRow(tr("Name", "name of the machine"), m_name);
+    v->addLayout(nameBox);
+    for (const QString &body : {QStringLiteral("base"), QStringLiteral("platform")})
+        v->addWidget(buildJointGroup(body, body == QLatin1String("base")
+                                               ? machine.base.explicitPoints
+                                               : machine.platform.explicitPoints));
+    v->addWidget(buildOffsetsGroup());
+    v->addStretch(1);
+}
+
+QGroupBox *MachineDialog::buildJointGroup(const QString &body, bool explicitPoints)
+{
+    auto *g = new QGroupBox(body == QLatin1String("base")
+                                ? tr("Base joints (universal, in the base frame)")
+                                : tr("Platform joints (spherical, in the platform frame)"),
+                            this);
+    auto *grid = new QGridLayout(g);
+    grid->addWidget(new QLabel(tr("Radius"), g), 0, 0);
+    grid->addWidget(addField(body + QStringLiteral(".radiusMm"), 0.001, 1e5, 3, kMm), 0, 1);
+    grid->addWidget(new QLabel(tr("Height z", "z of the joint circle"), g), 0, 2);
+    grid->addWidget(addField(body + QStringLiteral(".zMm"), -1e5, 1e5, 3, kMm), 0, 3);
+    for (int i = 0; i < 6; ++i) {
+        grid->addWidget(new QLabel(tr("Angle %1").arg(i + 1), g), 1 + i / 3, (i % 3) * 2);
+        grid->addWidget(addField(body + QStringLiteral(".angle%1").arg(i + 1), -360, 360, 3, kDeg),
+                        1 + i / 3, (i % 3) * 2 + 1);
+    }
+    if (explicitPoints) {
+        g->setEnabled(false);
+        g->setToolTip(tr("This machine gives the joints as explicit points; edit them in "
+                         "the machine file."));
+    }
+    return g;
+}
+
+QGroupBox *MachineDialog::buildOffsetsGroup()
+{
+    auto *off = new QGroupBox(tr("Offsets and home"), this);
+    auto *grid = new QGridLayout(off);
+    const char *xyz[3] = {"x", "y", "z"};
+    grid->addWidget(new QLabel(tr("Machine offset M (base origin)"), off), 0, 0);
+    grid->addWidget(new QLabel(tr("Tool offset C (tip to platform)"), off), 1, 0);
+    grid->addWidget(new QLabel(tr("Home position"), off), 2, 0);
+    grid->addWidget(new QLabel(tr("Home orientation A B C"), off), 3, 0);
+    for (int k = 0; k < 3; ++k) {
+        grid->addWidget(addField(QStringLiteral("machineOffset.%1").arg(QLatin1String(xyz[k])),
+                                 -1e5, 1e5, 3, kMm),
+                        0, k + 1);
+        grid->addWidget(
+            addField(QStringLiteral("toolOffset.%1").arg(QLatin1String(xyz[k])), -1e5, 1e5, 3, kMm),
+            1, k + 1);
+        grid->addWidget(
+            addField(QStringLiteral("home.%1").arg(QLatin1String(xyz[k])), -1e5, 1e5, 3, kMm), 2,
+            k + 1);
+    }
+    const char *abc[3] = {"a", "b", "c"};
+    for (int k = 0; k < 3; ++k)
+        grid->addWidget(
+            addField(QStringLiteral("home.%1").arg(QLatin1String(abc[k])), -90, 90, 3, kDeg), 3,
+            k + 1);
+    return off;
+}
+
+void MachineDialog::buildActuatorsPage(QVBoxLayout *v)
+{
+    auto *g = new QGroupBox(tr("Stroke and limits (all six actuators)"), this);
+    auto *f = new QFormLayout(g);
+    f->addRow(tr("Shortest length"),
+              addField(QStringLiteral("actuators.strokeMinMm"), 0.001, 1e5, 3, kMm));
+    f->addRow(tr("Longest length"),
+              addField(QStringLiteral("actuators.strokeMaxMm"), 0.001, 1e5, 3, kMm));
+    f->addRow(tr("Max speed"), addField(QStringLiteral("actuators.maxVelocityMmPerS"), 0.001, 1e6,
+                                        3, QStringLiteral(" mm/s")));
+    f->addRow(tr("Max acceleration"), addField(QStringLiteral("actuators.maxAccelerationMmPerS2"),
+                                               0.001, 1e9, 1, QStringLiteral(" mm/s²")));
+    f->addRow(tr("Max jerk"), addField(QStringLiteral("actuators.maxJerkMmPerS3"), 0.001, 1e12, 0,
+                                       QStringLiteral(" mm/s³")));
+    auto *derive = new QPushButton(tr("Derive limits from the drive"), g);
+    connect(derive, &QPushButton::clicked, this, &MachineDialog::deriveLimits);
+    m_derived = new QLabel(g);
+    m_derived->setWordWrap(true);
+    f->addRow(derive, m_derived);
+    v->addWidget(g);
+    auto *d = new QGroupBox(tr("DC motor (paper, Equation 17) and ball screw"), this);
+    auto *df = new QFormLayout(d);
+    df->addRow(tr("Armature resistance R_a"), addField(QStringLiteral("drive.motor.resistanceOhm"),
+                                                       1e-6, 1e4, 4, QStringLiteral(" Ω")));
+    df->addRow(tr("Armature inductance L_a"), addField(QStringLiteral("drive.motor.inductanceH"),
+                                                       1e-9, 10, 6, QStringLiteral(" H")));
+    df->addRow(tr("Viscous friction B_m"),
+               addField(QStringLiteral("drive.motor.viscousFrictionNmsPerRad"), 0, 1e3, 6,
+                        QStringLiteral(" N·m·s/rad")));
+    df->addRow(tr("Rotor inertia J_m"), addField(QStringLiteral("drive.motor.inertiaKgM2"), 1e-9,
+                                                 1e3, 7, QStringLiteral(" kg·m²")));
+    df->addRow(tr("Torque constant K_t"),
+               addField(QStringLiteral("drive.motor.torqueConstantNmPerA"), 1e-6, 1e3, 4,
+                        QStringLiteral(" N·m/A")));
+    df->addRow(tr("Back-EMF constant K_v"),
+               addField(QStringLiteral("drive.motor.backEmfConstantVsPerRad"), 1e-6, 1e3, 4,
+                        QStringLiteral(" V·s/rad")));
+    df->addRow(tr("Screw lead r_bs"), addField(QStringLiteral("drive.screwLeadMmPerRad"), 1e-6, 1e3,
+                                               5, QStringLiteral(" mm/rad")));
+    df->addRow(tr("Supply voltage"), addField(QStringLiteral("drive.supplyVoltageV"), 0.001, 1e4, 2,
+                                              QStringLiteral(" V")));
+    df->addRow(tr("Dry friction"), addField(QStringLiteral("drive.coulombFrictionNm"), 0, 1e3, 4,
+                                            QStringLiteral(" N·m")));
+    df->addRow(tr("Load torque"), addField(QStringLiteral("drive.loadTorqueNm"), -1e3, 1e3, 4,
+                                           QStringLiteral(" N·m")));
+    v->addWidget(d);
+    v->addStretch(1);
+}
+
+void MachineDialog::buildControlPage(QVBoxLayout *v)
+{
+    auto *g = new QGroupBox(tr("Cascade PI per actuator"), this);
+    auto *f = new QFormLayout(g);
+    f->addRow(tr("Control period"), addField(QStringLiteral("control.controlPeriodS"), 1e-5, 0.1, 5,
+                                             QStringLiteral(" s")));
+    m_substeps = new QSpinBox(g);
+    m_substeps->setRange(1, 1000);
+    f->addRow(tr("Plant steps per period"), m_substeps);
+    f->addRow(tr("Length loop Kp"),
+              addField(QStringLiteral("control.lengthKp"), 0, 1e6, 3, QStringLiteral(" 1/s")));
+    f->addRow(tr("Length loop Ki"),
+              addField(QStringLiteral("control.lengthKi"), 0, 1e9, 3, QStringLiteral(" 1/s²")));
+    f->addRow(tr("Rate loop Kp"),
+              addField(QStringLiteral("control.rateKp"), 0, 1e6, 4, QStringLiteral(" V·s/mm")));
+    f->addRow(tr("Rate loop Ki"),
+              addField(QStringLiteral("control.rateKi"), 0, 1e9, 3, QStringLiteral(" V/mm")));
+    m_rateFF = new QCheckBox(tr("Feed forward the planned rate"), g);
+    m_voltageFF = new QCheckBox(tr("Feed forward the drive's model voltage"), g);
+    f->addRow(m_rateFF);
+    f->addRow(m_voltageFF);
+    f->addRow(tr("Following-error limit"),
+              addField(QStringLiteral("control.followingErrorLimitMm"), 0.0001, 1e4, 4, kMm));
+    auto *tune = new QPushButton(tr("Tune the gains for this drive"), g);
+    tune->setToolTip(tr("Cascade design: the fastest loops with a gain margin of 2, damping "
+                        "0.5 and at most 10 % overshoot"));
+    connect(tune, &QPushButton::clicked, this, &MachineDialog::tuneGains);
+    f->addRow(tune);
+    v->addWidget(g);
+    auto *s = new QGroupBox(tr("Linear potentiometer"), this);
+    auto *sf = new QFormLayout(s);
+    sf->addRow(tr("Offset", "sensor zero offset"),
+               addField(QStringLiteral("sensor.offsetMm"), -1e3, 1e3, 4, kMm));
+    sf->addRow(tr("Gain error"),
+               addField(QStringLiteral("sensor.gainError"), -0.5, 0.5, 5, QString()));
+    sf->addRow(tr("Noise (std. dev.)"),
+               addField(QStringLiteral("sensor.noiseStdDevMm"), 0, 100, 5, kMm));
+    m_adcBits = new QSpinBox(s);
+    m_adcBits->setRange(0, 32);
+    m_adcBits->setSpecialValueText(tr("ideal", "ADC resolution 0: no quantisation"));
+    sf->addRow(tr("ADC resolution"), m_adcBits);
+    v->addWidget(s);
+    v->addStretch(1);
+}
+
+void MachineDialog::buildChecksPage(QVBoxLayout *v)
+{
+    auto *g = new QGroupBox(tr("Validation and planning"), this);
+    auto *f = new QFormLayout(g);
+    f->addRow(tr("Base joint limit"),
+              addField(QStringLiteral("jointLimits.baseMaxDeg"), 0.1, 179.9, 2, kDeg));
+    f->addRow(tr("Platform joint limit"),
+              addField(QStringLiteral("jointLimits.platformMaxDeg"), 0.1, 179.9, 2, kDeg));
+    f->addRow(tr("Rapid feed"), addField(QStringLiteral("planner.rapidFeedMmPerMin"), 0.001, 1e6, 1,
+                                         QStringLiteral(" mm/min")));
+    f->addRow(tr("Maximum feed"), addField(QStringLiteral("planner.maxFeedMmPerMin"), 0.001, 1e6, 1,
+                                           QStringLiteral(" mm/min")));
+    f->addRow(tr("Default G64 tolerance"),
+              addField(QStringLiteral("planner.blendToleranceMm"), 0, 100, 4, kMm));
+    f->addRow(tr("Leg diameter"),
+              addField(QStringLiteral("planner.legDiameterMm"), 0, 1e3, 2, kMm));
+    f->addRow(tr("Minimum leg gap"),
+              addField(QStringLiteral("planner.minLegClearanceMm"), 0, 1e3, 2, kMm));
+    f->addRow(tr("Max condition number"),
+              addField(QStringLiteral("planner.maxConditionNumber"), 1.001, 1e12, 2, QString()));
+    v->addWidget(g);
+    v->addStretch(1);
 }
 
 void MachineDialog::setFields(const MachineModel &m)

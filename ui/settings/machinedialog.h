@@ -14,6 +14,8 @@ class QCheckBox;
 class QLineEdit;
 class QListWidget;
 class QLabel;
+class QGroupBox;
+class QVBoxLayout;
 
 namespace hexamill::ui {
 
@@ -43,6 +45,14 @@ public slots:
     void accept() override;
 
 private:
+    // The tabs, in their order (fields are created in the order of the tabs).
+    void buildGeometryPage(QVBoxLayout *page, const MachineModel &machine);
+    /// The joints of the base or the platform (`body`); disabled for explicit joint points.
+    QGroupBox *buildJointGroup(const QString &body, bool explicitPoints);
+    QGroupBox *buildOffsetsGroup();
+    void buildActuatorsPage(QVBoxLayout *page);
+    void buildControlPage(QVBoxLayout *page);
+    void buildChecksPage(QVBoxLayout *page);
     void setFields(const MachineModel &machine);
     void loadFile();
     void saveFile();
