@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -582,7 +583,7 @@ void TestCharts::onlyVisibleTabIsUpdated()
     // 60 batches a second for half a second: redrawn through the queued, frame-limited replot.
     for (int frame = 0; frame < 30; ++frame) {
         appendRun(panel, std::size_t(frame) * 100, 100, 100);
-        QTest::qWait(16);
+        QTest::qWait(16); // the data rate under test (a frame at 60 Hz), not a wait for a state
     }
     QTRY_VERIFY(!panel.graph(Tab::Lengths, 0)->data()->isEmpty());
     QVERIFY(lengthReplots > 0);
@@ -592,15 +593,17 @@ void TestCharts::onlyVisibleTabIsUpdated()
     panel.setCurrentTab(Tab::Rates);
     QTRY_VERIFY(!panel.graph(Tab::Rates, 0)->data()->isEmpty());
     QCOMPARE(panel.plot(Tab::Rates)->xAxis->range(), panel.plot(Tab::Lengths)->xAxis->range());
-    // Nothing new in view: no redraw.
-    QTest::qWait(100);
+    // Nothing new in view: no redraw once the queued replots are done (none for 100 ms).
+    QSignalSpy rateSpy(panel.plot(Tab::Rates), &QCustomPlot::afterReplot);
+    const auto settle = [&rateSpy] {
+        while (rateSpy.wait(100)) {}
+    };
+    settle();
     const int settled = rateReplots;
     panel.fitAll();
-    QTest::qWait(100);
+    QVERIFY(rateSpy.wait(5000)); // the fit redraws
+    settle();                    // and then stops redrawing
     QVERIFY(rateReplots > settled);
-    const int afterFit = rateReplots;
-    QTest::qWait(100);
-    QCOMPARE(rateReplots, afterFit);
 }
 
 void TestCharts::oneHourKeepsUp()

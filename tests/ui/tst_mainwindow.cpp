@@ -398,7 +398,7 @@ void TestMainWindow::randomRunCommandsNeverDeadlock()
             rc->setFeedOverride(double(rng() % 201) / 100.0);
         if (rng() % 7 == 0)
             rc->setSpeed(rng() % 2 ? 0.0 : 10.0);
-        QTest::qWait(int(rng() % 3));
+        QTest::qWait(int(rng() % 3)); // random pacing is part of the sequence under test
     }
     // It always comes back to a sane end: stop, then reset to idle.
     if (rc->singleBlock()->isChecked())
