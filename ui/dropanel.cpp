@@ -90,6 +90,15 @@ DroPanel::DroPanel(QWidget *parent)
     m_state->setAutoFillBackground(true);
     layout->addWidget(m_state);
 
+    layout->addWidget(buildAxesBox());
+    layout->addWidget(buildLegsBox());
+    layout->addWidget(buildRunBox());
+    layout->addStretch(1);
+    retranslate();
+}
+
+QGroupBox *DroPanel::buildAxesBox()
+{
     m_axesBox = new QGroupBox(this);
     auto *g = new QGridLayout(m_axesBox);
     m_commandedHeader = new QLabel(m_axesBox);
@@ -108,8 +117,12 @@ DroPanel::DroPanel(QWidget *parent)
         g->addWidget(m_commanded[i], i + 1, 1);
         g->addWidget(m_actual[i], i + 1, 2);
     }
-    layout->addWidget(m_axesBox);
 
+    return m_axesBox;
+}
+
+QGroupBox *DroPanel::buildLegsBox()
+{
     m_legsBox = new QGroupBox(this);
     auto *lg = new QGridLayout(m_legsBox);
     m_strokeHeader = new QLabel(m_legsBox);
@@ -128,8 +141,12 @@ DroPanel::DroPanel(QWidget *parent)
         lg->addWidget(m_legRate[i], i + 1, 3);
     }
     lg->setColumnStretch(1, 1);
-    layout->addWidget(m_legsBox);
 
+    return m_legsBox;
+}
+
+QGroupBox *DroPanel::buildRunBox()
+{
     m_runBox = new QGroupBox(this);
     auto *rg = new QGridLayout(m_runBox);
     m_line = valueLabel(m_runBox);
@@ -148,9 +165,7 @@ DroPanel::DroPanel(QWidget *parent)
     rg->addWidget(m_remaining, 2, 1);
     rg->addWidget(m_feedCaption, 3, 0);
     rg->addWidget(m_feed, 3, 1);
-    layout->addWidget(m_runBox);
-    layout->addStretch(1);
-    retranslate();
+    return m_runBox;
 }
 
 void DroPanel::retranslate()

@@ -54,6 +54,10 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    // The three groups: tool position, legs, the run.
+    QGroupBox *buildAxesBox();
+    QGroupBox *buildLegsBox();
+    QGroupBox *buildRunBox();
     void retranslate();
     void showState();
 

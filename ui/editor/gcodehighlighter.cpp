@@ -5,6 +5,16 @@
 
 namespace hexamill::ui {
 
+namespace {
+
+/// How a line ends, kept as its block state for the next line.
+enum class BlockState : int {
+    Code = 0,    ///< in words (or nothing)
+    Comment = 1, ///< inside a ( comment that the line does not close
+};
+
+} // namespace
+
 GcodeHighlighter::GcodeHighlighter(QTextDocument *document)
     : QSyntaxHighlighter(document)
 {
@@ -23,20 +33,59 @@ GcodeHighlighter::GcodeHighlighter(QTextDocument *document)
     m_unsupported.setUnderlineStyle(QTextCharFormat::DotLine);
 }
 
+const QTextCharFormat *GcodeHighlighter::wordFormat(QChar letter) const
+{
+    switch (letter.toUpper().toLatin1()) {
+    case 'G':
+        return &m_g;
+    case 'M':
+        return &m_m;
+    case 'X':
+    case 'Y':
+    case 'Z':
+    case 'A':
+    case 'B':
+    case 'C':
+        return &m_axis;
+    case 'I':
+    case 'J':
+    case 'K':
+    case 'R':
+    case 'P':
+    case 'Q':
+        return &m_arc;
+    case 'F':
+    case 'S':
+        return &m_feed;
+    case 'T':
+    case 'H':
+    case 'D':
+    case 'L':
+        return &m_tool;
+    case 'N':
+        return &m_number;
+    case 'O':
+        return &m_unsupported;
+    default:
+        return nullptr;
+    }
+}
+
 void GcodeHighlighter::highlightBlock(const QString &text)
 {
     // A single pass, like the parser: comments first, then letter + number words.
     const int n = int(text.size());
     int i = 0;
-    int state = previousBlockState() == 1 ? 1 : 0; // 1: inside an unclosed ( comment
+    BlockState state
+        = previousBlockState() == int(BlockState::Comment) ? BlockState::Comment : BlockState::Code;
     while (i < n) {
         const QChar c = text.at(i);
-        if (state == 1 || c == QLatin1Char('(')) {
+        if (state == BlockState::Comment || c == QLatin1Char('(')) {
             const int start = i;
             const int close = text.indexOf(QLatin1Char(')'), i);
             const int end = close < 0 ? n : close + 1;
             setFormat(start, end - start, m_comment);
-            state = close < 0 ? 1 : 0;
+            state = close < 0 ? BlockState::Comment : BlockState::Code;
             i = end;
             continue;
         }
@@ -60,54 +109,11 @@ void GcodeHighlighter::highlightBlock(const QString &text)
                    || text.at(j) == QLatin1Char('-') || text.at(j) == QLatin1Char('+')
                    || text.at(j) == QLatin1Char(' ')))
             ++j;
-        const QTextCharFormat *format = nullptr;
-        switch (c.toUpper().toLatin1()) {
-        case 'G':
-            format = &m_g;
-            break;
-        case 'M':
-            format = &m_m;
-            break;
-        case 'X':
-        case 'Y':
-        case 'Z':
-        case 'A':
-        case 'B':
-        case 'C':
-            format = &m_axis;
-            break;
-        case 'I':
-        case 'J':
-        case 'K':
-        case 'R':
-        case 'P':
-        case 'Q':
-            format = &m_arc;
-            break;
-        case 'F':
-        case 'S':
-            format = &m_feed;
-            break;
-        case 'T':
-        case 'H':
-        case 'D':
-        case 'L':
-            format = &m_tool;
-            break;
-        case 'N':
-            format = &m_number;
-            break;
-        case 'O':
-            format = &m_unsupported;
-            break;
-        default:
-            break;
-        }
-        if (format)
+        if (const QTextCharFormat *format = wordFormat(c))
             setFormat(i, j - i, *format);
         i = j;
     }
-    setCurrentBlockState(state);
+    setCurrentBlockState(int(state));
 }
 
 } // namespace hexamill::ui

@@ -22,6 +22,9 @@ protected:
     void highlightBlock(const QString &text) override;
 
 private:
+    /// The colour of a word by its letter (null: not coloured).
+    const QTextCharFormat *wordFormat(QChar letter) const;
+
     QTextCharFormat m_g, m_m, m_axis, m_arc, m_feed, m_tool, m_number, m_comment, m_unsupported;
 };
 
