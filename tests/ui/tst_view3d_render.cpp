@@ -53,6 +53,46 @@ bool nearColor(QRgb a, QRgb b, int tolerance)
            && std::abs(qBlue(a) - qBlue(b)) <= tolerance;
 }
 
+/// Pixels of `image` inside `rect` within `tolerance` of `color`.
+int countColor(const QImage &image, const QRect &rect, QRgb color, int tolerance)
+{
+    int n = 0;
+    for (int y = rect.top(); y <= rect.bottom(); ++y)
+        for (int x = rect.left(); x <= rect.right(); ++x)
+            n += nearColor(image.pixel(x, y), color, tolerance);
+    return n;
+}
+
+/// Takes screenshots until `done(shot)` holds - the renderer needs frames after a change, and
+/// llvmpipe compiles its shaders first - for at most `timeoutMs`; the last screenshot (null if
+/// none could be taken).
+template<class Done>
+QImage screenshotUntil(const QString &path, Done done, int timeoutMs = 30000)
+{
+    QImage shot;
+    // On a timeout the caller's checks on the last screenshot fail, with their messages.
+    (void) QTest::qWaitFor(
+        [&] {
+            shot = screenshot(path);
+            return !shot.isNull() && done(shot);
+        },
+        timeoutMs);
+    return shot;
+}
+
+/// The first screenshot that differs from `before` and then stays (two in a row the same):
+/// the picture after a change, once drawn.
+QImage changedScreenshot(const QString &path, const QImage &before)
+{
+    screenshotUntil(path, [&](const QImage &shot) { return shot != before; });
+    QImage previous;
+    return screenshotUntil(path, [&](const QImage &shot) {
+        const bool same = shot == previous;
+        previous = shot;
+        return same;
+    });
+}
+
 struct ImageStats
 {
     int distinctColors = 0;        ///< quantised to 4 bits per channel
@@ -164,17 +204,13 @@ void TestView3DRender::rendersTheMachineAndThePath()
     const QRect viewRect(view.mapToGlobal(QPoint(0, 0)), view.size());
     const QRgb background = qRgb(30, 34, 42);
     const QString shotPath = m_dir.filePath(QStringLiteral("shot.png"));
-    QImage shot;
     ImageStats stats;
-    // llvmpipe needs a while for the first frames (shader compilation): poll.
-    for (int attempt = 0; attempt < 30; ++attempt) {
-        QTest::qWait(1000);
-        shot = screenshot(shotPath);
-        QVERIFY2(!shot.isNull(), "import -window root failed");
-        stats = analyse(shot, viewRect.intersected(shot.rect()), background);
-        if (stats.foreground > 0.15 && stats.distinctColors >= 40)
-            break;
-    }
+    // llvmpipe needs a while for the first frames (shader compilation).
+    QImage shot = screenshotUntil(shotPath, [&](const QImage &image) {
+        stats = analyse(image, viewRect.intersected(image.rect()), background);
+        return stats.foreground > 0.15 && stats.distinctColors >= 40;
+    });
+    QVERIFY2(!shot.isNull(), "import -window root failed");
     qInfo("overview: distinct colours %d, foreground %.1f %%, centre foreground %.1f %%",
           stats.distinctColors, 100.0 * stats.foreground, 100.0 * stats.centreForeground);
     QVERIFY2(stats.distinctColors >= 40, "the picture has too few colours: not rendered?");
@@ -194,13 +230,17 @@ void TestView3DRender::rendersTheMachineAndThePath()
     // highlighted line are there.
     view.setViewPreset(MachineView3D::ViewPreset::Front);
     view.zoomToFit(MachineView3D::FitTarget::Program);
-    QTest::qWait(1500);
-    shot = screenshot(shotPath);
-    stats = analyse(shot, viewRect.intersected(shot.rect()), background);
+    const QRgb highlightColor = qRgb(255, 240, 150);
     int highlight = 0;
-    for (int y = viewRect.top(); y <= viewRect.bottom(); ++y)
-        for (int x = viewRect.left(); x <= viewRect.right(); ++x)
-            highlight += nearColor(shot.pixel(x, y), qRgb(255, 240, 150), 30);
+    QImage before = shot;
+    shot = screenshotUntil(shotPath, [&](const QImage &image) {
+        if (image == before)
+            return false; // not drawn from the new camera yet
+        const QRect rect = viewRect.intersected(image.rect());
+        stats = analyse(image, rect, background);
+        highlight = countColor(image, rect, highlightColor, 30);
+        return stats.pathPixels > 200 && highlight > 50;
+    });
     qInfo("program: path pixels %d, highlight pixels %d", stats.pathPixels, highlight);
     QVERIFY2(stats.pathPixels > 200, "the tool path's colour is missing");
     QVERIFY2(highlight > 50, "the highlighted line is missing");
@@ -235,31 +275,39 @@ void TestView3DRender::rendersTheMachineAndThePath()
     // From the top the platform hides the path: the dim x-ray pass still shows it.
     view.setViewPreset(MachineView3D::ViewPreset::Top);
     view.zoomToFit(MachineView3D::FitTarget::Program);
-    QTest::qWait(1500);
-    shot = screenshot(shotPath);
     int xray = 0;
-    for (int y = viewRect.top(); y <= viewRect.bottom(); ++y)
-        for (int x = viewRect.left(); x <= viewRect.right(); ++x)
-            xray += nearColor(shot.pixel(x, y), qRgb(44, 90, 131), 14);
+    before = shot;
+    shot = screenshotUntil(shotPath, [&](const QImage &image) {
+        if (image == before)
+            return false;
+        xray = countColor(image, viewRect.intersected(image.rect()), qRgb(44, 90, 131), 14);
+        return xray > 100;
+    });
     qInfo("top view: x-ray path pixels %d", xray);
     QVERIFY2(xray > 100, "the path is not seen through the platform");
 
     // Moving the platform changes the picture (transforms update without a rebuild).
     view.setViewPreset(MachineView3D::ViewPreset::Iso);
     view.zoomToFit(MachineView3D::FitTarget::Machine);
-    QTest::qWait(1500);
-    shot = screenshot(shotPath);
+    shot = changedScreenshot(shotPath, shot);
     Pose low = machine.home;
     low.position.z() -= 120.0;
     low.angles.x() = degToRad(10.0);
     view.resetToPose(low);
-    QTest::qWait(1500);
-    const QImage moved = screenshot(m_dir.filePath(QStringLiteral("moved.png")));
-    QVERIFY(!moved.isNull());
+    const auto changedPixels = [&](const QImage &moved) {
+        long changed = 0;
+        for (int y = viewRect.top(); y <= viewRect.bottom(); y += 2)
+            for (int x = viewRect.left(); x <= viewRect.right(); x += 2)
+                changed += !nearColor(shot.pixel(x, y), moved.pixel(x, y), 10);
+        return changed;
+    };
     long changed = 0;
-    for (int y = viewRect.top(); y <= viewRect.bottom(); y += 2)
-        for (int x = viewRect.left(); x <= viewRect.right(); x += 2)
-            changed += !nearColor(shot.pixel(x, y), moved.pixel(x, y), 10);
+    const QImage moved
+        = screenshotUntil(m_dir.filePath(QStringLiteral("moved.png")), [&](const QImage &image) {
+              changed = changedPixels(image);
+              return changed > 2000;
+          });
+    QVERIFY(!moved.isNull());
     qInfo("pixels changed by moving the platform: %ld", changed);
     QVERIFY(changed > 2000);
 
@@ -274,8 +322,7 @@ void TestView3DRender::rendersTheMachineAndThePath()
         view.setCamera(camera[0].toFloat(), camera[1].toFloat(),
                        QVector3D(camera[2].toFloat(), camera[3].toFloat(), camera[4].toFloat()),
                        camera[5].toFloat());
-    QTest::qWait(1500);
-    shot = screenshot(shotPath);
+    shot = changedScreenshot(shotPath, moved);
     stats = analyse(shot, viewRect.intersected(shot.rect()), background);
     QVERIFY(stats.centreForeground > 0.25);
     const QByteArray keep = qgetenv("HEXAMILL_VIEW3D_SCREENSHOT");
