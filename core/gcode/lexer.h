@@ -13,7 +13,7 @@ namespace hexamill::gcode {
 // Numbers
 
 enum class NumberStatus : std::uint8_t {
-    Ok,
+    Ok,            ///< a number, `value` holds it
     Missing,       ///< no digit at all ("X", "X-", "X.")
     TwoPoints,     ///< "1.2.3"
     Exponent,      ///< "1.5e-3": exponent notation is not G-code
@@ -82,7 +82,7 @@ struct Block
     bool content = false;  ///< any word, code or comment
     /// Once-per-line errors already reported (a bit set of OnceFlags).
     std::uint8_t unsupportedKinds = 0;
-    /// Bits of `unsupportedKinds` (the same form as MotionFlags: named bits over a byte).
+    /// Bits of `unsupportedKinds` (the same form as MotionFlags).
     enum OnceFlags : std::uint8_t {
         kOnceParameters = 1 << 0,  ///< "#1", "#<name>"
         kOnceExpressions = 1 << 1, ///< "[1 + 2]"
