@@ -14,8 +14,10 @@
 #include "ui/editor/largeprogramview.h"
 #include "ui/editor/programeditor.h"
 #include "ui/mainwindow.h"
+#include "ui/placement_controller.h"
 #include "ui/programdocument.h"
 #include "ui/prompter.h"
+#include "ui/run_from_line_controller.h"
 #include "ui/runcontrols.h"
 #include "ui/settings/machinedialog.h"
 #include "ui/simulationcontroller.h"
@@ -25,6 +27,7 @@
 #include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
@@ -41,7 +44,7 @@ using namespace hexamill::ui;
 namespace {
 
 /// Answers every prompt at once and records it: questions get Yes, the unsaved-changes
-/// warning gets `choice`, file dialogs and number prompts are cancelled.
+/// warning gets `choice`, number prompts `number`; file dialogs are cancelled.
 class FakePrompter final : public Prompter
 {
 public:
@@ -51,6 +54,7 @@ public:
     };
 
     QMessageBox::StandardButton choice = QMessageBox::Discard;
+    std::optional<int> number; ///< the answer to number prompts (none: cancelled)
     QList<Prompt> prompts;
 
     /// Prompts with this title so far.
@@ -102,7 +106,7 @@ public:
                                int) override
     {
         prompts.append({QStringLiteral("integer"), title, label});
-        return std::nullopt;
+        return number;
     }
 };
 
@@ -145,6 +149,15 @@ void drop(MainWindow &w, const QString &path)
     delete mime;
 }
 
+/// The window's action with this (untranslated) text.
+QAction *action(MainWindow &w, const QString &text)
+{
+    for (QAction *a : w.findChildren<QAction *>())
+        if (a->text() == text)
+            return a;
+    return nullptr;
+}
+
 control::MachineState state(MainWindow &w)
 {
     return w.simulation()->status().state;
@@ -166,6 +179,7 @@ private slots:
     void runTheSquareToCompletion();
     void randomRunCommandsNeverDeadlock();
     void closeMidRun();
+    void placementAndRunFromLine();
     void unsavedChangesPrompt();
     void editingRevalidates();
     void machineDialogRejectsBadValues();
@@ -426,6 +440,67 @@ void TestMainWindow::closeMidRun()
     QVERIFY(w->close()); // asks "stop and quit?": the test answers yes
     QCOMPARE(fake->count(QStringLiteral("Quit")), 1);
     delete w; // joins the worker thread mid-run
+}
+
+void TestMainWindow::placementAndRunFromLine()
+{
+    // The controllers off the GUI thread give what the core functions give.
+    const QString path = kExamples + QStringLiteral("paper-square-reachable.nc");
+    const QByteArray text = QByteArray::fromStdString(test::readFile(path.toStdString()));
+    PlacementController placement;
+    std::shared_ptr<const validate::Placement> placed;
+    connect(&placement, &PlacementController::finished, this,
+            [&](const std::shared_ptr<const validate::Placement> &p) { placed = p; });
+    placement.start(text, defaultMachine(), {});
+    QTRY_VERIFY_WITH_TIMEOUT(placed != nullptr, 60000);
+    QVERIFY(!placement.running());
+    const auto direct
+        = PlacementController::run(text, defaultMachine(), {}, [](double) { return true; });
+    QCOMPARE(placed->found, direct->found);
+    QVERIFY(placed->offset == direct->offset);
+    QCOMPARE(placed->marginMm, direct->marginMm);
+    // A cancelled parse gives nothing.
+    QVERIFY(!PlacementController::run(text, defaultMachine(), {}, [](double) { return false; }));
+
+    // Through the window: the search, the question (answered yes), the offset used.
+    TestWindow tw;
+    MainWindow &w = *tw.window;
+    // The offset is kept in the settings: the other tests run without one, even if this fails.
+    const auto noOffset = qScopeGuard([&w] { w.setWorkOffset({}); });
+    QVERIFY(w.openFile(path));
+    QVERIFY(waitForAnalysis(w));
+    QTRY_VERIFY(w.programReady());
+    QAction *place = action(w, QStringLiteral("&Place on the Machine…"));
+    QVERIFY(place);
+    QSignalSpy shown(&w, &MainWindow::analysisShown);
+    place->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(tw.fake->count(QStringLiteral("Place program")), 1, 60000);
+    QCOMPARE(tw.fake->prompts.back().kind, QStringLiteral("question"));
+    QVERIFY(w.workOffset() == direct->offset);
+    QVERIFY(shown.wait(60000)); // validated again with the offset
+
+    // Run from line 5 (the second side of the square): resumed in the background, then run.
+    QTRY_VERIFY(w.programReady());
+    w.runControls()->setSpeed(0.0);
+    tw.fake->number = 5;
+    QAction *fromLine = action(w, QStringLiteral("Run from &Line…"));
+    QVERIFY(fromLine);
+    fromLine->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(state(w) == control::MachineState::Running
+                                 || state(w) == control::MachineState::Finished,
+                             60000);
+    QTRY_VERIFY_WITH_TIMEOUT(state(w) == control::MachineState::Finished, 120000);
+    QCOMPARE(tw.fake->count(QStringLiteral("Run from line")), 1); // the number prompt only
+
+    // Synchronously: the resumed program is runnable; a line past the end is not resumed.
+    const auto program = w.analysisResult()->report.program;
+    const auto resumed
+        = RunFromLineController::run(*program, 5, w.machine(), [](double) { return true; });
+    QVERIFY(resumed->runnable());
+    QVERIFY(resumed->trajectory);
+    const auto past
+        = RunFromLineController::run(*program, 1000, w.machine(), [](double) { return true; });
+    QVERIFY(!past->runnable());
 }
 
 void TestMainWindow::unsavedChangesPrompt()
