@@ -29,7 +29,7 @@ namespace hexamill::ui {
 
 namespace {
 
-constexpr int kMaxRecent = 10;
+constexpr int kMaxRecentFiles = 10;
 
 } // namespace
 
@@ -232,7 +232,7 @@ void MainWindow::addRecent(const QString &path)
     QStringList files = s.value(QStringLiteral("files/recent")).toStringList();
     files.removeAll(path);
     files.prepend(path);
-    while (files.size() > kMaxRecent)
+    while (files.size() > kMaxRecentFiles)
         files.removeLast();
     s.setValue(QStringLiteral("files/recent"), files);
     rebuildRecentMenu();

@@ -32,7 +32,7 @@ namespace hexamill::ui {
 
 namespace {
 
-QIcon icon(const char *name)
+QIcon menuIcon(const char *name)
 {
     return QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name)));
 }
@@ -154,11 +154,11 @@ QAction *MainWindow::createFileMenu(QAction **saveOut)
 {
     QMenu *file = menuBar()->addMenu(QString());
     QAction *newAct = file->addAction(QString(), QKeySequence::New, this, &MainWindow::newFile);
-    QAction *openAct = file->addAction(icon("open"), QString(), QKeySequence::Open, this,
+    QAction *openAct = file->addAction(menuIcon("open"), QString(), QKeySequence::Open, this,
                                        &MainWindow::openDialog);
     m_recentMenu = file->addMenu(QString());
-    QAction *saveAct
-        = file->addAction(icon("save"), QString(), QKeySequence::Save, this, [this] { save(); });
+    QAction *saveAct = file->addAction(menuIcon("save"), QString(), QKeySequence::Save, this,
+                                       [this] { save(); });
     QAction *saveAsAct
         = file->addAction(QString(), QKeySequence::SaveAs, this, [this] { saveAs(); });
     file->addSeparator();
@@ -213,7 +213,7 @@ QAction *MainWindow::createProgramMenu()
 {
     QMenu *prog = menuBar()->addMenu(QString());
     QAction *validateAct
-        = prog->addAction(icon("validate"), QString(), QKeySequence(Qt::CTRL | Qt::Key_B), this,
+        = prog->addAction(menuIcon("validate"), QString(), QKeySequence(Qt::CTRL | Qt::Key_B), this,
                           &MainWindow::startAnalysis);
     m_strictAction = prog->addAction(QString());
     m_strictAction->setCheckable(true);
@@ -223,7 +223,8 @@ QAction *MainWindow::createProgramMenu()
         startAnalysis();
     });
     prog->addSeparator();
-    QAction *placeAct = prog->addAction(icon("place"), QString(), this, &MainWindow::placeProgram);
+    QAction *placeAct
+        = prog->addAction(menuIcon("place"), QString(), this, &MainWindow::placeProgram);
     QAction *offsetAct = prog->addAction(QString(), this, &MainWindow::editWorkOffset);
     QAction *fromLineAct = prog->addAction(
         QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), this, &MainWindow::runFromLine);
@@ -250,7 +251,7 @@ void MainWindow::createMachineMenu()
         machine->addAction(a);
     machine->addSeparator();
     QAction *settingsAct
-        = machine->addAction(icon("settings"), QString(), this, &MainWindow::editMachine);
+        = machine->addAction(menuIcon("settings"), QString(), this, &MainWindow::editMachine);
     QAction *toolsAct = machine->addAction(QString(), this, &MainWindow::editTools);
     QAction *loadAct = machine->addAction(QString(), this, &MainWindow::loadMachineFileDialog);
     addTranslated([=] {

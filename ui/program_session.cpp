@@ -11,7 +11,7 @@ namespace hexamill::ui {
 
 namespace {
 
-constexpr int kMaxRecent = 10;
+constexpr int kMaxRecentMachines = 10;
 
 /// The settings group of a machine file (the built-in machine has its own).
 QString machineKey(const QString &file)
@@ -67,7 +67,7 @@ void ProgramSession::setMachine(const MachineModel &machine, const QString &file
         QStringList machines = s.value(QStringLiteral("machine/recent")).toStringList();
         machines.removeAll(file);
         machines.prepend(file);
-        while (machines.size() > kMaxRecent)
+        while (machines.size() > kMaxRecentMachines)
             machines.removeLast();
         s.setValue(QStringLiteral("machine/recent"), machines);
     }

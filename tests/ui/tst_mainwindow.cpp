@@ -15,6 +15,7 @@
 #include "ui/editor/programeditor.h"
 #include "ui/mainwindow.h"
 #include "ui/placement_controller.h"
+#include "ui/program_session.h"
 #include "ui/programdocument.h"
 #include "ui/prompter.h"
 #include "ui/run_from_line_controller.h"
@@ -180,6 +181,7 @@ private slots:
     void randomRunCommandsNeverDeadlock();
     void closeMidRun();
     void placementAndRunFromLine();
+    void sessionReadiness();
     void unsavedChangesPrompt();
     void editingRevalidates();
     void machineDialogRejectsBadValues();
@@ -501,6 +503,38 @@ void TestMainWindow::placementAndRunFromLine()
     const auto past
         = RunFromLineController::run(*program, 1000, w.machine(), [](double) { return true; });
     QVERIFY(!past->runnable());
+}
+
+void TestMainWindow::sessionReadiness()
+{
+    using Readiness = ProgramSession::Readiness;
+    ProgramSession s;
+    QCOMPARE(s.readiness(false), Readiness::NoProgram);
+    QCOMPARE(s.readiness(true), Readiness::Validating);
+    // A result with an error.
+    auto invalid = std::make_shared<AnalysisResult>();
+    Diagnostic error;
+    error.severity = Severity::Error;
+    error.line = 7;
+    invalid->report.diagnostics = {error};
+    s.textChanged();
+    s.analysisRequested();
+    s.setResult(invalid);
+    QCOMPARE(s.readiness(false), Readiness::Invalid);
+    QVERIFY(s.firstError() && s.firstError()->line == 7);
+    QCOMPARE(s.readiness(true), Readiness::Validating);
+    // A valid one, loaded: ready until the next edit.
+    auto valid = std::make_shared<AnalysisResult>();
+    valid->report.summary.valid = true;
+    s.analysisRequested();
+    s.setResult(valid);
+    QCOMPARE(s.readiness(false), Readiness::NotLoaded);
+    s.setRunLoaded(true);
+    QCOMPARE(s.readiness(false), Readiness::Ready);
+    QVERIFY(!s.firstError());
+    QVERIFY(!s.trajectory());
+    s.textChanged();
+    QCOMPARE(s.readiness(false), Readiness::Edited);
 }
 
 void TestMainWindow::unsavedChangesPrompt()
