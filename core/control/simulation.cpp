@@ -217,14 +217,24 @@ void MachineSimulation::trip(const std::string &code, const std::string &message
     m_finishTime = m_time;
 }
 
-void MachineSimulation::step(ControlSample *out)
-{
-    const ControllerParameters &c = m_machine.control;
-    const double dt = m_period;
-    const bool moving = m_state == MachineState::Running || m_state == MachineState::Stepping;
+// One control period in phases, each a function below, in the order step() calls them. They
+// are private members in this file only, so the compiler sees the whole period (the plant's
+// leg loops vectorise as before); none allocates.
 
-    // 1. Feed scale k = dτ/dt: towards the override (capped by what the limits allow ahead),
-    //    or to 0 when holding or stopping; at most m_kRateMax per second either way.
+/// The set point of this period at τ, scaled by the feed scale k.
+struct MachineSimulation::SetPoint
+{
+    motion::TrajectorySample planned; ///< at τ, for k = 1
+    LegVector rate;                   ///< l'·k [mm/s]
+    LegVector acceleration;           ///< l''·k² + l'·dk/dt [mm/s²]
+    LegVector jerk;                   ///< difference of the accelerations [mm/s³]
+};
+
+double MachineSimulation::nextFeedScale(bool moving) const
+{
+    // Towards the override (capped by what the limits allow ahead), or to 0 when holding or
+    // stopping; at most m_kRateMax per second either way.
+    const double dt = m_period;
     double target = 0.0;
     if (moving) {
         target = std::min(m_override, overrideCap());
@@ -232,72 +242,84 @@ void MachineSimulation::step(ControlSample *out)
             target
                 = std::min(target, std::sqrt(2.0 * m_kRateMax * std::max(0.0, m_blockEnd - m_tau)));
     }
-    double kNext;
     if (m_options.paperMode && moving)
-        kNext = target; // the paper's profile has no ramps
-    else
-        kNext = m_k + std::clamp(target - m_k, -m_kRateMax * dt, m_kRateMax * dt);
-    const double kRate = (kNext - m_k) / dt;
+        return target; // the paper's profile has no ramps
+    return m_k + std::clamp(target - m_k, -m_kRateMax * dt, m_kRateMax * dt);
+}
 
-    // 2. Set points at τ.
-    motion::TrajectorySample ts;
-    m_traj->sample(m_tau, ts, m_cursor);
-    const LegVector rateDesired = ts.rate * m_k;
-    const LegVector accDesired = ts.acceleration * (m_k * m_k) + ts.rate * kRate;
-    const LegVector jerkDesired = m_havePrevious
-                                      ? LegVector((accDesired - m_previousAcceleration) / dt)
-                                      : LegVector::Zero();
+void MachineSimulation::setPoint(double kRate, SetPoint &sp)
+{
+    const double dt = m_period;
+    m_traj->sample(m_tau, sp.planned, m_cursor);
+    const motion::TrajectorySample &ts = sp.planned;
+    sp.rate = ts.rate * m_k;
+    sp.acceleration = ts.acceleration * (m_k * m_k) + ts.rate * kRate;
+    sp.jerk = m_havePrevious ? LegVector((sp.acceleration - m_previousAcceleration) / dt)
+                             : LegVector::Zero();
+}
 
-    // 3. Sensor: linear potentiometer (offset, gain, noise, ADC), ideal by default.
+LegVector MachineSimulation::sensor()
+{
+    // Linear potentiometer (offset, gain, noise, ADC), ideal by default.
     const SensorParameters &sp = m_machine.sensor;
     LegVector measured = m_length;
-    if (sp.offsetMm != 0.0 || sp.gainError != 0.0 || sp.noiseStdDevMm > 0.0 || sp.adcBits > 0) {
-        for (int i = 0; i < kLegCount; ++i) {
-            double m = (m_length[i] + sp.offsetMm) * (1.0 + sp.gainError);
-            if (sp.noiseStdDevMm > 0.0) {
-                std::normal_distribution<double> noise(0.0, sp.noiseStdDevMm);
-                m += noise(m_rng[i]);
-            }
-            if (sp.adcBits > 0) {
-                const double lo = m_machine.actuators[i].strokeMinMm;
-                const double hi = m_machine.actuators[i].strokeMaxMm;
-                const double q = (hi - lo) / (std::ldexp(1.0, sp.adcBits) - 1.0);
-                m = lo + std::round(std::clamp(m - lo, 0.0, hi - lo) / q) * q;
-            }
-            measured[i] = m;
+    if (sp.offsetMm == 0.0 && sp.gainError == 0.0 && !(sp.noiseStdDevMm > 0.0) && sp.adcBits <= 0)
+        return measured;
+    for (int i = 0; i < kLegCount; ++i) {
+        double m = (m_length[i] + sp.offsetMm) * (1.0 + sp.gainError);
+        if (sp.noiseStdDevMm > 0.0) {
+            std::normal_distribution<double> noise(0.0, sp.noiseStdDevMm);
+            m += noise(m_rng[i]);
         }
+        if (sp.adcBits > 0) {
+            const double lo = m_machine.actuators[i].strokeMinMm;
+            const double hi = m_machine.actuators[i].strokeMaxMm;
+            const double q = (hi - lo) / (std::ldexp(1.0, sp.adcBits) - 1.0);
+            m = lo + std::round(std::clamp(m - lo, 0.0, hi - lo) / q) * q;
+        }
+        measured[i] = m;
     }
+    return measured;
+}
 
-    // 4. Actual pose by forward kinematics of the actual leg lengths, from the last pose.
+FkResult MachineSimulation::actualPose(const motion::TrajectorySample &ts)
+{
+    // Forward kinematics of the actual leg lengths, from the last pose (a few iterations).
     FkOptions fkOptions;
     fkOptions.toleranceMm = 1e-9;
     fkOptions.maxIterations = 20;
     const FkResult fk = m_fk.solve(m_traj->geometry(ts.tool), m_length, fkOptions);
     if (fk.ok())
         m_actualPose = fk.pose;
-    const double tipError = (m_actualPose.position - ts.pose.position).norm();
+    return fk;
+}
 
-    // 5. Following error (on what the controller sees) trips the machine.
-    if (m_state != MachineState::Alarm && m_followingLimit > 0.0 && m_state != MachineState::Idle
-        && m_state != MachineState::Finished) {
-        for (int i = 0; i < kLegCount; ++i) {
-            const double e = ts.length[i] - measured[i];
-            if (std::abs(e) > m_followingLimit) {
-                std::ostringstream msg;
-                msg.precision(4);
-                msg << "following error: actuator " << i + 1 << " is " << std::abs(e)
-                    << " mm from its set point (limit " << m_followingLimit << " mm)";
-                trip("following-error", msg.str(), i);
-                break;
-            }
+void MachineSimulation::checkFollowingError(const LegVector &desired, const LegVector &measured)
+{
+    // On what the controller sees, not on the true lengths.
+    if (m_state == MachineState::Alarm || !(m_followingLimit > 0.0) || m_state == MachineState::Idle
+        || m_state == MachineState::Finished)
+        return;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double e = desired[i] - measured[i];
+        if (std::abs(e) > m_followingLimit) {
+            std::ostringstream msg;
+            msg.precision(4);
+            msg << "following error: actuator " << i + 1 << " is " << std::abs(e)
+                << " mm from its set point (limit " << m_followingLimit << " mm)";
+            trip("following-error", msg.str(), i);
+            return;
         }
     }
-    if (!fk.ok() && m_state != MachineState::Alarm && m_state != MachineState::Idle)
-        trip("kinematics",
-             "forward kinematics failed (" + std::string(fkStatusName(fk.status)) + ")", -1);
+}
 
-    // 6. Cascade PI per leg, with feed-forward of the planned rate (and the drive's model
-    //    voltage), saturated at the supply, with conditional-integration anti-windup.
+LegVector MachineSimulation::controlLaw(const SetPoint &sp, const LegVector &measured)
+{
+    // Cascade PI per leg, with feed-forward of the planned rate (and the drive's model voltage),
+    // saturated at the supply, with conditional-integration anti-windup. Drives off in alarm.
+    const ControllerParameters &c = m_machine.control;
+    const double dt = m_period;
+    const motion::TrajectorySample &ts = sp.planned;
     LegVector voltage = LegVector::Zero();
     const double vmax = m_machine.drive.supplyVoltageV;
     const bool drivesOn = m_state != MachineState::Alarm;
@@ -309,104 +331,144 @@ void MachineSimulation::step(ControlSample *out)
         // The rate is measured as the difference of two readings, i.e. the mean rate over the
         // last period; feed forward the planned rate over the same period, so that following
         // the plan exactly leaves no rate error for the integrator to wind up on.
-        in.rateFeedForward = rateFF ? (m_havePrevious ? (ts.length[i] - m_previousDesired[i]) / dt
-                                                      : rateDesired[i])
-                                    : 0.0;
+        in.rateFeedForward
+            = rateFF ? (m_havePrevious ? (ts.length[i] - m_previousDesired[i]) / dt : sp.rate[i])
+                     : 0.0;
         // The voltage is held for the whole period: feed forward what the motion needs at the
         // middle of it, not at its start (halves the hold's lag).
         in.voltageFeedForward
             = voltageFF
-                  ? feedForwardVoltage(m_machine.drive, rateDesired[i] + 0.5 * dt * accDesired[i],
-                                       accDesired[i] + 0.5 * dt * jerkDesired[i], jerkDesired[i])
+                  ? feedForwardVoltage(m_machine.drive, sp.rate[i] + 0.5 * dt * sp.acceleration[i],
+                                       sp.acceleration[i] + 0.5 * dt * sp.jerk[i], sp.jerk[i])
                   : 0.0;
         in.measured = measured[i];
         voltage[i] = cascadePiStep(c, vmax, dt, in, m_controller[i]);
     }
+    return voltage;
+}
 
-    if (out) {
-        ControlSample &s = *out;
-        s.time = m_time;
-        s.plannedTime = m_tau;
-        s.feedScale = m_k;
-        s.line = ts.line;
-        s.command = ts.command;
-        s.state = m_state;
-        s.lengthDesired = ts.length;
-        s.lengthActual = m_length;
-        s.lengthMeasured = measured;
-        s.rateDesired = rateDesired;
-        s.rateActual = m_speed * m_machine.drive.screwLeadMmPerRad;
-        s.voltage = voltage;
-        s.current = m_current;
-        s.poseDesired = ts.pose;
-        s.poseActual = m_actualPose;
-        s.tipErrorMm = tipError;
-        s.fkIterations = fk.iterations;
-    }
+void MachineSimulation::recordSample(const SetPoint &sp, const LegVector &measured,
+                                     const LegVector &voltage, double tipError, int fkIterations,
+                                     ControlSample &s) const
+{
+    const motion::TrajectorySample &ts = sp.planned;
+    s.time = m_time;
+    s.plannedTime = m_tau;
+    s.feedScale = m_k;
+    s.line = ts.line;
+    s.command = ts.command;
+    s.state = m_state;
+    s.lengthDesired = ts.length;
+    s.lengthActual = m_length;
+    s.lengthMeasured = measured;
+    s.rateDesired = sp.rate;
+    s.rateActual = m_speed * m_machine.drive.screwLeadMmPerRad;
+    s.voltage = voltage;
+    s.current = m_current;
+    s.poseDesired = ts.pose;
+    s.poseActual = m_actualPose;
+    s.tipErrorMm = tipError;
+    s.fkIterations = fkIterations;
+}
 
-    // 7. Metrics over the time the machine is being driven along the program.
-    if (m_state == MachineState::Running || m_state == MachineState::Stepping
-        || m_state == MachineState::Holding || m_state == MachineState::Stopping) {
-        const LegVector rateActual = m_speed * m_machine.drive.screwLeadMmPerRad;
-        for (int i = 0; i < kLegCount; ++i) {
-            Acc &a = m_acc[i];
-            const double e = ts.length[i] - m_length[i];
-            const double re = rateDesired[i] - rateActual[i];
-            a.sum += e;
-            a.sumAbs += std::abs(e);
-            a.sumSq += e * e;
-            a.max = std::max(a.max, std::abs(e));
-            a.rateSum += re;
-            a.rateSumAbs += std::abs(re);
-            a.rateMax = std::max(a.rateMax, std::abs(re));
-        }
-        m_tipSum += tipError;
-        m_tipMax = std::max(m_tipMax, tipError);
-        m_voltMax = std::max(m_voltMax, voltage.cwiseAbs().maxCoeff());
-        m_fkMax = std::max(m_fkMax, fk.iterations);
-        ++m_counted;
-    }
-
-    // 8. Plant: exact ZOH steps with the voltage held over the control period. The length does
-    //    not act back on current and speed (Φ's third column is (0, 0, 1) exactly), and the
-    //    input terms are constant over the period unless dry friction depends on the speed:
-    //    12 multiply-adds per leg and step, in loops over the six legs that vectorise.
-    const DiscreteDrive &d = m_drive;
-    const double coulomb = m_machine.drive.coulombFrictionNm;
-    const double load = m_machine.drive.loadTorqueNm;
-    const double p00 = d.phi(0, 0), p01 = d.phi(0, 1), p10 = d.phi(1, 0), p11 = d.phi(1, 1);
-    const double p20 = d.phi(2, 0), p21 = d.phi(2, 1);
-    double u0[kLegCount], u1[kLegCount], u2[kLegCount];
+void MachineSimulation::accumulateMetrics(const SetPoint &sp, const LegVector &voltage,
+                                          double tipError, int fkIterations)
+{
+    // Over the time the machine is being driven along the program.
+    if (m_state != MachineState::Running && m_state != MachineState::Stepping
+        && m_state != MachineState::Holding && m_state != MachineState::Stopping)
+        return;
+    const LegVector rateActual = m_speed * m_machine.drive.screwLeadMmPerRad;
     for (int i = 0; i < kLegCount; ++i) {
-        u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * load;
-        u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * load;
-        u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * load;
+        Acc &a = m_acc[i];
+        const double e = sp.planned.length[i] - m_length[i];
+        const double re = sp.rate[i] - rateActual[i];
+        a.sum += e;
+        a.sumAbs += std::abs(e);
+        a.sumSq += e * e;
+        a.max = std::max(a.max, std::abs(e));
+        a.rateSum += re;
+        a.rateSumAbs += std::abs(re);
+        a.rateMax = std::max(a.rateMax, std::abs(re));
     }
-    double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
-    auto substep = [&] {
-        if (coulomb != 0.0) {
+    m_tipSum += tipError;
+    m_tipMax = std::max(m_tipMax, tipError);
+    m_voltMax = std::max(m_voltMax, voltage.cwiseAbs().maxCoeff());
+    m_fkMax = std::max(m_fkMax, fkIterations);
+    ++m_counted;
+}
+
+namespace {
+
+/// The exact ZOH step of the six legs' (current, speed, length) with the voltage held over the
+/// control period. The length does not act back on current and speed (Φ's third column is
+/// (0, 0, 1) exactly), and the input terms are constant over the period unless dry friction
+/// depends on the speed: 12 multiply-adds per leg and step, in loops over the six legs that
+/// vectorise.
+class LegPlant
+{
+public:
+    LegPlant(const DiscreteDrive &d, const DriveParameters &drive, const LegVector &voltage)
+        : m_d(d)
+        , m_voltage(voltage)
+        , m_coulomb(drive.coulombFrictionNm)
+        , m_load(drive.loadTorqueNm)
+        , m_p00(d.phi(0, 0))
+        , m_p01(d.phi(0, 1))
+        , m_p10(d.phi(1, 0))
+        , m_p11(d.phi(1, 1))
+        , m_p20(d.phi(2, 0))
+        , m_p21(d.phi(2, 1))
+    {
+        for (int i = 0; i < kLegCount; ++i) {
+            m_u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * m_load;
+            m_u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * m_load;
+            m_u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * m_load;
+        }
+    }
+
+    /// One plant step of (cur, spd, len) [A, rad/s, mm] in place.
+    void substep(double *cur, double *spd, double *len)
+    {
+        const DiscreteDrive &d = m_d;
+        if (m_coulomb != 0.0) {
             for (int i = 0; i < kLegCount; ++i) {
-                const double torque = load + coulomb * std::tanh(spd[i] / 0.05);
-                u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * torque;
-                u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * torque;
-                u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * torque;
+                const double torque = m_load + m_coulomb * std::tanh(spd[i] / 0.05);
+                m_u0[i] = d.gammaU[0] * m_voltage[i] + d.gammaD[0] * torque;
+                m_u1[i] = d.gammaU[1] * m_voltage[i] + d.gammaD[1] * torque;
+                m_u2[i] = d.gammaU[2] * m_voltage[i] + d.gammaD[2] * torque;
             }
         }
         for (int i = 0; i < kLegCount; ++i) {
             const double x0 = cur[i], x1 = spd[i];
-            cur[i] = p00 * x0 + p01 * x1 + u0[i];
-            spd[i] = p10 * x0 + p11 * x1 + u1[i];
-            len[i] = len[i] + (p20 * x0 + p21 * x1 + u2[i]);
+            cur[i] = m_p00 * x0 + m_p01 * x1 + m_u0[i];
+            spd[i] = m_p10 * x0 + m_p11 * x1 + m_u1[i];
+            len[i] = len[i] + (m_p20 * x0 + m_p21 * x1 + m_u2[i]);
         }
-    };
+    }
+
+private:
+    const DiscreteDrive &m_d;
+    const LegVector &m_voltage;
+    const double m_coulomb, m_load;
+    const double m_p00, m_p01, m_p10, m_p11, m_p20, m_p21;
+    double m_u0[kLegCount], m_u1[kLegCount], m_u2[kLegCount];
+};
+
+} // namespace
+
+int MachineSimulation::plant(const LegVector &voltage)
+{
+    LegPlant legs(m_drive, m_machine.drive, voltage);
+    double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
     // Run the period without branching per step, keeping each leg's extremes; only when a leg
     // left its stroke somewhere in it, redo the period step by step to stop at that step.
-    LegVector saved[3] = {m_current, m_speed, m_length};
+    const LegVector saved[3] = {m_current, m_speed, m_length};
     double lo[kLegCount], hi[kLegCount];
     for (int i = 0; i < kLegCount; ++i)
         lo[i] = hi[i] = len[i];
     for (int sub = 0; sub < m_substeps; ++sub) {
-        substep();
+        legs.substep(cur, spd, len);
         for (int i = 0; i < kLegCount; ++i) {
             lo[i] = std::min(lo[i], len[i]);
             hi[i] = std::max(hi[i], len[i]);
@@ -415,51 +477,85 @@ void MachineSimulation::step(ControlSample *out)
     bool outside = false;
     for (int i = 0; i < kLegCount; ++i)
         outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
-    if (outside) {
-        m_current = saved[0];
-        m_speed = saved[1];
-        m_length = saved[2];
-        if (coulomb == 0.0)
-            for (int i = 0; i < kLegCount; ++i) {
-                u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * load;
-                u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * load;
-                u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * load;
-            }
-        bool hit = false;
-        for (int sub = 0; sub < m_substeps && !hit; ++sub) {
-            substep();
-            for (int i = 0; i < kLegCount; ++i)
-                hit |= (len[i] < m_strokeMin[i]) | (len[i] > m_strokeMax[i]);
-        }
+    if (!outside)
+        return -1;
+    m_current = saved[0];
+    m_speed = saved[1];
+    m_length = saved[2];
+    LegPlant replay(m_drive, m_machine.drive, voltage);
+    bool hit = false;
+    for (int sub = 0; sub < m_substeps && !hit; ++sub) {
+        replay.substep(cur, spd, len);
+        for (int i = 0; i < kLegCount; ++i)
+            hit |= (len[i] < m_strokeMin[i]) | (len[i] > m_strokeMax[i]);
     }
-    bool endStop = false;
-    int endStopLeg = -1;
-    if (outside) {
-        // An end stop: the leg stops dead there (rare - the validator keeps programs inside).
-        for (int i = 0; i < kLegCount; ++i) {
-            if (len[i] > m_strokeMax[i]) {
-                len[i] = m_strokeMax[i];
-                spd[i] = std::min(spd[i], 0.0);
-                endStop = true;
-                endStopLeg = i;
-            } else if (len[i] < m_strokeMin[i]) {
-                len[i] = m_strokeMin[i];
-                spd[i] = std::max(spd[i], 0.0);
-                endStop = true;
-                endStopLeg = i;
-            }
-        }
-    }
-    m_previousAcceleration = accDesired;
-    m_previousDesired = ts.length;
-    m_havePrevious = true;
-    m_time += dt;
-    ++m_steps;
-    if (endStop && m_state != MachineState::Alarm)
-        trip("end-stop", "actuator " + std::to_string(endStopLeg + 1) + " hit its end stop",
-             endStopLeg);
+    return stopAtEndStops();
+}
 
-    // 9. Advance along the trajectory and handle what happens there.
+int MachineSimulation::stopAtEndStops()
+{
+    // An end stop: the leg stops dead there (rare - the validator keeps programs inside).
+    int endStopLeg = -1;
+    for (int i = 0; i < kLegCount; ++i) {
+        if (m_length[i] > m_strokeMax[i]) {
+            m_length[i] = m_strokeMax[i];
+            m_speed[i] = std::min(m_speed[i], 0.0);
+            endStopLeg = i;
+        } else if (m_length[i] < m_strokeMin[i]) {
+            m_length[i] = m_strokeMin[i];
+            m_speed[i] = std::max(m_speed[i], 0.0);
+            endStopLeg = i;
+        }
+    }
+    return endStopLeg;
+}
+
+bool MachineSimulation::holdAtProgramStop(double tauPrevious)
+{
+    // M0/M1 in the program: the planned speed is zero there; hold exactly at it.
+    const auto &pieces = m_traj->pieces();
+    if (!m_options.holdAtProgramStops || pieces.empty())
+        return false;
+    for (std::size_t p = m_traj->pieceAt(tauPrevious, m_cursor.piece);
+         p < pieces.size() && pieces[p].t0 <= m_tau; ++p) {
+        if (pieces[p].kind == motion::PieceKind::Stop && p != m_lastStopPiece
+            && pieces[p].t0 >= tauPrevious) {
+            m_tau = pieces[p].t0;
+            m_k = 0.0;
+            m_lastStopPiece = p;
+            m_state = MachineState::Held;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool MachineSimulation::holdAtBlockEnd(double tauPrevious, double duration)
+{
+    // Single block: hold at the end of the block τ is in, the last piece of its command.
+    const auto &pieces = m_traj->pieces();
+    if (m_state != MachineState::Stepping || pieces.empty())
+        return false;
+    if (m_blockEnd < 0.0) {
+        std::size_t p = m_traj->pieceAt(tauPrevious, m_cursor.piece);
+        const std::uint32_t command = pieces[p].command;
+        while (p + 1 < pieces.size() && pieces[p + 1].command == command)
+            ++p;
+        m_blockEnd = pieces[p].t1();
+    }
+    if (!(m_tau >= m_blockEnd - 1e-12))
+        return false;
+    m_tau = std::min(m_blockEnd, duration);
+    m_k = 0.0;
+    m_blockEnd = -1.0;
+    m_state = m_tau >= duration ? MachineState::Running : MachineState::Held;
+    return m_state == MachineState::Held;
+}
+
+void MachineSimulation::advance(double kNext, double kRate)
+{
+    // Along the trajectory, then what happens there: program stops, block ends, the end.
+    const double dt = m_period;
     const double duration = m_traj->duration();
     const double tauPrevious = m_tau;
     if (m_state != MachineState::Alarm) {
@@ -470,44 +566,11 @@ void MachineSimulation::step(ControlSample *out)
         m_k = 0.0;
         m_kRate = 0.0;
     }
-    const auto &pieces = m_traj->pieces();
     switch (m_state) {
     case MachineState::Running:
-    case MachineState::Stepping: {
-        // M0/M1 in the program: the planned speed is zero there; hold exactly at it.
-        if (m_options.holdAtProgramStops && !pieces.empty()) {
-            std::size_t p = m_traj->pieceAt(tauPrevious, m_cursor.piece);
-            for (; p < pieces.size() && pieces[p].t0 <= m_tau; ++p) {
-                if (pieces[p].kind == motion::PieceKind::Stop && p != m_lastStopPiece
-                    && pieces[p].t0 >= tauPrevious) {
-                    m_tau = pieces[p].t0;
-                    m_k = 0.0;
-                    m_lastStopPiece = p;
-                    m_state = MachineState::Held;
-                    break;
-                }
-            }
-            if (m_state == MachineState::Held)
-                break;
-        }
-        if (m_state == MachineState::Stepping && !pieces.empty()) {
-            if (m_blockEnd < 0.0) {
-                // The end of the block τ is in: the last piece of its command.
-                std::size_t p = m_traj->pieceAt(tauPrevious, m_cursor.piece);
-                const std::uint32_t command = pieces[p].command;
-                while (p + 1 < pieces.size() && pieces[p + 1].command == command)
-                    ++p;
-                m_blockEnd = pieces[p].t1();
-            }
-            if (m_tau >= m_blockEnd - 1e-12) {
-                m_tau = std::min(m_blockEnd, duration);
-                m_k = 0.0;
-                m_blockEnd = -1.0;
-                m_state = m_tau >= duration ? MachineState::Running : MachineState::Held;
-                if (m_state == MachineState::Held)
-                    break;
-            }
-        }
+    case MachineState::Stepping:
+        if (holdAtProgramStop(tauPrevious) || holdAtBlockEnd(tauPrevious, duration))
+            break;
         if (m_tau >= duration) {
             m_settle += dt;
             if (m_settle >= m_options.settleTimeS) {
@@ -516,7 +579,6 @@ void MachineSimulation::step(ControlSample *out)
             }
         }
         break;
-    }
     case MachineState::Holding:
         if (m_k <= 0.0) {
             m_k = 0.0;
@@ -534,6 +596,43 @@ void MachineSimulation::step(ControlSample *out)
     default:
         break;
     }
+}
+
+void MachineSimulation::step(ControlSample *out)
+{
+    const double dt = m_period;
+    const bool moving = m_state == MachineState::Running || m_state == MachineState::Stepping;
+    // The feed scale k = dτ/dt for the end of the period, and its rate over it.
+    const double kNext = nextFeedScale(moving);
+    const double kRate = (kNext - m_k) / dt;
+
+    SetPoint sp;
+    setPoint(kRate, sp);
+    const LegVector measured = sensor();
+    const FkResult fk = actualPose(sp.planned);
+    const double tipError = (m_actualPose.position - sp.planned.pose.position).norm();
+
+    checkFollowingError(sp.planned.length, measured);
+    if (!fk.ok() && m_state != MachineState::Alarm && m_state != MachineState::Idle)
+        trip("kinematics",
+             "forward kinematics failed (" + std::string(fkStatusName(fk.status)) + ")", -1);
+
+    const LegVector voltage = controlLaw(sp, measured);
+    if (out)
+        recordSample(sp, measured, voltage, tipError, fk.iterations, *out);
+    accumulateMetrics(sp, voltage, tipError, fk.iterations);
+
+    const int endStopLeg = plant(voltage);
+    m_previousAcceleration = sp.acceleration;
+    m_previousDesired = sp.planned.length;
+    m_havePrevious = true;
+    m_time += dt;
+    ++m_steps;
+    if (endStopLeg >= 0 && m_state != MachineState::Alarm)
+        trip("end-stop", "actuator " + std::to_string(endStopLeg + 1) + " hit its end stop",
+             endStopLeg);
+
+    advance(kNext, kRate);
 }
 
 std::uint64_t MachineSimulation::runToEnd(std::uint64_t maxSteps)

@@ -3,8 +3,8 @@
 #include "control/cascade_pi.h"
 #include "control/dc_motor.h"
 #include "kinematics/forward_kinematics.h"
-#include "kinematics/pose.h"
 #include "machine/machine_model.h"
+#include "machine/pose.h"
 #include "motion/trajectory.h"
 
 #include <array>
@@ -133,9 +133,38 @@ public:
     std::uint64_t stepCount() const { return m_steps; }
 
 private:
+    struct SetPoint;
+
     void initialise();
     double overrideCap() const;
     void trip(const std::string &code, const std::string &message, int actuator);
+
+    // The phases of step(), in its order (simulation.cpp).
+    /// The feed scale k = dτ/dt at the end of this period.
+    double nextFeedScale(bool moving) const;
+    /// Set point: the trajectory at τ, scaled by k and dk/dt = `kRate` [1/s].
+    void setPoint(double kRate, SetPoint &sp);
+    /// Sensor: the leg lengths the controller sees [mm].
+    LegVector sensor();
+    /// Forward kinematics of the actual lengths; updates the actual pose when it converges.
+    FkResult actualPose(const motion::TrajectorySample &planned);
+    /// Following error: trips the machine when a leg is too far from its set point.
+    void checkFollowingError(const LegVector &desired, const LegVector &measured);
+    /// Control law: the voltage per leg over this period [V] (zero in alarm).
+    LegVector controlLaw(const SetPoint &sp, const LegVector &measured);
+    void recordSample(const SetPoint &sp, const LegVector &measured, const LegVector &voltage,
+                      double tipError, int fkIterations, ControlSample &s) const;
+    void accumulateMetrics(const SetPoint &sp, const LegVector &voltage, double tipError,
+                           int fkIterations);
+    /// Plant: integrates the legs over the period; returns the leg stopped at an end stop
+    /// (0-based) or -1.
+    int plant(const LegVector &voltage);
+    int stopAtEndStops();
+    /// Advance: τ and k to the end of the period, then the program stops, block ends and the
+    /// end of the trajectory.
+    void advance(double kNext, double kRate);
+    bool holdAtProgramStop(double tauPrevious);
+    bool holdAtBlockEnd(double tauPrevious, double duration);
 
     MachineModel m_machine;
     std::shared_ptr<const motion::Trajectory> m_traj;
