@@ -24,13 +24,16 @@ add_library(hexamill_core STATIC
     ${HEXAMILL_CONTROL_SOURCES}
     common/diagnostic.cpp
     machine/machine_model.cpp
-    machine/machine_io.cpp
+    machine/machine_json_read.cpp
+    machine/machine_json_write.cpp
+    machine/model_check.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/generated/default_machine_json.cpp"
     kinematics/rotation.cpp
     kinematics/inverse_kinematics.cpp
     kinematics/jacobian.cpp
     kinematics/forward_kinematics.cpp
     kinematics/ik_batch.cpp
+    kinematics/machine_check.cpp
     cli/args.cpp
     cli/cli.cpp
     cli/commands_kinematics.cpp

@@ -2,7 +2,7 @@
 
 #include "hexamill/version.h"
 #include "kinematics/inverse_kinematics.h"
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 #include "motion/run_from_line.h"
 #include "motion/segment.h"
 #include "ui/analysis.h"

@@ -4,7 +4,7 @@
 #include "common/units.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/inverse_kinematics.h"
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 
 #include <cmath>
 #include <cstdio>

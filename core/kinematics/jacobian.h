@@ -1,7 +1,7 @@
 #pragma once
 
 #include "kinematics/inverse_kinematics.h"
-#include "kinematics/pose.h"
+#include "machine/pose.h"
 
 namespace hexamill {
 

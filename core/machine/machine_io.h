@@ -24,11 +24,13 @@ struct MachineLoadResult
     std::string errorText() const;
 };
 
-/// Parses a machine file's text. `fileName` is only used in diagnostics.
-MachineLoadResult parseMachineJson(std::string_view text, const std::string &fileName);
+/// Reads a machine file's text: the JSON, every field, then checkMachineModel(). `fileName` is
+/// only used in diagnostics. The home pose is not checked here (it needs the kinematics):
+/// parseMachineJson() in kinematics/machine_check.h is this and that check.
+MachineLoadResult readMachineJson(std::string_view text, const std::string &fileName);
 
-/// Reads and parses a machine file.
-MachineLoadResult loadMachineFile(const std::string &path);
+/// Reads a machine file (at most 16 MB) and then as readMachineJson().
+MachineLoadResult readMachineFile(const std::string &path);
 
 /// The machine as JSON text (2-space indentation, stable key order, trailing newline).
 /// Layouts keep their form (radius + angles or explicit points).
@@ -38,9 +40,10 @@ std::string machineToJson(const MachineModel &machine);
 /// then renamed over `path`. On failure `path` is untouched and the reason is returned.
 std::optional<std::string> saveMachineFile(const std::string &path, const MachineModel &machine);
 
-/// Checks a machine (ranges, geometry, home pose within stroke, Jacobian at home). Used by the
-/// loader and by the settings dialog before it applies an edited machine.
-std::vector<Diagnostic> checkMachine(const MachineModel &machine, const std::string &fileName);
+/// Checks what the model alone tells (joints distinct and not on one line, strokes and limits,
+/// finite offsets and home pose). checkMachine() in kinematics/machine_check.h adds the home
+/// pose's kinematics.
+std::vector<Diagnostic> checkMachineModel(const MachineModel &machine, const std::string &fileName);
 
 /// The embedded text of resources/machines/paper.json.
 std::string_view defaultMachineJson();

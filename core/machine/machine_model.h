@@ -1,6 +1,6 @@
 #pragma once
 
-#include "kinematics/pose.h"
+#include "machine/pose.h"
 
 #include <Eigen/Core>
 #include <array>

@@ -2,7 +2,7 @@
 
 #include "gcode/program.h"
 #include "kinematics/inverse_kinematics.h"
-#include "kinematics/pose.h"
+#include "machine/pose.h"
 #include "motion/curve.h"
 #include "motion/scurve.h"
 

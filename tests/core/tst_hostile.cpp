@@ -17,7 +17,7 @@
 // makes RSS meaningless).
 
 #include "gcode/parser.h"
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 #include "validate/validator.h"
 
 #include <QDir>

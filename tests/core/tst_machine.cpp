@@ -1,6 +1,6 @@
 // Machine files: the default machine, JSON round trips, every kind of bad file, atomic save.
 
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 #include "machine/machine_model.h"
 #include "testutil.h"
 

@@ -2,7 +2,7 @@
 
 #include "common/units.h"
 #include "control/tuning.h"
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
