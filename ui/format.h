@@ -8,7 +8,7 @@
 
 namespace hexamill::ui {
 
-/// "1:23.4" below an hour, "2:05:07" above; "–" when unknown.
+/// "1:23.4" below an hour, "2:05:07" above; "–" when unknown (hexamill::formatDuration).
 QString formatDuration(double seconds);
 
 /// The machine state as the status bar shows it ("IDLE", "RUNNING", ...), translated.

@@ -31,7 +31,4 @@ bool parseNumbers(const std::vector<std::string> &tokens, double *out, std::size
 bool workOffsetFromArgs(const Args &args, gcode::Position &offset, const char *command,
                         std::ostream &err);
 
-/// A number as printed by the CLI: fixed, 6 decimals, no "-0.000000".
-std::string formatFixed(double value, int decimals = 6);
-
 } // namespace hexamill::cli

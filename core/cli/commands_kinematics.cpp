@@ -1,6 +1,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "common/format.h"
 #include "common/units.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/inverse_kinematics.h"
@@ -11,19 +12,6 @@
 #include <ostream>
 
 namespace hexamill::cli {
-
-std::string formatFixed(double value, int decimals)
-{
-    if (!std::isfinite(value))
-        return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-    std::string s(buf);
-    // "-0.000000" carries no information; scripts compare text.
-    if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos)
-        s.erase(0, 1);
-    return s;
-}
 
 std::optional<MachineModel> machineFromArgs(const Args &args, std::ostream &err)
 {
@@ -75,16 +63,16 @@ int runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostrea
     const Pose pose{{v[0], v[1], v[2]}, {degToRad(v[3]), degToRad(v[4]), degToRad(v[5])}};
     const LegVector lengths = inverseKinematics(*machine, pose);
     for (int i = 0; i < kLegCount; ++i)
-        out << (i ? " " : "") << formatFixed(lengths[i]);
+        out << (i ? " " : "") << formatNumber(lengths[i], 6);
     out << '\n';
 
     int code = kExitOk;
     for (int i = 0; i < kLegCount; ++i) {
         const ActuatorLimits &a = machine->actuators[i];
         if (lengths[i] < a.strokeMinMm || lengths[i] > a.strokeMaxMm) {
-            err << "hexamill ik: actuator " << i + 1 << " needs " << formatFixed(lengths[i], 3)
-                << " mm, outside its stroke [" << formatFixed(a.strokeMinMm, 3) << ", "
-                << formatFixed(a.strokeMaxMm, 3) << "] mm\n";
+            err << "hexamill ik: actuator " << i + 1 << " needs " << formatNumber(lengths[i], 3)
+                << " mm, outside its stroke [" << formatNumber(a.strokeMinMm, 3) << ", "
+                << formatNumber(a.strokeMaxMm, 3) << "] mm\n";
             code = kExitFailure;
         }
     }
@@ -123,9 +111,9 @@ int runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostrea
         return kExitFailure;
     }
     const Pose &p = fk.pose;
-    out << formatFixed(p.position.x()) << ' ' << formatFixed(p.position.y()) << ' '
-        << formatFixed(p.position.z()) << ' ' << formatFixed(radToDeg(p.angles.x())) << ' '
-        << formatFixed(radToDeg(p.angles.y())) << ' ' << formatFixed(radToDeg(p.angles.z()))
+    out << formatNumber(p.position.x(), 6) << ' ' << formatNumber(p.position.y(), 6) << ' '
+        << formatNumber(p.position.z(), 6) << ' ' << formatNumber(radToDeg(p.angles.x()), 6) << ' '
+        << formatNumber(radToDeg(p.angles.y()), 6) << ' ' << formatNumber(radToDeg(p.angles.z()), 6)
         << '\n';
     return kExitOk;
 }

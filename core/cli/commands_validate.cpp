@@ -1,6 +1,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "common/format.h"
 #include "common/units.h"
 #include "gcode/parser.h"
 #include "motion/trajectory.h"
@@ -10,31 +11,19 @@
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <sstream>
 
 namespace hexamill::cli {
 
 namespace {
 
+/// "1:23.456 (83.456 s)", "unknown" when not finite.
 std::string duration(double seconds)
 {
     if (!std::isfinite(seconds))
         return "unknown";
-    const long long total = (long long) std::floor(seconds);
-    const long long h = total / 3600, m = (total / 60) % 60;
-    const double s = seconds - double(total - total % 60);
-    std::ostringstream out;
-    out.setf(std::ios::fixed);
-    out.precision(3);
-    if (h > 0)
-        out << h << ':' << std::setw(2) << std::setfill('0') << m << ':' << std::setw(6) << s;
-    else
-        out << m << ':' << std::setw(6) << std::setfill('0') << s;
-    out << " (" << formatFixed(seconds, 3) << " s)";
-    return out.str();
+    return formatDuration(seconds, 3, 3) + " (" + formatNumber(seconds, 3) + " s)";
 }
 
 void printSummary(const validate::Report &r, const std::string &file, std::ostream &out)
@@ -50,37 +39,38 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
     if (!r.trajectory)
         return;
     note("summary.cycle-time", duration(s.cycleTimeS));
-    note("summary.path-length", formatFixed(s.pathLengthMm, 3) + " mm");
+    note("summary.path-length", formatNumber(s.pathLengthMm, 3) + " mm");
     note("summary.envelope",
-         "X [" + formatFixed(s.envelopeMin.x(), 3) + ", " + formatFixed(s.envelopeMax.x(), 3)
-             + "] Y [" + formatFixed(s.envelopeMin.y(), 3) + ", "
-             + formatFixed(s.envelopeMax.y(), 3) + "] Z [" + formatFixed(s.envelopeMin.z(), 3)
-             + ", " + formatFixed(s.envelopeMax.z(), 3) + "] mm; A ["
-             + formatFixed(s.anglesMinDeg.x(), 3) + ", " + formatFixed(s.anglesMaxDeg.x(), 3)
-             + "] B [" + formatFixed(s.anglesMinDeg.y(), 3) + ", "
-             + formatFixed(s.anglesMaxDeg.y(), 3) + "] C [" + formatFixed(s.anglesMinDeg.z(), 3)
-             + ", " + formatFixed(s.anglesMaxDeg.z(), 3) + "] deg");
+         "X [" + formatNumber(s.envelopeMin.x(), 3) + ", " + formatNumber(s.envelopeMax.x(), 3)
+             + "] Y [" + formatNumber(s.envelopeMin.y(), 3) + ", "
+             + formatNumber(s.envelopeMax.y(), 3) + "] Z [" + formatNumber(s.envelopeMin.z(), 3)
+             + ", " + formatNumber(s.envelopeMax.z(), 3) + "] mm; A ["
+             + formatNumber(s.anglesMinDeg.x(), 3) + ", " + formatNumber(s.anglesMaxDeg.x(), 3)
+             + "] B [" + formatNumber(s.anglesMinDeg.y(), 3) + ", "
+             + formatNumber(s.anglesMaxDeg.y(), 3) + "] C [" + formatNumber(s.anglesMinDeg.z(), 3)
+             + ", " + formatNumber(s.anglesMaxDeg.z(), 3) + "] deg");
     std::string legs;
     for (int i = 0; i < 6; ++i)
-        legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatFixed(s.legs[i].minMm, 3)
-                + ", " + formatFixed(s.legs[i].maxMm, 3) + "]";
+        legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatNumber(s.legs[i].minMm, 3)
+                + ", " + formatNumber(s.legs[i].maxMm, 3) + "]";
     note("summary.legs", legs + " mm");
-    note("summary.margins",
-         "stroke " + formatFixed(s.worstStrokeMarginMm, 3) + " mm (actuator "
-             + std::to_string(s.worstStrokeLeg + 1) + ", line " + std::to_string(s.worstStrokeLine)
-             + "); joints " + formatFixed(s.worstJointMarginDeg, 2) + " deg (line "
-             + std::to_string(s.worstJointLine) + "); condition number "
-             + formatFixed(s.maxConditionNumber, 2) + " (line " + std::to_string(s.maxConditionLine)
-             + "); leg clearance " + formatFixed(s.minLegClearanceMm, 1) + " mm (actuators "
-             + std::to_string(s.minLegClearancePair[0] + 1) + " and "
-             + std::to_string(s.minLegClearancePair[1] + 1) + ")");
+    note("summary.margins", "stroke " + formatNumber(s.worstStrokeMarginMm, 3) + " mm (actuator "
+                                + std::to_string(s.worstStrokeLeg + 1) + ", line "
+                                + std::to_string(s.worstStrokeLine) + "); joints "
+                                + formatNumber(s.worstJointMarginDeg, 2) + " deg (line "
+                                + std::to_string(s.worstJointLine) + "); condition number "
+                                + formatNumber(s.maxConditionNumber, 2) + " (line "
+                                + std::to_string(s.maxConditionLine) + "); leg clearance "
+                                + formatNumber(s.minLegClearanceMm, 1) + " mm (actuators "
+                                + std::to_string(s.minLegClearancePair[0] + 1) + " and "
+                                + std::to_string(s.minLegClearancePair[1] + 1) + ")");
     std::string limits;
     double total = 0.0;
     for (const auto &[name, use] : s.bindingLimits)
         total += use.seconds;
     for (const auto &[name, use] : s.bindingLimits)
         limits += (limits.empty() ? "" : ", ") + name + " "
-                  + formatFixed(total > 0 ? 100.0 * use.seconds / total : 0.0, 1) + " %";
+                  + formatNumber(total > 0 ? 100.0 * use.seconds / total : 0.0, 1) + " %";
     if (!limits.empty())
         note("summary.limits", "time bound by " + limits);
 }
@@ -162,7 +152,7 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
         if (!args->has("--json")) {
             if (place.found) {
                 out << file << ": note: placement: " << validate::placementGcode(place.offset)
-                    << " (worst stroke margin " << formatFixed(place.marginMm, 3) << " mm on "
+                    << " (worst stroke margin " << formatNumber(place.marginMm, 3) << " mm on "
                     << place.samples << " sampled poses)\n";
             } else {
                 out << file << ": error: placement.none: " << place.obstacle;
@@ -261,8 +251,8 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                     if (!ws.reachable(i))
                         continue;
                     const Eigen::Vector3d p = ws.point(x, y, z);
-                    f << formatFixed(p.x(), 3) << ',' << formatFixed(p.y(), 3) << ','
-                      << formatFixed(p.z(), 3) << ',' << formatFixed(ws.margin[i], 3) << '\n';
+                    f << formatNumber(p.x(), 3) << ',' << formatNumber(p.y(), 3) << ','
+                      << formatNumber(p.z(), 3) << ',' << formatNumber(ws.margin[i], 3) << '\n';
                 }
         if (!f) {
             err << "hexamill workspace: writing " << csv->front() << " failed\n";
@@ -285,18 +275,18 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
         out << j.dump(2) << '\n';
         return kExitOk;
     }
-    out << "orientation: A " << formatFixed(radToDeg(wo.angles.x()), 3) << " B "
-        << formatFixed(radToDeg(wo.angles.y()), 3) << " C "
-        << formatFixed(radToDeg(wo.angles.z()), 3) << " deg\n";
+    out << "orientation: A " << formatNumber(radToDeg(wo.angles.x()), 3) << " B "
+        << formatNumber(radToDeg(wo.angles.y()), 3) << " C "
+        << formatNumber(radToDeg(wo.angles.z()), 3) << " deg\n";
     out << "grid: " << ws.nx << " x " << ws.ny << " x " << ws.nz << " points, step "
-        << formatFixed(ws.stepMm, 3) << " mm\n";
+        << formatNumber(ws.stepMm, 3) << " mm\n";
     out << "reachable: " << ws.reachableCount << " of " << total << " points\n";
-    out << "volume: " << formatFixed(ws.volumeMm3, 0) << " mm^3 ("
-        << formatFixed(ws.volumeMm3 * 1e-6, 3) << " litres)\n";
+    out << "volume: " << formatNumber(ws.volumeMm3, 0) << " mm^3 ("
+        << formatNumber(ws.volumeMm3 * 1e-6, 3) << " litres)\n";
     if (ws.reachableCount > 0)
-        out << "bounds: X [" << formatFixed(ws.min.x(), 3) << ", " << formatFixed(ws.max.x(), 3)
-            << "] Y [" << formatFixed(ws.min.y(), 3) << ", " << formatFixed(ws.max.y(), 3)
-            << "] Z [" << formatFixed(ws.min.z(), 3) << ", " << formatFixed(ws.max.z(), 3)
+        out << "bounds: X [" << formatNumber(ws.min.x(), 3) << ", " << formatNumber(ws.max.x(), 3)
+            << "] Y [" << formatNumber(ws.min.y(), 3) << ", " << formatNumber(ws.max.y(), 3)
+            << "] Z [" << formatNumber(ws.min.z(), 3) << ", " << formatNumber(ws.max.z(), 3)
             << "] mm\n";
     return kExitOk;
 }

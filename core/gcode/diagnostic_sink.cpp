@@ -66,27 +66,4 @@ void DiagnosticSink::finish()
     m_dropped = 0;
 }
 
-std::string formatNumber(double value, int decimals)
-{
-    if (!std::isfinite(value))
-        return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-    char buf[64];
-    int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-    if (n < 0 || static_cast<std::size_t>(n) >= sizeof buf) {
-        // Beyond ~1e50 fixed notation does not fit (and no program means such a number).
-        n = std::snprintf(buf, sizeof buf, "%.6g", value);
-        return std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
-    }
-    std::string s(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
-    if (s.find('.') != std::string::npos) {
-        while (!s.empty() && s.back() == '0')
-            s.pop_back();
-        if (!s.empty() && s.back() == '.')
-            s.pop_back();
-    }
-    if (s == "-0")
-        s = "0";
-    return s;
-}
-
 } // namespace hexamill::gcode

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "common/diagnostic.h"
+#include "common/format.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -94,7 +95,10 @@ private:
 };
 
 /// `value` with up to `decimals` decimals, trailing zeros removed ("12.5", "-0.001", "3").
-std::string formatNumber(double value, int decimals = 4);
+inline std::string formatNumber(double value, int decimals = 4)
+{
+    return hexamill::formatNumber(value, decimals, TrailingZeros::Trim);
+}
 
 namespace detail {
 inline void appendPart(std::string &s, std::string_view part)
