@@ -24,6 +24,7 @@ add_library(hexamill_core STATIC
     ${HEXAMILL_CONTROL_SOURCES}
     common/diagnostic.cpp
     common/format.cpp
+    common/units.cpp
     machine/machine_model.cpp
     machine/machine_json_read.cpp
     machine/machine_json_write.cpp

@@ -19,4 +19,10 @@ constexpr double radToDeg(double rad)
     return rad * (180.0 / kPi);
 }
 
+/// [rad] -> [deg] for an angle that came in as degrees (a file, a dialog) and is kept in
+/// radians: the degrees it was given as, so that writing it out again gives the same text.
+/// Exact for degrees of up to 15 significant digits (radToDeg(degToRad(d)) is not d for about
+/// one value in eight); beyond that, the shortest of the degrees that give `rad`.
+double degreesOf(double rad);
+
 } // namespace hexamill

@@ -30,8 +30,10 @@ json layoutJson(const JointLayout &layout)
             pts.push_back(vec(p));
         return json{{"jointsMm", pts}};
     }
-    return json{
-        {"radiusMm", layout.radiusMm}, {"anglesDeg", layout.anglesDeg}, {"zMm", layout.zMm}};
+    std::array<double, 6> deg{};
+    for (std::size_t i = 0; i < 6; ++i)
+        deg[i] = degreesOf(layout.anglesRad[i]);
+    return json{{"radiusMm", layout.radiusMm}, {"anglesDeg", deg}, {"zMm", layout.zMm}};
 }
 
 json limitsJson(const ActuatorLimits &l)
@@ -106,8 +108,10 @@ std::string machineToJson(const MachineModel &m)
                            {"rateFeedForward", c.rateFeedForward},
                            {"voltageFeedForward", c.voltageFeedForward},
                            {"followingErrorLimitMm", c.followingErrorLimitMm}};
-    root["jointLimits"] = json{{"baseMaxDeg", m.jointLimits.baseMaxDeg},
-                               {"platformMaxDeg", m.jointLimits.platformMaxDeg}};
+    // Degrees as the file gave them (degreesOf), so that a file read and written again is
+    // the same text. The home angles keep the plain conversion they were always written with.
+    root["jointLimits"] = json{{"baseMaxDeg", degreesOf(m.jointLimits.baseMaxRad)},
+                               {"platformMaxDeg", degreesOf(m.jointLimits.platformMaxRad)}};
     const PlannerParameters &p = m.planner;
     root["planner"] = json{
         {"rapidFeedMmPerMin", p.rapidFeedMmPerMin}, {"maxFeedMmPerMin", p.maxFeedMmPerMin},

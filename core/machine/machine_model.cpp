@@ -1,6 +1,5 @@
 #include "machine/machine_model.h"
 
-#include "common/units.h"
 #include "machine/machine_io.h"
 
 #include <cmath>
@@ -13,7 +12,7 @@ std::array<Eigen::Vector3d, 6> JointLayout::joints() const
         return points;
     std::array<Eigen::Vector3d, 6> out;
     for (int i = 0; i < kLegCount; ++i) {
-        const double angle = degToRad(anglesDeg[i]);
+        const double angle = anglesRad[i];
         out[i] = {radiusMm * std::cos(angle), radiusMm * std::sin(angle), zMm};
     }
     return out;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "common/units.h"
 #include "machine/pose.h"
 
 #include <Eigen/Core>
@@ -17,7 +18,7 @@ struct JointLayout
 {
     bool explicitPoints = false;
     double radiusMm = 0.0;                   ///< [mm] when !explicitPoints
-    std::array<double, 6> anglesDeg{};       ///< [deg] from +X towards +Y, when !explicitPoints
+    std::array<double, 6> anglesRad{};       ///< [rad] from +X towards +Y, when !explicitPoints
     double zMm = 0.0;                        ///< [mm] height of the circle, when !explicitPoints
     std::array<Eigen::Vector3d, 6> points{}; ///< [mm] when explicitPoints
 
@@ -86,8 +87,8 @@ struct ControllerParameters
 /// at the home pose (joints are mounted centred on the home position).
 struct JointLimits
 {
-    double baseMaxDeg = 40.0;     ///< universal joints at the base [deg]
-    double platformMaxDeg = 45.0; ///< spherical joints at the platform [deg]
+    double baseMaxRad = degToRad(40.0);     ///< universal joints at the base [rad]
+    double platformMaxRad = degToRad(45.0); ///< spherical joints at the platform [rad]
 };
 
 /// Settings of the planner and the validator.

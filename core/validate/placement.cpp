@@ -41,8 +41,8 @@ public:
         , m_geometries(std::move(geometries))
         , m_axes(jointAxes(m))
     {
-        m_baseMax = degToRad(m.jointLimits.baseMaxDeg);
-        m_platMax = degToRad(m.jointLimits.platformMaxDeg);
+        m_baseMax = m.jointLimits.baseMaxRad;
+        m_platMax = m.jointLimits.platformMaxRad;
     }
 
     /// Worst margin over all samples at offset (x, y, z, ψ); stops early below `floor`.

@@ -101,8 +101,7 @@ Report validateProgram(std::shared_ptr<const gcode::Program> program, const Mach
         limits.strokeMax[i] = machine.actuators[i].strokeMaxMm;
         limits.maxRate[i] = machine.actuators[i].maxVelocityMmPerS;
     }
-    limits.setJointLimits(degToRad(machine.jointLimits.baseMaxDeg),
-                          degToRad(machine.jointLimits.platformMaxDeg));
+    limits.setJointLimits(machine.jointLimits.baseMaxRad, machine.jointLimits.platformMaxRad);
     const double lengthScale = characteristicLengthMm(machine);
     const double legGap = machine.planner.legDiameterMm + machine.planner.minLegClearanceMm;
     const gcode::Program &prog = *program;
@@ -364,13 +363,13 @@ Report validateProgram(std::shared_ptr<const gcode::Program> program, const Mach
             add(worst.piece, Severity::Error, "joint.base",
                 "the base joint of actuator " + std::to_string(leg + 1) + " would tilt "
                     + mm(radToDeg(worst.value), 1) + "°, beyond its limit of "
-                    + mm(machine.jointLimits.baseMaxDeg, 1) + "°" + others(mask, leg));
+                    + mm(degreesOf(machine.jointLimits.baseMaxRad), 1) + "°" + others(mask, leg));
             break;
         case Finding::PlatformJoint:
             add(worst.piece, Severity::Error, "joint.platform",
                 "the platform joint of actuator " + std::to_string(leg + 1) + " would tilt "
                     + mm(radToDeg(worst.value), 1) + "°, beyond its limit of "
-                    + mm(machine.jointLimits.platformMaxDeg, 1) + "°" + others(mask, leg));
+                    + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°" + others(mask, leg));
             break;
         case Finding::Rate: {
             const gcode::Command &cmd = prog.commands[pieces[worst.piece].command];

@@ -59,8 +59,8 @@ Workspace computeWorkspace(const MachineModel &machine, const WorkspaceOptions &
     for (int i = 0; i < kLegCount; ++i)
         armMinusBase[i] = r * g.platform[i] - g.base[i];
     const JointAxes axes = jointAxes(machine);
-    const double baseCos = std::cos(degToRad(machine.jointLimits.baseMaxDeg));
-    const double platCos = std::cos(degToRad(machine.jointLimits.platformMaxDeg));
+    const double baseCos = std::cos(machine.jointLimits.baseMaxRad);
+    const double platCos = std::cos(machine.jointLimits.platformMaxRad);
     std::array<Eigen::Vector3d, 6> platformAxisInMachine;
     for (int i = 0; i < kLegCount; ++i)
         platformAxisInMachine[i] = r * axes.platform[i];
@@ -132,8 +132,8 @@ OrientationRange orientationRange(const MachineModel &machine, const Eigen::Vect
         for (int i = 0; i < kLegCount; ++i) {
             const ActuatorLimits &a = machine.actuators[i];
             if (l[i] < a.strokeMinMm || l[i] > a.strokeMaxMm
-                || base[i] > degToRad(machine.jointLimits.baseMaxDeg)
-                || plat[i] > degToRad(machine.jointLimits.platformMaxDeg))
+                || base[i] > machine.jointLimits.baseMaxRad
+                || plat[i] > machine.jointLimits.platformMaxRad)
                 return false;
         }
         return true;

@@ -62,8 +62,15 @@ void TestMachine::defaultMachineIsThePaperMachine()
     QCOMPARE(m.platform.radiusMm, 170.0);
     const std::array<double, 6> base{80, 100, 200, 220, 320, 340};
     const std::array<double, 6> plat{45, 135, 165, 255, 285, 15};
-    QVERIFY(m.base.anglesDeg == base);
-    QVERIFY(m.platform.anglesDeg == plat);
+    for (int i = 0; i < 6; ++i) {
+        // Radians inside, exactly what the file's degrees give, and the degrees back.
+        QCOMPARE(m.base.anglesRad[i], degToRad(base[i]));
+        QCOMPARE(m.platform.anglesRad[i], degToRad(plat[i]));
+        QCOMPARE(degreesOf(m.base.anglesRad[i]), base[i]);
+        QCOMPARE(degreesOf(m.platform.anglesRad[i]), plat[i]);
+    }
+    // Read without the kinematics (machine/ is a leaf), yet it passes the full check.
+    QVERIFY(checkMachine(m, "paper.json").empty());
     QVERIFY(m.machineOffset.isApprox(Eigen::Vector3d(0, 0, 1093)));
     QVERIFY(m.toolOffset.isApprox(Eigen::Vector3d(0, 0, 150)));
     QVERIFY(m.home.position.isApprox(Eigen::Vector3d(0, 0, 500)));
@@ -121,12 +128,23 @@ void TestMachine::jsonRoundTrip()
     edited.control.lengthKp = 12.5;
     edited.control.rateFeedForward = false;
     edited.planner.maxConditionNumber = 77;
-    edited.jointLimits.platformMaxDeg = 33;
+    edited.jointLimits.platformMaxRad = degToRad(33);
     const MachineLoadResult e = parseMachineJson(machineToJson(edited), "edited.json");
     QVERIFY2(e.ok(), e.errorText().c_str());
     QVERIFY(sameMachine(edited, *e.machine));
     QCOMPARE(e.machine->sensor.seed, std::uint64_t(99));
     QVERIFY(!e.machine->control.rateFeedForward);
+
+    // Degrees kept in radians are written as they were given, also where
+    // radToDeg(degToRad(x)) != x (359.7, 0.3, ...).
+    json j = json::parse(machineToJson(m));
+    j["base"]["anglesDeg"] = json::array({80.3, 100.7, 200.1, 219.9, 320.05, -359.7});
+    j["jointLimits"]["baseMaxDeg"] = 37.3;
+    j["jointLimits"]["platformMaxDeg"] = 41.17;
+    const std::string given = j.dump(2) + "\n";
+    const MachineLoadResult odd = readMachineJson(given, "odd.json"); // geometry aside
+    QVERIFY2(odd.ok(), odd.errorText().c_str());
+    QCOMPARE(machineToJson(*odd.machine), given);
 }
 
 void TestMachine::explicitJointsRoundTrip()

@@ -52,9 +52,9 @@ const std::vector<Binding> &bindings()
                "platform.angle4", "platform.angle5", "platform.angle6"};
         for (int i = 0; i < 6; ++i) {
             b.push_back(
-                {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesDeg[i]; }});
+                {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesRad[i]; }, true});
             b.push_back({platAngles[i],
-                         [i](MachineModel &m) -> double & { return m.platform.anglesDeg[i]; }});
+                         [i](MachineModel &m) -> double & { return m.platform.anglesRad[i]; }, true});
         }
         static const char *mo[3] = {"machineOffset.x", "machineOffset.y", "machineOffset.z"};
         static const char *to[3] = {"toolOffset.x", "toolOffset.y", "toolOffset.z"};
@@ -111,9 +111,9 @@ const std::vector<Binding> &bindings()
         ctl("control.rateKi", &ControllerParameters::rateKi);
         ctl("control.followingErrorLimitMm", &ControllerParameters::followingErrorLimitMm);
         b.push_back({"jointLimits.baseMaxDeg",
-                     [](MachineModel &m) -> double & { return m.jointLimits.baseMaxDeg; }});
+                     [](MachineModel &m) -> double & { return m.jointLimits.baseMaxRad; }, true});
         b.push_back({"jointLimits.platformMaxDeg",
-                     [](MachineModel &m) -> double & { return m.jointLimits.platformMaxDeg; }});
+                     [](MachineModel &m) -> double & { return m.jointLimits.platformMaxRad; }, true});
         auto pl = [&b](const char *n, double PlannerParameters::*p) {
             b.push_back({n, [p](MachineModel &m) -> double & { return m.planner.*p; }});
         };
@@ -381,7 +381,7 @@ void MachineDialog::setFields(const MachineModel &m)
         for (const Binding &b : bindings())
             if (name == QLatin1String(b.name)) {
                 const double v = b.ref(copy);
-                spin->setValue(b.degrees ? radToDeg(v) : v);
+                spin->setValue(b.degrees ? degreesOf(v) : v);
             }
     }
     m_name->setText(QString::fromStdString(m.name));
