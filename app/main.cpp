@@ -20,6 +20,6 @@ int main(int argc, char *argv[])
     return hexamill::ui::runApplication(argc, argv);
 #else
     std::cerr << "hexamill: this build has no GUI; use a subcommand (see hexamill --help)\n";
-    return hexamill::cli::kExitUsage;
+    return hexamill::cli::exitStatus(hexamill::cli::ExitCode::Usage);
 #endif
 }

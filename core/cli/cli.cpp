@@ -13,7 +13,7 @@ namespace {
 struct Command
 {
     const char *name;
-    int (*run)(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+    ExitCode (*run)(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 };
 
 constexpr Command kCommands[] = {
@@ -73,25 +73,25 @@ int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &e
 {
     if (args.empty()) {
         err << helpText();
-        return kExitUsage;
+        return exitStatus(ExitCode::Usage);
     }
     const std::string &first = args.front();
     if (first == "--help" || first == "-h") {
         out << helpText();
-        return kExitOk;
+        return exitStatus(ExitCode::Ok);
     }
     if (first == "--version") {
         out << "hexamill " << kVersion << '\n';
-        return kExitOk;
+        return exitStatus(ExitCode::Ok);
     }
     for (const Command &c : kCommands) {
         if (first == c.name) {
             const std::vector<std::string> rest(args.begin() + 1, args.end());
-            return c.run(rest, out, err);
+            return exitStatus(c.run(rest, out, err));
         }
     }
     err << "hexamill: unknown command '" << first << "' (see hexamill --help)\n";
-    return kExitUsage;
+    return exitStatus(ExitCode::Usage);
 }
 
 } // namespace hexamill::cli

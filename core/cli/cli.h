@@ -7,18 +7,25 @@
 namespace hexamill::cli {
 
 /// Exit codes of the headless commands (DESIGN.md §6; scripts depend on them).
-enum ExitCode : int {
-    kExitOk = 0,
-    kExitFailure = 1, ///< out of stroke, no convergence, invalid program, trip
-    kExitUsage = 2,   ///< bad arguments or unreadable input
+enum class ExitCode : int {
+    Ok = 0,      ///< done (validate: the program is valid)
+    Failure = 1, ///< out of stroke, no convergence, invalid program, trip
+    Usage = 2,   ///< bad arguments or unreadable input
 };
+
+/// The process exit status of `code` (what main() returns).
+constexpr int exitStatus(ExitCode code)
+{
+    return static_cast<int>(code);
+}
 
 /// True when `args` (without the program name) name a headless command or --help/--version,
 /// i.e. when the GUI must not start.
 bool isHeadlessInvocation(const std::vector<std::string> &args);
 
 /// Runs a headless command: `ik`, `fk`, `validate`, `simulate`, `workspace`, `--help`,
-/// `--version`. Writes results to `out` and messages to `err`; returns the exit code.
+/// `--version`. Writes results to `out` and messages to `err`; returns the process exit
+/// status (exitStatus() of an ExitCode).
 int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 /// The text of --help.

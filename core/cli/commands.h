@@ -1,5 +1,6 @@
 #pragma once
 
+#include "cli/cli.h"
 #include "gcode/program.h"
 #include "machine/machine_model.h"
 
@@ -13,11 +14,11 @@ namespace hexamill::cli {
 struct Args;
 
 // Each subcommand gets the tokens after its name and returns the process exit code.
-int runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
-int runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
-int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
-int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
-int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 
 /// The machine named by --machine, or the built-in default; prints the reasons and returns
 /// nullopt when the file cannot be used.

@@ -45,20 +45,20 @@ bool parseNumbers(const std::vector<std::string> &tokens, double *out, std::size
     return true;
 }
 
-int runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens, {{"--machine", 1, 1}}, error);
     if (!args) {
         err << "hexamill ik: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     double v[6];
     if (!parseNumbers(args->positional, v, 6, "ik", "pose values X Y Z A B C", err))
-        return kExitUsage;
+        return ExitCode::Usage;
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
 
     const Pose pose{{v[0], v[1], v[2]}, {degToRad(v[3]), degToRad(v[4]), degToRad(v[5])}};
     const LegVector lengths = inverseKinematics(*machine, pose);
@@ -66,39 +66,39 @@ int runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostrea
         out << (i ? " " : "") << formatNumber(lengths[i], 6);
     out << '\n';
 
-    int code = kExitOk;
+    ExitCode code = ExitCode::Ok;
     for (int i = 0; i < kLegCount; ++i) {
         const ActuatorLimits &a = machine->actuators[i];
         if (lengths[i] < a.strokeMinMm || lengths[i] > a.strokeMaxMm) {
             err << "hexamill ik: actuator " << i + 1 << " needs " << formatNumber(lengths[i], 3)
                 << " mm, outside its stroke [" << formatNumber(a.strokeMinMm, 3) << ", "
                 << formatNumber(a.strokeMaxMm, 3) << "] mm\n";
-            code = kExitFailure;
+            code = ExitCode::Failure;
         }
     }
     return code;
 }
 
-int runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens, {{"--machine", 1, 1}, {"--guess", 6, 6}}, error);
     if (!args) {
         err << "hexamill fk: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     double l[6];
     if (!parseNumbers(args->positional, l, 6, "fk", "leg lengths L1 ... L6", err))
-        return kExitUsage;
+        return ExitCode::Usage;
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
 
     Pose guess = machine->home;
     if (const auto *g = args->values("--guess")) {
         double v[6];
         if (!parseNumbers(*g, v, 6, "fk", "--guess X Y Z A B C", err))
-            return kExitUsage;
+            return ExitCode::Usage;
         guess = Pose{{v[0], v[1], v[2]}, {degToRad(v[3]), degToRad(v[4]), degToRad(v[5])}};
     }
     LegVector lengths;
@@ -108,14 +108,14 @@ int runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostrea
         err << "hexamill fk: no solution: " << fkStatusName(fk.status) << " after " << fk.iterations
             << " iterations (residual " << fk.residualMm
             << " mm); try --guess near the expected pose\n";
-        return kExitFailure;
+        return ExitCode::Failure;
     }
     const Pose &p = fk.pose;
     out << formatNumber(p.position.x(), 6) << ' ' << formatNumber(p.position.y(), 6) << ' '
         << formatNumber(p.position.z(), 6) << ' ' << formatNumber(radToDeg(p.angles.x()), 6) << ' '
         << formatNumber(radToDeg(p.angles.y()), 6) << ' ' << formatNumber(radToDeg(p.angles.z()), 6)
         << '\n';
-    return kExitOk;
+    return ExitCode::Ok;
 }
 
 } // namespace hexamill::cli

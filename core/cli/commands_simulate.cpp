@@ -11,7 +11,7 @@
 
 namespace hexamill::cli {
 
-int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens,
@@ -24,19 +24,19 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
                                 error);
     if (!args) {
         err << "hexamill simulate: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (args->positional.size() != 1) {
         err << "hexamill simulate: expected one FILE (see hexamill --help)\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const std::string file = args->positional.front();
     gcode::Position workOffset;
     if (!workOffsetFromArgs(*args, workOffset, "simulate", err))
-        return kExitUsage;
+        return ExitCode::Usage;
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
     control::SimulationOptions so;
     so.paperMode = args->has("--paper");
     so.holdAtProgramStops = false;
@@ -44,7 +44,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
         double v;
         if (!parseNumbers(*fe, &v, 1, "simulate", "--following-error MM", err) || v < 0.0) {
             err << "hexamill simulate: --following-error needs a number ≥ 0 (0 = off)\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
         so.followingErrorLimitMm = v;
     }
@@ -52,7 +52,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
         std::ifstream probe(file, std::ios::binary);
         if (!probe) {
             err << "hexamill simulate: cannot read " << file << '\n';
-            return kExitUsage;
+            return ExitCode::Usage;
         }
     }
 
@@ -67,7 +67,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
                 err << formatDiagnostic(d) << '\n';
         err << "hexamill simulate: " << file
             << " is not valid on this machine; nothing was simulated\n";
-        return kExitFailure;
+        return ExitCode::Failure;
     }
 
     std::FILE *csv = nullptr;
@@ -75,7 +75,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
         csv = std::fopen(c->front().c_str(), "wb");
         if (!csv) {
             err << "hexamill simulate: cannot write " << c->front() << '\n';
-            return kExitUsage;
+            return ExitCode::Usage;
         }
     }
     control::MachineSimulation sim(*machine, report.trajectory, so);
@@ -103,7 +103,7 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
         writeFailed = std::fclose(csv) != 0 || writeFailed;
         if (writeFailed) {
             err << "hexamill simulate: writing " << args->values("--csv")->front() << " failed\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
     }
     const control::Metrics m = sim.metrics();
@@ -114,9 +114,9 @@ int runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::
     if (sim.alarm().active) {
         err << file << ":" << sim.alarm().line << ":1: error: trip." << sim.alarm().code << ": "
             << sim.alarm().message << '\n';
-        return kExitFailure;
+        return ExitCode::Failure;
     }
-    return kExitOk;
+    return ExitCode::Ok;
 }
 
 } // namespace hexamill::cli

@@ -101,7 +101,7 @@ bool workOffsetFromArgs(const Args &args, gcode::Position &offset, const char *c
     return true;
 }
 
-int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens,
@@ -114,21 +114,21 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
                                 error);
     if (!args) {
         err << "hexamill validate: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (args->positional.size() != 1) {
         err << "hexamill validate: expected one FILE (see hexamill --help)\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const std::string file = args->positional.front();
     gcode::Position workOffset;
     if (!workOffsetFromArgs(*args, workOffset, "validate", err))
-        return kExitUsage;
+        return ExitCode::Usage;
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
     if (!readable(file, err, "validate"))
-        return kExitUsage;
+        return ExitCode::Usage;
 
     validate::ValidateOptions vo;
     vo.strict = args->has("--strict");
@@ -173,7 +173,7 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
                                       {"placement", placementJson}}
                            .dump(2)
                     << '\n';
-            return kExitFailure;
+            return ExitCode::Failure;
         }
         po.workOffsets[0] = place.offset;
     }
@@ -190,10 +190,10 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
             out << formatDiagnostic(d) << '\n';
         printSummary(report, file, out);
     }
-    return report.valid() ? kExitOk : kExitFailure;
+    return report.valid() ? ExitCode::Ok : ExitCode::Failure;
 }
 
-int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens,
@@ -205,43 +205,43 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                                 error);
     if (!args) {
         err << "hexamill workspace: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (!args->positional.empty()) {
         err << "hexamill workspace: unexpected argument '" << args->positional.front() << "'\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
     validate::WorkspaceOptions wo;
     if (const auto *o = args->values("--orientation")) {
         double v[3];
         if (!parseNumbers(*o, v, 3, "workspace", "--orientation A B C", err))
-            return kExitUsage;
+            return ExitCode::Usage;
         wo.angles = {degToRad(v[0]), degToRad(v[1]), degToRad(v[2])};
     }
     if (const auto *s = args->values("--step")) {
         double v;
         if (!parseNumbers(*s, &v, 1, "workspace", "--step MM", err))
-            return kExitUsage;
+            return ExitCode::Usage;
         if (!(v >= 0.1 && v <= 1000.0)) {
             err << "hexamill workspace: --step must be between 0.1 and 1000 mm\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
         wo.stepMm = v;
     }
     const validate::Workspace ws = validate::computeWorkspace(*machine, wo);
     if (ws.tooLarge) {
         err << "hexamill workspace: the grid is too large at this step; use a larger --step\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const std::uint64_t total = std::uint64_t(ws.nx) * ws.ny * ws.nz;
     if (const auto *csv = args->values("--csv")) {
         std::ofstream f(csv->front());
         if (!f) {
             err << "hexamill workspace: cannot write " << csv->front() << '\n';
-            return kExitUsage;
+            return ExitCode::Usage;
         }
         f << "x_mm,y_mm,z_mm,stroke_margin_mm\n";
         for (int z = 0; z < ws.nz; ++z)
@@ -256,7 +256,7 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                 }
         if (!f) {
             err << "hexamill workspace: writing " << csv->front() << " failed\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
     }
     if (args->has("--json")) {
@@ -273,7 +273,7 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                 {{"min", {ws.min.x(), ws.min.y(), ws.min.z()}},
                  {"max", {ws.max.x(), ws.max.y(), ws.max.z()}}}}};
         out << j.dump(2) << '\n';
-        return kExitOk;
+        return ExitCode::Ok;
     }
     out << "orientation: A " << formatNumber(radToDeg(wo.angles.x()), 3) << " B "
         << formatNumber(radToDeg(wo.angles.y()), 3) << " C "
@@ -288,7 +288,7 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
             << "] Y [" << formatNumber(ws.min.y(), 3) << ", " << formatNumber(ws.max.y(), 3)
             << "] Z [" << formatNumber(ws.min.z(), 3) << ", " << formatNumber(ws.max.z(), 3)
             << "] mm\n";
-    return kExitOk;
+    return ExitCode::Ok;
 }
 
 } // namespace hexamill::cli

@@ -18,17 +18,17 @@ namespace hexamill::control {
 /// What an operator (or a test) asks of a running simulation. Commands are queued and applied
 /// by the worker between two control steps, so they never block the caller.
 enum class RunnerCommandKind : std::uint8_t {
-    CycleStart, ///< start from idle, resume from held
-    FeedHold,
-    Resume,
-    StepBlock,      ///< one block, then hold
-    SetSingleBlock, ///< value: 0 off, 1 on
-    Stop,
-    Reset,
+    CycleStart,      ///< start from idle, resume from held
+    FeedHold,        ///< decelerate along the path and hold
+    Resume,          ///< carry on after a hold (feed hold, M0, end of a single block)
+    StepBlock,       ///< one block, then hold
+    SetSingleBlock,  ///< value: 0 off, 1 on
+    Stop,            ///< decelerate on the path and end the program
+    Reset,           ///< back to the start at home, alarm and metrics cleared
     SetFeedOverride, ///< value: 0 ... 2
     SetSpeed,        ///< value: simulated seconds per wall second; 0 = as fast as possible
     Freeze,          ///< stop stepping (simulated time stands still); bit-identical on thaw
-    Thaw,
+    Thaw,            ///< step again after Freeze
 };
 
 struct RunnerCommand
