@@ -369,7 +369,8 @@ Report validateProgram(std::shared_ptr<const gcode::Program> program, const Mach
             add(worst.piece, Severity::Error, "joint.platform",
                 "the platform joint of actuator " + std::to_string(leg + 1) + " would tilt "
                     + mm(radToDeg(worst.value), 1) + "°, beyond its limit of "
-                    + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°" + others(mask, leg));
+                    + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°"
+                    + others(mask, leg));
             break;
         case Finding::Rate: {
             const gcode::Command &cmd = prog.commands[pieces[worst.piece].command];

@@ -51,10 +51,11 @@ const std::vector<Binding> &bindings()
             = {"platform.angle1", "platform.angle2", "platform.angle3",
                "platform.angle4", "platform.angle5", "platform.angle6"};
         for (int i = 0; i < 6; ++i) {
-            b.push_back(
-                {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesRad[i]; }, true});
+            b.push_back({baseAngles[i],
+                         [i](MachineModel &m) -> double & { return m.base.anglesRad[i]; }, true});
             b.push_back({platAngles[i],
-                         [i](MachineModel &m) -> double & { return m.platform.anglesRad[i]; }, true});
+                         [i](MachineModel &m) -> double & { return m.platform.anglesRad[i]; },
+                         true});
         }
         static const char *mo[3] = {"machineOffset.x", "machineOffset.y", "machineOffset.z"};
         static const char *to[3] = {"toolOffset.x", "toolOffset.y", "toolOffset.z"};
@@ -113,7 +114,8 @@ const std::vector<Binding> &bindings()
         b.push_back({"jointLimits.baseMaxDeg",
                      [](MachineModel &m) -> double & { return m.jointLimits.baseMaxRad; }, true});
         b.push_back({"jointLimits.platformMaxDeg",
-                     [](MachineModel &m) -> double & { return m.jointLimits.platformMaxRad; }, true});
+                     [](MachineModel &m) -> double & { return m.jointLimits.platformMaxRad; },
+                     true});
         auto pl = [&b](const char *n, double PlannerParameters::*p) {
             b.push_back({n, [p](MachineModel &m) -> double & { return m.planner.*p; }});
         };
