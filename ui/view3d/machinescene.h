@@ -1,8 +1,8 @@
 #pragma once
 
 #include "kinematics/inverse_kinematics.h"
-#include "machine/pose.h"
 #include "machine/machine_model.h"
+#include "machine/pose.h"
 
 #include <Qt3DCore/QEntity>
 
