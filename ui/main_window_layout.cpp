@@ -2,7 +2,7 @@
 // each) and the toolbar. Every text is set by the addTranslated() blocks, now and after a
 // language change.
 
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 #include "ui/analysis.h"
 #include "ui/charts/chartspanel.h"
 #include "ui/diagnostics/diagnosticspanel.h"

@@ -1,6 +1,6 @@
 #include "ui/program_session.h"
 
-#include "machine/machine_io.h"
+#include "kinematics/machine_check.h"
 #include "ui/analysis.h"
 #include "ui/settings/tooltable.h"
 

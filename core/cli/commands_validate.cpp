@@ -1,6 +1,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "common/format.h"
 #include "common/units.h"
 #include "gcode/parser.h"
 #include "motion/trajectory.h"
@@ -10,31 +11,19 @@
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <sstream>
 
 namespace hexamill::cli {
 
 namespace {
 
+/// "1:23.456 (83.456 s)", "unknown" when not finite.
 std::string duration(double seconds)
 {
     if (!std::isfinite(seconds))
         return "unknown";
-    const long long total = (long long) std::floor(seconds);
-    const long long h = total / 3600, m = (total / 60) % 60;
-    const double s = seconds - double(total - total % 60);
-    std::ostringstream out;
-    out.setf(std::ios::fixed);
-    out.precision(3);
-    if (h > 0)
-        out << h << ':' << std::setw(2) << std::setfill('0') << m << ':' << std::setw(6) << s;
-    else
-        out << m << ':' << std::setw(6) << std::setfill('0') << s;
-    out << " (" << formatFixed(seconds, 3) << " s)";
-    return out.str();
+    return formatDuration(seconds, 3, 3) + " (" + formatNumber(seconds, 3) + " s)";
 }
 
 void printSummary(const validate::Report &r, const std::string &file, std::ostream &out)
@@ -43,7 +32,7 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
     auto note = [&](const std::string &code, const std::string &text) {
         out << file << ": note: " << code << ": " << text << '\n';
     };
-    auto deg = [](double rad) { return formatFixed(radToDeg(rad), 3); };
+    auto deg = [](double rad) { return formatNumber(radToDeg(rad), 3); };
     note("summary", std::string(s.valid ? "valid" : "invalid") + " (" + std::to_string(s.errors)
                         + " errors, " + std::to_string(s.warnings) + " warnings; "
                         + std::to_string(s.lines) + " lines, " + std::to_string(s.motions)
@@ -51,27 +40,27 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
     if (!r.planned)
         return;
     note("summary.cycle-time", duration(s.cycleTimeS));
-    note("summary.path-length", formatFixed(s.pathLengthMm, 3) + " mm");
+    note("summary.path-length", formatNumber(s.pathLengthMm, 3) + " mm");
     note("summary.envelope",
-         "X [" + formatFixed(s.envelopeMin.x(), 3) + ", " + formatFixed(s.envelopeMax.x(), 3)
-             + "] Y [" + formatFixed(s.envelopeMin.y(), 3) + ", "
-             + formatFixed(s.envelopeMax.y(), 3) + "] Z [" + formatFixed(s.envelopeMin.z(), 3)
-             + ", " + formatFixed(s.envelopeMax.z(), 3) + "] mm; A [" + deg(s.anglesMinRad.x())
+         "X [" + formatNumber(s.envelopeMin.x(), 3) + ", " + formatNumber(s.envelopeMax.x(), 3)
+             + "] Y [" + formatNumber(s.envelopeMin.y(), 3) + ", "
+             + formatNumber(s.envelopeMax.y(), 3) + "] Z [" + formatNumber(s.envelopeMin.z(), 3)
+             + ", " + formatNumber(s.envelopeMax.z(), 3) + "] mm; A [" + deg(s.anglesMinRad.x())
              + ", " + deg(s.anglesMaxRad.x()) + "] B [" + deg(s.anglesMinRad.y()) + ", "
              + deg(s.anglesMaxRad.y()) + "] C [" + deg(s.anglesMinRad.z()) + ", "
              + deg(s.anglesMaxRad.z()) + "] deg");
     std::string legs;
     for (int i = 0; i < 6; ++i)
-        legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatFixed(s.legs[i].minMm, 3)
-                + ", " + formatFixed(s.legs[i].maxMm, 3) + "]";
+        legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatNumber(s.legs[i].minMm, 3)
+                + ", " + formatNumber(s.legs[i].maxMm, 3) + "]";
     note("summary.legs", legs + " mm");
     note("summary.margins",
-         "stroke " + formatFixed(s.worstStrokeMarginMm, 3) + " mm (actuator "
+         "stroke " + formatNumber(s.worstStrokeMarginMm, 3) + " mm (actuator "
              + std::to_string(s.worstStrokeLeg + 1) + ", line " + std::to_string(s.worstStrokeLine)
-             + "); joints " + formatFixed(radToDeg(s.worstJointMarginRad), 2) + " deg (line "
+             + "); joints " + formatNumber(radToDeg(s.worstJointMarginRad), 2) + " deg (line "
              + std::to_string(s.worstJointLine) + "); condition number "
-             + formatFixed(s.maxConditionNumber, 2) + " (line " + std::to_string(s.maxConditionLine)
-             + "); leg clearance " + formatFixed(s.minLegClearanceMm, 1) + " mm (actuators "
+             + formatNumber(s.maxConditionNumber, 2) + " (line " + std::to_string(s.maxConditionLine)
+             + "); leg clearance " + formatNumber(s.minLegClearanceMm, 1) + " mm (actuators "
              + std::to_string(s.minLegClearancePair[0] + 1) + " and "
              + std::to_string(s.minLegClearancePair[1] + 1) + ")");
     std::string limits;
@@ -81,7 +70,7 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
         total += use.seconds;
     for (const auto &[key, use] : uses)
         limits += (limits.empty() ? "" : ", ") + motion::limitName(key) + " "
-                  + formatFixed(total > 0 ? 100.0 * use.seconds / total : 0.0, 1) + " %";
+                  + formatNumber(total > 0 ? 100.0 * use.seconds / total : 0.0, 1) + " %";
     if (!limits.empty())
         note("summary.limits", "time bound by " + limits);
 }
@@ -112,7 +101,7 @@ bool workOffsetFromArgs(const Args &args, gcode::Position &offset, const char *c
     return true;
 }
 
-int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens,
@@ -125,21 +114,21 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
                                 error);
     if (!args) {
         err << "hexamill validate: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (args->positional.size() != 1) {
         err << "hexamill validate: expected one FILE (see hexamill --help)\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const std::string file = args->positional.front();
     gcode::Position workOffset;
     if (!workOffsetFromArgs(*args, workOffset, "validate", err))
-        return kExitUsage;
+        return ExitCode::Usage;
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
     if (!readable(file, err, "validate"))
-        return kExitUsage;
+        return ExitCode::Usage;
 
     validate::ValidateOptions vo;
     vo.strict = args->has("--strict");
@@ -163,7 +152,7 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
         if (!args->has("--json")) {
             if (place.found) {
                 out << file << ": note: placement: " << validate::placementGcode(place.offset)
-                    << " (worst stroke margin " << formatFixed(place.marginMm, 3) << " mm on "
+                    << " (worst stroke margin " << formatNumber(place.marginMm, 3) << " mm on "
                     << place.samples << " sampled poses)\n";
             } else {
                 out << file << ": error: placement.none: " << place.obstacle;
@@ -184,7 +173,7 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
                                       {"placement", placementJson}}
                            .dump(2)
                     << '\n';
-            return kExitFailure;
+            return ExitCode::Failure;
         }
         po.workOffsets[0] = place.offset;
     }
@@ -201,10 +190,10 @@ int runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::
             out << formatDiagnostic(d) << '\n';
         printSummary(report, file, out);
     }
-    return report.valid() ? kExitOk : kExitFailure;
+    return report.valid() ? ExitCode::Ok : ExitCode::Failure;
 }
 
-int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
+ExitCode runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err)
 {
     std::string error;
     const auto args = parseArgs(tokens,
@@ -216,43 +205,43 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                                 error);
     if (!args) {
         err << "hexamill workspace: " << error << '\n';
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (!args->positional.empty()) {
         err << "hexamill workspace: unexpected argument '" << args->positional.front() << "'\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const auto machine = machineFromArgs(*args, err);
     if (!machine)
-        return kExitUsage;
+        return ExitCode::Usage;
     validate::WorkspaceOptions wo;
     if (const auto *o = args->values("--orientation")) {
         double v[3];
         if (!parseNumbers(*o, v, 3, "workspace", "--orientation A B C", err))
-            return kExitUsage;
+            return ExitCode::Usage;
         wo.angles = {degToRad(v[0]), degToRad(v[1]), degToRad(v[2])};
     }
     if (const auto *s = args->values("--step")) {
         double v;
         if (!parseNumbers(*s, &v, 1, "workspace", "--step MM", err))
-            return kExitUsage;
+            return ExitCode::Usage;
         if (!(v >= 0.1 && v <= 1000.0)) {
             err << "hexamill workspace: --step must be between 0.1 and 1000 mm\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
         wo.stepMm = v;
     }
     const validate::Workspace ws = validate::computeWorkspace(*machine, wo);
     if (ws.tooLarge) {
         err << "hexamill workspace: the grid is too large at this step; use a larger --step\n";
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     const std::uint64_t total = std::uint64_t(ws.nx) * ws.ny * ws.nz;
     if (const auto *csv = args->values("--csv")) {
         std::ofstream f(csv->front());
         if (!f) {
             err << "hexamill workspace: cannot write " << csv->front() << '\n';
-            return kExitUsage;
+            return ExitCode::Usage;
         }
         f << "x_mm,y_mm,z_mm,stroke_margin_mm\n";
         for (int z = 0; z < ws.nz; ++z)
@@ -262,12 +251,12 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                     if (!ws.reachable(i))
                         continue;
                     const Eigen::Vector3d p = ws.point(x, y, z);
-                    f << formatFixed(p.x(), 3) << ',' << formatFixed(p.y(), 3) << ','
-                      << formatFixed(p.z(), 3) << ',' << formatFixed(ws.margin[i], 3) << '\n';
+                    f << formatNumber(p.x(), 3) << ',' << formatNumber(p.y(), 3) << ','
+                      << formatNumber(p.z(), 3) << ',' << formatNumber(ws.margin[i], 3) << '\n';
                 }
         if (!f) {
             err << "hexamill workspace: writing " << csv->front() << " failed\n";
-            return kExitUsage;
+            return ExitCode::Usage;
         }
     }
     if (args->has("--json")) {
@@ -284,22 +273,22 @@ int runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std:
                 {{"min", {ws.min.x(), ws.min.y(), ws.min.z()}},
                  {"max", {ws.max.x(), ws.max.y(), ws.max.z()}}}}};
         out << j.dump(2) << '\n';
-        return kExitOk;
+        return ExitCode::Ok;
     }
-    out << "orientation: A " << formatFixed(radToDeg(wo.angles.x()), 3) << " B "
-        << formatFixed(radToDeg(wo.angles.y()), 3) << " C "
-        << formatFixed(radToDeg(wo.angles.z()), 3) << " deg\n";
+    out << "orientation: A " << formatNumber(radToDeg(wo.angles.x()), 3) << " B "
+        << formatNumber(radToDeg(wo.angles.y()), 3) << " C "
+        << formatNumber(radToDeg(wo.angles.z()), 3) << " deg\n";
     out << "grid: " << ws.nx << " x " << ws.ny << " x " << ws.nz << " points, step "
-        << formatFixed(ws.stepMm, 3) << " mm\n";
+        << formatNumber(ws.stepMm, 3) << " mm\n";
     out << "reachable: " << ws.reachableCount << " of " << total << " points\n";
-    out << "volume: " << formatFixed(ws.volumeMm3, 0) << " mm^3 ("
-        << formatFixed(ws.volumeMm3 * 1e-6, 3) << " litres)\n";
+    out << "volume: " << formatNumber(ws.volumeMm3, 0) << " mm^3 ("
+        << formatNumber(ws.volumeMm3 * 1e-6, 3) << " litres)\n";
     if (ws.reachableCount > 0)
-        out << "bounds: X [" << formatFixed(ws.min.x(), 3) << ", " << formatFixed(ws.max.x(), 3)
-            << "] Y [" << formatFixed(ws.min.y(), 3) << ", " << formatFixed(ws.max.y(), 3)
-            << "] Z [" << formatFixed(ws.min.z(), 3) << ", " << formatFixed(ws.max.z(), 3)
+        out << "bounds: X [" << formatNumber(ws.min.x(), 3) << ", " << formatNumber(ws.max.x(), 3)
+            << "] Y [" << formatNumber(ws.min.y(), 3) << ", " << formatNumber(ws.max.y(), 3)
+            << "] Z [" << formatNumber(ws.min.z(), 3) << ", " << formatNumber(ws.max.z(), 3)
             << "] mm\n";
-    return kExitOk;
+    return ExitCode::Ok;
 }
 
 } // namespace hexamill::cli

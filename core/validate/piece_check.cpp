@@ -11,11 +11,6 @@
 
 namespace hexamill::validate {
 
-JointLimitsRad jointLimitsRad(const MachineModel &machine)
-{
-    return {degToRad(machine.jointLimits.baseMaxDeg), degToRad(machine.jointLimits.platformMaxDeg)};
-}
-
 JointAxes jointAxes(const MachineModel &machine)
 {
     JointAxes axes;

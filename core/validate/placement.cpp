@@ -42,9 +42,8 @@ public:
         , m_geometries(std::move(geometries))
         , m_axes(jointAxes(m))
     {
-        const JointLimitsRad joints = jointLimitsRad(m);
-        m_baseMax = joints.base;
-        m_platMax = joints.platform;
+        m_baseMax = m.jointLimits.baseMaxRad;
+        m_platMax = m.jointLimits.platformMaxRad;
     }
 
     /// Worst margin over all samples at offset (x, y, z, ψ); stops early below `floor`.

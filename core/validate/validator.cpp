@@ -52,8 +52,7 @@ CheckContext checkContext(const gcode::Program &program, const MachineModel &mac
         c.limits.strokeMax[i] = machine.actuators[i].strokeMaxMm;
         c.limits.maxRate[i] = machine.actuators[i].maxVelocityMmPerS;
     }
-    const JointLimitsRad joints = jointLimitsRad(machine);
-    c.limits.setJointLimits(joints.base, joints.platform);
+    c.limits.setJointLimits(machine.jointLimits.baseMaxRad, machine.jointLimits.platformMaxRad);
     c.lengthScale = characteristicLengthMm(machine);
     c.legGap = machine.planner.legDiameterMm + machine.planner.minLegClearanceMm;
     c.strict = options.strict;
@@ -132,13 +131,13 @@ Diagnostic findingDiagnostic(const Finding &worst, std::uint8_t mask, const Piec
     case Finding::Kind::BaseJoint:
         return error(codes::kJointBase, "the base joint of actuator " + actuator + " would tilt "
                                             + degrees(worst.value, 1) + "°, beyond its limit of "
-                                            + mm(machine.jointLimits.baseMaxDeg, 1) + "°"
+                                            + mm(degreesOf(machine.jointLimits.baseMaxRad), 1) + "°"
                                             + otherLegs(mask, leg));
     case Finding::Kind::PlatformJoint:
         return error(codes::kJointPlatform,
                      "the platform joint of actuator " + actuator + " would tilt "
                          + degrees(worst.value, 1) + "°, beyond its limit of "
-                         + mm(machine.jointLimits.platformMaxDeg, 1) + "°" + otherLegs(mask, leg));
+                         + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°" + otherLegs(mask, leg));
     case Finding::Kind::Rate:
         return error(codes::kRateStrict,
                      "the programmed feed asks actuator " + actuator + " for " + mm(worst.value, 2)
