@@ -50,6 +50,7 @@ if(HEXAMILL_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(cli)
 if(HEXAMILL_BUILD_UI)
     add_subdirectory(ui)
 endif()

@@ -1,5 +1,5 @@
 # hexamill_core: the machine (G-code, kinematics, motion, validation, control, machine files)
-# and the headless command line. Plain C++20 + Eigen + nlohmann-json: no Qt.
+# Plain C++20 + Eigen + nlohmann-json: no Qt.
 
 file(READ "${PROJECT_SOURCE_DIR}/resources/machines/paper.json" HEXAMILL_PAPER_JSON)
 configure_file(machine/default_machine_json.cpp.in
@@ -37,16 +37,20 @@ add_library(hexamill_core STATIC
     kinematics/forward_kinematics.cpp
     kinematics/ik_batch.cpp
     kinematics/machine_check.cpp
-    cli/args.cpp
-    cli/cli.cpp
-    cli/commands_kinematics.cpp
-    cli/commands_validate.cpp
-    cli/commands_simulate.cpp
 )
 add_library(hexamill::core ALIAS hexamill_core)
-target_include_directories(hexamill_core PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+# The supported API: core/include/hexamill/<stage>/ (#include "hexamill/<stage>/x.h").
+# Everything else under core/<stage>/ is internal to the library.
+target_include_directories(hexamill_core
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Core's own unit tests, fuzzers and benchmarks test internals too: they link this.
+add_library(hexamill_core_internal INTERFACE)
+add_library(hexamill::core_internal ALIAS hexamill_core_internal)
+target_include_directories(hexamill_core_internal INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(hexamill_core_internal INTERFACE hexamill_core)
 target_compile_features(hexamill_core PUBLIC cxx_std_20)
 target_link_libraries(hexamill_core
     PUBLIC Eigen3::Eigen Threads::Threads

@@ -8,7 +8,7 @@ set(HEXAMILL_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 function(hexamill_add_test name)
     cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
     add_executable(${name} ${T_SOURCES})
-    target_link_libraries(${name} PRIVATE hexamill::core Qt6::Test Qt6::Core ${T_LIBS}
+    target_link_libraries(${name} PRIVATE hexamill::core_internal hexamill::cli Qt6::Test Qt6::Core ${T_LIBS}
                                           hexamill::warnings hexamill::sanitizers)
     target_include_directories(${name} PRIVATE "${HEXAMILL_TESTS_DIR}")
     target_compile_definitions(${name} PRIVATE

@@ -2,9 +2,9 @@
 
 // Helpers shared by the test suites: seeded random poses, reading test files.
 
-#include "common/units.h"
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
 
 #include <fstream>
 #include <random>

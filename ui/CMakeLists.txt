@@ -7,26 +7,26 @@ include(charts/sources.cmake)
 add_library(hexamill_ui STATIC
     analysis.cpp analysis.h
     application.cpp application.h
-    dropanel.cpp dropanel.h
+    dro_panel.cpp dro_panel.h
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h
-    mainwindow.cpp mainwindow.h main_window_files.cpp main_window_layout.cpp
+    main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
-    programdocument.cpp programdocument.h
+    program_document.cpp program_document.h
     prompter.cpp prompter.h
     run_from_line_controller.cpp run_from_line_controller.h
-    runcontrols.cpp runcontrols.h
-    simulationcontroller.cpp simulationcontroller.h
-    diagnostics/diagnosticsmodel.cpp diagnostics/diagnosticsmodel.h
-    diagnostics/diagnosticspanel.cpp diagnostics/diagnosticspanel.h
-    editor/gcodehighlighter.cpp editor/gcodehighlighter.h
-    editor/largeprogramview.cpp editor/largeprogramview.h editor/linediagnostics.h
-    editor/programeditor.cpp editor/programeditor.h
-    settings/machinedialog.cpp settings/machinedialog.h
-    settings/preferencesdialog.cpp settings/preferencesdialog.h
-    settings/tooltable.cpp settings/tooltable.h
-    settings/workoffsetdialog.cpp settings/workoffsetdialog.h
+    run_controls.cpp run_controls.h
+    simulation_controller.cpp simulation_controller.h
+    diagnostics/diagnostics_model.cpp diagnostics/diagnostics_model.h
+    diagnostics/diagnostics_panel.cpp diagnostics/diagnostics_panel.h
+    editor/gcode_highlighter.cpp editor/gcode_highlighter.h
+    editor/large_program_view.cpp editor/large_program_view.h editor/line_diagnostics.h
+    editor/program_editor.cpp editor/program_editor.h
+    settings/machine_dialog.cpp settings/machine_dialog.h
+    settings/preferences_dialog.cpp settings/preferences_dialog.h
+    settings/tool_table.cpp settings/tool_table.h
+    settings/work_offset_dialog.cpp settings/work_offset_dialog.h
     ui.qrc
     ${HEXAMILL_UI_VIEW3D_SOURCES}
     ${HEXAMILL_UI_CHARTS_SOURCES}

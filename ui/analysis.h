@@ -1,9 +1,9 @@
 #pragma once
 
-#include "gcode/parser.h"
-#include "machine/machine_model.h"
-#include "validate/validator.h"
-#include "validate/workspace.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/validator.h"
+#include "hexamill/validate/workspace.h"
 
 #include <QFutureWatcher>
 #include <QObject>

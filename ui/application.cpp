@@ -1,8 +1,8 @@
 #include "ui/application.h"
 
 #include "hexamill/version.h"
-#include "ui/mainwindow.h"
-#include "ui/settings/preferencesdialog.h"
+#include "ui/main_window.h"
+#include "ui/settings/preferences_dialog.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -1,7 +1,7 @@
 #include "ui/format.h"
 
-#include "common/format.h"
-#include "motion/trajectory.h"
+#include "hexamill/common/format.h"
+#include "hexamill/motion/trajectory.h"
 
 #include <QCoreApplication>
 

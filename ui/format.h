@@ -1,6 +1,6 @@
 #pragma once
 
-#include "control/simulation.h"
+#include "hexamill/control/simulation.h"
 
 #include <QString>
 

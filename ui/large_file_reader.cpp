@@ -1,7 +1,7 @@
 #include "ui/large_file_reader.h"
 
 #include "ui/analysis.h"
-#include "ui/editor/largeprogramview.h"
+#include "ui/editor/large_program_view.h"
 
 #include <QtConcurrent/QtConcurrent>
 

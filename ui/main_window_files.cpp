@@ -2,16 +2,16 @@
 // the recent files and machines, closing with unsaved changes, and dropped files.
 
 #include "ui/analysis.h"
-#include "ui/diagnostics/diagnosticspanel.h"
-#include "ui/editor/largeprogramview.h"
-#include "ui/editor/programeditor.h"
+#include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/editor/large_program_view.h"
+#include "ui/editor/program_editor.h"
 #include "ui/large_file_reader.h"
-#include "ui/mainwindow.h"
+#include "ui/main_window.h"
 #include "ui/program_session.h"
-#include "ui/programdocument.h"
+#include "ui/program_document.h"
 #include "ui/prompter.h"
-#include "ui/simulationcontroller.h"
-#include "ui/view3d/machineview3d.h"
+#include "ui/simulation_controller.h"
+#include "ui/view3d/machine_view3d.h"
 
 #include <QCloseEvent>
 #include <QComboBox>

@@ -2,19 +2,19 @@
 // each) and the toolbar. Every text is set by the addTranslated() blocks, now and after a
 // language change.
 
-#include "kinematics/machine_check.h"
+#include "hexamill/kinematics/machine_check.h"
 #include "ui/analysis.h"
-#include "ui/charts/chartspanel.h"
-#include "ui/diagnostics/diagnosticspanel.h"
-#include "ui/dropanel.h"
-#include "ui/editor/largeprogramview.h"
-#include "ui/editor/programeditor.h"
-#include "ui/mainwindow.h"
+#include "ui/charts/charts_panel.h"
+#include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/dro_panel.h"
+#include "ui/editor/large_program_view.h"
+#include "ui/editor/program_editor.h"
+#include "ui/main_window.h"
 #include "ui/program_session.h"
 #include "ui/prompter.h"
-#include "ui/runcontrols.h"
-#include "ui/simulationcontroller.h"
-#include "ui/view3d/machineview3d.h"
+#include "ui/run_controls.h"
+#include "ui/simulation_controller.h"
+#include "ui/view3d/machine_view3d.h"
 
 #include <QAction>
 #include <QComboBox>

@@ -1,6 +1,6 @@
 #include "ui/placement_controller.h"
 
-#include "validate/validator.h"
+#include "hexamill/validate/validator.h"
 
 #include <QPromise>
 #include <QtConcurrent/QtConcurrent>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "gcode/parser.h"
-#include "machine/machine_model.h"
-#include "validate/placement.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/placement.h"
 
 #include <QByteArray>
 #include <QFutureWatcher>

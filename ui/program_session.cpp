@@ -1,8 +1,8 @@
 #include "ui/program_session.h"
 
-#include "kinematics/machine_check.h"
+#include "hexamill/kinematics/machine_check.h"
 #include "ui/analysis.h"
-#include "ui/settings/tooltable.h"
+#include "ui/settings/tool_table.h"
 
 #include <QSettings>
 #include <QVariantList>

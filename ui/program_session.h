@@ -1,9 +1,9 @@
 #pragma once
 
-#include "common/diagnostic.h"
-#include "gcode/parser.h"
-#include "machine/machine_model.h"
-#include "motion/trajectory.h"
+#include "hexamill/common/diagnostic.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/trajectory.h"
 
 #include <QObject>
 #include <QString>

@@ -1,6 +1,6 @@
 #include "ui/run_from_line_controller.h"
 
-#include "motion/run_from_line.h"
+#include "hexamill/motion/run_from_line.h"
 
 #include <QPromise>
 #include <QtConcurrent/QtConcurrent>

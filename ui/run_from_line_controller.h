@@ -1,9 +1,9 @@
 #pragma once
 
-#include "gcode/program.h"
-#include "machine/machine_model.h"
-#include "motion/trajectory.h"
-#include "validate/validator.h"
+#include "hexamill/gcode/program.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/trajectory.h"
+#include "hexamill/validate/validator.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,4 +1,4 @@
-#include "common/diagnostic.h"
+#include "hexamill/common/diagnostic.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "common/format.h"
+#include "hexamill/common/format.h"
 
 #include <cmath>
 #include <cstdio>

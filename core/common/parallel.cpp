@@ -1,4 +1,4 @@
-#include "common/parallel.h"
+#include "hexamill/common/parallel.h"
 
 #include <algorithm>
 #include <thread>

@@ -1,4 +1,4 @@
-#include "common/units.h"
+#include "hexamill/common/units.h"
 
 #include <charconv>
 #include <cmath>

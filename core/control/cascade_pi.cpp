@@ -1,4 +1,4 @@
-#include "control/cascade_pi.h"
+#include "hexamill/control/cascade_pi.h"
 
 #include <algorithm>
 

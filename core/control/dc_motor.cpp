@@ -1,4 +1,4 @@
-#include "control/dc_motor.h"
+#include "hexamill/control/dc_motor.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "control/metrics_json.h"
+#include "hexamill/control/metrics_json.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/runner.h"
+#include "hexamill/control/runner.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "control/simulation.h"
+#include "hexamill/control/simulation.h"
 
-#include "control/cascade_pi.h"
-#include "kinematics/forward_kinematics.h"
+#include "hexamill/control/cascade_pi.h"
+#include "hexamill/kinematics/forward_kinematics.h"
 
 #include <algorithm>
 #include <cmath>

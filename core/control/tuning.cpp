@@ -1,6 +1,6 @@
-#include "control/tuning.h"
+#include "hexamill/control/tuning.h"
 
-#include "control/dc_motor.h"
+#include "hexamill/control/dc_motor.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "gcode/code_table.h"
 
-#include "gcode/program.h"
+#include "hexamill/gcode/program.h"
 
 #include <array>
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "common/diagnostic.h"
+#include "hexamill/common/diagnostic.h"
 #include "gcode/diagnostic_codes.h"
-#include "common/format.h"
+#include "hexamill/common/format.h"
 
 #include <cstddef>
 #include <cstdint>

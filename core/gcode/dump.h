@@ -1,6 +1,6 @@
 #pragma once
 
-#include "gcode/program.h"
+#include "hexamill/gcode/program.h"
 
 #include <string>
 #include <string_view>

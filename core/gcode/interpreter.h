@@ -3,8 +3,8 @@
 #include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
-#include "gcode/parser.h"
-#include "gcode/program.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/gcode/program.h"
 
 #include <array>
 #include <cstdint>

@@ -2,7 +2,7 @@
 
 // Shared by the interpreter's source files (interpreter*.cpp) only.
 
-#include "common/units.h"
+#include "hexamill/common/units.h"
 #include "gcode/lexer.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 
 #include "gcode/diagnostic_sink.h"
 #include "gcode/interpreter.h"

@@ -1,4 +1,4 @@
-#include "gcode/program.h"
+#include "hexamill/gcode/program.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
-#include "kinematics/forward_kinematics.h"
+#include "hexamill/kinematics/forward_kinematics.h"
 
 #include "kinematics/jacobian.h"
-#include "machine/machine_model.h"
+#include "hexamill/machine/machine_model.h"
 
 #include <Eigen/LU>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "kinematics/ik_batch.h"
 
 #include "common/fastmath.h"
-#include "kinematics/rotation.h"
+#include "hexamill/kinematics/rotation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
 
 #include <array>
 #include <cstddef>

@@ -1,7 +1,7 @@
-#include "kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
 
-#include "kinematics/rotation.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/machine/machine_model.h"
 
 #include <cmath>
 

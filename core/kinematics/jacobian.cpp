@@ -1,7 +1,7 @@
 #include "kinematics/jacobian.h"
 
-#include "kinematics/rotation.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/machine/machine_model.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "kinematics/inverse_kinematics.h"
-#include "machine/pose.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/pose.h"
 
 namespace hexamill {
 

@@ -1,6 +1,6 @@
-#include "kinematics/machine_check.h"
+#include "hexamill/kinematics/machine_check.h"
 
-#include "kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
 #include "kinematics/jacobian.h"
 
 #include <cmath>

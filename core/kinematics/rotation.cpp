@@ -1,7 +1,7 @@
-#include "kinematics/rotation.h"
+#include "hexamill/kinematics/rotation.h"
 
 #include "common/fastmath.h"
-#include "common/units.h"
+#include "hexamill/common/units.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 
 // Internal to the machine-file reader (machine_json_read.cpp): not part of the API.
 
-#include "common/diagnostic.h"
+#include "hexamill/common/diagnostic.h"
 
 #include <Eigen/Core>
 #include <array>

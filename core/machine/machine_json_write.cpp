@@ -1,5 +1,5 @@
-#include "common/units.h"
-#include "machine/machine_io.h"
+#include "hexamill/common/units.h"
+#include "hexamill/machine/machine_io.h"
 
 #include <cerrno>
 #include <charconv>

@@ -1,6 +1,6 @@
-#include "machine/machine_model.h"
+#include "hexamill/machine/machine_model.h"
 
-#include "machine/machine_io.h"
+#include "hexamill/machine/machine_io.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "machine/machine_io.h"
+#include "hexamill/machine/machine_io.h"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,4 @@
-#include "motion/curve.h"
+#include "hexamill/motion/curve.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "motion/legs.h"
+#include "hexamill/motion/legs.h"
 
-#include "kinematics/rotation.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/machine/machine_model.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "motion/path_sampler.h"
+#include "hexamill/motion/path_sampler.h"
 
 namespace hexamill::motion {
 

@@ -1,11 +1,11 @@
-#include "motion/planner.h"
+#include "hexamill/motion/planner.h"
 
-#include "common/parallel.h"
-#include "common/units.h"
-#include "kinematics/rotation.h"
+#include "hexamill/common/parallel.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/rotation.h"
 #include "motion/codes.h"
-#include "motion/legs.h"
-#include "motion/segment.h"
+#include "hexamill/motion/legs.h"
+#include "hexamill/motion/segment.h"
 #include "motion/trajectory_builder.h"
 
 #include <algorithm>

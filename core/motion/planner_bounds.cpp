@@ -2,7 +2,7 @@
 // its legs' rates refined until they bound tightly enough, the piece checker's visit, then
 // the bounds mapped through the kinematics.
 
-#include "motion/legs.h"
+#include "hexamill/motion/legs.h"
 #include "motion/trajectory_builder.h"
 
 #include <algorithm>

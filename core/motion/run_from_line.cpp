@@ -1,4 +1,4 @@
-#include "motion/run_from_line.h"
+#include "hexamill/motion/run_from_line.h"
 
 namespace hexamill::motion {
 

@@ -1,4 +1,4 @@
-#include "motion/scurve.h"
+#include "hexamill/motion/scurve.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "motion/segment.h"
+#include "hexamill/motion/segment.h"
 
-#include "common/units.h"
+#include "hexamill/common/units.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
-#include "motion/trajectory.h"
+#include "hexamill/motion/trajectory.h"
 
-#include "motion/legs.h"
-#include "motion/segment.h"
+#include "hexamill/motion/legs.h"
+#include "hexamill/motion/segment.h"
 
 #include <algorithm>
 #include <cmath>

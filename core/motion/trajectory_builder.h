@@ -3,7 +3,7 @@
 // Internal to the motion stage: the planner's working state, shared by planner.cpp (segments,
 // blends, pieces, look-ahead) and planner_bounds.cpp (the per-piece speed bounds).
 
-#include "motion/planner.h"
+#include "hexamill/motion/planner.h"
 
 #include <cstdint>
 #include <memory>

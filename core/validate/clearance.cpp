@@ -1,6 +1,6 @@
 #include "validate/clearance.h"
 
-#include "kinematics/rotation.h"
+#include "hexamill/kinematics/rotation.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,8 +1,8 @@
 #include "validate/piece_check.h"
 
-#include "common/units.h"
-#include "kinematics/rotation.h"
-#include "motion/legs.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/motion/legs.h"
 
 #include <algorithm>
 #include <cmath>

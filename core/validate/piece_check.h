@@ -1,9 +1,9 @@
 #pragma once
 
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
-#include "motion/curve.h"
-#include "motion/planner.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/curve.h"
+#include "hexamill/motion/planner.h"
 
 #include <algorithm>
 #include <array>

@@ -1,13 +1,13 @@
-#include "validate/placement.h"
+#include "hexamill/validate/placement.h"
 
-#include "common/parallel.h"
-#include "common/units.h"
-#include "kinematics/inverse_kinematics.h"
-#include "kinematics/rotation.h"
-#include "motion/planner.h"
-#include "motion/segment.h"
+#include "hexamill/common/parallel.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/motion/planner.h"
+#include "hexamill/motion/segment.h"
 #include "validate/piece_check.h"
-#include "validate/workspace.h"
+#include "hexamill/validate/workspace.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
-#include "common/units.h"
-#include "validate/validator.h"
+#include "hexamill/common/units.h"
+#include "hexamill/validate/validator.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>

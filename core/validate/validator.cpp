@@ -1,8 +1,8 @@
-#include "validate/validator.h"
+#include "hexamill/validate/validator.h"
 
-#include "common/units.h"
+#include "hexamill/common/units.h"
 #include "kinematics/jacobian.h"
-#include "motion/segment.h"
+#include "hexamill/motion/segment.h"
 #include "validate/clearance.h"
 #include "validate/codes.h"
 #include "validate/piece_check.h"

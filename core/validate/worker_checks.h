@@ -3,9 +3,9 @@
 // Internal to the validation stage: the checks that run inside the planner, one WorkerChecks
 // per planning worker, and what they accumulate until validateProgram() merges it.
 
-#include "gcode/program.h"
-#include "machine/machine_model.h"
-#include "motion/planner.h"
+#include "hexamill/gcode/program.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/planner.h"
 #include "validate/piece_check.h"
 
 #include <Eigen/Core>

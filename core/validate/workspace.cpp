@@ -1,10 +1,10 @@
-#include "validate/workspace.h"
+#include "hexamill/validate/workspace.h"
 
-#include "common/parallel.h"
-#include "common/units.h"
-#include "kinematics/inverse_kinematics.h"
-#include "kinematics/rotation.h"
-#include "motion/planner.h"
+#include "hexamill/common/parallel.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/motion/planner.h"
 #include "validate/piece_check.h"
 
 #include <algorithm>

@@ -6,7 +6,7 @@ find_package(benchmark REQUIRED)
 function(hexamill_add_benchmark name)
     cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${B_SOURCES})
-    target_link_libraries(${name} PRIVATE hexamill::core benchmark::benchmark ${B_LIBS}
+    target_link_libraries(${name} PRIVATE hexamill::core_internal hexamill::cli benchmark::benchmark ${B_LIBS}
                                           hexamill::warnings)
     target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests"
                                                "${CMAKE_CURRENT_SOURCE_DIR}")

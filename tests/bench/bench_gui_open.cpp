@@ -11,8 +11,8 @@
 // OpenGL: the 3D view is off and only validation is timed). scripts/bench does the former.
 
 #include "program_generator.h"
-#include "ui/mainwindow.h"
-#include "ui/view3d/machineview3d.h"
+#include "ui/main_window.h"
+#include "ui/view3d/machine_view3d.h"
 
 #include <QApplication>
 #include <QDragEnterEvent>

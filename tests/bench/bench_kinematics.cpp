@@ -1,10 +1,10 @@
 // IK (scalar and batched) and FK (warm and cold start) on the default machine, against a plain
 // reference implementation measured in the same run.
 
-#include "kinematics/forward_kinematics.h"
+#include "hexamill/kinematics/forward_kinematics.h"
 #include "kinematics/ik_batch.h"
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
 #include "testutil.h"
 
 #include <Eigen/Geometry>

@@ -4,7 +4,7 @@
 // Rates are per CPU second of the (single) parsing thread, so that other jobs on a shared
 // machine do not distort them; the wall time is printed beside it.
 
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "program_generator.h"
 
 #include <benchmark/benchmark.h>

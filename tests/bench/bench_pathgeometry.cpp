@@ -7,11 +7,11 @@
 // stroke margins from the validator.
 // Counters: pieces, rapid/feed vertices, geometry MB, and the process's peak RSS.
 
-#include "gcode/parser.h"
-#include "motion/planner.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/motion/planner.h"
 #include "program_generator.h"
-#include "ui/view3d/pathgeometry.h"
-#include "validate/validator.h"
+#include "ui/view3d/path_geometry.h"
+#include "hexamill/validate/validator.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>

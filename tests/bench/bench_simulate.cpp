@@ -1,10 +1,10 @@
 // Simulation speed: simulated seconds per wall second for the full six-actuator machine at
 // 10 kHz plant / 1 kHz control with forward kinematics every control sample.
 
-#include "control/simulation.h"
-#include "gcode/parser.h"
-#include "motion/planner.h"
-#include "validate/validator.h"
+#include "hexamill/control/simulation.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/motion/planner.h"
+#include "hexamill/validate/validator.h"
 
 #include <benchmark/benchmark.h>
 #include <fstream>

@@ -2,10 +2,10 @@
 // generated five-axis program of 10^4 ... 10^6 lines (10^7 with HEXAMILL_BENCH_HUGE=1), with
 // peak memory; and the workspace grid of 10^6 points.
 
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "program_generator.h"
-#include "validate/validator.h"
-#include "validate/workspace.h"
+#include "hexamill/validate/validator.h"
+#include "hexamill/validate/workspace.h"
 
 #include <benchmark/benchmark.h>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 // The headless command line: output formats and exit codes are an interface (DESIGN.md §6).
 
 #include "cli/cli.h"
-#include "machine/machine_io.h"
+#include "hexamill/machine/machine_io.h"
 
 #include <QProcess>
 #include <QTemporaryDir>

@@ -2,15 +2,15 @@
 // tracking on the paper's square, determinism, feed hold / single block / override / stop,
 // the following-error trip and the metrics.
 
-#include "control/dc_motor.h"
-#include "control/metrics_json.h"
-#include "control/simulation.h"
-#include "control/tuning.h"
-#include "gcode/parser.h"
-#include "machine/machine_model.h"
-#include "motion/planner.h"
+#include "hexamill/control/dc_motor.h"
+#include "hexamill/control/metrics_json.h"
+#include "hexamill/control/simulation.h"
+#include "hexamill/control/tuning.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/planner.h"
 #include "testutil.h"
-#include "validate/validator.h"
+#include "hexamill/validate/validator.h"
 
 #include <QTest>
 

@@ -5,7 +5,7 @@
 // lines they are on. The expected counts below were checked by reading the files.
 
 #include "gcode/diagnostic_sink.h"
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "testutil.h"
 
 #include <QDir>

@@ -2,7 +2,7 @@
 // benchmarks use its programs too, so they must be valid, deterministic, of the requested
 // length, and inside the default machine's reach (bounds, steps, feeds).
 
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "program_generator.h"
 
 #include <QTest>

@@ -4,7 +4,7 @@
 // expected files after a deliberate change (then read the diff).
 
 #include "gcode/dump.h"
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "testutil.h"
 
 #include <QDir>

@@ -5,7 +5,7 @@
 #include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/dump.h"
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 #include "testutil.h"
 
 #include <QTemporaryDir>

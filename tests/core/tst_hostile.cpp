@@ -16,9 +16,9 @@
 // folder; their peak memory growth is checked (not under sanitizers, whose shadow memory
 // makes RSS meaningless).
 
-#include "gcode/parser.h"
-#include "kinematics/machine_check.h"
-#include "validate/validator.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/kinematics/machine_check.h"
+#include "hexamill/validate/validator.h"
 
 #include <QDir>
 #include <QJsonArray>

@@ -2,12 +2,12 @@
 // independently here from the geometry of DESIGN.md §3.
 
 #include "common/fastmath.h"
-#include "kinematics/forward_kinematics.h"
+#include "hexamill/kinematics/forward_kinematics.h"
 #include "kinematics/ik_batch.h"
-#include "kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
 #include "kinematics/jacobian.h"
-#include "kinematics/rotation.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/rotation.h"
+#include "hexamill/machine/machine_model.h"
 #include "testutil.h"
 
 #include <QTest>

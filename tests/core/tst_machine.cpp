@@ -1,7 +1,7 @@
 // Machine files: the default machine, JSON round trips, every kind of bad file, atomic save.
 
-#include "kinematics/machine_check.h"
-#include "machine/machine_model.h"
+#include "hexamill/kinematics/machine_check.h"
+#include "hexamill/machine/machine_model.h"
 #include "testutil.h"
 
 #include <QTemporaryDir>

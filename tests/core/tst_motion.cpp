@@ -2,14 +2,14 @@
 // 1 ms sample by finite differences of the sampled lengths, independently of the planner's
 // own bounds), near-optimal cycle times, blending, and the trajectory's consistency.
 
-#include "common/parallel.h"
-#include "gcode/parser.h"
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
-#include "motion/planner.h"
-#include "motion/segment.h"
+#include "hexamill/common/parallel.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/planner.h"
+#include "hexamill/motion/segment.h"
 #include "testutil.h"
-#include "validate/validator.h"
+#include "hexamill/validate/validator.h"
 
 #include <QDir>
 #include <QDirIterator>

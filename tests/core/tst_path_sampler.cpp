@@ -2,11 +2,11 @@
 // tolerance of arcs, helices and corner blends, piece end points exact, the distance along the
 // path never decreasing, every moving piece (blends included) covered.
 
-#include "gcode/parser.h"
-#include "machine/machine_model.h"
-#include "motion/path_sampler.h"
-#include "motion/planner.h"
-#include "validate/validator.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/path_sampler.h"
+#include "hexamill/motion/planner.h"
+#include "hexamill/validate/validator.h"
 
 #include <QTest>
 

@@ -3,11 +3,11 @@
 // the batch run bit for bit when only the pacing is interrupted. Runs under ThreadSanitizer
 // (label "threads"): only std::thread here, no Qt threads.
 
-#include "control/runner.h"
-#include "gcode/parser.h"
-#include "motion/planner.h"
+#include "hexamill/control/runner.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/motion/planner.h"
 #include "testutil.h"
-#include "validate/validator.h"
+#include "hexamill/validate/validator.h"
 
 #include <QTest>
 

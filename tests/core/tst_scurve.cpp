@@ -1,7 +1,7 @@
 // The 1-D jerk-limited profiles the planner is built on, checked against numeric integration
 // and their own defining properties.
 
-#include "motion/scurve.h"
+#include "hexamill/motion/scurve.h"
 
 #include <QTest>
 

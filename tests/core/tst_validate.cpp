@@ -1,16 +1,16 @@
 // Validation: the validator on small programs (valid, out of reach at a known line, strict-mode
 // rates, cancel), the work-offset placement, the reachable workspace and run-from-line.
 
-#include "common/units.h"
-#include "gcode/parser.h"
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
-#include "motion/run_from_line.h"
+#include "hexamill/common/units.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/run_from_line.h"
 #include "testutil.h"
 #include "validate/codes.h"
-#include "validate/placement.h"
-#include "validate/validator.h"
-#include "validate/workspace.h"
+#include "hexamill/validate/placement.h"
+#include "hexamill/validate/validator.h"
+#include "hexamill/validate/workspace.h"
 
 #include <QTest>
 

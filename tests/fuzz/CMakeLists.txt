@@ -18,7 +18,7 @@ target_compile_options(hexamill_sanitizers INTERFACE -fsanitize=fuzzer-no-link)
 # hexamill_add_fuzzer(<name> <source>)
 function(hexamill_add_fuzzer name source)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE hexamill::core hexamill::warnings
+    target_link_libraries(${name} PRIVATE hexamill::core_internal hexamill::cli hexamill::warnings
                                           hexamill::sanitizers)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)

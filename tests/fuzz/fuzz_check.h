@@ -3,7 +3,7 @@
 // Invariant checks shared by the fuzz targets: a violated invariant aborts, which libFuzzer
 // reports as a crash and saves the input (like a sanitizer finding).
 
-#include "common/diagnostic.h"
+#include "hexamill/common/diagnostic.h"
 #include "gcode/lexer.h"
 
 #include <cstdio>

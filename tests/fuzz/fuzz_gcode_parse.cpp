@@ -5,7 +5,7 @@
 
 #include "fuzz_check.h"
 #include "gcode/dump.h"
-#include "gcode/parser.h"
+#include "hexamill/gcode/parser.h"
 
 #include <cmath>
 #include <cstddef>

@@ -2,7 +2,7 @@
 // or gives errors, never both; a loaded machine must survive a save and load unchanged.
 
 #include "fuzz_check.h"
-#include "kinematics/machine_check.h"
+#include "hexamill/kinematics/machine_check.h"
 
 #include <cstddef>
 #include <cstdint>

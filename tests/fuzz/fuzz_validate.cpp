@@ -3,9 +3,9 @@
 // checks that the report agrees with its diagnostics and that every number in it is defined.
 
 #include "fuzz_check.h"
-#include "gcode/parser.h"
-#include "machine/machine_io.h"
-#include "validate/validator.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_io.h"
+#include "hexamill/validate/validator.h"
 
 #include <cmath>
 #include <cstddef>

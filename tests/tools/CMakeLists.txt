@@ -1,6 +1,6 @@
 # Project tools that generate documentation from the code (not shipped).
 add_executable(hexamill-paper-report paper_report.cpp)
-target_link_libraries(hexamill-paper-report PRIVATE hexamill::core Qt6::Widgets
+target_link_libraries(hexamill-paper-report PRIVATE hexamill::core_internal hexamill::cli Qt6::Widgets
                       QCustomPlotQt6::QCustomPlotQt6 hexamill::warnings hexamill::sanitizers)
 target_compile_definitions(hexamill-paper-report PRIVATE
     HEXAMILL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

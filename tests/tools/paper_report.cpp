@@ -7,11 +7,11 @@
 //   OUT_DIR/images/paper-error-*.png     length error per actuator (Figure 12)
 // Everything in docs/paper-comparison.md comes from this command (scripts/paper-comparison).
 
-#include "control/simulation.h"
-#include "gcode/parser.h"
+#include "hexamill/control/simulation.h"
+#include "hexamill/gcode/parser.h"
 #include "hexamill/version.h"
-#include "motion/planner.h"
-#include "validate/validator.h"
+#include "hexamill/motion/planner.h"
+#include "hexamill/validate/validator.h"
 
 #include <QApplication>
 #include <QDir>

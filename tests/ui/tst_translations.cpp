@@ -6,13 +6,13 @@
 // in every language; Preferences offers the languages.
 
 #include "ui/application.h"
-#include "ui/charts/chartspanel.h"
-#include "ui/diagnostics/diagnosticsmodel.h"
-#include "ui/diagnostics/diagnosticspanel.h"
-#include "ui/dropanel.h"
-#include "ui/mainwindow.h"
-#include "ui/runcontrols.h"
-#include "ui/settings/preferencesdialog.h"
+#include "ui/charts/charts_panel.h"
+#include "ui/diagnostics/diagnostics_model.h"
+#include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/dro_panel.h"
+#include "ui/main_window.h"
+#include "ui/run_controls.h"
+#include "ui/settings/preferences_dialog.h"
 
 #include <QAbstractButton>
 #include <QAction>

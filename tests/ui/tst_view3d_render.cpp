@@ -6,13 +6,13 @@
 //
 // HEXAMILL_VIEW3D_SCREENSHOT=<file.png> keeps a copy of the final screenshot.
 
-#include "gcode/parser.h"
-#include "kinematics/inverse_kinematics.h"
-#include "machine/machine_model.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
 #include "testutil.h"
-#include "ui/view3d/machineview3d.h"
-#include "validate/validator.h"
-#include "validate/workspace.h"
+#include "ui/view3d/machine_view3d.h"
+#include "hexamill/validate/validator.h"
+#include "hexamill/validate/workspace.h"
 
 #include <QApplication>
 #include <QImage>

@@ -6,7 +6,7 @@ hexamill_add_test(tst_view3d SOURCES tst_view3d.cpp LIBS hexamill::ui LABELS ui 
 # xvfb-run with the xcb platform (Qt3D needs an OpenGL context; offscreen has none).
 find_program(HEXAMILL_XVFB_RUN xvfb-run)
 add_executable(tst_view3d_render tst_view3d_render.cpp)
-target_link_libraries(tst_view3d_render PRIVATE hexamill::core hexamill::ui Qt6::Test Qt6::Core
+target_link_libraries(tst_view3d_render PRIVATE hexamill::core_internal hexamill::cli hexamill::ui Qt6::Test Qt6::Core
                                                 hexamill::warnings hexamill::sanitizers)
 target_include_directories(tst_view3d_render PRIVATE "${HEXAMILL_TESTS_DIR}")
 target_compile_definitions(tst_view3d_render PRIVATE

@@ -4,9 +4,9 @@
 // redraw logic; chart_toolbar.cpp, chart_plot_tab.cpp, chart_metrics.cpp: the parts it is built
 // from). Not for use outside ui/charts.
 
-#include "ui/charts/chartspanel.h"
+#include "ui/charts/charts_panel.h"
 #include "ui/charts/qcustomplot_include.h"
-#include "ui/charts/samplehistory.h"
+#include "ui/charts/sample_history.h"
 
 #include <QElapsedTimer>
 #include <QObject>

@@ -1,9 +1,9 @@
 # Live chart sources (relative to ui/).
 set(HEXAMILL_UI_CHARTS_SOURCES
-    charts/chartspanel.cpp charts/chartspanel.h charts/charts_panel_private.h
+    charts/charts_panel.cpp charts/charts_panel.h charts/charts_panel_private.h
     charts/chart_metrics.cpp
     charts/chart_plot_tab.cpp
     charts/chart_toolbar.cpp
-    charts/samplehistory.cpp charts/samplehistory.h
+    charts/sample_history.cpp charts/sample_history.h
     charts/qcustomplot_include.h
 )

@@ -1,12 +1,12 @@
 # 3D view sources (relative to ui/).
 set(HEXAMILL_UI_VIEW3D_SOURCES
-    view3d/glprobe.cpp view3d/glprobe.h
-    view3d/machinescene.cpp view3d/machinescene.h
-    view3d/machineview3d.cpp view3d/machineview3d.h
-    view3d/orbitcamera.cpp view3d/orbitcamera.h
-    view3d/pathentity.cpp view3d/pathentity.h
-    view3d/pathgeometry.cpp view3d/pathgeometry.h
-    view3d/scenenodes.cpp view3d/scenenodes.h
-    view3d/workspaceentity.cpp view3d/workspaceentity.h
-    view3d/workspacemesh.cpp view3d/workspacemesh.h
+    view3d/gl_probe.cpp view3d/gl_probe.h
+    view3d/machine_scene.cpp view3d/machine_scene.h
+    view3d/machine_view3d.cpp view3d/machine_view3d.h
+    view3d/orbit_camera.cpp view3d/orbit_camera.h
+    view3d/path_entity.cpp view3d/path_entity.h
+    view3d/path_geometry.cpp view3d/path_geometry.h
+    view3d/scene_nodes.cpp view3d/scene_nodes.h
+    view3d/workspace_entity.cpp view3d/workspace_entity.h
+    view3d/workspace_mesh.cpp view3d/workspace_mesh.h
 )

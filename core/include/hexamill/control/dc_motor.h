@@ -1,0 +1,43 @@
+#pragma once
+
+#include "hexamill/machine/machine_model.h"
+
+#include <Eigen/Core>
+
+namespace hexamill::control {
+
+/// One leg's drive as a linear system (paper, Equation 17, plus the ball screw):
+///   x = (i [A], ω [rad/s], l [mm]),  u = V [V],  d = τ_load [N·m]
+///   L di/dt = V − R i − K_v ω,   J dω/dt = K_t i − B ω − τ_load,   dl/dt = r_bs ω.
+struct DriveSystem
+{
+    Eigen::Matrix3d a;
+    Eigen::Vector3d b; ///< input V
+    Eigen::Vector3d e; ///< disturbance torque
+
+    static DriveSystem fromDrive(const DriveParameters &drive);
+};
+
+/// The exact zero-order-hold discretisation over a step h: x⁺ = Φ x + Γ_u V + Γ_d τ.
+struct DiscreteDrive
+{
+    Eigen::Matrix3d phi;
+    Eigen::Vector3d gammaU;
+    Eigen::Vector3d gammaD;
+    double stepS = 0.0;
+};
+DiscreteDrive discretize(const DriveSystem &system, double stepS);
+
+/// e^M for a small square matrix (scaling and squaring with a Taylor series; accurate to a few
+/// ulps for the norms that occur here).
+Eigen::MatrixXd matrixExponential(const Eigen::MatrixXd &m);
+
+/// Steady state of the drive at constant voltage and no load: motor speed [rad/s].
+double steadySpeedRadPerS(const DriveParameters &drive, double voltage);
+
+/// Voltage that holds a leg rate [mm/s] and acceleration [mm/s²] (and its derivative, jerk
+/// [mm/s³]) on the model: the inverse of the drive, used as feed-forward.
+double feedForwardVoltage(const DriveParameters &drive, double rateMmPerS,
+                          double accelerationMmPerS2, double jerkMmPerS3);
+
+} // namespace hexamill::control

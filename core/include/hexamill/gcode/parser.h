@@ -1,0 +1,63 @@
+#pragma once
+
+#include "hexamill/gcode/program.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace hexamill::gcode {
+
+/// One entry of the tool table (stored beside the machine file; used by G43 H and M6).
+struct ToolEntry
+{
+    double lengthMm = 0.0;   ///< added to the machine's tool offset C along the platform's z
+    double diameterMm = 0.0; ///< for display (cutter compensation is not supported)
+    std::string description;
+};
+using ToolTable = std::map<int, ToolEntry>;
+
+struct ParseOptions
+{
+    std::string fileName; ///< used in diagnostics
+
+    /// Where the machine is when the program starts (machine coordinates, mm and deg);
+    /// usually the machine's home.
+    Position start{0.0, 0.0, 500.0, 0.0, 0.0, 0.0};
+    /// Target of G28/G30 (machine coordinates).
+    Position home{0.0, 0.0, 500.0, 0.0, 0.0, 0.0};
+
+    /// Origins of G54 ... G59, G59.1 ... G59.3 in machine coordinates (X Y Z [mm] A B C
+    /// [deg]). Index 0 is G54, the active system at start. Real programs put their zero on
+    /// the stock, so the operator usually sets this from outside (--work-offset).
+    std::array<Position, 9> workOffsets{};
+
+    /// The machine's tool offset C with no tool length applied [mm], and the tool table.
+    Eigen::Vector3d baseToolOffset{0.0, 0.0, 150.0};
+    ToolTable tools;
+    /// M6 applies the new tool's length at once (like G43 with the new tool).
+    bool toolLengthOnM6 = true;
+
+    /// Honour the block delete character '/' (skip those blocks).
+    bool blockDelete = true;
+    /// Honour M1 optional stops.
+    bool optionalStop = false;
+
+    std::size_t maxLineLength = 4096;   ///< longer lines are an error (and are skipped)
+    std::size_t maxDiagnostics = 10000; ///< further diagnostics are counted, not stored
+
+    /// Called every few thousand lines with the fraction of bytes read; return false to
+    /// cancel (Program::cancelled is then set).
+    std::function<bool(double fraction)> progress;
+};
+
+/// Parses and interprets a whole program text in one pass (DESIGN.md §4 dialect).
+Program parseProgram(std::string_view text, const ParseOptions &options);
+
+/// Reads a file (memory-mapped, never copied twice) and parses it. An unreadable file gives
+/// a Program with one file-level error diagnostic.
+Program parseFile(const std::string &path, const ParseOptions &options);
+
+} // namespace hexamill::gcode

@@ -1,0 +1,162 @@
+#include "ui/diagnostics/diagnostics_model.h"
+
+#include <QApplication>
+#include <QStyle>
+
+namespace hexamill::ui {
+
+DiagnosticsModel::DiagnosticsModel(QObject *parent)
+    : QAbstractTableModel(parent)
+{}
+
+void DiagnosticsModel::setDiagnostics(std::vector<Diagnostic> diagnostics)
+{
+    beginResetModel();
+    m_items = std::move(diagnostics);
+    m_counts[0] = m_counts[1] = m_counts[2] = 0;
+    for (const Diagnostic &d : m_items)
+        ++m_counts[int(d.severity)];
+    endResetModel();
+}
+
+void DiagnosticsModel::retranslate()
+{
+    emit headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
+    if (!m_items.empty())
+        emit dataChanged(index(0, SeverityColumn), index(rowCount() - 1, SeverityColumn),
+                         {Qt::DisplayRole, Qt::ToolTipRole});
+}
+
+int DiagnosticsModel::count(Severity severity) const
+{
+    return m_counts[int(severity)];
+}
+
+int DiagnosticsModel::rowCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : int(m_items.size());
+}
+
+int DiagnosticsModel::columnCount(const QModelIndex &parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant DiagnosticsModel::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid() || index.row() >= int(m_items.size()))
+        return {};
+    const Diagnostic &d = m_items[std::size_t(index.row())];
+    switch (role) {
+    case SeverityRole:
+        return int(d.severity);
+    case LineRole:
+        return d.line;
+    case ColumnRole:
+        return d.column;
+    case Qt::DecorationRole:
+        if (index.column() == SeverityColumn) {
+            const QStyle::StandardPixmap icon
+                = d.severity == Severity::Error     ? QStyle::SP_MessageBoxCritical
+                  : d.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
+                                                    : QStyle::SP_MessageBoxInformation;
+            return QApplication::style()->standardIcon(icon);
+        }
+        return {};
+    case Qt::DisplayRole:
+    case Qt::ToolTipRole:
+        switch (index.column()) {
+        case SeverityColumn:
+            return d.severity == Severity::Error     ? tr("error", "diagnostic severity")
+                   : d.severity == Severity::Warning ? tr("warning", "diagnostic severity")
+                                                     : tr("note", "diagnostic severity");
+        case LineColumn:
+            return d.line > 0 ? QVariant(d.line) : QVariant(QString());
+        case ColumnColumn:
+            return d.line > 0 ? QVariant(d.column) : QVariant(QString());
+        case CodeColumn:
+            return QString::fromStdString(d.code);
+        case MessageColumn:
+            return QString::fromStdString(d.message);
+        default:
+            return {};
+        }
+    default:
+        return {};
+    }
+}
+
+QVariant DiagnosticsModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case SeverityColumn:
+        return tr("Severity");
+    case LineColumn:
+        return tr("Line", "table header: program line number");
+    case ColumnColumn:
+        return tr("Col", "table header, short for column: position in the program line");
+    case CodeColumn:
+        return tr("Code", "table header: the diagnostic's stable code, e.g. stroke.max");
+    case MessageColumn:
+        return tr("Message");
+    default:
+        return {};
+    }
+}
+
+DiagnosticsFilter::DiagnosticsFilter(QObject *parent)
+    : QSortFilterProxyModel(parent)
+{}
+
+void DiagnosticsFilter::setSeverityVisible(Severity severity, bool visible)
+{
+    m_visible[int(severity)] = visible;
+    invalidateFilter();
+}
+
+void DiagnosticsFilter::setText(const QString &text)
+{
+    m_text = text;
+    invalidateFilter();
+}
+
+bool DiagnosticsFilter::filterAcceptsRow(int row, const QModelIndex &parent) const
+{
+    const QModelIndex i = sourceModel()->index(row, 0, parent);
+    const int severity = sourceModel()->data(i, DiagnosticsModel::SeverityRole).toInt();
+    if (!m_visible[severity])
+        return false;
+    if (m_text.isEmpty())
+        return true;
+    for (int c : {int(DiagnosticsModel::CodeColumn), int(DiagnosticsModel::MessageColumn)})
+        if (sourceModel()
+                ->index(row, c, parent)
+                .data()
+                .toString()
+                .contains(m_text, Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
+bool DiagnosticsFilter::lessThan(const QModelIndex &left, const QModelIndex &right) const
+{
+    switch (left.column()) {
+    case DiagnosticsModel::SeverityColumn:
+        return left.data(DiagnosticsModel::SeverityRole).toInt()
+               < right.data(DiagnosticsModel::SeverityRole).toInt();
+    case DiagnosticsModel::LineColumn:
+    case DiagnosticsModel::ColumnColumn: {
+        const auto l = std::make_pair(left.data(DiagnosticsModel::LineRole).toUInt(),
+                                      left.data(DiagnosticsModel::ColumnRole).toUInt());
+        const auto r = std::make_pair(right.data(DiagnosticsModel::LineRole).toUInt(),
+                                      right.data(DiagnosticsModel::ColumnRole).toUInt());
+        return l < r;
+    }
+    default:
+        return QSortFilterProxyModel::lessThan(left, right);
+    }
+}
+
+} // namespace hexamill::ui

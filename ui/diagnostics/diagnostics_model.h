@@ -1,0 +1,66 @@
+#pragma once
+
+#include "hexamill/common/diagnostic.h"
+
+#include <QAbstractTableModel>
+#include <QSortFilterProxyModel>
+
+#include <vector>
+
+namespace hexamill::ui {
+
+/// The diagnostics of the current program as a table: severity, line, column, code, message.
+class DiagnosticsModel : public QAbstractTableModel
+{
+    Q_OBJECT
+
+public:
+    enum Column {
+        SeverityColumn,
+        LineColumn,
+        ColumnColumn,
+        CodeColumn,
+        MessageColumn,
+        ColumnCount
+    };
+    enum Role { SeverityRole = Qt::UserRole + 1, LineRole, ColumnRole };
+
+    explicit DiagnosticsModel(QObject *parent = nullptr);
+
+    void setDiagnostics(std::vector<Diagnostic> diagnostics);
+    const Diagnostic &diagnostic(int row) const { return m_items[std::size_t(row)]; }
+    int count(Severity severity) const;
+    /// Tells the views that the headers and severity names are in another language now.
+    void retranslate();
+
+    int rowCount(const QModelIndex &parent = {}) const override;
+    int columnCount(const QModelIndex &parent = {}) const override;
+    QVariant data(const QModelIndex &index, int role) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+
+private:
+    std::vector<Diagnostic> m_items;
+    int m_counts[3] = {0, 0, 0};
+};
+
+/// Filters by severity and by text (in code or message); sorts numerically by line/column.
+class DiagnosticsFilter : public QSortFilterProxyModel
+{
+    Q_OBJECT
+
+public:
+    explicit DiagnosticsFilter(QObject *parent = nullptr);
+    void setSeverityVisible(Severity severity, bool visible);
+    bool severityVisible(Severity severity) const { return m_visible[int(severity)]; }
+    void setText(const QString &text);
+
+protected:
+    bool filterAcceptsRow(int row, const QModelIndex &parent) const override;
+    bool lessThan(const QModelIndex &left, const QModelIndex &right) const override;
+
+private:
+    bool m_visible[3] = {true, true, true};
+    QString m_text;
+};
+
+} // namespace hexamill::ui

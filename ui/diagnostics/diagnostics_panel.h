@@ -1,0 +1,70 @@
+#pragma once
+
+#include "hexamill/validate/validator.h"
+
+#include <QWidget>
+
+#include <optional>
+
+class QLabel;
+class QLineEdit;
+class QTableView;
+class QToolButton;
+
+namespace hexamill::ui {
+
+class DiagnosticsModel;
+class DiagnosticsFilter;
+
+/// The validation panel: a summary (valid or not, cycle time, envelope, legs, worst margins,
+/// binding limits) above a sortable, filterable table of diagnostics; double-click jumps to
+/// the line.
+class DiagnosticsPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit DiagnosticsPanel(QWidget *parent = nullptr);
+
+    void setReport(const validate::Report &report);
+    void setBusy(const QString &what); ///< shown instead of the summary while analysing
+    void clear();
+
+    DiagnosticsModel *model() const { return m_model; }
+    DiagnosticsFilter *filter() const { return m_filter; }
+    QTableView *view() const { return m_view; }
+    QString summaryText() const;
+
+    /// Summary of a report as rich text (also for the status bar tooltip).
+    static QString summaryHtml(const validate::Report &report);
+    static QString summaryHtml(const validate::Summary &summary, bool planned);
+    /// What bounds the speed, in words of the UI's language ("actuator 4 speed"; F stays F).
+    static QString limitText(const motion::LimitKey &key);
+
+signals:
+    void lineActivated(int line, int column);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslate();
+    void updateCounts();
+    void showSummary();
+    /// "Speed bound by: F 60 %, actuator 2 speed 40 %" (empty when nothing moved).
+    static QString bindingLimitsHtml(const validate::Summary &summary);
+
+    /// The summary shown, kept to show it again in another language (none: no program).
+    std::optional<validate::Summary> m_shown;
+    bool m_planned = false; ///< the shown report's program was planned
+    bool m_busy = false;    ///< the summary line shows setBusy()'s text
+
+    DiagnosticsModel *m_model;
+    DiagnosticsFilter *m_filter;
+    QTableView *m_view;
+    QLabel *m_summary;
+    QLineEdit *m_search;
+    QToolButton *m_buttons[3];
+};
+
+} // namespace hexamill::ui

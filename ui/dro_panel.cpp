@@ -1,0 +1,323 @@
+#include "ui/dro_panel.h"
+
+#include "hexamill/common/units.h"
+#include "ui/format.h"
+
+#include <QEvent>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPainter>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace hexamill::ui {
+
+LegBar::LegBar(QWidget *parent)
+    : QWidget(parent)
+{
+    setMinimumHeight(14);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+}
+
+void LegBar::setRange(double minMm, double maxMm)
+{
+    m_min = minMm;
+    m_max = std::max(maxMm, minMm + 1e-9);
+    update();
+}
+
+void LegBar::setLength(double mm)
+{
+    if (mm == m_length)
+        return;
+    m_length = mm;
+    update();
+}
+
+QSize LegBar::sizeHint() const
+{
+    return {120, 14};
+}
+
+void LegBar::paintEvent(QPaintEvent *)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF r = QRectF(rect()).adjusted(0.5, 2.5, -0.5, -2.5);
+    p.setPen(palette().color(QPalette::Mid));
+    p.setBrush(palette().color(QPalette::Base));
+    p.drawRoundedRect(r, 3, 3);
+    const double f = std::clamp((m_length - m_min) / (m_max - m_min), 0.0, 1.0);
+    const double edge = std::min(f, 1.0 - f);
+    const QColor c = (m_length <= m_min || m_length >= m_max) ? QColor(0xd0, 0x30, 0x30)
+                     : edge < 0.1                             ? QColor(0xe0, 0x9a, 0x10)
+                                                              : QColor(0x3a, 0x9a, 0x4a);
+    p.setPen(Qt::NoPen);
+    p.setBrush(c);
+    p.drawRoundedRect(QRectF(r.left(), r.top(), r.width() * f, r.height()), 3, 3);
+}
+
+namespace {
+
+QLabel *valueLabel(QWidget *parent)
+{
+    auto *l = new QLabel(QStringLiteral("–"), parent);
+    QFont f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    f.setPointSizeF(f.pointSizeF() * 1.15);
+    l->setFont(f);
+    l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    l->setMinimumWidth(l->fontMetrics().horizontalAdvance(QStringLiteral("-0000.000")));
+    return l;
+}
+
+} // namespace
+
+DroPanel::DroPanel(QWidget *parent)
+    : QWidget(parent)
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+
+    m_state = new QLabel(this);
+    QFont big = m_state->font();
+    big.setPointSizeF(big.pointSizeF() * 1.4);
+    big.setBold(true);
+    m_state->setFont(big);
+    m_state->setAlignment(Qt::AlignCenter);
+    m_state->setAutoFillBackground(true);
+    layout->addWidget(m_state);
+
+    layout->addWidget(buildAxesBox());
+    layout->addWidget(buildLegsBox());
+    layout->addWidget(buildRunBox());
+    layout->addStretch(1);
+    retranslate();
+}
+
+QGroupBox *DroPanel::buildAxesBox()
+{
+    m_axesBox = new QGroupBox(this);
+    auto *g = new QGridLayout(m_axesBox);
+    m_commandedHeader = new QLabel(m_axesBox);
+    m_actualHeader = new QLabel(m_axesBox);
+    g->addWidget(m_commandedHeader, 0, 1, Qt::AlignRight);
+    g->addWidget(m_actualHeader, 0, 2, Qt::AlignRight);
+    const char *names[6] = {"X", "Y", "Z", "A", "B", "C"}; // G-code axis words: not translated
+    for (int i = 0; i < 6; ++i) {
+        auto *n = new QLabel(QString::fromLatin1(names[i]), m_axesBox);
+        QFont bf = n->font();
+        bf.setBold(true);
+        n->setFont(bf);
+        g->addWidget(n, i + 1, 0);
+        m_commanded[i] = valueLabel(m_axesBox);
+        m_actual[i] = valueLabel(m_axesBox);
+        g->addWidget(m_commanded[i], i + 1, 1);
+        g->addWidget(m_actual[i], i + 1, 2);
+    }
+
+    return m_axesBox;
+}
+
+QGroupBox *DroPanel::buildLegsBox()
+{
+    m_legsBox = new QGroupBox(this);
+    auto *lg = new QGridLayout(m_legsBox);
+    m_strokeHeader = new QLabel(m_legsBox);
+    m_lengthHeader = new QLabel(m_legsBox);
+    m_rateHeader = new QLabel(m_legsBox);
+    lg->addWidget(m_strokeHeader, 0, 1);
+    lg->addWidget(m_lengthHeader, 0, 2, Qt::AlignRight);
+    lg->addWidget(m_rateHeader, 0, 3, Qt::AlignRight);
+    for (int i = 0; i < 6; ++i) {
+        lg->addWidget(new QLabel(QString::number(i + 1), m_legsBox), i + 1, 0);
+        m_legBars[i] = new LegBar(m_legsBox);
+        lg->addWidget(m_legBars[i], i + 1, 1);
+        m_legLength[i] = valueLabel(m_legsBox);
+        m_legRate[i] = valueLabel(m_legsBox);
+        lg->addWidget(m_legLength[i], i + 1, 2);
+        lg->addWidget(m_legRate[i], i + 1, 3);
+    }
+    lg->setColumnStretch(1, 1);
+
+    return m_legsBox;
+}
+
+QGroupBox *DroPanel::buildRunBox()
+{
+    m_runBox = new QGroupBox(this);
+    auto *rg = new QGridLayout(m_runBox);
+    m_line = valueLabel(m_runBox);
+    m_elapsed = valueLabel(m_runBox);
+    m_remaining = valueLabel(m_runBox);
+    m_feed = valueLabel(m_runBox);
+    m_lineCaption = new QLabel(m_runBox);
+    m_elapsedCaption = new QLabel(m_runBox);
+    m_remainingCaption = new QLabel(m_runBox);
+    m_feedCaption = new QLabel(m_runBox);
+    rg->addWidget(m_lineCaption, 0, 0);
+    rg->addWidget(m_line, 0, 1);
+    rg->addWidget(m_elapsedCaption, 1, 0);
+    rg->addWidget(m_elapsed, 1, 1);
+    rg->addWidget(m_remainingCaption, 2, 0);
+    rg->addWidget(m_remaining, 2, 1);
+    rg->addWidget(m_feedCaption, 3, 0);
+    rg->addWidget(m_feed, 3, 1);
+    return m_runBox;
+}
+
+void DroPanel::retranslate()
+{
+    m_axesBox->setTitle(tr("Tool (machine coordinates)"));
+    m_commandedHeader->setText(tr("Commanded", "read-out column: commanded position"));
+    m_actualHeader->setText(tr("Actual", "read-out column: actual (measured) position"));
+    m_legsBox->setTitle(tr("Actuators"));
+    m_strokeHeader->setText(tr("Stroke", "actuator travel range, shown as a bar"));
+    m_lengthHeader->setText(tr("Length [mm]"));
+    m_rateHeader->setText(tr("Rate [mm/s]", "actuator speed"));
+    m_runBox->setTitle(tr("Program", "read-out group: the running program"));
+    m_lineCaption->setText(tr("Line", "program line being executed"));
+    m_elapsedCaption->setText(tr("Elapsed", "time since Cycle Start"));
+    m_remainingCaption->setText(tr("Remaining", "time left in the program"));
+    m_feedCaption->setText(tr("Feed scale", "the feed in use, in percent of the programmed"));
+    if (m_hasStatus)
+        showState();
+    else
+        m_state->setText(tr("Idle", "machine state before the first status"));
+}
+
+void DroPanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+void DroPanel::setMachine(const MachineModel &m)
+{
+    for (int i = 0; i < 6; ++i)
+        m_legBars[i]->setRange(m.actuators[i].strokeMinMm, m.actuators[i].strokeMaxMm);
+}
+
+void DroPanel::setInches(bool inches)
+{
+    m_inches = inches;
+}
+
+namespace {
+
+QString axisValue(int axis, double value, bool inches)
+{
+    if (axis < 3)
+        return inches ? QString::number(value / kMmPerInch, 'f', 4)
+                      : QString::number(value, 'f', 3);
+    return QString::number(value, 'f', 3);
+}
+
+} // namespace
+
+QString DroPanel::axisText(int axis, bool actual) const
+{
+    return (actual ? m_actual : m_commanded)[std::size_t(axis)]->text();
+}
+
+void DroPanel::setPose(const Pose &commanded, const LegVector &lengths)
+{
+    for (int i = 0; i < 3; ++i) {
+        m_commanded[i]->setText(axisValue(i, commanded.position[i], m_inches));
+        m_actual[i]->setText(axisValue(i, commanded.position[i], m_inches));
+        m_commanded[i + 3]->setText(axisValue(i + 3, radToDeg(commanded.angles[i]), m_inches));
+        m_actual[i + 3]->setText(axisValue(i + 3, radToDeg(commanded.angles[i]), m_inches));
+    }
+    for (int i = 0; i < 6; ++i) {
+        m_legBars[i]->setLength(lengths[i]);
+        m_legLength[i]->setText(QString::number(lengths[i], 'f', 3));
+        m_legRate[i]->setText(QString::number(0.0, 'f', 2));
+    }
+}
+
+void DroPanel::setSample(const control::ControlSample &s)
+{
+    for (int i = 0; i < 3; ++i) {
+        m_commanded[i]->setText(axisValue(i, s.poseDesired.position[i], m_inches));
+        m_actual[i]->setText(axisValue(i, s.poseActual.position[i], m_inches));
+        m_commanded[i + 3]->setText(axisValue(i + 3, radToDeg(s.poseDesired.angles[i]), m_inches));
+        m_actual[i + 3]->setText(axisValue(i + 3, radToDeg(s.poseActual.angles[i]), m_inches));
+    }
+    for (int i = 0; i < 6; ++i) {
+        m_legBars[i]->setLength(s.lengthActual[i]);
+        m_legLength[i]->setText(QString::number(s.lengthActual[i], 'f', 3));
+        m_legRate[i]->setText(QString::number(s.rateActual[i], 'f', 2));
+    }
+    m_line->setText(QString::number(s.line));
+    m_feed->setText(QStringLiteral("%1 %").arg(100.0 * s.feedScale, 0, 'f', 0));
+}
+
+void DroPanel::setStatus(const control::RunnerStatus &st)
+{
+    m_shownState = st.state;
+    m_shownAborted = st.aborted;
+    m_shownFrozen = st.frozen;
+    m_hasStatus = true;
+    showState();
+    const double elapsed = st.state == control::MachineState::Idle ? 0.0 : st.metrics.cycleTimeS;
+    m_elapsed->setText(formatDuration(elapsed));
+    m_remaining->setText(formatDuration(std::max(0.0, st.duration - st.plannedTime)));
+}
+
+QString DroPanel::stateText() const
+{
+    return m_state->text();
+}
+
+void DroPanel::showState()
+{
+    QString text;
+    QColor colour;
+    switch (m_shownState) {
+    case control::MachineState::Idle:
+        text = tr("IDLE");
+        colour = QColor(0x60, 0x60, 0x60);
+        break;
+    case control::MachineState::Running:
+        text = tr("RUNNING");
+        colour = QColor(0x2a, 0x8a, 0x3a);
+        break;
+    case control::MachineState::Stepping:
+        text = tr("SINGLE BLOCK");
+        colour = QColor(0x2a, 0x7a, 0xaa);
+        break;
+    case control::MachineState::Holding:
+        text = tr("FEED HOLD…", "decelerating to a feed hold");
+        colour = QColor(0xd0, 0x8a, 0x10);
+        break;
+    case control::MachineState::Held:
+        text = tr("HELD", "stopped on the path by feed hold, M0 or single block");
+        colour = QColor(0xd0, 0x8a, 0x10);
+        break;
+    case control::MachineState::Stopping:
+        text = tr("STOPPING…");
+        colour = QColor(0xb0, 0x50, 0x20);
+        break;
+    case control::MachineState::Alarm:
+        text = tr("ALARM");
+        colour = QColor(0xc0, 0x20, 0x20);
+        break;
+    case control::MachineState::Finished:
+        text = m_shownAborted ? tr("STOPPED", "the program was ended by Stop")
+                              : tr("FINISHED", "the program ran to its end");
+        colour = QColor(0x40, 0x40, 0x90);
+        break;
+    }
+    if (m_shownFrozen)
+        text = tr("%1 (paused)", "machine state while the simulation is paused").arg(text);
+    m_state->setText(text);
+    QPalette pal = m_state->palette();
+    pal.setColor(QPalette::Window, colour);
+    pal.setColor(QPalette::WindowText, Qt::white);
+    m_state->setPalette(pal);
+}
+
+} // namespace hexamill::ui

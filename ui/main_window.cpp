@@ -1,0 +1,598 @@
+#include "ui/main_window.h"
+
+#include "hexamill/version.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/kinematics/machine_check.h"
+#include "hexamill/motion/segment.h"
+#include "ui/analysis.h"
+#include "ui/application.h"
+#include "ui/charts/charts_panel.h"
+#include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/dro_panel.h"
+#include "ui/editor/large_program_view.h"
+#include "ui/editor/program_editor.h"
+#include "ui/format.h"
+#include "ui/large_file_reader.h"
+#include "ui/placement_controller.h"
+#include "ui/program_session.h"
+#include "ui/program_document.h"
+#include "ui/prompter.h"
+#include "ui/run_from_line_controller.h"
+#include "ui/run_controls.h"
+#include "ui/settings/machine_dialog.h"
+#include "ui/settings/preferences_dialog.h"
+#include "ui/settings/tool_table.h"
+#include "ui/settings/work_offset_dialog.h"
+#include "ui/simulation_controller.h"
+#include "ui/view3d/machine_view3d.h"
+#include "hexamill/validate/placement.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileInfo>
+#include <QLabel>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextDocument>
+#include <QToolButton>
+
+namespace hexamill::ui {
+
+bool MainWindow::isProgramFile(const QString &path)
+{
+    static const QStringList suffixes
+        = {QStringLiteral("nc"), QStringLiteral("ngc"), QStringLiteral("gcode"),
+           QStringLiteral("tap"), QStringLiteral("cnc")};
+    return suffixes.contains(QFileInfo(path).suffix().toLower());
+}
+
+MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
+    : QMainWindow(parent)
+    , m_prompter(prompter ? std::move(prompter) : std::make_unique<DialogPrompter>())
+{
+    hexamillInitUiResources();
+    setObjectName(QStringLiteral("MainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/hexamill.svg")));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+
+    m_session = new ProgramSession(this);
+    m_document = new ProgramDocument(this);
+    m_sim = new SimulationController(this);
+    m_analysis = new AnalysisController(this);
+    m_reader = new LargeFileReader(this);
+    m_placement = new PlacementController(this);
+    m_fromLine = new RunFromLineController(this);
+    m_revalidate.setSingleShot(true);
+    m_revalidate.setInterval(700);
+    connect(&m_revalidate, &QTimer::timeout, this, &MainWindow::startAnalysis);
+
+    createPanels();
+    createActions();
+    connectWorkers();
+
+    restoreSettings();
+    m_editor->attachDocument(m_document->textDocument());
+    const MachineModel &machine = m_session->machine();
+    m_dro->setMachine(machine);
+    m_dro->setPose(machine.home, inverseKinematics(machine, machine.home));
+    m_view->setMachine(machine);
+    m_view->resetToPose(machine.home);
+    updateTitle();
+    updateRunState();
+}
+
+MainWindow::~MainWindow()
+{
+    m_revalidate.stop();
+    m_analysis->cancel();
+    m_analysis->waitForFinished();
+    m_placement->cancel();
+    m_fromLine->cancel();
+    m_reader->cancel(); // a file still being read is dropped (and waited for by the reader)
+}
+
+void MainWindow::connectWorkers()
+{
+    connect(m_document, &ProgramDocument::changed, this, [this](ProgramDocument::Change c) {
+        if (c == ProgramDocument::Change::Text)
+            onTextChanged();
+        updateTitle();
+    });
+    connect(m_analysis, &AnalysisController::progress, this,
+            [this](double f) { m_progress->setValue(int(f * 100)); });
+    connect(m_analysis, &AnalysisController::finished, this, &MainWindow::onAnalysisFinished);
+    connect(m_analysis, &AnalysisController::cancelled, this, [this] {
+        m_progress->hide();
+        m_cancel->hide();
+        updateRunState();
+    });
+    connect(m_reader, &LargeFileReader::finished, this, &MainWindow::onLargeRead);
+    connect(m_placement, &PlacementController::finished, this, &MainWindow::onPlacementFinished);
+    connect(m_fromLine, &RunFromLineController::finished, this, &MainWindow::onRunFromLineFinished);
+    connect(m_sim, &SimulationController::samplesReady, this, &MainWindow::onSamples);
+    connect(m_sim, &SimulationController::statusChanged, this, &MainWindow::onStatus);
+    connect(m_sim, &SimulationController::runReset, this, [this] {
+        m_charts->clear();
+        setExecutingLine(0);
+        if (const auto trajectory = m_session->trajectory())
+            m_view->resetToPose(trajectory->startPose());
+        m_alarmShown = false;
+    });
+}
+
+const MachineModel &MainWindow::machine() const
+{
+    return m_session->machine();
+}
+
+std::shared_ptr<const AnalysisResult> MainWindow::analysisResult() const
+{
+    return m_session->result();
+}
+
+gcode::Position MainWindow::workOffset() const
+{
+    return m_session->workOffset();
+}
+
+void MainWindow::addTranslated(std::function<void()> setTexts)
+{
+    setTexts();
+    m_translators.push_back(std::move(setTexts));
+}
+
+void MainWindow::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate()
+{
+    // The panels (editor, diagnostics, read-out, charts) retranslate themselves on the same
+    // event, after this.
+    for (const auto &setTexts : m_translators)
+        setTexts();
+    m_run->retranslate();
+    rebuildRecentMenu();
+    updateTitle();
+    if (m_statusShown)
+        updateStatusLabels(m_sim->status());
+    if (m_lineShown)
+        m_lineLabel->setText(
+            tr("Line %1", "status bar: the program line executing").arg(m_shownLine));
+    if (m_analysis->running())
+        m_diagnostics->setBusy(tr("Validating %1…").arg(m_document->displayName()));
+    updateRunState();
+}
+
+void MainWindow::restoreSettings()
+{
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    if (s.value(QStringLiteral("window/geometry")).isNull())
+        resize(1400, 900);
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    m_session->restore();
+    if (m_strictAction)
+        m_strictAction->setChecked(m_session->strict());
+    m_dro->setInches(PreferencesDialog::inches());
+    m_sim->setBatchRate(PreferencesDialog::chartRateHz());
+    rebuildRecentMenu();
+}
+
+void MainWindow::saveSettings()
+{
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(QStringLiteral("machine/file"), m_session->machineFile());
+}
+
+// ---- Analysis ---------------------------------------------------------------------------
+
+void MainWindow::onTextChanged()
+{
+    if (m_loading)
+        return;
+    m_session->textChanged();
+    m_revalidate.start();
+    updateRunState();
+}
+
+void MainWindow::startAnalysis()
+{
+    m_revalidate.stop();
+    if (m_document->textDocument()->isEmpty() && m_document->filePath().isEmpty()) {
+        m_diagnostics->clear();
+        return;
+    }
+    AnalysisInput in;
+    in.fileName
+        = m_document->filePath().isEmpty() ? m_document->displayName() : m_document->filePath();
+    // Straight from disk (memory-mapped, no copy) while the editor holds the file unchanged.
+    if (!m_document->isModified() && !m_document->filePath().isEmpty())
+        in.filePath = m_document->filePath();
+    else
+        in.text = m_document->utf8();
+    m_session->fillInput(in);
+    m_session->analysisRequested();
+    m_analysis->analyse(in);
+    m_progress->setValue(0);
+    m_progress->show();
+    m_cancel->show();
+    m_diagnostics->setBusy(tr("Validating %1…").arg(m_document->displayName()));
+    updateRunState();
+}
+
+void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> &result)
+{
+    m_progress->hide();
+    m_cancel->hide();
+    m_session->setResult(result);
+    const validate::Report &r = result->report;
+    const std::shared_ptr<const motion::Trajectory> trajectory = m_session->trajectory();
+    m_diagnostics->setReport(r);
+    if (m_document->isLarge())
+        m_largeView->setDiagnostics(r.diagnostics); // (again when the text arrives)
+    else
+        m_editor->setDiagnostics(r.diagnostics);
+    m_view->setTrajectory(trajectory, r.pieceStrokeMargin);
+    m_view->setWorkspace(result->workspace);
+    if (m_fitPathOnLoad && trajectory) {
+        // A newly opened program is shown framed (large paths are built in the background);
+        // later re-validations after edits keep the operator's camera.
+        m_fitPathOnLoad = false;
+        if (m_view->isPathReady())
+            m_view->showProgram();
+        else
+            connect(m_view, &MachineView3D::pathReady, m_view, &MachineView3D::showProgram,
+                    Qt::SingleShotConnection);
+    }
+    if (trajectory) {
+        const Pose start = trajectory->startPose();
+        m_dro->setPose(start, inverseKinematics(trajectory->geometry(0), start));
+    }
+    statusBar()->showMessage(tr("Validated in %1 s").arg(result->seconds, 0, 'f', 2), 4000);
+    loadSimulation();
+    updateRunState();
+    emit analysisShown();
+}
+
+void MainWindow::loadSimulation()
+{
+    if (m_sim->busy()) {
+        // The running program keeps running; this one loads after it.
+        m_session->setLoadPending(true);
+        return;
+    }
+    m_session->setLoadPending(false);
+    m_session->setRunLoaded(false);
+    const auto &result = m_session->result();
+    const auto trajectory = m_session->trajectory();
+    if (result && result->report.valid() && trajectory) {
+        control::SimulationOptions so;
+        m_session->setRunLoaded(m_sim->load(m_session->machine(), trajectory, so));
+        m_sim->setFeedOverride(m_run->feedOverride());
+        m_sim->setSpeed(m_run->speed());
+        m_sim->setSingleBlock(m_run->singleBlock()->isChecked());
+    } else {
+        m_sim->unload();
+    }
+}
+
+bool MainWindow::programReady() const
+{
+    return m_session->readiness(m_analysis->running()) == ProgramSession::Readiness::Ready;
+}
+
+QString MainWindow::notReadyReason() const
+{
+    using Readiness = ProgramSession::Readiness;
+    switch (m_session->readiness(m_analysis->running())) {
+    case Readiness::Ready:
+        return {};
+    case Readiness::NoProgram:
+        return tr("no program is loaded");
+    case Readiness::Validating:
+        return tr("the program is being validated");
+    case Readiness::Edited:
+        return tr("the program was edited; it is validated again after a pause");
+    case Readiness::Invalid:
+        if (const Diagnostic *d = m_session->firstError())
+            return tr("the program is not valid on this machine (line %1: %2)")
+                .arg(d->line)
+                .arg(QString::fromStdString(d->message));
+        return tr("the program is not valid on this machine");
+    case Readiness::NotLoaded:
+        return tr("the simulation is still running the previous program");
+    }
+    return {};
+}
+
+void MainWindow::updateRunState()
+{
+    const control::RunnerStatus st = m_sim->status();
+    const bool ready = programReady();
+    m_run->update(st, ready, notReadyReason());
+    const bool busy = st.loaded
+                      && (st.state == control::MachineState::Running
+                          || st.state == control::MachineState::Stepping
+                          || st.state == control::MachineState::Holding
+                          || st.state == control::MachineState::Held
+                          || st.state == control::MachineState::Stopping);
+    m_editor->setReadOnly(busy || m_document->isLarge());
+    if (const auto &result = m_session->result()) {
+        const validate::Summary &s = result->report.summary;
+        m_validLabel->setText(
+            s.valid ? tr("<span style='color:#2a8a3a'>valid</span> · cycle %1")
+                          .arg(formatDuration(s.cycleTimeS))
+                    : tr("<span style='color:#c03030'>%n error(s)</span>", nullptr, int(s.errors)));
+        m_validLabel->setToolTip(DiagnosticsPanel::summaryHtml(result->report));
+    } else {
+        m_validLabel->clear();
+    }
+    if (!ready && !busy)
+        m_stateLabel->setToolTip(m_run->disabledReason());
+}
+
+void MainWindow::setWorkOffset(const gcode::Position &offset)
+{
+    m_session->setWorkOffset(offset);
+    startAnalysis();
+}
+
+bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
+{
+    if (m_sim->busy()) {
+        m_prompter->information(this, tr("Machine"),
+                                tr("The machine cannot change while a program runs."));
+        rebuildRecentMenu();
+        return false;
+    }
+    m_session->setMachine(machine, file);
+    m_dro->setMachine(machine);
+    m_view->setMachine(machine);
+    m_view->resetToPose(machine.home);
+    m_dro->setPose(machine.home, inverseKinematics(machine, machine.home));
+    m_sim->unload();
+    rebuildRecentMenu();
+    startAnalysis();
+    return true;
+}
+
+// ---- Running ----------------------------------------------------------------------------
+
+void MainWindow::cycleStart()
+{
+    const control::RunnerStatus st = m_sim->status();
+    if (st.state == control::MachineState::Held) {
+        m_sim->resume();
+        return;
+    }
+    if (!programReady()) {
+        statusBar()->showMessage(tr("Cycle Start is disabled: %1").arg(notReadyReason()), 6000);
+        return;
+    }
+    m_charts->clear();
+    m_sim->cycleStart();
+}
+
+void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
+{
+    m_charts->appendSamples(samples);
+    const control::ControlSample &last = samples.back();
+    m_dro->setSample(last);
+    m_view->setSample(last);
+    setExecutingLine(int(last.line));
+    m_shownLine = last.line;
+    m_lineShown = true;
+    m_lineLabel->setText(tr("Line %1", "status bar: the program line executing").arg(m_shownLine));
+}
+
+void MainWindow::updateStatusLabels(const control::RunnerStatus &st)
+{
+    m_statusShown = true;
+    m_stateLabel->setText(machineStateText(st.state));
+    m_timeLabel->setText(tr("%1 / %2 left", "status bar: elapsed / remaining time")
+                             .arg(formatDuration(st.metrics.cycleTimeS))
+                             .arg(formatDuration(std::max(0.0, st.duration - st.plannedTime))));
+}
+
+void MainWindow::onStatus(const control::RunnerStatus &st)
+{
+    m_dro->setStatus(st);
+    updateStatusLabels(st);
+    if (st.state == control::MachineState::Finished && st.metrics.samples > 0)
+        m_charts->setMetrics(st.metrics, true);
+    if (st.state == control::MachineState::Alarm && st.alarm.active && !m_alarmShown)
+        showAlarm(st);
+    // A program edited or re-validated while the last one ran is loaded once it is over.
+    if (m_session->loadPending() && !m_sim->busy())
+        loadSimulation();
+    updateRunState();
+}
+
+void MainWindow::showAlarm(const control::RunnerStatus &st)
+{
+    m_alarmShown = true;
+    m_charts->setMetrics(st.metrics, false);
+    const QString msg = tr("ALARM: %1").arg(QString::fromStdString(st.alarm.message));
+    statusBar()->showMessage(msg);
+    if (st.alarm.line > 0)
+        goToProgramLine(int(st.alarm.line));
+    m_prompter->alarm(this, tr("Alarm"),
+                      tr("%1\nPress Reset to clear it.", "%1 = the alarm").arg(msg));
+}
+
+void MainWindow::runFromLine()
+{
+    const auto &result = m_session->result();
+    if (!result || !result->report.program || m_sim->busy())
+        return;
+    const std::optional<int> line
+        = m_prompter->integer(this, tr("Run from line"), tr("Start at line:"), currentProgramLine(),
+                              1, std::max(1, int(result->report.program->lineCount)));
+    if (!line)
+        return;
+    // The resumed program is built and validated in the background (long programs take a
+    // while); it runs when that ends.
+    m_fromLine->start(result->report.program, std::uint32_t(*line), m_session->machine());
+}
+
+void MainWindow::onRunFromLineFinished(const std::shared_ptr<const RunFromLineResult> &result)
+{
+    const int line = int(result->line);
+    if (!result->error.empty()) {
+        m_prompter->warning(this, tr("Run from line"), QString::fromStdString(result->error));
+        return;
+    }
+    if (!result->runnable()) {
+        QString first;
+        for (const Diagnostic &d : result->report.diagnostics)
+            if (d.severity == Severity::Error) {
+                first = QString::fromStdString(formatDiagnostic(d));
+                break;
+            }
+        m_prompter->warning(this, tr("Run from line"),
+                            tr("Starting at line %1 is not possible:\n\n%2").arg(line).arg(first));
+        return;
+    }
+    if (!m_sim->load(m_session->machine(), result->trajectory, {}))
+        return;
+    m_view->setTrajectory(result->trajectory, result->report.pieceStrokeMargin);
+    m_session->setRunLoaded(true);
+    m_charts->clear();
+    m_sim->cycleStart();
+    statusBar()->showMessage(tr("Running from line %1 (approach from home first)").arg(line), 6000);
+}
+
+void MainWindow::placeProgram()
+{
+    if (m_document->isEmpty())
+        return;
+    statusBar()->showMessage(tr("Searching for a placement…"));
+    m_placement->start(m_document->utf8(), m_session->machine(), m_session->tools());
+}
+
+void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement)
+{
+    const validate::Placement &p = *placement;
+    statusBar()->clearMessage();
+    if (!p.found) {
+        QStringList lines;
+        for (std::uint32_t l : p.obstacleLines)
+            lines << QString::number(l);
+        m_prompter->warning(
+            this, tr("Place program"),
+            tr("%1\n\nLines out of reach: %2")
+                .arg(QString::fromStdString(p.obstacle), lines.join(QStringLiteral(", "))));
+        return;
+    }
+    const QString g10 = QString::fromStdString(validate::placementGcode(p.offset));
+    const QMessageBox::StandardButton answer
+        = m_prompter->question(this, tr("Place program"),
+                               tr("Work offset found: %1\nWorst stroke margin %2 mm over "
+                                  "%n point(s).\n\nUse it for this machine?",
+                                  "%1 = the G10 line", int(p.samples))
+                                   .arg(g10)
+                                   .arg(p.marginMm, 0, 'f', 2));
+    if (answer == QMessageBox::Yes)
+        setWorkOffset(p.offset);
+}
+
+// ---- Dialogs ----------------------------------------------------------------------------
+
+void MainWindow::editWorkOffset()
+{
+    WorkOffsetDialog d(m_session->workOffset(), this);
+    if (d.exec() == QDialog::Accepted)
+        setWorkOffset(d.offset());
+}
+
+void MainWindow::editMachine()
+{
+    MachineDialog d(m_session->machine(), this);
+    if (d.exec() != QDialog::Accepted)
+        return;
+    setMachine(d.machine(), d.machineFile().isEmpty() ? m_session->machineFile() : d.machineFile());
+}
+
+void MainWindow::loadMachineFileDialog()
+{
+    const QString path = m_prompter->openFileName(this, tr("Load machine file"), QString(),
+                                                  tr("Machine files (*.json);;All files (*)"));
+    if (path.isEmpty()) {
+        rebuildRecentMenu();
+        return;
+    }
+    const MachineLoadResult r = loadMachineFile(path.toStdString());
+    if (!r.ok()) {
+        m_prompter->warning(this, tr("Load machine file"),
+                            tr("%1 cannot be used; the machine in use stays:\n\n%2")
+                                .arg(path, QString::fromStdString(r.errorText())));
+        rebuildRecentMenu();
+        return;
+    }
+    setMachine(*r.machine, path);
+}
+
+void MainWindow::editTools()
+{
+    ToolTableDialog d(m_session->tools(), this);
+    if (d.exec() != QDialog::Accepted)
+        return;
+    QString error;
+    if (!m_session->setTools(d.tools(), &error))
+        m_prompter->warning(this, tr("Tool table"), error);
+    startAnalysis();
+}
+
+void MainWindow::editPreferences()
+{
+    const QString language = PreferencesDialog::language();
+    PreferencesDialog d(this);
+    if (d.exec() != QDialog::Accepted)
+        return;
+    m_dro->setInches(PreferencesDialog::inches());
+    m_sim->setBatchRate(PreferencesDialog::chartRateHz());
+    // Every open window gets QEvent::LanguageChange and retranslates.
+    if (PreferencesDialog::language() != language)
+        installTranslations(PreferencesDialog::language());
+}
+
+void MainWindow::goToLineDialog()
+{
+    const int lines = m_document->isLarge() ? m_largeView->lineCount() : m_editor->blockCount();
+    if (const std::optional<int> line = m_prompter->integer(
+            this, tr("Go to line"), tr("Line:"), currentProgramLine(), 1, std::max(1, lines)))
+        goToProgramLine(*line);
+}
+
+void MainWindow::exportCharts(bool csv)
+{
+    const QString path = m_prompter->saveFileName(
+        this, csv ? tr("Export run as CSV") : tr("Export chart as PNG"), QString(),
+        csv ? tr("CSV files (*.csv)") : tr("PNG images (*.png)"));
+    if (path.isEmpty())
+        return;
+    const bool ok = csv ? m_charts->exportCsv(path) : m_charts->exportPng(path);
+    if (!ok)
+        m_prompter->warning(this, tr("Export"), tr("Could not write %1").arg(path));
+}
+
+void MainWindow::showAbout()
+{
+    m_prompter->about(
+        this, tr("About HexaMill"),
+        tr("<h3>HexaMill %1</h3><p>CNC HMI and simulator for a five-axis milling machine on a "
+           "6-UPS Stewart platform.</p><p>G-code → interpolation → modified inverse kinematics "
+           "→ feeds planned within every actuator's limits → cascade PI on six DC-motor "
+           "ball-screw drives.</p>")
+            .arg(QString::fromLatin1(kVersion)));
+}
+
+} // namespace hexamill::ui

@@ -1,0 +1,205 @@
+#pragma once
+
+#include "hexamill/control/runner.h"
+#include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "ui/prompter.h"
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QComboBox;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QStackedWidget;
+class QToolBar;
+class QToolButton;
+
+namespace hexamill::validate {
+struct Placement;
+}
+
+namespace hexamill::ui {
+
+class AnalysisController;
+struct AnalysisResult;
+class ChartsPanel;
+class DiagnosticsPanel;
+class DroPanel;
+class LargeFileReader;
+class LargeProgramView;
+struct LineIndexedText;
+class MachineView3D;
+class PlacementController;
+class ProgramDocument;
+class ProgramEditor;
+class ProgramSession;
+class RunControls;
+struct RunFromLineResult;
+class RunFromLineController;
+class SimulationController;
+
+/// The operator's main window. It wires the panels - program editor and diagnostics (left),
+/// 3D view (centre), read-out (right), charts (bottom) - to the program document, the session
+/// state (ProgramSession: machine, offsets, tools, the analysis result, readiness), the
+/// background work (analysis, placement, run from line, large-file reads) and the simulation
+/// worker; each panel is its own class. Questions to the operator go through a Prompter.
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    /// `prompter` asks the operator (null: Qt's dialogs, DialogPrompter).
+    explicit MainWindow(QWidget *parent = nullptr, std::unique_ptr<Prompter> prompter = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a program (asks about unsaved changes first); false if it was not opened.
+    bool openFile(const QString &path);
+    /// Uses another machine (refused while a program runs); `file` empty = built-in.
+    bool setMachine(const MachineModel &machine, const QString &file);
+
+    // For tests and for the panels' owners.
+    ProgramDocument *document() const { return m_document; }
+    ProgramEditor *editor() const { return m_editor; }
+    /// The read-only view of large programs (shown instead of the editor for them).
+    LargeProgramView *largeView() const { return m_largeView; }
+    DiagnosticsPanel *diagnosticsPanel() const { return m_diagnostics; }
+    DroPanel *dro() const { return m_dro; }
+    ChartsPanel *charts() const { return m_charts; }
+    MachineView3D *view3d() const { return m_view; }
+    RunControls *runControls() const { return m_run; }
+    SimulationController *simulation() const { return m_sim; }
+    AnalysisController *analysis() const { return m_analysis; }
+    ProgramSession *session() const { return m_session; }
+    Prompter &prompter() const { return *m_prompter; }
+    const MachineModel &machine() const;
+    std::shared_ptr<const AnalysisResult> analysisResult() const;
+    /// A valid program is analysed, unchanged since, and loaded into the simulation.
+    bool programReady() const;
+    /// Why Cycle Start is disabled (empty when it is not).
+    QString notReadyReason() const;
+    /// Whether opening a dropped file with this name is allowed.
+    static bool isProgramFile(const QString &path);
+    gcode::Position workOffset() const;
+    void setWorkOffset(const gcode::Position &offset);
+
+signals:
+    /// An analysis finished and its result is shown (tests wait for it).
+    void analysisShown();
+
+protected:
+    void changeEvent(QEvent *event) override;
+    void closeEvent(QCloseEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+
+private:
+    /// Runs `setTexts` (which sets texts in the current language) now and after every
+    /// language change.
+    void addTranslated(std::function<void()> setTexts);
+    void retranslate();
+    void connectWorkers();
+    // Panels, menus and the toolbar (main_window_layout.cpp).
+    void createPanels();
+    QDockWidget *createProgramDock();
+    void createStatusBar();
+    void createActions();
+    QAction *createFileMenu(QAction **saveOut);
+    void createEditMenu();
+    QAction *createProgramMenu();
+    void createMachineMenu();
+    void createViewMenu();
+    void createToolbar(QAction *open, QAction *save, QAction *validate);
+    void onMachineSelected(int index);
+    void restoreSettings();
+    void saveSettings();
+
+    // Files (main_window_files.cpp).
+    void newFile();
+    void openDialog();
+    bool save();
+    bool saveAs();
+    bool maybeSave();
+    void addRecent(const QString &path);
+    void rebuildRecentMenu();
+    void rebuildMachineBox();
+    void updateTitle();
+    /// The document emptied and the panels cleared (a new file, or a large file that failed).
+    void resetProgram();
+
+    bool openLarge(const QString &path);
+    void onLargeRead(const QString &path, const std::shared_ptr<const LineIndexedText> &text,
+                     const QString &error);
+    void showProgramPage();
+    void goToProgramLine(int line, int column = 1);
+    void setExecutingLine(int line);
+    int currentProgramLine() const;
+    void startAnalysis();
+    void onAnalysisFinished(const std::shared_ptr<const AnalysisResult> &result);
+    void onTextChanged();
+    void onSamples(const std::vector<control::ControlSample> &samples);
+    void onStatus(const control::RunnerStatus &status);
+    void showAlarm(const control::RunnerStatus &status);
+    void updateStatusLabels(const control::RunnerStatus &status);
+    void updateRunState();
+    void loadSimulation();
+
+    void cycleStart();
+    void runFromLine();
+    void onRunFromLineFinished(const std::shared_ptr<const RunFromLineResult> &result);
+    void placeProgram();
+    void onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement);
+    void editWorkOffset();
+    void editMachine();
+    void editTools();
+    void loadMachineFileDialog();
+    void editPreferences();
+    void goToLineDialog();
+    void exportCharts(bool csv);
+    void showAbout();
+
+    std::unique_ptr<Prompter> m_prompter;
+    ProgramSession *m_session = nullptr;
+    ProgramDocument *m_document = nullptr;
+    ProgramEditor *m_editor = nullptr;
+    LargeProgramView *m_largeView = nullptr;
+    QStackedWidget *m_programStack = nullptr; ///< the editor, or the large-program page
+    QLabel *m_largeBanner = nullptr;
+    DiagnosticsPanel *m_diagnostics = nullptr;
+    DroPanel *m_dro = nullptr;
+    ChartsPanel *m_charts = nullptr;
+    MachineView3D *m_view = nullptr;
+    RunControls *m_run = nullptr;
+
+    SimulationController *m_sim = nullptr;
+    AnalysisController *m_analysis = nullptr;
+    LargeFileReader *m_reader = nullptr;
+    PlacementController *m_placement = nullptr;
+    RunFromLineController *m_fromLine = nullptr;
+
+    bool m_loading = false;       ///< the document is being replaced (not an edit)
+    bool m_alarmShown = false;    ///< the alarm of this run was shown
+    bool m_fitPathOnLoad = false; ///< frame the path in 3D once the opened file is analysed
+    QTimer m_revalidate;
+
+    QMenu *m_recentMenu = nullptr;
+    QLabel *m_stateLabel = nullptr, *m_lineLabel = nullptr, *m_timeLabel = nullptr,
+           *m_validLabel = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QToolButton *m_cancel = nullptr;
+    QComboBox *m_machineBox = nullptr;
+    QAction *m_strictAction = nullptr;
+    QList<QAction *> m_dockActions;
+    std::vector<std::function<void()>> m_translators;
+    bool m_statusShown = false;    ///< the state and time labels show a status
+    bool m_lineShown = false;      ///< the line label shows m_shownLine
+    std::uint32_t m_shownLine = 0; ///< the line of the last sample
+};
+
+} // namespace hexamill::ui

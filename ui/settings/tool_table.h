@@ -1,0 +1,35 @@
+#pragma once
+
+#include "hexamill/gcode/parser.h"
+
+#include <QDialog>
+#include <QString>
+
+class QTableWidget;
+
+namespace hexamill::ui {
+
+/// The tool table (number, length, diameter, description) used by G43 H and M6; stored as JSON
+/// beside the machine file (`<machine>.tools.json`), or in the configuration folder for the
+/// built-in machine.
+QString toolTablePath(const QString &machineFile);
+gcode::ToolTable loadToolTable(const QString &path, QString *error = nullptr);
+bool saveToolTable(const QString &path, const gcode::ToolTable &tools, QString *error);
+
+class ToolTableDialog : public QDialog
+{
+    Q_OBJECT
+
+public:
+    ToolTableDialog(const gcode::ToolTable &tools, QWidget *parent = nullptr);
+    gcode::ToolTable tools() const;
+
+public slots:
+    void accept() override;
+
+private:
+    void addRow(int number, const gcode::ToolEntry &entry);
+    QTableWidget *m_table;
+};
+
+} // namespace hexamill::ui

@@ -1,0 +1,586 @@
+#include "ui/view3d/machine_view3d.h"
+
+#include "ui/analysis.h"
+#include "ui/view3d/gl_probe.h"
+#include "ui/view3d/machine_scene.h"
+#include "ui/view3d/orbit_camera.h"
+#include "ui/view3d/path_entity.h"
+#include "ui/view3d/path_geometry.h"
+#include "ui/view3d/scene_nodes.h"
+#include "ui/view3d/workspace_entity.h"
+
+#include <QCoreApplication>
+#include <QEvent>
+#include <QFutureWatcher>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+#include <Qt3DCore/QEntity>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraLens>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QNoDraw>
+#include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QSortPolicy>
+#include <Qt3DRender/QTechniqueFilter>
+#include <Qt3DRender/QViewport>
+#include <QtConcurrent/QtConcurrent>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace hexamill::ui {
+
+namespace {
+
+/// Programs with more pieces than this get their path built in the background.
+constexpr std::size_t kSyncBuildPieces = 50'000;
+/// Mouse travel below which a press-release is a click, not a drag [px].
+constexpr int kClickSlopPx = 4;
+/// How near the cursor a path point must be to be picked [px].
+constexpr double kPickTolerancePx = 6.0;
+
+const QColor kBackground(30, 34, 42);
+
+/// Why there is no 3D view, in the language of the user interface.
+QString translatedUnavailableReason()
+{
+    return QCoreApplication::translate("hexamill::ui::MachineView3D", openGLUnavailableReason());
+}
+
+} // namespace
+
+/// Everything of the view; the Qt3D members are null when the placeholder is shown.
+class MachineView3D::Private : public QObject
+{
+public:
+    explicit Private(MachineView3D *view)
+        : q(view)
+    {}
+
+    void createScene();
+    Qt3DRender::QFrameGraphNode *createFrameGraph();
+    void addLight(const QVector3D &direction, float intensity);
+    void applyCamera();
+    void buildPath();
+    void showPath(std::shared_ptr<const PathGeometry> geometry);
+    void updateToolOffset(std::size_t piece);
+    bool eventFilter(QObject *watched, QEvent *event) override;
+    std::uint32_t pick(const QPoint &pos) const;
+
+    MachineView3D *q;
+    MachineModel machine = defaultMachine();
+    Pose pose = defaultMachine().home;
+    std::shared_ptr<const motion::Trajectory> trajectory;
+    std::vector<float> margins;
+    std::shared_ptr<const PathGeometry> geometry;
+    std::uint32_t highlighted = 0;
+    bool workspaceShown = true, envelopeShown = true, pathReady = true;
+    std::size_t pieceHint = 0;
+    int generation = 0;
+    QFutureWatcher<std::shared_ptr<const PathGeometry>> *watcher = nullptr;
+    /// The workspace shown (its mesh is rebuilt only when it changes) and the build of a
+    /// large one's mesh off the GUI thread.
+    std::optional<validate::Workspace> shownWorkspace;
+    int workspaceGeneration = 0;
+
+    QLabel *placeholder = nullptr;
+    Qt3DExtras::Qt3DWindow *window = nullptr;
+    QWidget *container = nullptr;
+    Qt3DCore::QEntity *root = nullptr;
+    Qt3DRender::QLayer *transparentLayer = nullptr, *xrayLayer = nullptr, *overlayLayer = nullptr;
+    MachineScene *scene = nullptr;
+    PathEntity *path = nullptr;
+    WorkspaceEntity *workspace = nullptr;
+    OrbitCamera orbit;
+
+    QPoint pressPos, lastPos;
+    Qt::MouseButton pressButton = Qt::NoButton;
+    bool dragging = false;
+};
+
+MachineView3D::MachineView3D(QWidget *parent)
+    : QWidget(parent)
+    , d(std::make_unique<Private>(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    if (openGLAvailable()) {
+        d->createScene();
+        layout->addWidget(d->container);
+    } else {
+        // The reason is marked with QT_TRANSLATE_NOOP in glprobe.cpp; changeEvent() retranslates.
+        d->placeholder = new QLabel(translatedUnavailableReason(), this);
+        d->placeholder->setAlignment(Qt::AlignCenter);
+        d->placeholder->setWordWrap(true);
+        d->placeholder->setObjectName(QStringLiteral("view3dPlaceholder"));
+        d->placeholder->setAutoFillBackground(true);
+        QPalette palette = d->placeholder->palette();
+        palette.setColor(QPalette::Window, kBackground);
+        palette.setColor(QPalette::WindowText, QColor(200, 205, 215));
+        d->placeholder->setPalette(palette);
+        layout->addWidget(d->placeholder);
+    }
+    setMinimumSize(200, 150);
+}
+
+void MachineView3D::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange && d->placeholder)
+        d->placeholder->setText(translatedUnavailableReason());
+    QWidget::changeEvent(event);
+}
+
+MachineView3D::~MachineView3D()
+{
+    if (d->watcher)
+        d->watcher->disconnect();
+}
+
+bool MachineView3D::openGLAvailable()
+{
+    return hexamill::ui::openGLAvailable();
+}
+
+bool MachineView3D::hasScene() const
+{
+    return d->scene != nullptr;
+}
+
+void MachineView3D::Private::createScene()
+{
+    const bool openGLRenderer = qgetenv("QT3D_RENDERER") == "opengl";
+    window = new Qt3DExtras::Qt3DWindow(nullptr, openGLRenderer ? Qt3DRender::API::OpenGL
+                                                                : Qt3DRender::API::RHI);
+    root = new Qt3DCore::QEntity;
+    transparentLayer = new Qt3DRender::QLayer(root);
+    xrayLayer = new Qt3DRender::QLayer(root);
+    overlayLayer = new Qt3DRender::QLayer(root);
+    window->setActiveFrameGraph(createFrameGraph());
+    window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+
+    addLight(QVector3D(-0.35f, 0.55f, -0.75f), 0.8f);
+    addLight(QVector3D(0.6f, 0.35f, -0.25f), 0.35f);
+    addLight(QVector3D(-0.2f, -0.7f, 0.35f), 0.25f);
+
+    scene = new MachineScene(machine, root);
+    scene->setPose(pose);
+    path = new PathEntity(xrayLayer, overlayLayer, root);
+    workspace = new WorkspaceEntity(transparentLayer, root);
+
+    window->setRootEntity(root);
+    window->installEventFilter(this);
+    container = QWidget::createWindowContainer(window, q);
+    container->setFocusPolicy(Qt::StrongFocus);
+    container->setMinimumSize(160, 120);
+
+    orbit.setAngles(-112.0f, 24.0f);
+    const auto [lo, hi] = scene->bounds();
+    orbit.fit(toQt(lo), toQt(hi));
+    applyCamera();
+}
+
+Qt3DRender::QFrameGraphNode *MachineView3D::Private::createFrameGraph()
+{
+    auto *surface = new Qt3DRender::QRenderSurfaceSelector;
+    surface->setSurface(window);
+    auto *viewport = new Qt3DRender::QViewport(surface);
+    auto *techniques = new Qt3DRender::QTechniqueFilter(viewport);
+    auto *forward = new Qt3DRender::QFilterKey(techniques);
+    forward->setName(QStringLiteral("renderingStyle"));
+    forward->setValue(QStringLiteral("forward"));
+    techniques->addMatch(forward);
+    auto *cameraSelector = new Qt3DRender::QCameraSelector(techniques);
+    cameraSelector->setCamera(window->camera());
+
+    auto *clear = new Qt3DRender::QClearBuffers(cameraSelector);
+    clear->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clear->setClearColor(kBackground);
+    new Qt3DRender::QNoDraw(clear);
+    // Opaque first, then the translucent workspace back to front, then the dim x-ray path
+    // and the overlay (the highlighted line), whose materials ignore depth. No depth clear in
+    // between: with the RHI renderer a clear-only pass also clears the colour.
+    auto *opaque = new Qt3DRender::QLayerFilter(cameraSelector);
+    opaque->addLayer(transparentLayer);
+    opaque->addLayer(xrayLayer);
+    opaque->addLayer(overlayLayer);
+    opaque->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
+    auto *transparent = new Qt3DRender::QLayerFilter(cameraSelector);
+    transparent->addLayer(transparentLayer);
+    auto *sort = new Qt3DRender::QSortPolicy(transparent);
+    sort->setSortTypes(
+        QList<Qt3DRender::QSortPolicy::SortType>{Qt3DRender::QSortPolicy::BackToFront});
+    auto *xray = new Qt3DRender::QLayerFilter(cameraSelector);
+    xray->addLayer(xrayLayer);
+    auto *overlay = new Qt3DRender::QLayerFilter(cameraSelector);
+    overlay->addLayer(overlayLayer);
+    return surface;
+}
+
+void MachineView3D::Private::addLight(const QVector3D &direction, float intensity)
+{
+    auto *entity = new Qt3DCore::QEntity(root);
+    auto *light = new Qt3DRender::QDirectionalLight(entity);
+    light->setWorldDirection(direction.normalized());
+    light->setIntensity(intensity);
+    light->setColor(QColor(255, 252, 246));
+    entity->addComponent(light);
+}
+
+void MachineView3D::Private::applyCamera()
+{
+    if (!window)
+        return;
+    const QSize size = window->size();
+    if (!size.isEmpty())
+        orbit.setAspectRatio(float(size.width()) / float(size.height()));
+    Qt3DRender::QCamera *camera = window->camera();
+    camera->lens()->setPerspectiveProjection(orbit.fieldOfViewDeg(), orbit.aspectRatio(),
+                                             orbit.nearPlane(), orbit.farPlane());
+    camera->setUpVector(orbit.upVector());
+    camera->setPosition(orbit.position());
+    camera->setViewCenter(orbit.target());
+    path->setDashLength(std::max(1.5f, orbit.distance() * 0.004f));
+    if (!size.isEmpty())
+        path->setViewportSize(size);
+}
+
+void MachineView3D::setMachine(const MachineModel &machine)
+{
+    d->machine = machine;
+    d->machine.update();
+    if (d->scene)
+        d->scene->setMachine(d->machine);
+}
+
+void MachineView3D::setTrajectory(std::shared_ptr<const motion::Trajectory> trajectory,
+                                  std::vector<float> pieceStrokeMargin)
+{
+    d->trajectory = std::move(trajectory);
+    d->margins = std::move(pieceStrokeMargin);
+    d->pieceHint = 0;
+    d->buildPath();
+}
+
+void MachineView3D::Private::buildPath()
+{
+    ++generation;
+    if (watcher) {
+        // An earlier build still running: its result is dropped, its watcher goes.
+        watcher->disconnect();
+        watcher->deleteLater();
+        watcher = nullptr;
+    }
+    if (!scene) {
+        geometry.reset();
+        pathReady = true;
+        return;
+    }
+    if (!trajectory) {
+        showPath(nullptr);
+        return;
+    }
+    if (trajectory->pieces().size() <= kSyncBuildPieces) {
+        showPath(std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins)));
+        return;
+    }
+    pathReady = false;
+    watcher = new QFutureWatcher<std::shared_ptr<const PathGeometry>>(q);
+    const int job = generation;
+    connect(watcher, &QFutureWatcherBase::finished, q, [this, job, w = watcher] {
+        w->deleteLater();
+        if (watcher == w)
+            watcher = nullptr; // (the destructor and the next build must not touch it)
+        if (job == generation)
+            showPath(w->result());
+    });
+    watcher->setFuture(QtConcurrent::run(
+        [trajectory = trajectory, margins = margins]() -> std::shared_ptr<const PathGeometry> {
+            lowerBackgroundThreadPriority();
+            return std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins));
+        }));
+}
+
+void MachineView3D::Private::showPath(std::shared_ptr<const PathGeometry> built)
+{
+    geometry = std::move(built);
+    path->setGeometry(geometry);
+    path->setHighlightedLine(highlighted);
+    path->setExecutedDistance(-1.0);
+    path->setMarker(pose.position, geometry && !geometry->empty());
+    if (trajectory && !trajectory->pieces().empty())
+        updateToolOffset(0);
+    pathReady = true;
+    emit q->pathReady();
+}
+
+void MachineView3D::Private::updateToolOffset(std::size_t piece)
+{
+    if (!trajectory || piece >= trajectory->pieces().size())
+        return;
+    const std::uint16_t tool = trajectory->pieces()[piece].tool;
+    if (tool < trajectory->toolOffsets().size())
+        scene->setToolOffset(trajectory->toolOffsets()[tool]);
+}
+
+bool MachineView3D::isPathReady() const
+{
+    return d->pathReady;
+}
+
+void MachineView3D::setSample(const control::ControlSample &sample)
+{
+    d->pose = sample.poseActual;
+    if (!d->scene)
+        return;
+    if (d->trajectory && d->geometry) {
+        const double distance
+            = d->geometry->distanceAt(*d->trajectory, sample.plannedTime, &d->pieceHint);
+        d->updateToolOffset(d->pieceHint);
+        d->path->setExecutedDistance(distance);
+    }
+    d->scene->setPose(sample.poseActual);
+    d->path->setMarker(sample.poseDesired.position, d->geometry && !d->geometry->empty());
+}
+
+void MachineView3D::resetToPose(const Pose &pose)
+{
+    d->pose = pose;
+    d->pieceHint = 0;
+    if (!d->scene)
+        return;
+    if (d->trajectory && !d->trajectory->pieces().empty())
+        d->updateToolOffset(0);
+    else
+        d->scene->setToolOffset(d->machine.toolOffset);
+    d->scene->setPose(pose);
+    d->path->setExecutedDistance(-1.0);
+    d->path->setMarker(pose.position, d->geometry && !d->geometry->empty());
+}
+
+void MachineView3D::setHighlightedLine(std::uint32_t line)
+{
+    d->highlighted = line;
+    if (d->path)
+        d->path->setHighlightedLine(line);
+}
+
+void MachineView3D::setWorkspace(const validate::Workspace &workspace)
+{
+    if (!d->workspace)
+        return;
+    // Every analysis brings the machine's workspace along; it changes with the machine only.
+    const auto &shown = d->shownWorkspace;
+    if (shown && shown->nx == workspace.nx && shown->ny == workspace.ny && shown->nz == workspace.nz
+        && shown->stepMm == workspace.stepMm && shown->origin == workspace.origin
+        && shown->margin == workspace.margin)
+        return;
+    d->shownWorkspace = workspace;
+    const int job = ++d->workspaceGeneration;
+    // A small grid is meshed at once (tests and screenshots see it immediately); a large one
+    // (the analysis's grid: ~10^5 points, a few hundred ms) in the background.
+    if (workspace.margin.size() <= 20000) {
+        d->workspace->setWorkspace(workspace);
+        return;
+    }
+    auto *watcher = new QFutureWatcher<std::shared_ptr<const WorkspaceMesh>>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, job, watcher] {
+        watcher->deleteLater();
+        if (job == d->workspaceGeneration && d->workspace)
+            d->workspace->setMesh(*watcher->result());
+    });
+    watcher->setFuture(QtConcurrent::run([workspace]() -> std::shared_ptr<const WorkspaceMesh> {
+        lowerBackgroundThreadPriority();
+        return std::make_shared<const WorkspaceMesh>(buildWorkspaceMesh(workspace));
+    }));
+}
+
+void MachineView3D::setWorkspaceVisible(bool visible)
+{
+    d->workspaceShown = visible;
+    if (d->workspace)
+        d->workspace->setShown(visible);
+}
+
+void MachineView3D::setEnvelopeVisible(bool visible)
+{
+    d->envelopeShown = visible;
+    if (d->path)
+        d->path->setEnvelopeVisible(visible);
+}
+
+void MachineView3D::setWorkspaceStyle(WorkspaceStyle style)
+{
+    if (!d->workspace)
+        return;
+    switch (style) {
+    case WorkspaceStyle::Hull:
+        d->workspace->setStyle(WorkspaceEntity::Style::Hull);
+        break;
+    case WorkspaceStyle::Points:
+        d->workspace->setStyle(WorkspaceEntity::Style::Points);
+        break;
+    case WorkspaceStyle::HullAndPoints:
+        d->workspace->setStyle(WorkspaceEntity::Style::HullAndPoints);
+        break;
+    }
+}
+
+void MachineView3D::setViewPreset(ViewPreset preset)
+{
+    switch (preset) {
+    case ViewPreset::Iso: // from the front left and above: no frame post in front of the legs
+        d->orbit.setAngles(-112.0f, 24.0f);
+        break;
+    case ViewPreset::Top:
+        d->orbit.setAngles(-90.0f, 90.0f);
+        break;
+    case ViewPreset::Front: // the operator's view: from −Y, looking along +Y
+        d->orbit.setAngles(-90.0f, 6.0f);
+        break;
+    case ViewPreset::Side: // from +X
+        d->orbit.setAngles(0.0f, 6.0f);
+        break;
+    }
+    d->applyCamera();
+}
+
+void MachineView3D::zoomToFit(FitTarget target)
+{
+    if (!d->scene)
+        return;
+    if (target == FitTarget::Program && d->geometry && !d->geometry->empty()) {
+        const Eigen::Vector3f lo = d->geometry->boundsMin, hi = d->geometry->boundsMax;
+        // Keep the tool in the picture: it is drawn down to the path from above.
+        d->orbit.fit(QVector3D(lo.x(), lo.y(), lo.z()), QVector3D(hi.x(), hi.y(), hi.z()));
+    } else {
+        const auto [lo, hi] = d->scene->bounds();
+        d->orbit.fit(toQt(lo), toQt(hi));
+    }
+    d->applyCamera();
+}
+
+void MachineView3D::showProgram()
+{
+    if (!d->scene)
+        return;
+    d->orbit.setAngles(-112.0f, 10.0f);
+    if (!d->geometry || d->geometry->empty()) {
+        zoomToFit(FitTarget::Machine);
+        return;
+    }
+    // The path and the platform that carries the tool along it: a box around the path grown
+    // by the platform's joint radius and raised by the tool offset, so that the camera stays
+    // outside the moving parts and the operator sees what moves where.
+    const Eigen::Vector3f lo = d->geometry->boundsMin, hi = d->geometry->boundsMax;
+    float radius = 0.0f;
+    for (const Eigen::Vector3d &t : d->machine.platformJoints)
+        radius = std::max(radius, float(t.head<2>().norm()));
+    const float lift = float(d->machine.toolOffset.norm()) + radius * 0.25f;
+    d->orbit.fit(QVector3D(lo.x() - radius, lo.y() - radius, lo.z()),
+                 QVector3D(hi.x() + radius, hi.y() + radius, hi.z() + lift));
+    d->applyCamera();
+}
+
+void MachineView3D::setCamera(float azimuthDeg, float elevationDeg, const QVector3D &target,
+                              float distanceMm)
+{
+    d->orbit.setAngles(azimuthDeg, elevationDeg);
+    d->orbit.setTarget(target);
+    d->orbit.setDistance(distanceMm);
+    d->applyCamera();
+}
+
+std::uint32_t MachineView3D::lineAt(const QPoint &pos) const
+{
+    if (!d->container)
+        return 0;
+    return d->pick(d->container->mapFrom(this, pos));
+}
+
+std::uint32_t MachineView3D::Private::pick(const QPoint &pos) const
+{
+    if (!geometry || geometry->empty() || !window)
+        return 0;
+    const QSize size = window->size();
+    OrbitCamera camera = orbit;
+    camera.setAspectRatio(float(size.width()) / float(std::max(1, size.height())));
+    const PathPick hit = pickPath(*geometry, toEigen(camera.viewProjectionMatrix()), size.width(),
+                                  size.height(), pos.x(), pos.y(), kPickTolerancePx);
+    return hit.hit ? hit.line : 0;
+}
+
+bool MachineView3D::Private::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched != window)
+        return false;
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        pressPos = lastPos = e->position().toPoint();
+        pressButton = e->button();
+        dragging = false;
+        return true;
+    }
+    case QEvent::MouseMove: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        const QPoint p = e->position().toPoint();
+        if (e->buttons() == Qt::NoButton)
+            return false;
+        if (!dragging && (p - pressPos).manhattanLength() < kClickSlopPx)
+            return true;
+        dragging = true;
+        const QPoint delta = p - lastPos;
+        lastPos = p;
+        const bool pan = (e->buttons() & (Qt::MiddleButton | Qt::RightButton))
+                         || (e->modifiers() & Qt::ShiftModifier);
+        if (pan)
+            orbit.pan(float(delta.x()), float(delta.y()), float(window->height()));
+        else
+            orbit.orbit(float(delta.x()), float(delta.y()));
+        applyCamera();
+        return true;
+    }
+    case QEvent::MouseButtonRelease: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        if (!dragging && e->button() == Qt::LeftButton && pressButton == Qt::LeftButton) {
+            const std::uint32_t line = pick(e->position().toPoint());
+            if (line != 0)
+                emit q->linePicked(line);
+        }
+        dragging = false;
+        pressButton = Qt::NoButton;
+        return true;
+    }
+    case QEvent::MouseButtonDblClick: {
+        auto *e = static_cast<QMouseEvent *>(event);
+        if (e->button() == Qt::MiddleButton)
+            q->zoomToFit(FitTarget::Program);
+        return true;
+    }
+    case QEvent::Wheel: {
+        auto *e = static_cast<QWheelEvent *>(event);
+        orbit.zoom(float(e->angleDelta().y()) / 120.0f);
+        applyCamera();
+        return true;
+    }
+    case QEvent::Resize:
+        // Qt3DWindow sets the camera's aspect itself; keep ours (and the pixel offsets) in step.
+        QMetaObject::invokeMethod(
+            this, [this] { applyCamera(); }, Qt::QueuedConnection);
+        return false;
+    default:
+        return false;
+    }
+}
+
+} // namespace hexamill::ui

@@ -1,0 +1,106 @@
+#pragma once
+
+#include "hexamill/control/simulation.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/trajectory.h"
+#include "hexamill/validate/workspace.h"
+
+#include <QVector3D>
+#include <QWidget>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace hexamill::ui {
+
+/// The 3D view of the machine: frame and table, base and platform with their joints, the six
+/// legs (cylinder + rod) at their current lengths, spindle and tool, the program's tool path
+/// (rapids and feeds styled apart, coloured by validity, executed part apart from the rest,
+/// the current position, the line under the editor cursor), the workspace at the current
+/// orientation and the program envelope. Everything is drawn from the MachineModel the
+/// kinematics use.
+///
+/// Without an OpenGL context (e.g. QT_QPA_PLATFORM=offscreen) the view shows a placeholder
+/// and never creates the Qt3D window: Qt3D's RHI renderer would crash there.
+class MachineView3D : public QWidget
+{
+    Q_OBJECT
+
+public:
+    /// Camera directions of setViewPreset().
+    enum class ViewPreset {
+        Iso,   ///< from the front left and above
+        Top,   ///< from above, looking down
+        Front, ///< the operator's view: from −Y, looking along +Y
+        Side,  ///< from +X
+    };
+    /// What zoomToFit() frames.
+    enum class FitTarget {
+        Program, ///< the tool path (the machine when there is none)
+        Machine, ///< the machine's frame
+    };
+    /// How the workspace is drawn.
+    enum class WorkspaceStyle {
+        Hull,          ///< translucent surface
+        Points,        ///< reachable points along the boundary
+        HullAndPoints, ///< both
+    };
+
+    explicit MachineView3D(QWidget *parent = nullptr);
+    ~MachineView3D() override;
+
+    /// Whether a usable OpenGL context can be created on this platform (probed once).
+    static bool openGLAvailable();
+    /// True when this view is showing the 3D scene (false: the placeholder).
+    bool hasScene() const;
+
+    void setMachine(const MachineModel &machine);
+    /// The program to draw; `pieceStrokeMargin` (per trajectory piece, mm, < 0 = violation)
+    /// colours it. nullptr clears the path.
+    void setTrajectory(std::shared_ptr<const motion::Trajectory> trajectory,
+                       std::vector<float> pieceStrokeMargin);
+    /// Live state: the platform follows the actual pose and leg lengths; the path is split
+    /// into executed and remaining at the sample's planned time.
+    void setSample(const control::ControlSample &sample);
+    /// Back to the machine at rest at `pose` (nothing executed).
+    void resetToPose(const Pose &pose);
+    /// Highlights the path of a source line (0 = none).
+    void setHighlightedLine(std::uint32_t line);
+    void setWorkspace(const validate::Workspace &workspace);
+    void setWorkspaceVisible(bool visible);
+    void setEnvelopeVisible(bool visible);
+
+    void setWorkspaceStyle(WorkspaceStyle style);
+
+    void setViewPreset(ViewPreset preset);
+    void zoomToFit(FitTarget target);
+    /// The view for a newly opened program: from the front left, low enough to see the path
+    /// under the platform, framing the path and the platform.
+    void showProgram();
+    /// Places the camera: looking at `target` [mm] from `distanceMm` away, in the direction
+    /// azimuth (from +X towards +Y) and elevation (above the XY plane) [deg]. Z stays up.
+    void setCamera(float azimuthDeg, float elevationDeg, const QVector3D &target, float distanceMm);
+
+    /// The source line of the tool path drawn at `pos` (widget pixels, within a few pixels),
+    /// 0 when there is none. What a click does before emitting linePicked().
+    std::uint32_t lineAt(const QPoint &pos) const;
+    /// Whether the path of the last setTrajectory() is built and shown (large programs are
+    /// built in the background; pathReady() says when).
+    bool isPathReady() const;
+
+signals:
+    /// The operator clicked a point of the tool path: its source line.
+    void linePicked(std::uint32_t line);
+    /// The path geometry of the last setTrajectory() is built and uploaded.
+    void pathReady();
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    class Private;
+    std::unique_ptr<Private> d;
+};
+
+} // namespace hexamill::ui
