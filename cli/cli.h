@@ -6,7 +6,7 @@
 
 namespace hexamill::cli {
 
-/// Exit codes of the headless commands (DESIGN.md §6; scripts depend on them).
+/// Exit codes of the headless commands (ARCHITECTURE.md §6; scripts depend on them).
 enum class ExitCode : int {
     Ok = 0,      ///< done (validate: the program is valid)
     Failure = 1, ///< out of stroke, no convergence, invalid program, trip

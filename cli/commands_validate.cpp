@@ -54,15 +54,16 @@ void printSummary(const validate::Report &r, const std::string &file, std::ostre
         legs += (i ? "; " : "") + std::to_string(i + 1) + " [" + formatNumber(s.legs[i].minMm, 3)
                 + ", " + formatNumber(s.legs[i].maxMm, 3) + "]";
     note("summary.legs", legs + " mm");
-    note("summary.margins",
-         "stroke " + formatNumber(s.worstStrokeMarginMm, 3) + " mm (actuator "
-             + std::to_string(s.worstStrokeLeg + 1) + ", line " + std::to_string(s.worstStrokeLine)
-             + "); joints " + formatNumber(radToDeg(s.worstJointMarginRad), 2) + " deg (line "
-             + std::to_string(s.worstJointLine) + "); condition number "
-             + formatNumber(s.maxConditionNumber, 2) + " (line " + std::to_string(s.maxConditionLine)
-             + "); leg clearance " + formatNumber(s.minLegClearanceMm, 1) + " mm (actuators "
-             + std::to_string(s.minLegClearancePair[0] + 1) + " and "
-             + std::to_string(s.minLegClearancePair[1] + 1) + ")");
+    note("summary.margins", "stroke " + formatNumber(s.worstStrokeMarginMm, 3) + " mm (actuator "
+                                + std::to_string(s.worstStrokeLeg + 1) + ", line "
+                                + std::to_string(s.worstStrokeLine) + "); joints "
+                                + formatNumber(radToDeg(s.worstJointMarginRad), 2) + " deg (line "
+                                + std::to_string(s.worstJointLine) + "); condition number "
+                                + formatNumber(s.maxConditionNumber, 2) + " (line "
+                                + std::to_string(s.maxConditionLine) + "); leg clearance "
+                                + formatNumber(s.minLegClearanceMm, 1) + " mm (actuators "
+                                + std::to_string(s.minLegClearancePair[0] + 1) + " and "
+                                + std::to_string(s.minLegClearancePair[1] + 1) + ")");
     std::string limits;
     double total = 0.0;
     const auto uses = validate::bindingLimitsInReportOrder(s);

@@ -1,9 +1,10 @@
 #include "ui/main_window.h"
 
-#include "hexamill/version.h"
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/kinematics/machine_check.h"
 #include "hexamill/motion/segment.h"
+#include "hexamill/validate/placement.h"
+#include "hexamill/version.h"
 #include "ui/analysis.h"
 #include "ui/application.h"
 #include "ui/charts/charts_panel.h"
@@ -14,18 +15,17 @@
 #include "ui/format.h"
 #include "ui/large_file_reader.h"
 #include "ui/placement_controller.h"
-#include "ui/program_session.h"
 #include "ui/program_document.h"
+#include "ui/program_session.h"
 #include "ui/prompter.h"
-#include "ui/run_from_line_controller.h"
 #include "ui/run_controls.h"
+#include "ui/run_from_line_controller.h"
 #include "ui/settings/machine_dialog.h"
 #include "ui/settings/preferences_dialog.h"
 #include "ui/settings/tool_table.h"
 #include "ui/settings/work_offset_dialog.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
-#include "hexamill/validate/placement.h"
 
 #include <QAction>
 #include <QApplication>

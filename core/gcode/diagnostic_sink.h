@@ -1,7 +1,7 @@
 #pragma once
 
-#include "hexamill/common/diagnostic.h"
 #include "gcode/diagnostic_codes.h"
+#include "hexamill/common/diagnostic.h"
 #include "hexamill/common/format.h"
 
 #include <cstddef>

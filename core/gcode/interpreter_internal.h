@@ -2,8 +2,8 @@
 
 // Shared by the interpreter's source files (interpreter*.cpp) only.
 
-#include "hexamill/common/units.h"
 #include "gcode/lexer.h"
+#include "hexamill/common/units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "hexamill/kinematics/forward_kinematics.h"
 
-#include "kinematics/jacobian.h"
 #include "hexamill/machine/machine_model.h"
+#include "kinematics/jacobian.h"
 
 #include <Eigen/LU>
 #include <cmath>

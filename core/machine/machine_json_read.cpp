@@ -1,7 +1,7 @@
 #include "common/error.h"
 #include "hexamill/common/units.h"
-#include "machine/field_reader.h"
 #include "hexamill/machine/machine_io.h"
+#include "machine/field_reader.h"
 
 #include <cctype>
 #include <cmath>

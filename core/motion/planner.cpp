@@ -3,9 +3,9 @@
 #include "hexamill/common/parallel.h"
 #include "hexamill/common/units.h"
 #include "hexamill/kinematics/rotation.h"
-#include "motion/codes.h"
 #include "hexamill/motion/legs.h"
 #include "hexamill/motion/segment.h"
+#include "motion/codes.h"
 #include "motion/trajectory_builder.h"
 
 #include <algorithm>
@@ -15,7 +15,6 @@
 #include <sstream>
 
 namespace hexamill::motion {
-
 
 std::uint16_t TrajectoryBuilder::toolIndex(const Eigen::Vector3d &c)
 {

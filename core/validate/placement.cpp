@@ -6,8 +6,8 @@
 #include "hexamill/kinematics/rotation.h"
 #include "hexamill/motion/planner.h"
 #include "hexamill/motion/segment.h"
-#include "validate/piece_check.h"
 #include "hexamill/validate/workspace.h"
+#include "validate/piece_check.h"
 
 #include <algorithm>
 #include <cmath>

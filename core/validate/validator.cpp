@@ -1,8 +1,8 @@
 #include "hexamill/validate/validator.h"
 
 #include "hexamill/common/units.h"
-#include "kinematics/jacobian.h"
 #include "hexamill/motion/segment.h"
+#include "kinematics/jacobian.h"
 #include "validate/clearance.h"
 #include "validate/codes.h"
 #include "validate/piece_check.h"
@@ -137,7 +137,8 @@ Diagnostic findingDiagnostic(const Finding &worst, std::uint8_t mask, const Piec
         return error(codes::kJointPlatform,
                      "the platform joint of actuator " + actuator + " would tilt "
                          + degrees(worst.value, 1) + "°, beyond its limit of "
-                         + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°" + otherLegs(mask, leg));
+                         + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°"
+                         + otherLegs(mask, leg));
     case Finding::Kind::Rate:
         return error(codes::kRateStrict,
                      "the programmed feed asks actuator " + actuator + " for " + mm(worst.value, 2)

@@ -132,7 +132,8 @@ OrientationRange orientationRange(const MachineModel &machine, const Eigen::Vect
         jointAngles(g, axes, pose, base, plat, &l);
         for (int i = 0; i < kLegCount; ++i) {
             const ActuatorLimits &a = machine.actuators[i];
-            if (l[i] < a.strokeMinMm || l[i] > a.strokeMaxMm || base[i] > machine.jointLimits.baseMaxRad
+            if (l[i] < a.strokeMinMm || l[i] > a.strokeMaxMm
+                || base[i] > machine.jointLimits.baseMaxRad
                 || plat[i] > machine.jointLimits.platformMaxRad)
                 return false;
         }

@@ -2,9 +2,9 @@
 // reference implementation measured in the same run.
 
 #include "hexamill/kinematics/forward_kinematics.h"
-#include "kinematics/ik_batch.h"
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/machine/machine_model.h"
+#include "kinematics/ik_batch.h"
 #include "testutil.h"
 
 #include <Eigen/Geometry>

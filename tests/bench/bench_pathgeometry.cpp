@@ -9,9 +9,9 @@
 
 #include "hexamill/gcode/parser.h"
 #include "hexamill/motion/planner.h"
+#include "hexamill/validate/validator.h"
 #include "program_generator.h"
 #include "ui/view3d/path_geometry.h"
-#include "hexamill/validate/validator.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>

@@ -3,9 +3,9 @@
 // peak memory; and the workspace grid of 10^6 points.
 
 #include "hexamill/gcode/parser.h"
-#include "program_generator.h"
 #include "hexamill/validate/validator.h"
 #include "hexamill/validate/workspace.h"
+#include "program_generator.h"
 
 #include <benchmark/benchmark.h>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// The headless command line: output formats and exit codes are an interface (DESIGN.md §6).
+// The headless command line: output formats and exit codes are an interface (ARCHITECTURE.md §6).
 
 #include "cli/cli.h"
 #include "hexamill/machine/machine_io.h"

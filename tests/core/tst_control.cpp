@@ -9,8 +9,8 @@
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/planner.h"
-#include "testutil.h"
 #include "hexamill/validate/validator.h"
+#include "testutil.h"
 
 #include <QTest>
 

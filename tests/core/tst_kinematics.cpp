@@ -1,13 +1,13 @@
 // Rotation, inverse and forward kinematics and the Jacobians, against values computed
-// independently here from the geometry of DESIGN.md §3.
+// independently here from the geometry of ARCHITECTURE.md §3.
 
 #include "common/fastmath.h"
 #include "hexamill/kinematics/forward_kinematics.h"
-#include "kinematics/ik_batch.h"
 #include "hexamill/kinematics/inverse_kinematics.h"
-#include "kinematics/jacobian.h"
 #include "hexamill/kinematics/rotation.h"
 #include "hexamill/machine/machine_model.h"
+#include "kinematics/ik_batch.h"
+#include "kinematics/jacobian.h"
 #include "testutil.h"
 
 #include <QTest>
@@ -19,7 +19,7 @@ using namespace hexamill;
 
 namespace {
 
-/// The paper machine from DESIGN.md §3 written out by hand (not through MachineModel), and
+/// The paper machine from ARCHITECTURE.md §3 written out by hand (not through MachineModel), and
 /// R from Eigen's angle-axis products: an independent path to the leg lengths.
 LegVector independentIk(const Eigen::Vector3d &p, const Eigen::Vector3d &anglesRad)
 {
@@ -114,7 +114,7 @@ void TestKinematics::rotationIsOrthonormal()
 
 void TestKinematics::printedRotationIsNotOrthonormal()
 {
-    // Why DESIGN.md corrects the paper: its printed matrix is not a rotation.
+    // Why ARCHITECTURE.md corrects the paper: its printed matrix is not a rotation.
     const Eigen::Matrix3d r = printedRotation(0.3, 0.2, 0.1);
     QVERIFY((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3);
     const Eigen::Matrix3d good = rotationMatrix({0.3, 0.2, 0.1});

@@ -8,8 +8,8 @@
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/planner.h"
 #include "hexamill/motion/segment.h"
-#include "testutil.h"
 #include "hexamill/validate/validator.h"
+#include "testutil.h"
 
 #include <QDir>
 #include <QDirIterator>

@@ -6,8 +6,8 @@
 #include "hexamill/control/runner.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/motion/planner.h"
-#include "testutil.h"
 #include "hexamill/validate/validator.h"
+#include "testutil.h"
 
 #include <QTest>
 

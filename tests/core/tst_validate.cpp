@@ -6,11 +6,11 @@
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/run_from_line.h"
-#include "testutil.h"
-#include "validate/codes.h"
 #include "hexamill/validate/placement.h"
 #include "hexamill/validate/validator.h"
 #include "hexamill/validate/workspace.h"
+#include "testutil.h"
+#include "validate/codes.h"
 
 #include <QTest>
 

@@ -3,8 +3,8 @@
 // Invariant checks shared by the fuzz targets: a violated invariant aborts, which libFuzzer
 // reports as a crash and saves the input (like a sanitizer finding).
 
-#include "hexamill/common/diagnostic.h"
 #include "gcode/lexer.h"
+#include "hexamill/common/diagnostic.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -9,9 +9,9 @@
 
 #include "hexamill/control/simulation.h"
 #include "hexamill/gcode/parser.h"
-#include "hexamill/version.h"
 #include "hexamill/motion/planner.h"
 #include "hexamill/validate/validator.h"
+#include "hexamill/version.h"
 
 #include <QApplication>
 #include <QDir>

@@ -1,7 +1,7 @@
 #include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/validator.h"
 #include "ui/charts/charts_panel.h"
 #include "ui/charts/sample_history.h"
-#include "hexamill/validate/validator.h"
 
 #include <QCheckBox>
 #include <QElapsedTimer>

@@ -5,6 +5,7 @@
 
 #include "hexamill/control/simulation.h"
 #include "hexamill/machine/machine_io.h"
+#include "hexamill/validate/validator.h"
 #include "testutil.h"
 #include "ui/analysis.h"
 #include "ui/charts/charts_panel.h"
@@ -15,14 +16,13 @@
 #include "ui/editor/program_editor.h"
 #include "ui/main_window.h"
 #include "ui/placement_controller.h"
-#include "ui/program_session.h"
 #include "ui/program_document.h"
+#include "ui/program_session.h"
 #include "ui/prompter.h"
-#include "ui/run_from_line_controller.h"
 #include "ui/run_controls.h"
+#include "ui/run_from_line_controller.h"
 #include "ui/settings/machine_dialog.h"
 #include "ui/simulation_controller.h"
-#include "hexamill/validate/validator.h"
 
 #include <QAction>
 #include <QDoubleSpinBox>

@@ -8,6 +8,8 @@
 #include "hexamill/kinematics/rotation.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/planner.h"
+#include "hexamill/validate/validator.h"
+#include "hexamill/validate/workspace.h"
 #include "testutil.h"
 #include "ui/view3d/gl_probe.h"
 #include "ui/view3d/machine_scene.h"
@@ -18,8 +20,6 @@
 #include "ui/view3d/scene_nodes.h"
 #include "ui/view3d/workspace_entity.h"
 #include "ui/view3d/workspace_mesh.h"
-#include "hexamill/validate/validator.h"
-#include "hexamill/validate/workspace.h"
 
 #include <QApplication>
 #include <QLabel>

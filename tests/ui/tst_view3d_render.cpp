@@ -9,10 +9,10 @@
 #include "hexamill/gcode/parser.h"
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/machine/machine_model.h"
-#include "testutil.h"
-#include "ui/view3d/machine_view3d.h"
 #include "hexamill/validate/validator.h"
 #include "hexamill/validate/workspace.h"
+#include "testutil.h"
+#include "ui/view3d/machine_view3d.h"
 
 #include <QApplication>
 #include <QImage>

@@ -48,10 +48,10 @@ void addGeometryBindings(std::vector<Binding> &b)
     static const char *platAngles[6] = {"platform.angle1", "platform.angle2", "platform.angle3",
                                         "platform.angle4", "platform.angle5", "platform.angle6"};
     for (int i = 0; i < 6; ++i) {
-        b.push_back(
-            {baseAngles[i], [i](MachineModel &m) -> double & { return m.base.anglesRad[i]; }, true});
-        b.push_back(
-            {platAngles[i], [i](MachineModel &m) -> double & { return m.platform.anglesRad[i]; }, true});
+        b.push_back({baseAngles[i],
+                     [i](MachineModel &m) -> double & { return m.base.anglesRad[i]; }, true});
+        b.push_back({platAngles[i],
+                     [i](MachineModel &m) -> double & { return m.platform.anglesRad[i]; }, true});
     }
     static const char *mo[3] = {"machineOffset.x", "machineOffset.y", "machineOffset.z"};
     static const char *to[3] = {"toolOffset.x", "toolOffset.y", "toolOffset.z"};

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "ui/view3d/workspace_mesh.h"
 #include "hexamill/validate/workspace.h"
+#include "ui/view3d/workspace_mesh.h"
 
 #include <Qt3DCore/QEntity>
 

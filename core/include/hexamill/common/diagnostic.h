@@ -27,7 +27,7 @@ struct Diagnostic
     std::string message; ///< a sentence a machinist understands
 };
 
-/// `file:line:col: severity: code: message` (DESIGN.md §6); line/col omitted when 0.
+/// `file:line:col: severity: code: message` (ARCHITECTURE.md §6); line/col omitted when 0.
 std::string formatDiagnostic(const Diagnostic &diagnostic);
 
 /// `text` (bytes from a file) made fit for a message: valid UTF-8 is kept, other bytes and

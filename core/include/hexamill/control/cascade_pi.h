@@ -22,7 +22,7 @@ struct CascadePiInput
     double measured = 0.0;           ///< sensor reading [mm]
 };
 
-/// One period of the cascade PI (DESIGN.md §5): length PI -> rate set point (+ feed-forward)
+/// One period of the cascade PI (ARCHITECTURE.md §5): length PI -> rate set point (+ feed-forward)
 /// -> rate PI (the rate is the difference of two readings) -> voltage saturated at ±supply.
 /// Anti-windup by conditional integration: the integrators hold while the output is saturated
 /// and the error would push it further. Returns the voltage [V].

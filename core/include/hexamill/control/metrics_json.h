@@ -13,7 +13,7 @@ std::string metricsToJson(const Metrics &metrics, const Alarm &alarm, bool paper
 /// Metrics as a human-readable table, one actuator per row.
 std::string metricsToText(const Metrics &metrics, const Alarm &alarm);
 
-/// Header and row of the per-sample CSV (DESIGN.md §6 simulate --csv).
+/// Header and row of the per-sample CSV (ARCHITECTURE.md §6 simulate --csv).
 std::string csvHeader();
 void appendCsvRow(std::string &out, const ControlSample &sample);
 

@@ -53,7 +53,7 @@ struct ParseOptions
     std::function<bool(double fraction)> progress;
 };
 
-/// Parses and interprets a whole program text in one pass (DESIGN.md §4 dialect).
+/// Parses and interprets a whole program text in one pass (ARCHITECTURE.md §4 dialect).
 Program parseProgram(std::string_view text, const ParseOptions &options);
 
 /// Reads a file (memory-mapped, never copied twice) and parses it. An unreadable file gives

@@ -5,7 +5,7 @@
 namespace hexamill {
 
 /// R = Rz(c) · Ry(b) · Rx(a) for angles = (a, b, c) [rad] (paper, Equation 4, with the
-/// printed typos of r12, r22 and r33 corrected; DESIGN.md §2).
+/// printed typos of r12, r22 and r33 corrected; ARCHITECTURE.md §2).
 Eigen::Matrix3d rotationMatrix(const Eigen::Vector3d &angles);
 
 /// Maps Euler-angle rates (ȧ, ḃ, ċ) to the angular velocity ω in the machine frame:

@@ -103,7 +103,7 @@ struct PlannerParameters
 };
 
 /// Everything HexaMill knows about a machine. Loaded from and saved to JSON (machine_io.h);
-/// `resources/machines/paper.json` is the default machine (DESIGN.md §3).
+/// `resources/machines/paper.json` is the default machine (ARCHITECTURE.md §3).
 struct MachineModel
 {
     std::string name = "PMS CNC (paper)";
@@ -128,7 +128,7 @@ struct MachineModel
     void update();
 };
 
-/// The machine of DESIGN.md §3, built in (parsed from the embedded paper.json).
+/// The machine of ARCHITECTURE.md §3, built in (parsed from the embedded paper.json).
 const MachineModel &defaultMachine();
 
 /// Velocity, acceleration and jerk limits derived from the drive with a safety margin:

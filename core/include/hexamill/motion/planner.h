@@ -84,7 +84,7 @@ struct PlanResult
 };
 
 /// Time-parameterises a whole program within every actuator's velocity, acceleration and
-/// jerk limit (DESIGN.md §5): segments -> G64 blends -> pieces with speed bounds mapped
+/// jerk limit (ARCHITECTURE.md §5): segments -> G64 blends -> pieces with speed bounds mapped
 /// through the kinematics -> look-ahead (backward and forward passes) -> S-curve profiles.
 /// The trajectory never asks a leg for more than its limits (on the exact curves; bounds are
 /// rigorous, not sampled).

@@ -14,7 +14,7 @@
 
 namespace hexamill::motion {
 
-/// What bound a piece's speed (DESIGN.md §5: "limited by actuator 4 speed").
+/// What bound a piece's speed (ARCHITECTURE.md §5: "limited by actuator 4 speed").
 enum class LimitKind : std::uint8_t {
     None,                 ///< not a motion piece
     Feed,                 ///< the programmed F (or G93 inverse time)
