@@ -4,7 +4,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chartspanel.cpp" line="+456"/>
+        <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
         <location line="+89"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -320,7 +320,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnosticsmodel.cpp" line="+70"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+70"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>Fehler</translation>
@@ -369,7 +369,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnosticspanel.cpp" line="+84"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+84"/>
         <source>Show or hide notes</source>
         <translation>Hinweise ein- oder ausblenden</translation>
     </message>
@@ -490,7 +490,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dropanel.cpp" line="+158"/>
+        <location filename="../ui/dro_panel.cpp" line="+158"/>
         <source>Tool (machine coordinates)</source>
         <translation>Werkzeug (Maschinenkoordinaten)</translation>
     </message>
@@ -623,7 +623,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
     <message>
-        <location filename="../ui/editor/largeprogramview.cpp" line="+60"/>
+        <location filename="../ui/editor/large_program_view.cpp" line="+60"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
@@ -686,7 +686,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
-        <location filename="../ui/settings/machinedialog.cpp" line="+161"/>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
         <location line="+284"/>
         <source>Machine settings</source>
         <translation>Maschineneinstellungen</translation>
@@ -1153,7 +1153,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/glprobe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>3D-Ansicht nicht verfügbar: durch HEXAMILL_NO_3D=1 abgeschaltet</translation>
     </message>
@@ -1181,7 +1181,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="+223"/>
+        <location filename="../ui/main_window.cpp" line="+223"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Programm</translation>
@@ -1777,7 +1777,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::PreferencesDialog</name>
     <message>
-        <location filename="../ui/settings/preferencesdialog.cpp" line="+34"/>
+        <location filename="../ui/settings/preferences_dialog.cpp" line="+34"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
@@ -1827,7 +1827,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::ProgramDocument</name>
     <message>
-        <location filename="../ui/programdocument.cpp" line="+34"/>
+        <location filename="../ui/program_document.cpp" line="+34"/>
         <source>untitled.nc</source>
         <comment>file name of a new program; keep the .nc</comment>
         <translation>unbenannt.nc</translation>
@@ -1866,7 +1866,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::RunControls</name>
     <message>
-        <location filename="../ui/runcontrols.cpp" line="+58"/>
+        <location filename="../ui/run_controls.cpp" line="+58"/>
         <source>Start the program (or resume it)</source>
         <translation>Das Programm starten (oder fortsetzen)</translation>
     </message>
@@ -1984,7 +1984,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::ToolTableDialog</name>
     <message>
-        <location filename="../ui/settings/tooltable.cpp" line="+39"/>
+        <location filename="../ui/settings/tool_table.cpp" line="+39"/>
         <source>Cannot read the tool table %1</source>
         <translation>Die Werkzeugtabelle %1 kann nicht gelesen werden</translation>
     </message>
@@ -2060,7 +2060,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::WorkOffsetDialog</name>
     <message>
-        <location filename="../ui/settings/workoffsetdialog.cpp" line="+14"/>
+        <location filename="../ui/settings/work_offset_dialog.cpp" line="+14"/>
         <source>Work offset (G54)</source>
         <translation>Nullpunktverschiebung (G54)</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/charts/chartspanel.cpp" line="+693"/>
+        <location filename="../ui/charts/charts_panel.cpp" line="+693"/>
         <source>%Ln sample(s) · %1 s</source>
         <comment>chart status</comment>
         <translation>
@@ -16,7 +16,7 @@
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/diagnostics/diagnosticspanel.cpp" line="+105"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+105"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n note</numerusform>
@@ -63,7 +63,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/mainwindow.cpp" line="+638"/>
+        <location filename="../ui/main_window.cpp" line="+638"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>

@@ -4,7 +4,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chartspanel.cpp" line="+456"/>
+        <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
         <location line="+89"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -319,7 +319,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnosticsmodel.cpp" line="+70"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+70"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>kesalahan</translation>
@@ -368,7 +368,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnosticspanel.cpp" line="+84"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+84"/>
         <source>Show or hide notes</source>
         <translation>Tampilkan atau sembunyikan catatan</translation>
     </message>
@@ -484,7 +484,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dropanel.cpp" line="+158"/>
+        <location filename="../ui/dro_panel.cpp" line="+158"/>
         <source>Tool (machine coordinates)</source>
         <translation>Pahat (koordinat mesin)</translation>
     </message>
@@ -617,7 +617,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
     <message>
-        <location filename="../ui/editor/largeprogramview.cpp" line="+60"/>
+        <location filename="../ui/editor/large_program_view.cpp" line="+60"/>
         <source>Cannot open %1: %2</source>
         <translation>Tidak dapat membuka %1: %2</translation>
     </message>
@@ -680,7 +680,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
-        <location filename="../ui/settings/machinedialog.cpp" line="+161"/>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
         <location line="+284"/>
         <source>Machine settings</source>
         <translation>Pengaturan mesin</translation>
@@ -1147,7 +1147,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/glprobe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>Tampilan 3D tidak tersedia: dinonaktifkan oleh HEXAMILL_NO_3D=1</translation>
     </message>
@@ -1175,7 +1175,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="+223"/>
+        <location filename="../ui/main_window.cpp" line="+223"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Program</translation>
@@ -1765,7 +1765,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::PreferencesDialog</name>
     <message>
-        <location filename="../ui/settings/preferencesdialog.cpp" line="+34"/>
+        <location filename="../ui/settings/preferences_dialog.cpp" line="+34"/>
         <source>Preferences</source>
         <translation>Preferensi</translation>
     </message>
@@ -1815,7 +1815,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::ProgramDocument</name>
     <message>
-        <location filename="../ui/programdocument.cpp" line="+34"/>
+        <location filename="../ui/program_document.cpp" line="+34"/>
         <source>untitled.nc</source>
         <comment>file name of a new program; keep the .nc</comment>
         <translation>tanpa-judul.nc</translation>
@@ -1854,7 +1854,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::RunControls</name>
     <message>
-        <location filename="../ui/runcontrols.cpp" line="+58"/>
+        <location filename="../ui/run_controls.cpp" line="+58"/>
         <source>Start the program (or resume it)</source>
         <translation>Mulai program (atau lanjutkan)</translation>
     </message>
@@ -1972,7 +1972,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::ToolTableDialog</name>
     <message>
-        <location filename="../ui/settings/tooltable.cpp" line="+39"/>
+        <location filename="../ui/settings/tool_table.cpp" line="+39"/>
         <source>Cannot read the tool table %1</source>
         <translation>Tidak dapat membaca tabel pahat %1</translation>
     </message>
@@ -2048,7 +2048,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::WorkOffsetDialog</name>
     <message>
-        <location filename="../ui/settings/workoffsetdialog.cpp" line="+14"/>
+        <location filename="../ui/settings/work_offset_dialog.cpp" line="+14"/>
         <source>Work offset (G54)</source>
         <translation>Offset benda kerja (G54)</translation>
     </message>

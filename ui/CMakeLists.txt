@@ -5,7 +5,7 @@ include(view3d/sources.cmake)
 include(charts/sources.cmake)
 
 add_library(hexamill_ui STATIC
-    analysis.cpp analysis.h
+    analysis.cpp analysis.h background_task.h
     application.cpp application.h
     dro_panel.cpp dro_panel.h
     format.cpp format.h

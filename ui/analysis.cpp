@@ -1,8 +1,8 @@
 #include "ui/analysis.h"
 
+#include "ui/background_task.h"
+
 #include <QElapsedTimer>
-#include <QPromise>
-#include <QtConcurrent/QtConcurrent>
 
 #ifdef __linux__
 #include <cerrno>
@@ -94,27 +94,19 @@ quint64 AnalysisController::analyse(const AnalysisInput &input)
     cancel();
     const quint64 id = m_nextId++;
     m_currentId = id;
-    QFuture<std::shared_ptr<AnalysisResult>> future
-        = QtConcurrent::run([input, id](QPromise<std::shared_ptr<AnalysisResult>> &promise) {
-              lowerBackgroundThreadPriority();
-              promise.setProgressRange(0, 1000);
-              auto result = run(input, [&promise](double f) {
-                  promise.setProgressValue(int(std::clamp(f, 0.0, 1.0) * 1000.0));
-                  return !promise.isCanceled();
-              });
-              if (result) {
-                  result->id = id;
-                  promise.addResult(std::move(result));
-              }
-          });
-    m_watcher.setFuture(future);
+    m_watcher.setFuture(
+        runInBackground<AnalysisResult>([input, id](const std::function<bool(double)> &progress) {
+            std::shared_ptr<AnalysisResult> result = run(input, progress);
+            if (result)
+                result->id = id;
+            return result;
+        }));
     return id;
 }
 
 void AnalysisController::cancel()
 {
-    if (m_watcher.isRunning())
-        m_watcher.cancel();
+    cancelWatched(m_watcher);
 }
 
 bool AnalysisController::running() const

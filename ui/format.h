@@ -14,8 +14,4 @@ QString formatDuration(double seconds);
 /// The machine state as the status bar shows it ("IDLE", "RUNNING", ...), translated.
 QString machineStateText(control::MachineState state);
 
-/// What bounds the speed ("F", "rapid rate", "actuator 4 speed": motion::limitName(), the keys
-/// of validate::Summary::bindingLimits), translated; a name it does not know stays as it is.
-QString limitText(const std::string &name);
-
 } // namespace hexamill::ui

@@ -1,9 +1,7 @@
 #include "ui/placement_controller.h"
 
 #include "hexamill/validate/validator.h"
-
-#include <QPromise>
-#include <QtConcurrent/QtConcurrent>
+#include "ui/background_task.h"
 
 namespace hexamill::ui {
 
@@ -49,23 +47,15 @@ void PlacementController::start(const QByteArray &text, const MachineModel &mach
                                 const gcode::ToolTable &tools)
 {
     cancel();
-    QFuture<std::shared_ptr<validate::Placement>> future = QtConcurrent::run(
-        [text, machine, tools](QPromise<std::shared_ptr<validate::Placement>> &promise) {
-            promise.setProgressRange(0, 1000);
-            auto result = run(text, machine, tools, [&promise](double f) {
-                promise.setProgressValue(int(std::clamp(f, 0.0, 1.0) * 1000.0));
-                return !promise.isCanceled();
-            });
-            if (result)
-                promise.addResult(std::move(result));
-        });
-    m_watcher.setFuture(future);
+    m_watcher.setFuture(runInBackground<validate::Placement>(
+        [text, machine, tools](const std::function<bool(double)> &progress) {
+            return run(text, machine, tools, progress);
+        }));
 }
 
 void PlacementController::cancel()
 {
-    if (m_watcher.isRunning())
-        m_watcher.cancel();
+    cancelWatched(m_watcher);
 }
 
 bool PlacementController::running() const

@@ -1,9 +1,7 @@
 #include "ui/run_from_line_controller.h"
 
 #include "hexamill/motion/run_from_line.h"
-
-#include <QPromise>
-#include <QtConcurrent/QtConcurrent>
+#include "ui/background_task.h"
 
 namespace hexamill::ui {
 
@@ -57,24 +55,15 @@ void RunFromLineController::start(std::shared_ptr<const gcode::Program> program,
                                   const MachineModel &machine)
 {
     cancel();
-    QFuture<std::shared_ptr<RunFromLineResult>> future
-        = QtConcurrent::run([program = std::move(program), line,
-                             machine](QPromise<std::shared_ptr<RunFromLineResult>> &promise) {
-              promise.setProgressRange(0, 1000);
-              auto result = run(*program, line, machine, [&promise](double f) {
-                  promise.setProgressValue(int(std::clamp(f, 0.0, 1.0) * 1000.0));
-                  return !promise.isCanceled();
-              });
-              if (result)
-                  promise.addResult(std::move(result));
-          });
-    m_watcher.setFuture(future);
+    m_watcher.setFuture(runInBackground<RunFromLineResult>(
+        [program = std::move(program), line, machine](const std::function<bool(double)> &progress) {
+            return run(*program, line, machine, progress);
+        }));
 }
 
 void RunFromLineController::cancel()
 {
-    if (m_watcher.isRunning())
-        m_watcher.cancel();
+    cancelWatched(m_watcher);
 }
 
 bool RunFromLineController::running() const
