@@ -12,6 +12,7 @@
 
 #include "program_generator.h"
 #include "ui/main_window.h"
+#include "ui/prompter.h"
 #include "ui/view3d/machine_view3d.h"
 
 #include <QApplication>
@@ -153,6 +154,47 @@ bool spin(Done done, int timeoutMs)
 
 } // namespace
 
+/// Answers every prompt at once: unsaved changes are discarded, nothing else is asked of
+/// anyone (the benchmark measures the window, not a modal dialog).
+class DiscardingPrompter final : public ui::Prompter
+{
+public:
+    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
+                                         QMessageBox::StandardButtons buttons,
+                                         QMessageBox::StandardButton defaultButton) override
+    {
+        return answer(buttons, defaultButton);
+    }
+    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
+                                        QMessageBox::StandardButtons buttons,
+                                        QMessageBox::StandardButton defaultButton) override
+    {
+        return answer(buttons, defaultButton);
+    }
+    void information(QWidget *, const QString &, const QString &) override {}
+    void alarm(QWidget *, const QString &, const QString &) override {}
+    void about(QWidget *, const QString &, const QString &) override {}
+    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
+    {
+        return std::nullopt;
+    }
+
+private:
+    static QMessageBox::StandardButton answer(QMessageBox::StandardButtons buttons,
+                                              QMessageBox::StandardButton defaultButton)
+    {
+        return buttons.testFlag(QMessageBox::Discard) ? QMessageBox::Discard : defaultButton;
+    }
+};
+
 int main(int argc, char **argv)
 {
     TracingApplication app(argc, argv);
@@ -184,8 +226,7 @@ int main(int argc, char **argv)
     }
     const double baseRss = peakRssMb();
 
-    ui::MainWindow window;
-    window.setUnsavedAnswerForTests(QMessageBox::Discard);
+    ui::MainWindow window(nullptr, std::make_unique<DiscardingPrompter>());
     window.resize(1600, 1000);
     window.show();
     auto *view = window.findChild<ui::MachineView3D *>();
