@@ -8,6 +8,9 @@
 #include <limits>
 #include <sstream>
 
+// step()'s phases are functions for the reader only: inlined into it (calls cost ~7 % of speed).
+#define HEXAMILL_PHASE [[gnu::always_inline]] inline
+
 namespace hexamill::control {
 
 const char *machineStateName(MachineState state)
@@ -230,7 +233,7 @@ struct MachineSimulation::SetPoint
     LegVector jerk;                   ///< difference of the accelerations [mm/s³]
 };
 
-double MachineSimulation::nextFeedScale(bool moving) const
+HEXAMILL_PHASE double MachineSimulation::nextFeedScale(bool moving) const
 {
     // Towards the override (capped by what the limits allow ahead), or to 0 when holding or
     // stopping; at most m_kRateMax per second either way.
@@ -247,7 +250,7 @@ double MachineSimulation::nextFeedScale(bool moving) const
     return m_k + std::clamp(target - m_k, -m_kRateMax * dt, m_kRateMax * dt);
 }
 
-void MachineSimulation::setPoint(double kRate, SetPoint &sp)
+HEXAMILL_PHASE void MachineSimulation::setPoint(double kRate, SetPoint &sp)
 {
     const double dt = m_period;
     m_traj->sample(m_tau, sp.planned, m_cursor);
@@ -258,7 +261,7 @@ void MachineSimulation::setPoint(double kRate, SetPoint &sp)
                              : LegVector::Zero();
 }
 
-LegVector MachineSimulation::sensor()
+HEXAMILL_PHASE LegVector MachineSimulation::sensor()
 {
     // Linear potentiometer (offset, gain, noise, ADC), ideal by default.
     const SensorParameters &sp = m_machine.sensor;
@@ -282,7 +285,7 @@ LegVector MachineSimulation::sensor()
     return measured;
 }
 
-FkResult MachineSimulation::actualPose(const motion::TrajectorySample &ts)
+HEXAMILL_PHASE FkResult MachineSimulation::actualPose(const motion::TrajectorySample &ts)
 {
     // Forward kinematics of the actual leg lengths, from the last pose (a few iterations).
     FkOptions fkOptions;
@@ -294,7 +297,8 @@ FkResult MachineSimulation::actualPose(const motion::TrajectorySample &ts)
     return fk;
 }
 
-void MachineSimulation::checkFollowingError(const LegVector &desired, const LegVector &measured)
+HEXAMILL_PHASE void MachineSimulation::checkFollowingError(const LegVector &desired,
+                                                           const LegVector &measured)
 {
     // On what the controller sees, not on the true lengths.
     if (m_state == MachineState::Alarm || !(m_followingLimit > 0.0) || m_state == MachineState::Idle
@@ -313,7 +317,8 @@ void MachineSimulation::checkFollowingError(const LegVector &desired, const LegV
     }
 }
 
-LegVector MachineSimulation::controlLaw(const SetPoint &sp, const LegVector &measured)
+HEXAMILL_PHASE LegVector MachineSimulation::controlLaw(const SetPoint &sp,
+                                                       const LegVector &measured)
 {
     // Cascade PI per leg, with feed-forward of the planned rate (and the drive's model voltage),
     // saturated at the supply, with conditional-integration anti-windup. Drives off in alarm.
@@ -347,9 +352,9 @@ LegVector MachineSimulation::controlLaw(const SetPoint &sp, const LegVector &mea
     return voltage;
 }
 
-void MachineSimulation::recordSample(const SetPoint &sp, const LegVector &measured,
-                                     const LegVector &voltage, double tipError, int fkIterations,
-                                     ControlSample &s) const
+HEXAMILL_PHASE void MachineSimulation::recordSample(const SetPoint &sp, const LegVector &measured,
+                                                    const LegVector &voltage, double tipError,
+                                                    int fkIterations, ControlSample &s) const
 {
     const motion::TrajectorySample &ts = sp.planned;
     s.time = m_time;
@@ -371,8 +376,9 @@ void MachineSimulation::recordSample(const SetPoint &sp, const LegVector &measur
     s.fkIterations = fkIterations;
 }
 
-void MachineSimulation::accumulateMetrics(const SetPoint &sp, const LegVector &voltage,
-                                          double tipError, int fkIterations)
+HEXAMILL_PHASE void MachineSimulation::accumulateMetrics(const SetPoint &sp,
+                                                         const LegVector &voltage, double tipError,
+                                                         int fkIterations)
 {
     // Over the time the machine is being driven along the program.
     if (m_state != MachineState::Running && m_state != MachineState::Stepping
@@ -457,7 +463,7 @@ private:
 
 } // namespace
 
-int MachineSimulation::plant(const LegVector &voltage)
+HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
 {
     LegPlant legs(m_drive, m_machine.drive, voltage);
     double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
@@ -492,7 +498,7 @@ int MachineSimulation::plant(const LegVector &voltage)
     return stopAtEndStops();
 }
 
-int MachineSimulation::stopAtEndStops()
+HEXAMILL_PHASE int MachineSimulation::stopAtEndStops()
 {
     // An end stop: the leg stops dead there (rare - the validator keeps programs inside).
     int endStopLeg = -1;
@@ -552,7 +558,7 @@ bool MachineSimulation::holdAtBlockEnd(double tauPrevious, double duration)
     return m_state == MachineState::Held;
 }
 
-void MachineSimulation::advance(double kNext, double kRate)
+HEXAMILL_PHASE void MachineSimulation::advance(double kNext, double kRate)
 {
     // Along the trajectory, then what happens there: program stops, block ends, the end.
     const double dt = m_period;
