@@ -516,7 +516,7 @@ HEXAMILL_PHASE int MachineSimulation::stopAtEndStops()
     return endStopLeg;
 }
 
-bool MachineSimulation::holdAtProgramStop(double tauPrevious)
+HEXAMILL_PHASE bool MachineSimulation::holdAtProgramStop(double tauPrevious)
 {
     // M0/M1 in the program: the planned speed is zero there; hold exactly at it.
     const auto &pieces = m_traj->pieces();
@@ -536,7 +536,7 @@ bool MachineSimulation::holdAtProgramStop(double tauPrevious)
     return false;
 }
 
-bool MachineSimulation::holdAtBlockEnd(double tauPrevious, double duration)
+HEXAMILL_PHASE bool MachineSimulation::holdAtBlockEnd(double tauPrevious, double duration)
 {
     // Single block: hold at the end of the block τ is in, the last piece of its command.
     const auto &pieces = m_traj->pieces();
