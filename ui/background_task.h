@@ -42,4 +42,20 @@ void cancelWatched(QFutureWatcher<T> &watcher)
         watcher.cancel();
 }
 
+/// Forwards what `watcher` reports to `controller`'s signals progress(0..1), finished(result)
+/// and cancelled() (also when the work gave up with no result), in the controller's thread.
+template<class Controller, class Result>
+void forwardWatcher(QFutureWatcher<std::shared_ptr<Result>> &watcher, Controller *controller)
+{
+    QObject::connect(&watcher, &QFutureWatcherBase::progressValueChanged, controller,
+                     [controller](int v) { emit controller->progress(double(v) / 1000.0); });
+    QObject::connect(&watcher, &QFutureWatcherBase::finished, controller, [&watcher, controller] {
+        if (watcher.isCanceled() || watcher.future().resultCount() == 0 || !watcher.result()) {
+            emit controller->cancelled();
+            return;
+        }
+        emit controller->finished(watcher.result());
+    });
+}
+
 } // namespace hexamill::ui

@@ -8,16 +8,7 @@ namespace hexamill::ui {
 RunFromLineController::RunFromLineController(QObject *parent)
     : QObject(parent)
 {
-    connect(&m_watcher, &QFutureWatcherBase::progressValueChanged, this,
-            [this](int v) { emit progress(double(v) / 1000.0); });
-    connect(&m_watcher, &QFutureWatcherBase::finished, this, [this] {
-        if (m_watcher.isCanceled() || m_watcher.future().resultCount() == 0
-            || !m_watcher.result()) {
-            emit cancelled();
-            return;
-        }
-        emit finished(m_watcher.result());
-    });
+    forwardWatcher(m_watcher, this);
 }
 
 RunFromLineController::~RunFromLineController()
