@@ -35,7 +35,18 @@ Command &Interpreter::emit(CommandKind kind, std::uint32_t line, std::uint32_t c
     c.column = column;
     c.end = m_position;
     c.plane = m_plane;
+    if (m_options.recordFrames) [[unlikely]]
+        recordFrame();
     return c;
+}
+
+void Interpreter::recordFrame()
+{
+    CanonFrame &f = m_program.frames.emplace_back();
+    const Position &work = m_workOffsets[static_cast<std::size_t>(m_coordSystem)];
+    for (std::size_t k = 0; k < 6; ++k)
+        f.offset[k] = work[k] + m_g92[k];
+    f.unit = m_unit;
 }
 
 void Interpreter::endProgram(std::uint32_t line, std::uint32_t column, std::uint32_t how)

@@ -109,6 +109,7 @@ private:
                           double &centre0, double &centre1);
     Position target(const Block &b, bool machineCoords) const;
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
+    void recordFrame();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
 
     const ParseOptions &m_options;

@@ -16,4 +16,14 @@ std::size_t Program::motionCount() const
                                                   [](const Command &c) { return c.isMotion(); }));
 }
 
+SourceRun Program::runOf(std::size_t index) const
+{
+    if (runs.empty() || index < runs.front().firstCommand)
+        return {};
+    const auto it = std::upper_bound(
+        runs.begin(), runs.end(), index,
+        [](std::size_t i, const SourceRun &run) { return i < run.firstCommand; });
+    return *(it - 1);
+}
+
 } // namespace hexamill::gcode

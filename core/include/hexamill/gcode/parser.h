@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hexamill::gcode {
 
@@ -44,6 +45,16 @@ struct ParseOptions
     bool blockDelete = true;
     /// Honour M1 optional stops.
     bool optionalStop = false;
+
+    /// Folders searched, in order, for the file of `o<name> call` when the program does not
+    /// define <name> itself: name.ngc in the program's own folder first, then these.
+    std::vector<std::string> subroutinePath;
+    /// Runaway programs are errors, not hangs: at most this many blocks executed (loops and
+    /// calls count every pass), and calls nested at most this deep.
+    std::uint64_t maxBlocks = 100'000'000;
+    std::uint32_t maxCallDepth = 100;
+    /// Record Program::frames (one CanonFrame per command), for `hexamill interpret --canon`.
+    bool recordFrames = false;
 
     std::size_t maxLineLength = 4096;   ///< longer lines are an error (and are skipped)
     std::size_t maxDiagnostics = 10000; ///< further diagnostics are counted, not stored

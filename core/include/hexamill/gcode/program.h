@@ -24,7 +24,14 @@ enum class CommandKind : std::uint8_t {
     End,        ///< M2/M30 or the closing %: nothing after it runs
     Spindle,    ///< M3 (aux = 3), M4 (aux = 4), M5 (aux = 5); `value` = S [rpm]
     ToolChange, ///< M6: aux = tool number
-    Message,    ///< (MSG, ...): aux = index into Program::texts
+    Message,    ///< (MSG, ...) or (DEBUG, ...): aux = index into Program::texts; flags has
+                ///< kPrintOnly for (PRINT, ...), which goes to the log, not to the operator
+};
+
+/// Flags of a Message command.
+enum MessageFlags : std::uint8_t {
+    kDebugMessage = 1 << 0, ///< (DEBUG, ...)
+    kPrintOnly = 1 << 1,    ///< (PRINT, ...): a log line, no operator message
 };
 
 enum class MotionKind : std::uint8_t {
@@ -79,11 +86,39 @@ struct Command
 };
 static_assert(sizeof(Command) == 72, "Command must stay compact (120 bytes per block budget)");
 
-/// A parsed and interpreted program: the commands in source order, in machine coordinates,
-/// plus every diagnostic. Errors do not stop parsing; a program with errors must not run.
+/// The program frame of a command as LinuxCNC's canonical interface sees it (recorded only
+/// with ParseOptions::recordFrames): the program coordinate of an axis is
+/// (machine - offset[i]) / unit for X Y Z and machine - offset[i] for A B C.
+struct CanonFrame
+{
+    Position offset{}; ///< work offset + G92 (+ G52) in machine coordinates [mm, deg]
+    double unit = 1.0; ///< mm per program length unit (25.4 under G20)
+};
+
+/// Where a run of commands came from, for programs that call subroutine files (see
+/// Program::runs): commands [firstCommand, next run's firstCommand) have their `line` in
+/// files[file]; callLine is the line of the main program whose call led there (0: none).
+struct SourceRun
+{
+    std::uint32_t firstCommand = 0;
+    std::uint32_t file = 0;
+    std::uint32_t callLine = 0;
+};
+
+/// A parsed and interpreted program: the commands in execution order, in machine
+/// coordinates, plus every diagnostic. Errors do not stop parsing; a program with errors must
+/// not run.
 struct Program
 {
     std::string fileName;
+    /// The source files: files[0] is the program itself (== fileName), then every subroutine
+    /// file it called, in the order first called.
+    std::vector<std::string> files;
+    /// Runs of commands by source file, in command order; empty when every command comes from
+    /// files[0] (every program without subroutine files).
+    std::vector<SourceRun> runs;
+    /// One frame per command when ParseOptions::recordFrames is set, else empty.
+    std::vector<CanonFrame> frames;
     std::vector<Command> commands;
     std::vector<ArcData> arcs;
     std::vector<std::string> texts; ///< (MSG, ...) texts
@@ -96,6 +131,8 @@ struct Program
 
     bool hasErrors() const;
     std::size_t motionCount() const;
+    /// The run of command `index` (a run with file 0 and callLine 0 when `runs` is empty).
+    SourceRun runOf(std::size_t index) const;
 };
 
 } // namespace hexamill::gcode
