@@ -1,8 +1,9 @@
-# hexamill_cli: the headless commands (ik, fk, validate, simulate, workspace) on top of
+# hexamill_cli: the headless commands (ik, fk, validate, interpret, simulate, workspace) on top of
 # the core's public API. No Qt.
 add_library(hexamill_cli STATIC
     args.cpp
     cli.cpp
+    commands_interpret.cpp
     commands_kinematics.cpp
     commands_simulate.cpp
     commands_validate.cpp

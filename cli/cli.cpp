@@ -20,6 +20,7 @@ constexpr Command kCommands[] = {
     {"ik", &runIk},
     {"fk", &runFk},
     {"validate", &runValidate},
+    {"interpret", &runInterpret},
     {"simulate", &runSimulate},
     {"workspace", &runWorkspace},
 };
@@ -43,6 +44,13 @@ Usage:
                          [--json]
         diagnostics, one per line "file:line:col: severity: code: message", or JSON
         exit 0 valid; 1 invalid; 2 usage or unreadable file
+  hexamill interpret FILE [--machine F] [--work-offset X Y Z [A B C]] [--tool-table F]
+                          [--tool-units mm|inch] [--subroutine-path DIR:DIR...]
+                          [--start X Y Z [A B C]] [--home X Y Z [A B C]] [--canon | --json]
+        the commands the interpreter hands the planner (machine coordinates): the program
+        dump, JSON, or --canon LinuxCNC's canonical commands as `rs274 -g` prints them
+        (program frame and units); diagnostics on stderr "file:line:col: severity: ..."
+        exit 0; 1 the program has errors; 2 usage, unreadable file or bad tool table
   hexamill simulate FILE [--machine F] [--work-offset X Y Z [A B C]] [--csv OUT] [--json]
                          [--paper] [--following-error MM]
         runs the control simulation headless and prints the metrics

@@ -17,6 +17,7 @@ struct Args;
 ExitCode runIk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runFk(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runInterpret(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 

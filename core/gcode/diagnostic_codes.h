@@ -34,6 +34,14 @@ inline constexpr std::string_view kUnsupported = "gcode.unsupported";  ///< know
 inline constexpr std::string_view kIgnored = "gcode.ignored";          ///< warning: unknown M code
 inline constexpr std::string_view kUnusedWord = "gcode.unused-word";   ///< warning
 inline constexpr std::string_view kUnknownTool = "gcode.unknown-tool"; ///< warning
+// The language: parameters, expressions, O-words (ngc_*.cpp)
+inline constexpr std::string_view kExpression = "gcode.expression"; ///< a line that cannot be read
+inline constexpr std::string_view kEvaluation = "gcode.evaluation"; ///< division by zero, SQRT[-1]
+inline constexpr std::string_view kParameter = "gcode.parameter";   ///< undefined, out of range
+inline constexpr std::string_view kOWord = "gcode.o-word";          ///< unmatched, unknown sub
+inline constexpr std::string_view kCallDepth = "gcode.call-depth";  ///< calls nested too deep
+inline constexpr std::string_view kRunaway = "gcode.runaway";       ///< more blocks than the limit
+inline constexpr std::string_view kAbort = "gcode.abort";           ///< (ABORT, ...)
 // The program as a whole (parser)
 inline constexpr std::string_view kAfterEnd = "gcode.after-end";             ///< warning
 inline constexpr std::string_view kMissingPercent = "gcode.missing-percent"; ///< warning

@@ -10,6 +10,7 @@ DiagnosticSink::DiagnosticSink(std::vector<Diagnostic> &out, std::string fileNam
                                std::size_t maxDiagnostics)
     : m_out(out)
     , m_fileName(std::move(fileName))
+    , m_mainFile(m_fileName)
     , m_max(maxDiagnostics)
 {}
 
@@ -49,13 +50,19 @@ void DiagnosticSink::rollback(const Mark &mark)
 void DiagnosticSink::finish()
 {
     // The lexer and the interpreter both report on a line: list them in reading order.
-    std::stable_sort(m_out.begin(), m_out.end(), [](const Diagnostic &a, const Diagnostic &b) {
+    // The program's own first, then those of its subroutine files, each by name.
+    std::stable_sort(m_out.begin(), m_out.end(), [&](const Diagnostic &a, const Diagnostic &b) {
+        const bool aMain = a.file == m_mainFile, bMain = b.file == m_mainFile;
+        if (aMain != bMain)
+            return aMain;
+        if (!aMain && a.file != b.file)
+            return a.file < b.file;
         return a.line != b.line ? a.line < b.line : a.column < b.column;
     });
     if (m_dropped == 0)
         return;
     Diagnostic d;
-    d.file = m_fileName;
+    d.file = m_mainFile;
     d.line = m_firstDroppedLine;
     d.column = m_firstDroppedColumn;
     d.severity = m_droppedError ? Severity::Error : Severity::Warning;

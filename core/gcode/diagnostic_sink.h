@@ -46,10 +46,13 @@ public:
     void rollback(const Mark &mark);
 
     std::size_t errorCount() const { return m_errors; }
+    /// The file of the diagnostics reported from now on (a subroutine file while it runs).
+    void setFile(const std::string &fileName) { m_fileName = fileName; }
 
 private:
     std::vector<Diagnostic> &m_out;
     std::string m_fileName;
+    std::string m_mainFile; ///< the program's: its diagnostics are listed first
     std::size_t m_max;
     std::size_t m_errors = 0;
     std::size_t m_dropped = 0;

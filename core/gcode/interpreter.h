@@ -12,6 +12,10 @@
 
 namespace hexamill::gcode {
 
+namespace ngc {
+class Runner;
+}
+
 /// The modal state machine of RS-274/NGC (LinuxCNC's reading): executes one Block at a time in
 /// LinuxCNC's order of execution and appends the resulting commands, in machine coordinates,
 /// to a Program. A block with an error emits no commands (its plain modal codes - motion mode,
@@ -19,6 +23,10 @@ namespace hexamill::gcode {
 /// bad line does not make every following line wrong too).
 class Interpreter
 {
+    // The language path reads and writes the state behind LinuxCNC's system parameters
+    // (#5161 ..., #<_x>, ...) and emits the messages of (DEBUG, ...) comments.
+    friend class ngc::Runner;
+
 public:
     Interpreter(const ParseOptions &options, Program &program, DiagnosticSink &sink);
 
@@ -140,6 +148,7 @@ private:
     int m_spindle = 5; ///< 3, 4 or 5
     int m_selectedTool = 0;
     int m_currentTool = 0;
+    double m_toolLengthMm = 0.0; ///< the tool length offset in effect
     bool m_ended = false;
     std::uint32_t m_endLine = 0;
     // After a line that could not be read (a parameter, an expression, a bad number), what it

@@ -127,6 +127,7 @@ void Interpreter::emitToolOffset(int tool, double lengthMm, std::uint32_t line,
     c.end = {offset.x(), offset.y(), offset.z(), 0.0, 0.0, 0.0};
     c.value = lengthMm;
     c.aux = static_cast<std::uint32_t>(tool);
+    m_toolLengthMm = lengthMm;
 }
 
 void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)

@@ -212,10 +212,8 @@ bool Lexer::next(Block &b)
             q = lexLineComment(b, q);
             continue;
         case CharClass::Hash:
-            q = unsupported(b, q, "parameters");
-            continue;
         case CharClass::OpenBracket:
-            q = unsupported(b, q, "expressions");
+            q = language(b, q);
             continue;
         case CharClass::Control:
             q = binary(b, q);
@@ -256,13 +254,25 @@ const char *Lexer::lexWord(Block &b, const char *q)
     b.content = true;
 
     if (letter == 'O')
-        return unsupported(b, start, "O-word");
+        return language(b, start);
 
     const char *peek = q < m_end && isNumberBlank(*q) ? skipNumberBlanks(q, m_end) : q;
-    if (peek < m_end && (*peek == '#' || *peek == '[')) {
-        if (letter != 'G' && letter != 'M' && letter <= 'Z')
-            b.unknown |= Block::bit(letter);
-        return unsupportedValue(b, letter, peek);
+    if (peek < m_end && (*peek == '#' || *peek == '[' || *peek == '-' || *peek == '+')) {
+        // "X#1", "X[2*3]", "X-#1", "X-[1]": a value of the language.
+        const char *r = peek;
+        if (*r == '-' || *r == '+')
+            r = skipNumberBlanks(r + 1, m_end);
+        if (r < m_end && (*r == '#' || *r == '['))
+            return language(b, start);
+    }
+    if (peek < m_end && classOf(*peek) == CharClass::Letter && letter != 'G' && letter != 'M') {
+        // "X sin[30]": a function as the value.
+        const char *r = peek;
+        while (r < m_end && classOf(*r) == CharClass::Letter)
+            ++r;
+        r = skipNumberBlanks(r, m_end);
+        if (r < m_end && *r == '[' && r - peek >= 2)
+            return language(b, start);
     }
     if (letter == 'U' || letter == 'V' || letter == 'W')
         return unsupportedAxis(b, start, q, offset);

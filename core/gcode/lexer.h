@@ -80,6 +80,9 @@ struct Block
     bool error = false;    ///< a lexical error was reported: the block must not run
     bool nonAscii = false; ///< the line has UTF-8 before some word (columns count code points)
     bool content = false;  ///< any word, code or comment
+    /// The line uses the RS274/NGC language (a parameter, an expression, an O-word, a DEBUG,
+    /// PRINT or ABORT comment): the lexer stopped there, the language path reads it.
+    bool language = false;
     /// Once-per-line errors already reported (a bit set of OnceFlags).
     std::uint8_t unsupportedKinds = 0;
     /// Bits of `unsupportedKinds` (the same form as MotionFlags).
@@ -128,7 +131,7 @@ struct Block
         lineStart = start;
         line = lineNumber;
         kind = Kind::Normal;
-        error = nonAscii = content = false;
+        error = nonAscii = content = language = false;
         unsupportedKinds = 0;
         nesting = 0;
         words = unknown = 0;
@@ -162,6 +165,12 @@ public:
     std::uint32_t findContent(bool strict, std::uint32_t *column);
 
     std::uint32_t lineCount() const { return m_line; }
+    /// Goes on at byte `offset` of the text (the start of a line), which is line `line`.
+    void seek(std::size_t offset, std::uint32_t line)
+    {
+        m_p = m_text + offset;
+        m_line = line - 1;
+    }
     /// Byte offset of the next character to read.
     std::size_t position() const { return static_cast<std::size_t>(m_p - m_text); }
     std::size_t size() const { return static_cast<std::size_t>(m_end - m_text); }
@@ -178,9 +187,7 @@ private:
     const char *numberError(Block &b, char letter, const ScannedNumber &n, std::uint32_t offset);
     const char *unsupportedAxis(Block &b, const char *start, const char *q, std::uint32_t offset);
     const char *lexOther(Block &b, const char *q);
-    const char *unsupported(Block &b, const char *q, std::string_view what);
-    const char *unsupportedValue(Block &b, char letter, const char *q);
-    const char *skipValue(const char *q) const;
+    const char *language(Block &b, const char *q);
     const char *binary(Block &b, const char *q);
     const char *invalidUtf8(Block &b, const char *q, bool inComment);
     /// The end of the line at q (its line break or the end of the text).

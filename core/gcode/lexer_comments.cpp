@@ -53,6 +53,18 @@ const char *Lexer::lexComment(Block &b, const char *q)
     const char *s = text;
     while (s < q && isBlank(*s))
         ++s;
+    // (DEBUG, ...), (PRINT, ...) with parameter values, (ABORT, ...): the language path's.
+    // upper() folds letters only, so the comma is compared as it is.
+    for (const std::string_view word :
+         {std::string_view("DEBUG"), std::string_view("PRINT"), std::string_view("ABORT")}) {
+        if (static_cast<std::size_t>(q - s) <= word.size() || s[word.size()] != ',')
+            continue;
+        bool same = true;
+        for (std::size_t i = 0; i < word.size() && same; ++i)
+            same = upper(s[i]) == word[i];
+        if (same)
+            b.language = true;
+    }
     if (q - s >= 4 && upper(s[0]) == 'M' && upper(s[1]) == 'S' && upper(s[2]) == 'G'
         && s[3] == ',') {
         s += 4;

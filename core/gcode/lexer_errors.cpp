@@ -1,5 +1,6 @@
 // What is not a word: bad numbers, stray characters, control bytes, invalid UTF-8, and the
-// constructs HexaMill knows but does not support (parameters, expressions, O-words, U V W).
+// constructs HexaMill knows but does not support (U V W, polar coordinates), and the hand-over
+// of language lines to the language path.
 
 #include "gcode/lexer.h"
 #include "gcode/lexer_internal.h"
@@ -50,40 +51,6 @@ std::string controlName(unsigned char c)
     char buf[32];
     std::snprintf(buf, sizeof buf, "0x%02X (%s)", c, c < 32 ? names[c] : "DEL");
     return buf;
-}
-
-/// The kind of O-word at q ("o100 sub": subroutines, "o101 while": loops, ...); marks in `b`
-/// whether it opens or closes a block of lines.
-std::string oWordKind(Block &b, const char *q, const char *eol)
-{
-    const char *s = q + 1;
-    while (s < eol && (isDigit(*s) || isBlank(*s)))
-        ++s;
-    if (s < eol && *s == '<') {
-        while (s < eol && *s != '>')
-            ++s;
-        if (s < eol)
-            ++s;
-    }
-    while (s < eol && isBlank(*s))
-        ++s;
-    std::string keyword;
-    while (s < eol && classOf(*s) == CharClass::Letter)
-        keyword += static_cast<char>(*s++ | 0x20);
-    if (keyword == "sub" || keyword == "if" || keyword == "while" || keyword == "do"
-        || keyword == "repeat")
-        b.nesting = 1;
-    else if (keyword == "endsub" || keyword == "endif" || keyword == "endwhile"
-             || keyword == "endrepeat")
-        b.nesting = -1;
-    if (keyword == "sub" || keyword == "endsub" || keyword == "call" || keyword == "return")
-        return "O-word subroutines";
-    if (keyword == "if" || keyword == "elseif" || keyword == "else" || keyword == "endif")
-        return "O-word conditionals";
-    if (keyword == "while" || keyword == "endwhile" || keyword == "do" || keyword == "repeat"
-        || keyword == "endrepeat" || keyword == "break" || keyword == "continue")
-        return "O-word loops";
-    return "O-words";
 }
 
 } // namespace
@@ -218,95 +185,13 @@ const char *Lexer::lexOther(Block &b, const char *q)
     return q + 1;
 }
 
-const char *Lexer::unsupported(Block &b, const char *q, std::string_view what)
+const char *Lexer::language(Block &b, const char *q)
 {
+    // The rest of the line is the language path's (ngc_line.cpp reads the whole line again).
+    (void) q;
     b.content = true;
-    b.error = true;
-    const std::uint8_t kindBit = what == "parameters"    ? Block::kOnceParameters
-                                 : what == "expressions" ? Block::kOnceExpressions
-                                                         : Block::kOnceOWords;
-    if (b.unsupportedKinds & kindBit)
-        return skipLine(q);
-    b.unsupportedKinds |= kindBit;
-    // The construct as written, so the machinist sees what was meant ("o100 sub").
-    const char *e = q;
-    const char *eol = skipLine(q);
-    if (*q == '[') {
-        int depth = 0;
-        for (; e < eol; ++e) {
-            if (*e == '[')
-                ++depth;
-            else if (*e == ']' && --depth == 0) {
-                ++e;
-                break;
-            }
-        }
-    } else {
-        while (e < eol && *e != ';' && (*e != '(' || e == q))
-            ++e;
-    }
-    while (e > q && isBlank(e[-1]))
-        --e;
-    const std::string quoted
-        = printableText(std::string_view(q, static_cast<std::size_t>(e - q)), 40);
-    std::string kind(what);
-    if (what == "O-word")
-        kind = oWordKind(b, q, eol);
-    m_sink.error(code::kUnsupported, b.line, col(b, q),
-                 "unsupported: " + kind + " (" + quoted + ")");
-    return eol;
-}
-
-const char *Lexer::skipValue(const char *q) const
-{
-    const char *eol = skipLine(q);
-    if (q >= eol)
-        return q;
-    if (*q == '[') {
-        int depth = 0;
-        for (; q < eol; ++q) {
-            if (*q == '[')
-                ++depth;
-            else if (*q == ']' && --depth == 0)
-                return q + 1;
-        }
-        return q;
-    }
-    if (*q == '#') {
-        q = skipNumberBlanks(q + 1, eol);
-        if (q < eol && (*q == '#' || *q == '['))
-            return skipValue(q);
-        if (q < eol && *q == '<') {
-            while (q < eol && *q != '>')
-                ++q;
-            return q < eol ? q + 1 : q;
-        }
-        while (q < eol && (isDigit(*q) || isNumberBlank(*q)))
-            ++q;
-        return q;
-    }
-    return q + 1;
-}
-
-const char *Lexer::unsupportedValue(Block &b, char letter, const char *q)
-{
-    b.error = true;
-    const char *e = skipValue(q);
-    const bool parameter = *q == '#';
-    const std::uint8_t kind = parameter ? Block::kOnceParameters : Block::kOnceExpressions;
-    if (!(b.unsupportedKinds & kind)) {
-        b.unsupportedKinds |= kind;
-        const char *shown = e;
-        while (shown > q && isBlank(shown[-1]))
-            --shown;
-        m_sink.error(
-            code::kUnsupported, b.line, col(b, q),
-            std::string("unsupported: ") + (parameter ? "parameters" : "expressions") + " ("
-                + letter
-                + printableText(std::string_view(q, static_cast<std::size_t>(shown - q)), 40)
-                + ")");
-    }
-    return e;
+    b.language = true;
+    return skipLine(q);
 }
 
 const char *Lexer::binary(Block &b, const char *q)

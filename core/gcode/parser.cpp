@@ -3,6 +3,7 @@
 #include "gcode/diagnostic_sink.h"
 #include "gcode/interpreter.h"
 #include "gcode/lexer.h"
+#include "gcode/ngc_runner.h"
 
 #include <cerrno>
 #include <cstdint>
@@ -109,6 +110,7 @@ struct Delimiters
 {
     bool opened = false;          ///< a '%' line before the first block
     bool closedByPercent = false; ///< a closing '%' line ended the program
+    bool language = false;        ///< a line of the language: the language path must read it
     std::uint32_t openLine = 0;   ///< the opening '%' line
 };
 
@@ -135,6 +137,10 @@ Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &
                 delimiters.closedByPercent = true;
             }
         } else if (block.kind == Block::Kind::Normal) {
+            if (block.language) [[unlikely]] {
+                delimiters.language = true;
+                break;
+            }
             anyBlock = anyBlock || block.words || block.gCount || block.mCount;
             interpreter.execute(block);
         }
@@ -180,6 +186,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
 {
     Program program;
     program.fileName = fileName;
+    program.files.push_back(fileName);
     program.start = options.start;
     program.startToolOffset = options.baseToolOffset;
     program.byteCount = text.size();
@@ -207,6 +214,24 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
     Lexer lexer(text, begin, sink, lexerOptions);
     Interpreter interpreter(options, program, sink);
     const Delimiters delimiters = readLines(text, options, lexer, interpreter, program);
+    if (delimiters.language) {
+        // The program uses the language: the one pass stops at its first such line and the
+        // language path reads the program again from the start.
+        program.commands.clear();
+        program.arcs.clear();
+        program.texts.clear();
+        program.frames.clear();
+        program.diagnostics.clear();
+        DiagnosticSink languageSink(program.diagnostics, fileName, options.maxDiagnostics);
+        ngc::Runner runner(text, begin, options, program, languageSink, fileName);
+        runner.run();
+        if (!program.cancelled && options.progress)
+            options.progress(1.0);
+        languageSink.finish();
+        shrinkIfWasteful(program.commands);
+        shrinkIfWasteful(program.arcs);
+        return program;
+    }
     if (!program.cancelled) {
         reportEnd(delimiters, lexer, interpreter, program, sink);
         if (options.progress)

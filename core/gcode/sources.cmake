@@ -3,6 +3,7 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/code_table.cpp
     gcode/diagnostic_sink.cpp
     gcode/dump.cpp
+    gcode/expression.cpp
     gcode/interpreter.cpp
     gcode/interpreter_decode.cpp
     gcode/interpreter_modal.cpp
@@ -11,6 +12,11 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/lexer_comments.cpp
     gcode/lexer_errors.cpp
     gcode/lexer_number.cpp
+    gcode/ngc_execute.cpp
+    gcode/ngc_line.cpp
+    gcode/ngc_parameters.cpp
+    gcode/ngc_runner.cpp
     gcode/parser.cpp
     gcode/program.cpp
+    gcode/tool_table.cpp
 )

@@ -83,6 +83,8 @@ private slots:
     void nulByteReportsOffsetAndKeepsReading();
     void lineTooLongReportedOnce();
     void unknownLettersAreRecorded();
+    void languageLinesAreMarked_data();
+    void languageLinesAreMarked();
 };
 
 void TestGcodeLexer::numbers_data()
@@ -361,14 +363,6 @@ void TestGcodeLexer::diagnostics_data()
         << QByteArray("(caf\xe9) G1 X1\n") << "warning gcode.encoding@1:5";
     QTest::newRow("Latin-1 outside comments")
         << QByteArray("G1 X1 \xe9\n") << "error gcode.encoding@1:7";
-    QTest::newRow("O-word") << QByteArray("o100 sub\n") << "error gcode.unsupported@1:1";
-    QTest::newRow("parameter assignment")
-        << QByteArray("#1 = 5\n") << "error gcode.unsupported@1:1";
-    QTest::newRow("parameter value") << QByteArray("G1 X#1 Y#2\n") << "error gcode.unsupported@1:5";
-    QTest::newRow("expression value") << QByteArray("G1 X[1+2]\n") << "error gcode.unsupported@1:5";
-    QTest::newRow("parameter and expression")
-        << QByteArray("G1 X#1 Y[2]\n")
-        << "error gcode.unsupported@1:5; error gcode.unsupported@1:9";
     QTest::newRow("U axis") << QByteArray("G1 U5\n") << "error gcode.unsupported@1:4";
     QTest::newRow("polar") << QByteArray("G1 @1.5 ^60\n") << "error gcode.unsupported@1:4";
     QTest::newRow("clean") << QByteArray("G1 X1 (ok) ; fine\n") << "";
@@ -431,11 +425,42 @@ void TestGcodeLexer::lineTooLongReportedOnce()
 
 void TestGcodeLexer::unknownLettersAreRecorded()
 {
-    const Lexed l = lex("G1 X#<a> Y1.5e3 Z2 F[#2]\n");
+    const Lexed l = lex("G1 X- Y1.5 Z2 F.\n");
     const Block &b = l.blocks[0];
     QVERIFY(b.error);
-    QCOMPARE(b.unknown, Block::bit('X') | Block::bit('Y') | Block::bit('F'));
+    QCOMPARE(b.unknown, Block::bit('X') | Block::bit('F'));
     QVERIFY(b.has('Z'));
+}
+
+void TestGcodeLexer::languageLinesAreMarked_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<bool>("language");
+    QTest::newRow("O-word") << QByteArray("o100 sub\n") << true;
+    QTest::newRow("named O-word") << QByteArray("O<probe> call [1]\n") << true;
+    QTest::newRow("parameter assignment") << QByteArray("#1 = 5\n") << true;
+    QTest::newRow("parameter value") << QByteArray("G1 X#1 Y#2\n") << true;
+    QTest::newRow("negated parameter") << QByteArray("G1 X-#1\n") << true;
+    QTest::newRow("negated with blank") << QByteArray("G1 X - [1]\n") << true;
+    QTest::newRow("expression value") << QByteArray("G1 X[1+2]\n") << true;
+    QTest::newRow("function value") << QByteArray("G1 X sin[30]\n") << true;
+    QTest::newRow("debug comment") << QByteArray("(debug, #1)\n") << true;
+    QTest::newRow("print comment") << QByteArray("(PRINT,x)\n") << true;
+    QTest::newRow("abort comment") << QByteArray("(abort, stop)\n") << true;
+    QTest::newRow("message comment") << QByteArray("(MSG, hello)\n") << false;
+    QTest::newRow("plain") << QByteArray("G1 X-1.5 Y+2\n") << false;
+    QTest::newRow("comment with hash") << QByteArray("G1 X1 (#1 [2])\n") << false;
+}
+
+void TestGcodeLexer::languageLinesAreMarked()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(bool, language);
+    const Lexed l = lex(text.toStdString());
+    QCOMPARE(l.blocks.size(), 1u);
+    QCOMPARE(l.blocks[0].language, language);
+    // The lexer never reports the language as an error: the language path reads it.
+    QCOMPARE(QString::fromStdString(describe(l.diagnostics)), QString());
 }
 
 QTEST_GUILESS_MAIN(TestGcodeLexer)

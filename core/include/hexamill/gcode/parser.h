@@ -52,7 +52,7 @@ struct ParseOptions
     /// Runaway programs are errors, not hangs: at most this many blocks executed (loops and
     /// calls count every pass), and calls nested at most this deep.
     std::uint64_t maxBlocks = 100'000'000;
-    std::uint32_t maxCallDepth = 100;
+    std::uint32_t maxCallDepth = 9; ///< LinuxCNC 2.9: the 10th nested call fails
     /// Record Program::frames (one CanonFrame per command), for `hexamill interpret --canon`.
     bool recordFrames = false;
 

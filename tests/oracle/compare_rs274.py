@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""Differential test of HexaMill's RS274/NGC interpreter against LinuxCNC's own (`rs274 -g`).
+
+For every program, both interpreters print the canonical machine commands: LinuxCNC's `rs274 -g`
+and `hexamill interpret --canon`, which writes the same text form. The script compares what
+reaches the machine, in order:
+
+  * STRAIGHT_TRAVERSE, STRAIGHT_FEED and ARC_FEED with their end points (and the arc's centre and
+    turns), each feed move with the feed rate in force, within --tolerance in program units;
+  * DWELL seconds, MESSAGE texts and the bare lines (PRINT, ...) writes;
+  * whether the program is refused: when rs274 stops with an error, HexaMill must report an
+    error too, and the motions before it must agree.
+
+State changes that do not move the machine (SELECT_PLANE, COMMENT, SET_G5X_OFFSET, spindle and
+coolant calls, ...) are not compared: HexaMill's canon writer only prints what its planner uses.
+
+Both run in the program's folder, with that folder (and any --subroutine-path) as LinuxCNC's
+SUBROUTINE_PATH, so that `o<name> call` finds the same files. HexaMill starts at the program
+origin (--start 0 0 0) as rs274 does.
+
+Usage:
+  compare_rs274.py --hexamill BIN [--rs274 BIN] [--require] [--random N --seed S]
+                   [--subroutine-path DIR:DIR] [--report FILE.json] PATH...
+
+PATHs are programs or folders (searched for *.ngc, *.nc, *.gcode, *.tap). Without rs274 the
+script says so and exits 0, unless --require (CI sets it) makes that a failure.
+Exit status: 0 when every program agrees, 1 when some differ, 2 for a usage error.
+"""
+
+import argparse
+import json
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+SUFFIXES = (".ngc", ".nc", ".gcode", ".tap")
+CANON = re.compile(r"^\s*\d+ N\S*\s+([A-Z_0-9]+)\((.*)\)\s*$")
+COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "DWELL", "MESSAGE"}
+TIMEOUT_S = 60
+
+
+def numbers(args):
+    out = []
+    for part in re.split(r"[ ,]+", args.strip()):
+        if not part:
+            continue
+        try:
+            out.append(float(part))
+        except ValueError:
+            out.append(part)
+    return out
+
+
+def canon_events(text):
+    """The compared events of a canon listing: (kind, values) in order."""
+    events = []
+    feed = None
+    for line in text.splitlines():
+        m = CANON.match(line)
+        if not m:
+            if line.strip():
+                events.append(("PRINT", line.strip()))
+            continue
+        kind, args = m.group(1), m.group(2)
+        if kind == "SET_FEED_RATE":
+            feed = float(args)
+            continue
+        if kind not in COMPARED:
+            continue
+        if kind == "MESSAGE":
+            text = args.strip()
+            if text.startswith('"') and text.endswith('"'):
+                text = text[1:-1]
+            # Blanks around a message are not compared: HexaMill trims them for the display.
+            events.append((kind, text.strip()))
+            continue
+        values = numbers(args)
+        if kind in ("STRAIGHT_FEED", "ARC_FEED"):
+            values.append(feed)
+        events.append((kind, values))
+    return events
+
+
+def same_event(a, b, tolerance):
+    if a[0] != b[0]:
+        return False
+    if isinstance(a[1], str) or isinstance(b[1], str):
+        return a[1] == b[1]
+    if len(a[1]) != len(b[1]):
+        return False
+    for x, y in zip(a[1], b[1]):
+        if x is None or y is None or isinstance(x, str) or isinstance(y, str):
+            if x != y:
+                return False
+        elif abs(x - y) > tolerance * max(1.0, abs(x) * 1e-6):
+            return False
+    return True
+
+
+def run(cmd, cwd):
+    try:
+        p = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return None, "", f"timed out after {TIMEOUT_S} s"
+    return (p.returncode, p.stdout.decode("utf-8", "replace"),
+            p.stderr.decode("utf-8", "replace"))
+
+
+def compare(path, hexamill, rs274, extra_path, tolerance):
+    """One program: a dict with the verdict and, when they differ, the first difference."""
+    folder = os.path.dirname(os.path.abspath(path)) or "."
+    sub_path = ":".join([folder] + extra_path)
+    with tempfile.NamedTemporaryFile("w", suffix=".ini", delete=False) as ini:
+        ini.write(f"[RS274NGC]\nSUBROUTINE_PATH = {sub_path}\n")
+        ini_name = ini.name
+    try:
+        t0 = time.monotonic()
+        rrc, rout, rerr = run([rs274, "-i", ini_name, "-g", os.path.abspath(path)], folder)
+        t1 = time.monotonic()
+    finally:
+        os.unlink(ini_name)
+    cmd = [hexamill, "interpret", "--canon", "--start", "0", "0", "0", os.path.abspath(path)]
+    if extra_path:
+        cmd[3:3] = ["--subroutine-path", ":".join(extra_path)]
+    hrc, hout, herr = run(cmd, folder)
+    t2 = time.monotonic()
+    result = {"file": path, "rs274_s": round(t1 - t0, 3), "hexamill_s": round(t2 - t1, 3)}
+    if rrc is None or hrc is None:
+        result.update(verdict="differ", why="timeout: " + (rerr if rrc is None else herr))
+        return result
+    # rs274's standalone driver insists on M2, M30 or a closing '%' ("File ended with no
+    # percent sign or program end"); LinuxCNC's task runs such a file to its end, and so does
+    # HexaMill. Not counted as a refusal.
+    r_refused = rrc != 0 and "File ended with no percent sign or program end" not in rerr
+    h_refused = hrc != 0
+    h_messages = [l for l in herr.splitlines() if ": error: " in l]
+    result["rs274_refused"] = r_refused
+    result["hexamill_refused"] = h_refused
+    if r_refused:
+        result["rs274_error"] = rerr.strip().splitlines()[:2]
+    if h_refused:
+        result["hexamill_error"] = h_messages[:2] or herr.strip().splitlines()[:2]
+    if hrc not in (0, 1):
+        result.update(verdict="differ", why=f"hexamill exited {hrc}: {herr.strip()[:300]}")
+        return result
+    r_events = canon_events(rout)
+    h_events = canon_events(hout)
+    result["motions"] = len(r_events)
+    if r_refused != h_refused:
+        result.update(verdict="differ",
+                      why="rs274 refuses it, HexaMill accepts it" if r_refused
+                      else "HexaMill refuses it, rs274 accepts it")
+        return result
+    # A refused program: the commands before LinuxCNC's error must agree (HexaMill may go on
+    # past an error to report more of them; rs274 stops at the first).
+    n = len(r_events) if r_refused else max(len(r_events), len(h_events))
+    for i in range(n):
+        a = r_events[i] if i < len(r_events) else None
+        b = h_events[i] if i < len(h_events) else None
+        if a is None or b is None or not same_event(a, b, tolerance):
+            result.update(verdict="differ", why=f"event {i + 1}: rs274 {a} / hexamill {b}")
+            return result
+    result["verdict"] = "refused-by-both" if r_refused else "agree"
+    return result
+
+
+def programs(paths):
+    out = []
+    for p in paths:
+        if os.path.isdir(p):
+            for root, _dirs, files in os.walk(p):
+                for f in sorted(files):
+                    if f.lower().endswith(SUFFIXES):
+                        out.append(os.path.join(root, f))
+        elif os.path.isfile(p):
+            out.append(p)
+    return sorted(set(out))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--hexamill", required=True)
+    ap.add_argument("--rs274", default=shutil.which("rs274"))
+    ap.add_argument("--require", action="store_true",
+                    help="fail (instead of skipping) when rs274 is missing")
+    ap.add_argument("--subroutine-path", default="")
+    ap.add_argument("--tolerance", type=float, default=1e-3)
+    ap.add_argument("--random", type=int, default=0, help="also compare N generated programs")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--expect-differ", default="",
+                    help="a file listing programs known to differ (one per line, # comments)")
+    ap.add_argument("--report")
+    ap.add_argument("paths", nargs="*")
+    a = ap.parse_args()
+    a.hexamill = os.path.abspath(a.hexamill)
+
+    if not a.rs274 or not os.access(a.rs274, os.X_OK):
+        msg = "compare_rs274: LinuxCNC's rs274 is not installed (package linuxcnc-uspace)"
+        if a.require:
+            print(msg, file=sys.stderr)
+            return 1
+        print(msg + "; skipped")
+        return 0
+    extra = [os.path.abspath(d) for d in a.subroutine_path.split(":") if d]
+    files = programs(a.paths)
+    tmp = None
+    if a.random:
+        import gen_ngc
+        tmp = tempfile.mkdtemp(prefix="hexamill-oracle-")
+        rng = random.Random(a.seed)
+        for i in range(a.random):
+            name = os.path.join(tmp, f"random_{a.seed}_{i:04d}.ngc")
+            with open(name, "w") as f:
+                f.write(gen_ngc.program(rng))
+            files.append(name)
+    expected = set()
+    if a.expect_differ:
+        with open(a.expect_differ) as f:
+            for line in f:
+                line = line.split("#", 1)[0].strip()
+                if line:
+                    expected.add(line)
+
+    results = [compare(p, a.hexamill, a.rs274, extra, a.tolerance) for p in files]
+    counts = {}
+    unexpected = []
+    for r in results:
+        counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
+        known = any(r["file"].endswith(e) for e in expected)
+        if r["verdict"] == "differ":
+            print(f"{'KNOWN ' if known else ''}DIFFER {r['file']}: {r['why']}")
+            if not known:
+                unexpected.append(r)
+    print("compare_rs274: {} programs: {} agree, {} refused by both, {} differ ({} known)".format(
+        len(results), counts.get("agree", 0), counts.get("refused-by-both", 0),
+        counts.get("differ", 0), counts.get("differ", 0) - len(unexpected)))
+    if a.report:
+        with open(a.report, "w") as f:
+            json.dump({"counts": counts, "results": results}, f, indent=1)
+    if tmp and not unexpected:
+        shutil.rmtree(tmp, ignore_errors=True)
+    elif tmp:
+        print(f"compare_rs274: the generated programs are kept in {tmp}")
+    return 1 if unexpected else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
