@@ -81,6 +81,7 @@ public:
         emit("N.....", "SET_XY_ROTATION(0.0000)");
         emit("N.....", "SET_FEED_REFERENCE(CANON_XYZ)");
         emit("N.....", "ON_RESET()");
+        m_last = m_program.start;
         for (std::size_t i = 0; i < m_program.commands.size(); ++i)
             command(i);
     }
@@ -196,12 +197,20 @@ private:
     void motion(const gcode::Command &c, const gcode::CanonFrame &f, const std::string &n)
     {
         const Position p = programPosition(c.end, f);
+        struct Advance
+        {
+            Position &last;
+            const Position &to;
+            ~Advance() { last = to; }
+        } advance{m_last, c.end};
         if (c.motion == MotionKind::Rapid) {
             emit(n, "STRAIGHT_TRAVERSE(" + list(p, 6, 1.0) + ")");
             return;
         }
-        // Inverse time (G93) feeds are 1/min in every unit system.
-        const double feed = c.flags & gcode::kInverseTime ? c.value : c.value / f.unit;
+        // Inverse time (G93): LinuxCNC's canon gets the rate that finishes the move in 1/F
+        // minutes, the move's length (XYZ, or ABC when only those move) times F.
+        const double feed
+            = c.flags & gcode::kInverseTime ? c.value * moveLength(c) / f.unit : c.value / f.unit;
         if (feed != m_feed) {
             m_feed = feed;
             emit(n, "SET_FEED_RATE(" + num(feed) + ")");
@@ -224,12 +233,54 @@ private:
         } else if (c.plane == Plane::YZ) {
             first = 1, second = 2, normal = 0;
         }
+        if (c.plane != m_plane) {
+            m_plane = c.plane;
+            emit(n, c.plane == Plane::XY   ? "SELECT_PLANE(CANON_PLANE_XY)"
+                    : c.plane == Plane::ZX ? "SELECT_PLANE(CANON_PLANE_XZ)"
+                                           : "SELECT_PLANE(CANON_PLANE_YZ)");
+        }
         const int turns = static_cast<int>(arc.extraTurns) + 1;
         const int rotation = c.motion == MotionKind::ArcCCW ? turns : -turns;
         auto at = [](const Position &q, int k) { return num(q[std::size_t(k)]); };
         emit(n, "ARC_FEED(" + at(p, first) + ", " + at(p, second) + ", " + at(centre, first) + ", "
                     + at(centre, second) + ", " + std::to_string(rotation) + ", " + at(p, normal)
                     + ", " + at(p, 3) + ", " + at(p, 4) + ", " + at(p, 5) + ")");
+    }
+
+    /// The length of a motion from the previous one's end [mm, or degrees for a rotary-only
+    /// move], as LinuxCNC measures it for inverse time feeds.
+    double moveLength(const gcode::Command &c) const
+    {
+        const Position &from = m_last;
+        double linear = 0.0, rotary = 0.0;
+        for (std::size_t k = 0; k < 3; ++k)
+            linear += (c.end[k] - from[k]) * (c.end[k] - from[k]);
+        for (std::size_t k = 3; k < 6; ++k)
+            rotary += (c.end[k] - from[k]) * (c.end[k] - from[k]);
+        if (c.isArc() && c.aux < m_program.arcs.size()) {
+            const gcode::ArcData &arc = m_program.arcs[c.aux];
+            int a = 0, b = 1, n = 2;
+            if (c.plane == Plane::ZX) {
+                a = 2, b = 0, n = 1;
+            } else if (c.plane == Plane::YZ) {
+                a = 1, b = 2, n = 0;
+            }
+            const double sa = from[std::size_t(a)] - arc.centre[a];
+            const double sb = from[std::size_t(b)] - arc.centre[b];
+            const double ea = c.end[std::size_t(a)] - arc.centre[a];
+            const double eb = c.end[std::size_t(b)] - arc.centre[b];
+            double sweep = std::atan2(sa * eb - sb * ea, sa * ea + sb * eb);
+            const bool ccw = c.motion == MotionKind::ArcCCW;
+            if (ccw && sweep <= 0)
+                sweep += 2 * M_PI;
+            if (!ccw && sweep >= 0)
+                sweep -= 2 * M_PI;
+            sweep = std::fabs(sweep) + 2 * M_PI * arc.extraTurns;
+            const double radius = std::hypot(sa, sb);
+            const double rise = c.end[std::size_t(n)] - from[std::size_t(n)];
+            return std::hypot(radius * sweep, rise);
+        }
+        return linear > 0 ? std::sqrt(linear) : std::sqrt(rotary);
     }
 
     /// "N10" when the command's block starts with an N word, else "N.....".
@@ -299,6 +350,8 @@ private:
     double m_unit = 1.0;
     double m_feed = NAN;
     double m_speed = NAN;
+    Position m_last; ///< the end of the last motion [machine mm, deg]
+    Plane m_plane = Plane::XY;
     std::vector<std::optional<Source>> m_sources;
 };
 

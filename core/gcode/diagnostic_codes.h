@@ -45,6 +45,8 @@ inline constexpr std::string_view kAbort = "gcode.abort";           ///< (ABORT,
 // The program as a whole (parser)
 inline constexpr std::string_view kAfterEnd = "gcode.after-end";             ///< warning
 inline constexpr std::string_view kMissingPercent = "gcode.missing-percent"; ///< warning
+/// A closing '%' in a program that does not start with one (LinuxCNC refuses it).
+inline constexpr std::string_view kStrayPercent = "gcode.stray-percent";
 inline constexpr std::string_view kTooManyDiagnostics = "gcode.too-many-diagnostics";
 inline constexpr std::string_view kUnreadable = "gcode.unreadable"; ///< the file cannot be read
 } // namespace code

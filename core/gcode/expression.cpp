@@ -13,6 +13,25 @@ namespace hexamill::gcode::ngc {
 
 namespace {
 
+// Trigonometry in long double, as LinuxCNC's interpreter computes it (measured with rs274:
+// SIN[30] is 0.5 exactly, SIN[180] a little below zero, ASIN[0.5] 30 exactly); in double the
+// last bit differs, and a sign of a result near zero with it (which MOD, FIX and EQ show).
+constexpr long double kPiL = 3.141592653589793238462643383279502884L;
+
+long double radians(double degrees)
+{
+    return static_cast<long double>(degrees) * kPiL / 180.0L;
+}
+
+double degrees(long double radians)
+{
+    return static_cast<double>(radians * 180.0L / kPiL);
+}
+
+} // namespace
+
+namespace {
+
 /// LinuxCNC compares with a tolerance: EQ and NE treat values closer than this as equal.
 constexpr double kEqualTolerance = 1e-4;
 
@@ -521,22 +540,22 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
             if (v < -1.0 || v > 1.0)
                 return bad(i, cat("ACOS of ", formatNumber(v, 6),
                                   ": the argument must be within -1 ... 1."));
-            v = radToDeg(std::acos(v));
+            v = degrees(std::acos(static_cast<long double>(v)));
             break;
         case Op::Asin:
             if (v < -1.0 || v > 1.0)
                 return bad(i, cat("ASIN of ", formatNumber(v, 6),
                                   ": the argument must be within -1 ... 1."));
-            v = radToDeg(std::asin(v));
+            v = degrees(std::asin(static_cast<long double>(v)));
             break;
         case Op::Atan2: {
             const double x = s[--top];
             double &y = s[top - 1];
-            y = radToDeg(std::atan2(y, x));
+            y = degrees(std::atan2(static_cast<long double>(y), static_cast<long double>(x)));
             break;
         }
         case Op::Cos:
-            v = std::cos(degToRad(v));
+            v = static_cast<double>(std::cos(radians(v)));
             break;
         case Op::Exp:
             v = std::exp(v);
@@ -557,7 +576,7 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
             v = std::log(v);
             break;
         case Op::Sin:
-            v = std::sin(degToRad(v));
+            v = static_cast<double>(std::sin(radians(v)));
             break;
         case Op::Sqrt:
             if (v < 0.0)
@@ -566,7 +585,7 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
             v = std::sqrt(v);
             break;
         case Op::Tan:
-            v = std::tan(degToRad(v));
+            v = static_cast<double>(std::tan(radians(v)));
             break;
         default:
             break;
@@ -583,6 +602,10 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
 
 std::string debugNumber(double value)
 {
+    // LinuxCNC prints values within 1e-4 of zero as 0.000000 (measured with rs274: 0.00005
+    // and -0.0 print so, 0.0001 prints 0.000100); the value itself keeps its digits.
+    if (std::fabs(value) < 1e-4)
+        value = 0.0;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%f", value);
     return buf;

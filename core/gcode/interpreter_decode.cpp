@@ -44,6 +44,14 @@ void Interpreter::decodeG(const Block &b, std::size_t i, Decoded &d)
         d.bad = true; // still takes its group: a second code of the group is a conflict too
     }
     Slot &slot = d.g(info->gGroup());
+    if (slot.code >= 0 && info->gGroup() == Group::Motion && slot.code != t
+        && (t == 800 || slot.code == 800)) {
+        // G80 beside another motion code: the other one wins (LinuxCNC reads the safe-start
+        // line "G00 G17 G21 G40 G49 G80 G90" that post-processors write that way).
+        if (t != 800)
+            slot = {t, off, info};
+        return;
+    }
     if (slot.code >= 0) {
         m_sink.error(code::kModalConflict, b.line, b.column(off),
                      slot.code == t ? gName(t) + " appears twice on this line."
@@ -69,10 +77,17 @@ void Interpreter::decodeM(const Block &b, std::size_t i, Decoded &d)
         d.bad = true;
         return;
     }
+    if (!info && !((t >= 620 && t <= 680) || (t >= 1000 && t <= 1990))) {
+        // LinuxCNC refuses every other M-code it does not know.
+        m_sink.error(code::kUnknownCode, b.line, b.column(off),
+                     t >= 2000 ? cat(name, " is not an M-code: M-codes go up to M199.")
+                               : cat(name, " is not an M-code."));
+        d.bad = true;
+        return;
+    }
     if (!info) {
         // M62-M68 (I/O) and the user M-codes M100-M199 take P, Q, E or L words.
-        if ((t >= 620 && t <= 680) || (t >= 1000 && t <= 1990))
-            d.ignoredWithWords = true;
+        d.ignoredWithWords = true;
         m_sink.warning(
             code::kIgnored, b.line, b.column(off),
             name + " is not an M-code HexaMill knows"

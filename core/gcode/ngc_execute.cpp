@@ -146,6 +146,8 @@ void Runner::comments(const NgcLine &l, std::uint32_t line)
                  cat("The program aborts here: ", substitute(c.text)));
             return;
         }
+        if (c.kind == CommentItem::Kind::Debug && m_numbered[5599] == 0.0)
+            continue; // #5599 = 0 turns (DEBUG, ...) off, as in LinuxCNC
         Command &cmd = m_interpreter.emit(CommandKind::Message, line, c.offset + 1);
         cmd.aux = static_cast<std::uint32_t>(m_program.texts.size());
         cmd.flags = c.kind == CommentItem::Kind::Debug   ? kDebugMessage

@@ -8,6 +8,7 @@
 
 #include "gcode/diagnostic_codes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -125,6 +126,7 @@ void Runner::structure(SourceFile &f)
     // `problem` of the line where it shows.
     std::vector<std::uint32_t> open;
     std::vector<std::vector<std::uint32_t>> branches(f.os.size());
+    std::unordered_map<std::string, std::uint32_t> mainLabels, subLabels;
     const auto name = [&](std::uint32_t i) {
         const NgcLine &l = f.lines[f.os[i].compiled];
         return cat(oName(l.label), " ", std::string(oKindName(l.okind)));
@@ -141,6 +143,29 @@ void Runner::structure(SourceFile &f)
         }
         const auto top = [&]() -> const NgcLine * {
             return open.empty() ? nullptr : &f.lines[f.os[open.back()].compiled];
+        };
+        // A label opens one block per scope (the program, or one subroutine); LinuxCNC
+        // refuses a second "o1 if" even after the first one's endif, also on a line the flow
+        // skips. Inside the block that holds the label already (o1 while ... o1 if) rs274
+        // accepts it as long as it runs, and refuses it when it skips there for the first
+        // time: that case (which no real program seems to use) is accepted here.
+        const auto claim = [&](std::uint32_t j) {
+            const bool inSub
+                = !open.empty() && f.lines[f.os[open.front()].compiled].okind == OKind::Sub;
+            auto &labels = inSub ? subLabels : mainLabels;
+            const auto [it, fresh] = labels.emplace(l.label, j);
+            if (fresh)
+                return;
+            const std::uint32_t first = it->second;
+            const bool enclosing = std::find(open.begin(), open.end(), first) != open.end();
+            const std::string problem
+                = cat(name(j), ": the label ", oName(l.label), " already names the block on line ",
+                      std::to_string(f.os[first].line), "; each block of ",
+                      inSub ? "a subroutine" : "the program", " needs its own label.");
+            if (enclosing)
+                return;
+            f.os[j].problem = problem;
+            f.duplicates.push_back({j, problem});
         };
         const auto closes = [&](OKind opener) {
             const NgcLine *t = top();
@@ -162,6 +187,7 @@ void Runner::structure(SourceFile &f)
                                     ": a subroutine cannot be defined inside another "
                                     "one (",
                                     name(j), ").");
+            subLabels.clear();
             if (f.subs.count(l.label))
                 o.problem = cat(oName(l.label), " is defined twice (first on line ",
                                 std::to_string(f.os[f.subs[l.label]].line), ").");
@@ -176,19 +202,15 @@ void Runner::structure(SourceFile &f)
                 open.pop_back();
             }
             break;
-        case OKind::Return: {
-            bool inside = false;
-            for (std::uint32_t j : open) {
-                const NgcLine &s = f.lines[f.os[j].compiled];
-                inside = inside || (s.okind == OKind::Sub && s.label == l.label);
-            }
-            if (!inside)
-                o.problem = cat(name(i), " is not inside ", oName(l.label), " sub.");
+        case OKind::Return:
+            // Returns from the subroutine it runs in, whatever its label (LinuxCNC's
+            // retval.ngc writes "o1010 return" inside o1000 sub); outside one it fails when
+            // it runs.
             break;
-        }
         case OKind::If:
         case OKind::Do:
         case OKind::Repeat:
+            claim(i);
             open.push_back(i);
             break;
         case OKind::While: {
@@ -199,6 +221,7 @@ void Runner::structure(SourceFile &f)
                 f.os[open.back()].match = static_cast<std::int32_t>(i);
                 open.pop_back();
             } else {
+                claim(i);
                 open.push_back(i);
             }
             break;
@@ -365,6 +388,7 @@ bool Runner::step()
         return false;
     }
     m_line = b.line;
+    f.seen = std::max(f.seen, b.line);
     if (++m_blocks > m_options.maxBlocks) {
         fail(b.line, 0, code::kRunaway,
              cat("More than ", std::to_string(m_options.maxBlocks),
@@ -382,6 +406,12 @@ bool Runner::step()
                 m_opened = true;
                 m_openLine = b.line;
             } else {
+                if (!m_opened)
+                    m_sink.error(
+                        code::kStrayPercent, b.line, column,
+                        "A '%' line ends the program only when the program also starts with a '%' "
+                        "line "
+                        "(LinuxCNC refuses it too): delete it, or add a '%' line at the top.");
                 m_interpreter.endByPercent(b.line, column);
                 m_closedByPercent = true;
             }
@@ -474,6 +504,14 @@ void Runner::control(SourceFile &f, std::uint32_t oIndex)
         return;
     case OKind::ElseIf:
         if (!entry) { // the branch before ran: on past the endif
+            // LinuxCNC still reads the condition, and refuses a named parameter in it that
+            // does not exist (not a division by zero: it does not evaluate it).
+            for (std::uint32_t k = 0; k < l.condition.count; ++k) {
+                const Instruction &ins = m_pool.code[l.condition.first + k];
+                double ignored = 0.0;
+                if (ins.op == Op::Named && !named(ins.index, ins.offset, ignored))
+                    return;
+            }
             jumpAfter(f.os[static_cast<std::size_t>(o.endIf)]);
             return;
         }
@@ -605,6 +643,24 @@ std::int32_t Runner::loadFile(const std::string &label)
         return index;
     }
     return -1;
+}
+
+bool Runner::skipOver(std::uint32_t line)
+{
+    // LinuxCNC jumps straight to a line it has read before, and reads the way to one it has
+    // not; only then does it see a reused label on the way.
+    SourceFile &f = file();
+    const std::uint32_t from = std::max(m_line, f.seen);
+    f.seen = std::max(f.seen, line);
+    for (const auto &[j, problem] : f.duplicates) {
+        const OLine &d = f.os[j];
+        if (d.line > from && d.line < line) {
+            fail(d.line, f.lines[d.compiled].oOffset, code::kOWord, problem,
+                 f.lines[d.compiled].nonAscii);
+            return false;
+        }
+    }
+    return true;
 }
 
 void Runner::call(SourceFile &f, const OLine &o, const NgcLine &l)

@@ -54,6 +54,10 @@ struct SourceFile
     std::unordered_map<std::string, std::uint32_t> subs;             ///< label -> index in os
     std::unordered_map<std::uint32_t, std::uint32_t> compiledByLine; ///< other language lines
     std::vector<NgcLine> lines;
+    /// Reused labels (index in os, the error), in line order: reported when the line runs
+    /// (unless it is inside the block of the first use) or when the flow skips over it.
+    std::vector<std::pair<std::uint32_t, std::string>> duplicates;
+    std::uint32_t seen = 0; ///< the furthest line the flow has read (or skipped over)
     std::unique_ptr<Lexer> lexer;
 };
 
@@ -99,8 +103,19 @@ private:
                  const OLine &at);
     std::int32_t loadFile(const std::string &label);
     void seekTo(std::uint32_t fileIndex, std::uint64_t offset, std::uint32_t line);
-    void jumpAfter(const OLine &o) { seekTo(m_current, o.next, o.line + 1); }
-    void jumpTo(const OLine &o) { seekTo(m_current, o.offset, o.line); }
+    void jumpAfter(const OLine &o)
+    {
+        if (skipOver(o.line + 1))
+            seekTo(m_current, o.next, o.line + 1);
+    }
+    void jumpTo(const OLine &o)
+    {
+        if (skipOver(o.line))
+            seekTo(m_current, o.offset, o.line);
+    }
+    /// A jump forward to `line` skips the lines between; false (and an error) when one of
+    /// them reuses a label, which LinuxCNC finds as it reads past them.
+    bool skipOver(std::uint32_t line);
     void switchRun();
     bool condition(const NgcLine &l, const ExprRef &expr, std::uint32_t line, double &value);
 

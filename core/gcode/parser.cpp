@@ -117,7 +117,7 @@ struct Delimiters
 /// The one pass: lexes and executes line by line until the end of the text, the end of the
 /// program, or a cancel from the progress callback (then program.cancelled is set).
 Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &lexer,
-                     Interpreter &interpreter, Program &program)
+                     Interpreter &interpreter, Program &program, DiagnosticSink &sink)
 {
     Delimiters delimiters;
     Block block;
@@ -133,6 +133,12 @@ Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &
                 delimiters.opened = true;
                 delimiters.openLine = block.line;
             } else {
+                if (!delimiters.opened)
+                    sink.error(
+                        code::kStrayPercent, block.line, column,
+                        "A '%' line ends the program only when the program also starts with a '%' "
+                        "line "
+                        "(LinuxCNC refuses it too): delete it, or add a '%' line at the top.");
                 interpreter.endByPercent(block.line, column);
                 delimiters.closedByPercent = true;
             }
@@ -213,7 +219,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
     const LexerOptions lexerOptions{options.blockDelete, options.maxLineLength};
     Lexer lexer(text, begin, sink, lexerOptions);
     Interpreter interpreter(options, program, sink);
-    const Delimiters delimiters = readLines(text, options, lexer, interpreter, program);
+    const Delimiters delimiters = readLines(text, options, lexer, interpreter, program, sink);
     if (delimiters.language) {
         // The program uses the language: the one pass stops at its first such line and the
         // language path reads the program again from the start.

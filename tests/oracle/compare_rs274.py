@@ -45,6 +45,7 @@ SUFFIXES = (".ngc", ".nc", ".gcode", ".tap")
 CANON = re.compile(r"^\s*\d+ N\S*\s+([A-Z_0-9]+)\((.*)\)\s*$")
 COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "DWELL", "MESSAGE"}
 TIMEOUT_S = 60
+ZERO_MOVE = 2e-4  # [program units] twice the resolution of the printed numbers
 
 
 def numbers(args):
@@ -63,13 +64,37 @@ def canon_events(text):
     """The compared events of a canon listing: (kind, values) in order."""
     events = []
     feed = None
+    # A straight move to where the machine already is moves nothing: rs274 emits one for a G0
+    # or G1 without axis words, HexaMill does not. Such moves are marked (a third element,
+    # True) and skipped where the streams differ. (After a change of units the position is
+    # not tracked until the next move, and nothing is marked.)
+    last = [0.0] * 6
+    units = None
+    plane = "CANON_PLANE_XY"
     for line in text.splitlines():
         m = CANON.match(line)
         if not m:
             if line.strip():
-                events.append(("PRINT", line.strip()))
+                events.append(("PRINT", line.strip(), False))
             continue
         kind, args = m.group(1), m.group(2)
+        if kind == "USE_LENGTH_UNITS":
+            if units is not None and args != units:
+                last = None
+            units = args
+        if kind == "SELECT_PLANE":
+            plane = args.strip()
+        if kind == "ARC_FEED":
+            # ARC_FEED(first end, second end, first centre, second centre, rotation,
+            #          end along the normal, a, b, c) in the plane's axis order.
+            v = numbers(args)
+            order = {"CANON_PLANE_XY": (0, 1, 2), "CANON_PLANE_XZ": (2, 0, 1),
+                     "CANON_PLANE_YZ": (1, 2, 0)}.get(plane)
+            if order and len(v) >= 9:
+                end = [0.0] * 6
+                end[order[0]], end[order[1]], end[order[2]] = v[0], v[1], v[5]
+                end[3:6] = v[6:9]
+                last = end
         if kind == "SET_FEED_RATE":
             feed = float(args)
             continue
@@ -80,12 +105,17 @@ def canon_events(text):
             if text.startswith('"') and text.endswith('"'):
                 text = text[1:-1]
             # Blanks around a message are not compared: HexaMill trims them for the display.
-            events.append((kind, text.strip()))
+            events.append((kind, text.strip(), False))
             continue
         values = numbers(args)
+        zero = False
+        if kind in ("STRAIGHT_TRAVERSE", "STRAIGHT_FEED"):
+            zero = last is not None and all(abs(x - y) <= ZERO_MOVE for x, y in
+                                            zip(values[:6], last))
+            last = values[:6]
         if kind in ("STRAIGHT_FEED", "ARC_FEED"):
             values.append(feed)
-        events.append((kind, values))
+        events.append((kind, values, zero))
     return events
 
 
@@ -114,7 +144,15 @@ def run(cmd, cwd):
             p.stderr.decode("utf-8", "replace"))
 
 
-def compare(path, hexamill, rs274, extra_path, tolerance):
+def tool_table(path):
+    """A LinuxCNC tool table with tools 1 ... 999, all of zero length and diameter: rs274 refuses
+    a T word for a tool not in its table, HexaMill warns; both read the same table here."""
+    with open(path, "w") as f:
+        for t in range(1, 1000):
+            f.write(f"T{t} P{t} Z0 D0 ;oracle tool {t}\n")
+
+
+def compare(path, hexamill, rs274, extra_path, tolerance, tools):
     """One program: a dict with the verdict and, when they differ, the first difference."""
     folder = os.path.dirname(os.path.abspath(path)) or "."
     sub_path = ":".join([folder] + extra_path)
@@ -123,11 +161,13 @@ def compare(path, hexamill, rs274, extra_path, tolerance):
         ini_name = ini.name
     try:
         t0 = time.monotonic()
-        rrc, rout, rerr = run([rs274, "-i", ini_name, "-g", os.path.abspath(path)], folder)
+        rrc, rout, rerr = run([rs274, "-i", ini_name, "-t", tools, "-g", os.path.abspath(path)],
+                               folder)
         t1 = time.monotonic()
     finally:
         os.unlink(ini_name)
-    cmd = [hexamill, "interpret", "--canon", "--start", "0", "0", "0", os.path.abspath(path)]
+    cmd = [hexamill, "interpret", "--canon", "--start", "0", "0", "0", "--home", "0", "0", "0",
+           "--tool-table", tools, os.path.abspath(path)]
     if extra_path:
         cmd[3:3] = ["--subroutine-path", ":".join(extra_path)]
     hrc, hout, herr = run(cmd, folder)
@@ -139,7 +179,10 @@ def compare(path, hexamill, rs274, extra_path, tolerance):
     # rs274's standalone driver insists on M2, M30 or a closing '%' ("File ended with no
     # percent sign or program end"); LinuxCNC's task runs such a file to its end, and so does
     # HexaMill. Not counted as a refusal.
-    r_refused = rrc != 0 and "File ended with no percent sign or program end" not in rerr
+    # (But when HexaMill finds an O-word block never closed, rs274 ran off the end of the file
+    # looking for its end: that is a refusal of both.)
+    no_end = "File ended with no percent sign or program end" in rerr
+    r_refused = rrc != 0 and (not no_end or "gcode.o-word" in herr)
     h_refused = hrc != 0
     h_messages = [l for l in herr.splitlines() if ": error: " in l]
     result["rs274_refused"] = r_refused
@@ -161,13 +204,26 @@ def compare(path, hexamill, rs274, extra_path, tolerance):
         return result
     # A refused program: the commands before LinuxCNC's error must agree (HexaMill may go on
     # past an error to report more of them; rs274 stops at the first).
-    n = len(r_events) if r_refused else max(len(r_events), len(h_events))
-    for i in range(n):
+    i = j = 0
+    while i < len(r_events) and (j < len(h_events) or not r_refused):
         a = r_events[i] if i < len(r_events) else None
-        b = h_events[i] if i < len(h_events) else None
-        if a is None or b is None or not same_event(a, b, tolerance):
-            result.update(verdict="differ", why=f"event {i + 1}: rs274 {a} / hexamill {b}")
+        b = h_events[j] if j < len(h_events) else None
+        if a is not None and b is not None and same_event(a, b, tolerance):
+            i, j = i + 1, j + 1
+        elif a is not None and a[2]:
+            i += 1
+        elif b is not None and b[2]:
+            j += 1
+        else:
+            result.update(verdict="differ",
+                          why=f"event {i + 1}: rs274 {a and a[:2]} / hexamill {b and b[:2]}")
             return result
+    while not r_refused and j < len(h_events):
+        if not h_events[j][2]:
+            result.update(verdict="differ", why=f"event {i + 1}: rs274 None / hexamill "
+                          f"{h_events[j][:2]}")
+            return result
+        j += 1
     result["verdict"] = "refused-by-both" if r_refused else "agree"
     return result
 
@@ -229,7 +285,13 @@ def main():
                 if line:
                     expected.add(line)
 
-    results = [compare(p, a.hexamill, a.rs274, extra, a.tolerance) for p in files]
+    tools_dir = tempfile.mkdtemp(prefix="hexamill-tools-")
+    tools = os.path.join(tools_dir, "oracle.tbl")
+    tool_table(tools)
+    try:
+        results = [compare(p, a.hexamill, a.rs274, extra, a.tolerance, tools) for p in files]
+    finally:
+        shutil.rmtree(tools_dir, ignore_errors=True)
     counts = {}
     unexpected = []
     for r in results:
