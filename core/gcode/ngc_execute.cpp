@@ -251,6 +251,7 @@ void Runner::executeLine(SourceFile &f, const Block &lexed)
         if (text.size() > m_options.maxLineLength) {
             l.error = true;
             l.errorOffset = static_cast<std::uint32_t>(m_options.maxLineLength);
+            l.errorCode = code::kLineTooLong;
             l.errorMessage
                 = cat("Line is ", std::to_string(text.size()), " characters long; at most ",
                       std::to_string(m_options.maxLineLength), " are allowed.");
@@ -266,7 +267,7 @@ void Runner::executeLine(SourceFile &f, const Block &lexed)
     }
     const NgcLine &l = f.lines[index];
     if (l.error) {
-        fail(lexed.line, l.errorOffset, code::kExpression, l.errorMessage, l.nonAscii,
+        fail(lexed.line, l.errorOffset, compileErrorCode(l), l.errorMessage, l.nonAscii,
              lexed.lineStart);
         return;
     }

@@ -5,6 +5,7 @@
 
 #include "gcode/ngc_line.h"
 
+#include "gcode/diagnostic_codes.h"
 #include "gcode/diagnostic_sink.h"
 
 #include <cmath>
@@ -298,7 +299,8 @@ private:
                 if (letter == 'O')
                     return fail(at, "An O-word must be the first word of its line.");
                 if (letter == 'U' || letter == 'V' || letter == 'W')
-                    return fail(at, "unsupported: U, V and W axes");
+                    return fail(at,
+                                cat("unsupported: U, V and W axes (", std::string(1, letter), ")"));
                 ++pos;
                 WordItem w;
                 w.letter = letter;
@@ -361,6 +363,14 @@ void compileLine(std::string_view line, ExpressionPool &pool, NameTable &names, 
     const Squeezed s = squeeze(line);
     LineCompiler compiler(s, pool, names, out, error);
     compiler.run();
+}
+
+std::string_view compileErrorCode(const NgcLine &line)
+{
+    if (!line.errorCode.empty())
+        return line.errorCode;
+    return line.errorMessage.rfind("unsupported: ", 0) == 0 ? code::kUnsupported
+                                                            : code::kExpression;
 }
 
 bool isOWordLine(std::string_view line)

@@ -63,6 +63,7 @@ struct NgcLine
     bool error = false;            ///< it could not be compiled: it must not run
     std::uint32_t errorOffset = 0; ///< where and why (reported when the line runs)
     std::string errorMessage;
+    std::string_view errorCode; ///< when not the usual one (see compileErrorCode)
     bool nonAscii = false;
     OKind okind = OKind::None;
     std::string label;         ///< O-word label: "100" or "<name>" (lower case, no blanks)
@@ -74,6 +75,10 @@ struct NgcLine
     std::vector<Assignment> assigns;
     std::vector<CommentItem> comments;
 };
+
+/// The diagnostic code of a line that did not compile: gcode.unsupported for what HexaMill
+/// does not run yet ("unsupported: ..."), else gcode.expression.
+std::string_view compileErrorCode(const NgcLine &line);
 
 /// A compile error: where and why.
 struct CompileError

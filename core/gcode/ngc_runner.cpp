@@ -134,8 +134,8 @@ void Runner::structure(SourceFile &f)
     for (std::uint32_t i = 0; i < f.os.size(); ++i) {
         OLine &o = f.os[i];
         const NgcLine &l = f.lines[o.compiled];
-        if (l.error)
-            continue;
+        if (l.error && l.okind == OKind::None)
+            continue; // (a line with an error after its keyword still nests: rs274 sees it)
         if (!l.labelExpr.empty() && l.okind != OKind::Call) {
             o.problem = cat("o[...] ", std::string(oKindName(l.okind)),
                             ": a computed O-word number is read on call lines only.");
@@ -182,11 +182,13 @@ void Runner::structure(SourceFile &f)
         switch (l.okind) {
         case OKind::Sub:
             for (std::uint32_t j : open)
-                if (f.lines[f.os[j].compiled].okind == OKind::Sub)
+                if (f.lines[f.os[j].compiled].okind == OKind::Sub) {
                     o.problem = cat(name(i),
                                     ": a subroutine cannot be defined inside another "
                                     "one (",
                                     name(j), ").");
+                    f.duplicates.push_back({i, o.problem}); // found as the flow skips it too
+                }
             subLabels.clear();
             if (f.subs.count(l.label))
                 o.problem = cat(oName(l.label), " is defined twice (first on line ",
@@ -463,7 +465,7 @@ void Runner::control(SourceFile &f, std::uint32_t oIndex)
     OLine &o = f.os[oIndex];
     const NgcLine &l = f.lines[o.compiled];
     if (l.error) {
-        fail(o.line, l.errorOffset, code::kExpression, l.errorMessage, l.nonAscii);
+        fail(o.line, l.errorOffset, compileErrorCode(l), l.errorMessage, l.nonAscii);
         return;
     }
     if (!o.problem.empty()) {

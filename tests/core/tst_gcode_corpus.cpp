@@ -1,8 +1,8 @@
 // Real programs from CAMotics and LinuxCNC (tests/data/corpus, GPL test data kept unchanged):
 // every file parses; the 3-axis CAM output gives no errors and exactly the motions a naive
-// independent count finds; files with O-words, parameters, expressions, cycles or cutter
-// compensation give `gcode.unsupported` errors that name the construct, and no motion on the
-// lines they are on. The expected counts below were checked by reading the files.
+// independent count finds; programs of the language (parameters, O-words) run; cycles and
+// cutter compensation give `gcode.unsupported` errors that name the construct, and no motion
+// on the lines they are on. The counts below were checked against LinuxCNC's rs274.
 
 #include "gcode/diagnostic_sink.h"
 #include "hexamill/gcode/parser.h"
@@ -28,55 +28,60 @@ struct Expectation
     int errors;
     int warnings; ///< with an empty tool table (mostly "tool N is not in the tool table")
     std::vector<const char *> constructs; ///< named by the unsupported errors
+    std::vector<const char *> codes = {}; ///< error codes besides gcode.unsupported
+    bool language = false;                ///< uses parameters, expressions or O-words (runs loops)
 };
 
+// What LinuxCNC's rs274 does with each file is checked by tests/oracle/compare_rs274.py; the
+// refusals below are LinuxCNC's too (stray '%', G1 without F, M-codes above M199), or what
+// HexaMill does not run yet (canned cycles, cutter compensation: gcode.unsupported).
 // clang-format off
 const std::vector<Expectation> kExpected = {
     {"camotics/bear_bear.nc", 0, 1, {}},
     {"camotics/botomata_bottom_botomata_bottom.nc", 0, 3, {}},
     {"camotics/buildbotics_buildbotics.gcode", 0, 1, {}},
-    // "N1 G00 G17 G21 G40 G49 G80 G90": G0 and G80 are both motion codes (LinuxCNC refuses it too).
-    {"camotics/cameo_cameo.nc", 1, 1, {}},
-    {"camotics/cat_tiny_cat_outline.ngc", 8, 1, {"parameters"}},
+    // "N1 G00 G17 G21 G40 G49 G80 G90": G80 beside G0 is ignored, as LinuxCNC does.
+    {"camotics/cameo_cameo.nc", 0, 1, {}},
+    {"camotics/cat_tiny_cat_outline.ngc", 0, 1, {}, {}, true},
     {"camotics/cds_cds.gcode", 0, 1, {}},
-    {"camotics/compass_bottom.ngc", 0, 0, {}},
-    {"camotics/compass_compass.ngc", 0, 0, {}},
-    {"camotics/compass_mt_kazbegi_2013.ngc", 72, 0, {"parameters"}},
-    {"camotics/compass_sworn_brothers_llc.ngc", 94, 0, {"parameters"}},
-    {"camotics/compass_text.ngc", 0, 0, {}},
-    {"camotics/compass_top.ngc", 0, 0, {}},
+    // A closing '%' without an opening one (LinuxCNC: "Bad character '%' used").
+    {"camotics/compass_bottom.ngc", 1, 0, {}, {"gcode.stray-percent"}},
+    {"camotics/compass_compass.ngc", 1, 0, {}, {"gcode.stray-percent"}},
+    // G1 before any F word, on every feed line (LinuxCNC: "Cannot feed with zero feed rate").
+    {"camotics/compass_mt_kazbegi_2013.ngc", 319, 0, {}, {"gcode.missing-feed"}, true},
+    {"camotics/compass_sworn_brothers_llc.ngc", 406, 0, {}, {"gcode.missing-feed"}, true},
+    {"camotics/compass_text.ngc", 1, 0, {}, {"gcode.stray-percent"}},
+    {"camotics/compass_top.ngc", 1, 0, {}, {"gcode.stray-percent"}},
     {"camotics/flower_mold_flower_mold.nc", 0, 0, {}},
-    {"camotics/genes-encoder_genes-encoder.ngc", 128, 1,
-     {"parameters", "expressions", "O-word subroutines", "O-word loops", "O-word conditionals"}},
-    {"camotics/heart_cutout.ngc", 16, 0, {"parameters"}},
-    {"camotics/heart_heart.ngc", 37, 0, {"parameters"}},
+    {"camotics/genes-encoder_genes-encoder.ngc", 0, 1, {}, {}, true},
+    {"camotics/heart_cutout.ngc", 0, 0, {}, {}, true},
+    {"camotics/heart_heart.ngc", 0, 0, {}, {}, true},
     {"camotics/locket_engrave.ngc", 0, 1, {}},
-    {"camotics/locket_locket_inside.ngc", 0, 0, {}},
-    {"camotics/locket_locket_outside.ngc", 0, 2, {}},
+    {"camotics/locket_locket_inside.ngc", 1, 0, {}, {"gcode.stray-percent"}},
+    {"camotics/locket_locket_outside.ngc", 1, 2, {}, {"gcode.stray-percent"}},
     {"camotics/scorpion_scorpion.nc", 0, 1, {}},
     {"camotics/slant_test_slant_test.nc", 0, 0, {}},
     {"camotics/tiger_tiger.nc", 0, 0, {}},
     {"camotics/vcarve_vcarve.ngc", 0, 0, {}},
     {"camotics/wave_wave.gcode", 0, 1, {}},
-    {"linuxcnc/3D_Chips.ngc", 4692, 0, {"expressions", "parameters"}},
+    {"linuxcnc/3D_Chips.ngc", 0, 1, {}, {}, true},
     {"linuxcnc/3dtest.ngc", 0, 0, {}},
-    {"linuxcnc/5axisgui.ngc", 45, 2,
-     {"parameters", "expressions", "U, V and W axes", "O-word loops", "O-word conditionals"}},
+    // The language runs to the first W word (a machine without U V W axes stops there).
+    {"linuxcnc/5axisgui.ngc", 1, 1, {"U, V and W axes"}, {}, true},
     {"linuxcnc/arcspiral.ngc", 0, 0, {}},
     {"linuxcnc/b-index.ngc", 0, 0, {}},
-    {"linuxcnc/boat-xyzbc.ngc", 0, 3, {}}, // M428/M429 (TCP on/off) are ignored
+    // M428/M429 switch a LinuxCNC machine's kinematics; rs274 refuses them too.
+    {"linuxcnc/boat-xyzbc.ngc", 2, 1, {}, {"gcode.unknown-code"}},
     {"linuxcnc/cds.ngc", 0, 1, {}},
-    {"linuxcnc/cone.ngc", 19, 0,
-     {"parameters", "expressions", "O-word subroutines", "O-word loops", "U, V and W axes"}},
-    {"linuxcnc/daisy.ngc", 111, 0,
-     {"parameters", "expressions", "O-word subroutines", "O-word conditionals"}},
-    {"linuxcnc/flowsnake.ngc", 26, 0, {"parameters", "O-word subroutines", "O-word conditionals"}},
-    {"linuxcnc/hole-circle.ngc", 2, 0, {"polar coordinates (^60)", "canned cycle, drilling (G81)"}},
-    {"linuxcnc/mmount.ngc", 89, 6,
-     {"parameters", "expressions", "O-word subroutines", "O-word loops",
-      "canned cycle, peck drilling (G83)", "cutter radius compensation (G41)",
-      "spindle-synchronized motion (G33.1)"}},
-    {"linuxcnc/skeleton.ngc", 0, 1, {}},
+    {"linuxcnc/cone.ngc", 2, 0, {"U, V and W axes"}, {}, true},
+    {"linuxcnc/daisy.ngc", 0, 0, {}, {}, true},
+    {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
+    {"linuxcnc/hole-circle.ngc", 2, 0, {"polar coordinates (^60)", "canned cycle, drilling (G81)"},
+     {}, true},
+    {"linuxcnc/mmount.ngc", 25, 6,
+     {"canned cycle, peck drilling (G83)", "cutter radius compensation (G41)",
+      "spindle-synchronized motion (G33.1)"}, {}, true},
+    {"linuxcnc/skeleton.ngc", 0, 1, {}, {}, true},
     {"linuxcnc/tort.ngc", 0, 0, {}},
 };
 // clang-format on
@@ -189,6 +194,11 @@ void TestGcodeCorpus::corpus()
     QCOMPARE(p.lineCount, countLines(text));
     QCOMPARE(p.byteCount, std::uint64_t(text.size()));
 
+    if (e.errors == 0 && e.language) {
+        // Programs of the language run their loops: no line count to compare with.
+        QVERIFY(p.motionCount() > 0);
+        return;
+    }
     if (e.errors == 0) {
         // Plain programs: every motion line became exactly one motion command.
         QCOMPARE(p.motionCount(), naiveMotionLines(text));
@@ -201,7 +211,9 @@ void TestGcodeCorpus::corpus()
             continue;
         errorLines.insert(d.line);
         QVERIFY(d.line >= 1 && d.column >= 1);
-        if (std::string(e.file) != "camotics/cameo_cameo.nc") {
+        const bool expected = std::any_of(e.codes.begin(), e.codes.end(),
+                                          [&](const char *c) { return d.code == c; });
+        if (!expected) {
             QCOMPARE(d.code, std::string(code::kUnsupported));
             QVERIFY2(d.message.rfind("unsupported: ", 0) == 0, d.message.c_str());
         }
@@ -217,7 +229,7 @@ void TestGcodeCorpus::corpus()
 void TestGcodeCorpus::toolTableSilencesToolWarnings()
 {
     ParseOptions options;
-    for (int t = 0; t <= 10; ++t)
+    for (int t = 0; t <= 100; ++t)
         options.tools[t].lengthMm = 10.0 * t;
     for (const Expectation &e : kExpected) {
         const Program p = parseFile(kCorpus + e.file, options);

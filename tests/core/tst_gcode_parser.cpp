@@ -179,8 +179,11 @@ void TestGcodeParser::diagnostics_data()
     QTest::newRow("unused P") << QByteArray("P5\n") << "warning gcode.unused-word@1:1";
     QTest::newRow("unused E") << QByteArray("G0 X1 E5\n") << "warning gcode.unused-word@1:7";
     QTest::newRow("unknown tool") << QByteArray("T7 M6\n") << "warning gcode.unknown-tool@1:4";
-    QTest::newRow("unknown M") << QByteArray("M428\nM100 P1\n")
-                               << "warning gcode.ignored@1:1; warning gcode.ignored@2:1";
+    // LinuxCNC refuses M-codes it does not know; a user M-code M100 ... M199 runs a program
+    // of the machine there, here it is ignored with a warning.
+    QTest::newRow("unknown M") << QByteArray("M428\nM100 P1\nM20\n")
+                               << "error gcode.unknown-code@1:1; warning gcode.ignored@2:1; "
+                                  "error gcode.unknown-code@3:1";
 
     // Arcs.
     QTest::newRow("arc without centre")
@@ -224,7 +227,9 @@ void TestGcodeParser::diagnostics_data()
     QTest::newRow("after closing %")
         << QByteArray("%\nG0 X1\n%\n(x)\n") << "warning gcode.after-end@4:1";
     QTest::newRow("unclosed %") << QByteArray("%\nG0 X1\n") << "warning gcode.missing-percent@1:1";
-    QTest::newRow("trailing % only") << QByteArray("G0 X1\nM5\n%\n") << "";
+    // LinuxCNC: "Bad character '%' used" when the program does not start with one.
+    QTest::newRow("trailing % only")
+        << QByteArray("G0 X1\nM5\n%\n") << "error gcode.stray-percent@3:1";
     QTest::newRow("block delete skips errors") << QByteArray("/G1 X1 X2\n") << "";
 }
 
@@ -250,7 +255,10 @@ void TestGcodeParser::everyDiagnosticHasLocationAndSentence()
         // A sentence: capital letter or "unsupported:", ends with a full stop or a bracket.
         QVERIFY2(!d.message.empty()
                      && (std::isupper(static_cast<unsigned char>(d.message[0]))
-                         || d.message.rfind("unsupported: ", 0) == 0),
+                         || d.message.rfind("unsupported: ", 0) == 0
+                         || (d.message.size() > 1 && d.message[0] == 'o'
+                             && (std::isdigit(static_cast<unsigned char>(d.message[1]))
+                                 || d.message[1] == '<'))), // "o100 sub is never closed"
                  d.message.c_str());
         QVERIFY2(d.message.back() == '.' || d.message.back() == ')', d.message.c_str());
     }
@@ -262,20 +270,6 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
     QTest::addColumn<QByteArray>("text");
     QTest::addColumn<QString>("message");
     QTest::addColumn<int>("column");
-    QTest::newRow("sub") << QByteArray("o100 sub\n") << "unsupported: O-word subroutines (o100 sub)"
-                         << 1;
-    QTest::newRow("call") << QByteArray("  O200 call [1] [2]\n")
-                          << "unsupported: O-word subroutines (O200 call [1] [2])" << 3;
-    QTest::newRow("while") << QByteArray("o101 while [#1 lt 3]\n")
-                           << "unsupported: O-word loops (o101 while [#1 lt 3])" << 1;
-    QTest::newRow("if") << QByteArray("o<check> if [#1 gt 0] (comment)\n")
-                        << "unsupported: O-word conditionals (o<check> if [#1 gt 0])" << 1;
-    QTest::newRow("named parameter")
-        << QByteArray("#<safe> = 2 (clearance)\n") << "unsupported: parameters (#<safe> = 2)" << 1;
-    QTest::newRow("parameter value")
-        << QByteArray("G0 Z#<safe>\n") << "unsupported: parameters (Z#<safe>)" << 5;
-    QTest::newRow("expression") << QByteArray("G0 X[#1*2] Y1\n")
-                                << "unsupported: expressions (X[#1*2])" << 5;
     QTest::newRow("G81") << QByteArray("G81 X1 Y1 Z-1 R1 F100\n")
                          << "unsupported: canned cycle, drilling (G81)" << 1;
     QTest::newRow("G83") << QByteArray("G0 X0\nG83 Z-1 R1 Q0.5 F100\n")

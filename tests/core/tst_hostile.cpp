@@ -9,7 +9,8 @@
 // the listed warnings if any). Each listed diagnostic must appear at that
 // line:column; any other error fails the test, and so does any other warning unless the
 // sidecar says `allow-warnings`. A G-code file goes through parse + validate on the default
-// machine (`tool N LENGTH` adds a tool table entry); a machine file through the loader
+// machine (`tool N LENGTH` adds a tool table entry, `max-blocks N` lowers the runaway limit); a
+// machine file through the loader
 // (`loads`: it must load, with the listed warnings). `cli`: the file also goes through the real
 // binary (`hexamill validate`, text and --json; `hexamill ik --machine` for machine files).
 // Huge inputs (a 100 MB line, ten million lines) are generated at run time in a temporary
@@ -67,6 +68,7 @@ struct Sidecar
     bool loads = false;
     bool valid = false;
     gcode::ToolTable tools;
+    std::uint64_t maxBlocks = 0; ///< the runaway limit, when the test lowers it
 
     bool expectsErrors() const
     {
@@ -111,6 +113,9 @@ bool readSidecar(const std::string &path, Sidecar &out, std::string &error)
             out.loads = true;
         } else if (word == "valid") {
             out.valid = true;
+        } else if (word == "max-blocks") {
+            if (!(in >> out.maxBlocks) || out.maxBlocks == 0)
+                return bad("expected: max-blocks N");
         } else if (word == "tool") {
             int tool = 0;
             double length = 0.0;
@@ -346,6 +351,8 @@ void TestHostile::programs()
     gcode::ParseOptions po = validate::parseOptionsFor(defaultMachine());
     po.fileName = name.toStdString() + ".nc";
     po.tools = sidecar.tools;
+    if (sidecar.maxBlocks)
+        po.maxBlocks = sidecar.maxBlocks;
     const gcode::Program program = gcode::parseFile(base + ".nc", po);
     const validate::Report report = validateText(program);
 
