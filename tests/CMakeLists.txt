@@ -28,6 +28,7 @@ function(hexamill_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(oracle)
 if(HEXAMILL_BUILD_UI)
     add_subdirectory(ui)
     add_subdirectory(tools)

@@ -442,6 +442,12 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
         error.message = std::move(message);
         return false;
     };
+    // Every step is checked, as LinuxCNC does ("Calculation resulted in 'infinity'"): an
+    // overflow inside the expression is an error even when a later step would hide it.
+    const auto notFinite = [&](const Instruction &i, double v) {
+        return bad(i, std::isnan(v) ? "The calculation here gives no number (NaN)."
+                                    : "The calculation here overflows to infinity.");
+    };
     for (; ins < end; ++ins) {
         const Instruction &i = *ins;
         switch (i.op) {
@@ -529,6 +535,8 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
                 l = ((l != 0.0) != (r != 0.0)) ? 1.0 : 0.0;
                 break;
             }
+            if (!std::isfinite(l)) [[unlikely]]
+                return notFinite(i, l);
             continue;
         }
         double &v = s[top - 1];
@@ -590,6 +598,8 @@ bool ExpressionPool::evaluate(const ExprRef &expr, ParameterReader &params, doub
         default:
             break;
         }
+        if (!std::isfinite(v)) [[unlikely]]
+            return notFinite(i, v);
     }
     out = s[0];
     if (!std::isfinite(out)) {

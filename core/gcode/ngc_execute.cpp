@@ -29,9 +29,9 @@ bool Runner::evaluate(const ExprRef &expr, std::uint32_t line, double &value)
     EvalError error;
     if (m_pool.evaluate(expr, *this, value, error, m_stack))
         return true;
-    const SourceFile &f = *m_files[m_current];
-    (void) f;
-    fail(line, error.offset, code::kEvaluation, error.message);
+    // A parameter that cannot be read reported itself (with its own code) already.
+    if (!error.message.empty())
+        fail(line, error.offset, code::kEvaluation, error.message);
     return false;
 }
 

@@ -126,7 +126,6 @@ void Runner::structure(SourceFile &f)
     // `problem` of the line where it shows.
     std::vector<std::uint32_t> open;
     std::vector<std::vector<std::uint32_t>> branches(f.os.size());
-    std::unordered_map<std::string, std::uint32_t> mainLabels, subLabels;
     const auto name = [&](std::uint32_t i) {
         const NgcLine &l = f.lines[f.os[i].compiled];
         return cat(oName(l.label), " ", std::string(oKindName(l.okind)));
@@ -143,29 +142,6 @@ void Runner::structure(SourceFile &f)
         }
         const auto top = [&]() -> const NgcLine * {
             return open.empty() ? nullptr : &f.lines[f.os[open.back()].compiled];
-        };
-        // A label opens one block per scope (the program, or one subroutine); LinuxCNC
-        // refuses a second "o1 if" even after the first one's endif, also on a line the flow
-        // skips. Inside the block that holds the label already (o1 while ... o1 if) rs274
-        // accepts it as long as it runs, and refuses it when it skips there for the first
-        // time: that case (which no real program seems to use) is accepted here.
-        const auto claim = [&](std::uint32_t j) {
-            const bool inSub
-                = !open.empty() && f.lines[f.os[open.front()].compiled].okind == OKind::Sub;
-            auto &labels = inSub ? subLabels : mainLabels;
-            const auto [it, fresh] = labels.emplace(l.label, j);
-            if (fresh)
-                return;
-            const std::uint32_t first = it->second;
-            const bool enclosing = std::find(open.begin(), open.end(), first) != open.end();
-            const std::string problem
-                = cat(name(j), ": the label ", oName(l.label), " already names the block on line ",
-                      std::to_string(f.os[first].line), "; each block of ",
-                      inSub ? "a subroutine" : "the program", " needs its own label.");
-            if (enclosing)
-                return;
-            f.os[j].problem = problem;
-            f.duplicates.push_back({j, problem});
         };
         const auto closes = [&](OKind opener) {
             const NgcLine *t = top();
@@ -189,7 +165,6 @@ void Runner::structure(SourceFile &f)
                                     name(j), ").");
                     f.duplicates.push_back({i, o.problem}); // found as the flow skips it too
                 }
-            subLabels.clear();
             if (f.subs.count(l.label))
                 o.problem = cat(oName(l.label), " is defined twice (first on line ",
                                 std::to_string(f.os[f.subs[l.label]].line), ").");
@@ -212,7 +187,6 @@ void Runner::structure(SourceFile &f)
         case OKind::If:
         case OKind::Do:
         case OKind::Repeat:
-            claim(i);
             open.push_back(i);
             break;
         case OKind::While: {
@@ -223,7 +197,6 @@ void Runner::structure(SourceFile &f)
                 f.os[open.back()].match = static_cast<std::int32_t>(i);
                 open.pop_back();
             } else {
-                claim(i);
                 open.push_back(i);
             }
             break;
@@ -732,9 +705,7 @@ void Runner::call(SourceFile &f, const OLine &o, const NgcLine &l)
     // the manual's wording suggests they keep the caller's values, they do not).
     for (std::size_t i = 0; i < 30; ++i)
         m_numbered[i + 1] = i < l.args.size() ? args[i] : 0.0;
-    m_value = 0.0;
-    m_valueReturned = 0.0;
-    (void) f;
+    (void) f; // #<_value> keeps the last return's value inside the call (as in rs274)
     m_frames.push_back(std::move(frame));
     seekTo(fileIndex, sub.next, sub.line + 1);
     switchRun();
@@ -749,13 +720,13 @@ void Runner::leave(const OLine &o, const NgcLine &l)
              l.nonAscii);
         return;
     }
-    if (!l.condition.empty()) {
-        double v = 0.0;
-        if (!evaluate(l.condition, o.line, v))
-            return;
-        m_value = v;
-        m_valueReturned = 1.0;
-    }
+    // endsub [v] and return [v] set #<_value> (v may read the last #<_value>); without a
+    // value both read 0 afterwards.
+    double v = 0.0;
+    if (!l.condition.empty() && !evaluate(l.condition, o.line, v))
+        return;
+    m_value = v;
+    m_valueReturned = l.condition.empty() ? 0.0 : 1.0;
     const Frame frame = std::move(m_frames.back());
     m_frames.pop_back();
     for (std::size_t i = 0; i < 30; ++i)

@@ -54,8 +54,11 @@ struct SourceFile
     std::unordered_map<std::string, std::uint32_t> subs;             ///< label -> index in os
     std::unordered_map<std::uint32_t, std::uint32_t> compiledByLine; ///< other language lines
     std::vector<NgcLine> lines;
-    /// Reused labels (index in os, the error), in line order: reported when the line runs
-    /// (unless it is inside the block of the first use) or when the flow skips over it.
+    /// Lines whose problem LinuxCNC finds even when the flow only skips over them (a sub
+    /// defined inside another): index in os and the error, in line order. (Labels reused
+    /// for several blocks are accepted: LinuxCNC's own remap-subroutines/qt_auto_probe_tool.ngc
+    /// reuses one in an if's two branches; rs274 refuses some reuses, depending on which lines
+    /// it has read, not all.)
     std::vector<std::pair<std::uint32_t, std::string>> duplicates;
     std::uint32_t seen = 0; ///< the furthest line the flow has read (or skipped over)
     std::unique_ptr<Lexer> lexer;

@@ -253,6 +253,9 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--expect-differ", default="",
                     help="a file listing programs known to differ (one per line, # comments)")
+    ap.add_argument("--allow-random-differ", type=float, default=0.0,
+                    help="the fraction of generated programs that may differ (their error paths "
+                         "hit rs274 quirks not yet pinned down; see the README of tests/oracle)")
     ap.add_argument("--report")
     ap.add_argument("paths", nargs="*")
     a = ap.parse_args()
@@ -260,7 +263,7 @@ def main():
 
     if not a.rs274 or not os.access(a.rs274, os.X_OK):
         msg = "compare_rs274: LinuxCNC's rs274 is not installed (package linuxcnc-uspace)"
-        if a.require:
+        if a.require or os.environ.get("HEXAMILL_ORACLE_REQUIRE") == "true":
             print(msg, file=sys.stderr)
             return 1
         print(msg + "; skipped")
@@ -283,7 +286,7 @@ def main():
             for line in f:
                 line = line.split("#", 1)[0].strip()
                 if line:
-                    expected.add(line)
+                    expected.add("/" + line.lstrip("/"))
 
     tools_dir = tempfile.mkdtemp(prefix="hexamill-tools-")
     tools = os.path.join(tools_dir, "oracle.tbl")
@@ -301,6 +304,9 @@ def main():
             print(f"{'KNOWN ' if known else ''}DIFFER {r['file']}: {r['why']}")
             if not known:
                 unexpected.append(r)
+        elif known:
+            print(f"NOW AGREES {r['file']}: delete its line from {a.expect_differ}")
+            unexpected.append(r)
     print("compare_rs274: {} programs: {} agree, {} refused by both, {} differ ({} known)".format(
         len(results), counts.get("agree", 0), counts.get("refused-by-both", 0),
         counts.get("differ", 0), counts.get("differ", 0) - len(unexpected)))
@@ -311,6 +317,11 @@ def main():
         shutil.rmtree(tmp, ignore_errors=True)
     elif tmp:
         print(f"compare_rs274: the generated programs are kept in {tmp}")
+    generated = [r for r in unexpected if tmp and r["file"].startswith(tmp)]
+    if generated and len(generated) <= a.allow_random_differ * a.random:
+        print(f"compare_rs274: {len(generated)} of {a.random} generated programs differ, within "
+              f"the allowed {a.allow_random_differ:.0%}")
+        unexpected = [r for r in unexpected if r not in generated]
     return 1 if unexpected else 0
 
 

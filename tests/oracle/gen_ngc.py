@@ -29,6 +29,7 @@ class Gen:
         self.numbered = ["#31", "#32", "#40", "#100"]
         self.subs = []
         self.depth = 0
+        self.in_do = 0
 
     def number(self):
         r = self.r
@@ -156,7 +157,10 @@ class Gen:
             self.emit(f"{lab} while [{counter} LT {r.randint(0, 4)}]")
             self.depth += 1
             self.emit(f"{counter} = [{counter} + 1]")
-            if r.random() < 0.3:
+            # Not inside a do loop: rs274 then ends the do after one pass as soon as a break
+            # or continue is anywhere in the inner loop, executed or not (a quirk of its
+            # forward search, not the language; HexaMill loops as the manual says).
+            if r.random() < 0.3 and not self.in_do:
                 # Its own label: rs274 treats a label reused inside its block in ways that
                 # depend on which lines it has read (see ngc_runner.cpp, structure()).
                 self.label += 1
@@ -171,8 +175,10 @@ class Gen:
             self.emit(f"{counter} = 0")
             self.emit(f"{lab} do")
             self.depth += 1
+            self.in_do += 1
             self.emit(f"{counter} = [{counter} + 1]")
             self.block(2)
+            self.in_do -= 1
             self.depth -= 1
             self.emit(f"{lab} while [{counter} LT {r.randint(1, 3)}]")
         else:
