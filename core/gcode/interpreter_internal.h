@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <sys/mman.h>
 
 namespace hexamill::gcode::interp {
 
@@ -58,13 +59,38 @@ inline bool isWhole(double v)
     return v == std::floor(v);
 }
 
-/// Grows by a quarter, not by doubling: the command vector was reserved from the line count,
-/// so it rarely fills up, and doubling would waste up to half of a big program's memory.
+/// Big command arrays are written once, front to back: with 4 KiB pages every 57 commands
+/// take a page fault, which costs a third of the parse time (more in a VM). Transparent huge
+/// pages (2 MiB) remove nearly all of them; without THP this is a harmless no-op.
+inline void adviseHugePages(const void *data, std::size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+    if (bytes < 2 * kHuge)
+        return;
+    const auto first = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const auto last = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+    if (last > first)
+        ::madvise(reinterpret_cast<void *>(first), last - first, MADV_HUGEPAGE);
+#else
+    (void) data;
+    (void) bytes;
+#endif
+}
+
+/// Grows by a quarter once big, not by doubling: the command vector was reserved from the line
+/// count, so it rarely fills up, and doubling would waste up to half of a big program's
+/// memory. Small vectors double (a loop of the language makes commands no line count
+/// foresees: growing by a quarter from a few thousand would copy them dozens of times).
 template<typename Vector>
 void growGently(Vector &v)
 {
-    if (v.size() == v.capacity())
-        v.reserve(v.capacity() + v.capacity() / 4 + 64);
+    if (v.size() == v.capacity()) {
+        const std::size_t c = v.capacity();
+        v.reserve(c < (std::size_t(1) << 20) ? 2 * c + 64 : c + c / 4);
+        // (The copy already touched the front; the rest is fresh.)
+        adviseHugePages(v.data(), v.capacity() * sizeof(v[0]));
+    }
 }
 
 } // namespace hexamill::gcode::interp

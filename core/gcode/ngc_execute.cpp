@@ -233,14 +233,14 @@ bool Runner::assign(const std::vector<Assignment> &assigns, std::uint32_t line)
     return true;
 }
 
-void Runner::executeLine(SourceFile &f, const Block &lexed)
+void Runner::executeLine(SourceFile &f, const char *lineStart, std::uint32_t line)
 {
     std::uint32_t index = 0;
-    const auto it = f.compiledByLine.find(lexed.line);
+    const auto it = f.compiledByLine.find(line);
     if (it != f.compiledByLine.end()) {
         index = it->second;
     } else {
-        const char *start = lexed.lineStart;
+        const char *start = lineStart;
         const char *end = f.text.data() + f.text.size();
         const char *e = start;
         while (e < end && *e != '\n' && *e != '\r')
@@ -263,16 +263,15 @@ void Runner::executeLine(SourceFile &f, const Block &lexed)
                 l.errorMessage = std::move(error.message);
             }
         }
-        f.compiledByLine.emplace(lexed.line, index);
+        f.compiledByLine.emplace(line, index);
     }
     const NgcLine &l = f.lines[index];
     if (l.error) {
-        fail(lexed.line, l.errorOffset, compileErrorCode(l), l.errorMessage, l.nonAscii,
-             lexed.lineStart);
+        fail(line, l.errorOffset, compileErrorCode(l), l.errorMessage, l.nonAscii, lineStart);
         return;
     }
     Block &b = m_lineBlock;
-    b.reset(lexed.lineStart, lexed.line);
+    b.reset(lineStart, line);
     b.nonAscii = l.nonAscii;
     b.content = !l.words.empty() || !l.comments.empty() || !l.assigns.empty();
     if (!fillBlock(l, b))
@@ -292,9 +291,9 @@ void Runner::executeLine(SourceFile &f, const Block &lexed)
         }
         defined[a.target.id] = 1;
     }
-    if (!l.assigns.empty() && !assign(l.assigns, lexed.line))
+    if (!l.assigns.empty() && !assign(l.assigns, line))
         return;
-    comments(l, lexed.line);
+    comments(l, line);
     if (m_stopped)
         return;
     m_interpreter.execute(b);

@@ -353,6 +353,26 @@ bool Runner::step()
     SourceFile &f = file();
     Block &b = m_block;
     const DiagnosticSink::Mark mark = m_sink.mark();
+    // A language line that ran before (a loop's body): no lexing, no lookups.
+    const std::uint32_t nextLine = f.lexer->lineCount() + 1;
+    if (nextLine < f.cache.size() && f.cache[nextLine].next != 0) [[likely]] {
+        const SourceFile::Cached c = f.cache[nextLine];
+        m_line = nextLine;
+        f.seen = std::max(f.seen, nextLine);
+        if (++m_blocks > m_options.maxBlocks) {
+            fail(nextLine, 0, code::kRunaway,
+                 cat("More than ", std::to_string(m_options.maxBlocks),
+                     " blocks were executed: a loop or a recursion that does not end? (The "
+                     "limit is a setting.)"));
+            return false;
+        }
+        f.lexer->seek(static_cast<std::size_t>(c.next), nextLine + 1);
+        if (c.oIndex >= 0)
+            control(f, static_cast<std::uint32_t>(c.oIndex));
+        else
+            executeLine(f, c.start, nextLine);
+        return finishStep(f, nextLine, mark);
+    }
     if (!f.lexer->next(b)) {
         if (m_frames.size() > 1)
             fail(m_line, 0, code::kOWord,
@@ -396,18 +416,27 @@ bool Runner::step()
             m_sink.rollback(mark); // the compiler reads the whole line again
             m_anyBlock = true;
             const auto o = f.oByLine.find(b.line);
+            if (f.cache.size() <= b.line)
+                f.cache.resize(std::max<std::size_t>(b.line + 1, f.cache.size() * 2));
+            f.cache[b.line] = {f.lexer->position(), b.lineStart,
+                               o != f.oByLine.end() ? static_cast<std::int32_t>(o->second) : -1};
             if (o != f.oByLine.end())
                 control(f, o->second);
             else
-                executeLine(f, b);
+                executeLine(f, b.lineStart, b.line);
         } else {
             m_anyBlock = m_anyBlock || b.words || b.gCount || b.mCount;
             m_interpreter.execute(b);
         }
     }
+    return finishStep(f, b.line, mark);
+}
+
+bool Runner::finishStep(SourceFile &f, std::uint32_t line, const DiagnosticSink::Mark &mark)
+{
     // A line in a loop reports its warnings and errors once, not on every pass.
     if (!m_stopped && m_sink.mark().size > mark.size) {
-        const std::uint64_t key = (static_cast<std::uint64_t>(f.index) << 32) | b.line;
+        const std::uint64_t key = (static_cast<std::uint64_t>(f.index) << 32) | line;
         if (!m_reported.insert(key).second)
             m_sink.rollback(mark);
     }

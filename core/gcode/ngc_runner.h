@@ -61,6 +61,15 @@ struct SourceFile
     /// it has read, not all.)
     std::vector<std::pair<std::uint32_t, std::string>> duplicates;
     std::uint32_t seen = 0; ///< the furthest line the flow has read (or skipped over)
+    /// A language line read once, by its number: the next pass through a loop runs it
+    /// without the lexer. `next` is the offset of the following line, 0 when not cached.
+    struct Cached
+    {
+        std::uint64_t next = 0;
+        const char *start = nullptr;
+        std::int32_t oIndex = -1; ///< an O-word line, else a compiled line
+    };
+    std::vector<Cached> cache;
     std::unique_ptr<Lexer> lexer;
 };
 
@@ -123,7 +132,8 @@ private:
     bool condition(const NgcLine &l, const ExprRef &expr, std::uint32_t line, double &value);
 
     // ngc_execute.cpp: a compiled line as a block
-    void executeLine(SourceFile &f, const Block &lexed);
+    void executeLine(SourceFile &f, const char *lineStart, std::uint32_t line);
+    bool finishStep(SourceFile &f, std::uint32_t line, const DiagnosticSink::Mark &mark);
     bool evaluate(const ExprRef &expr, std::uint32_t line, double &value);
     bool wordValue(const WordItem &w, std::uint32_t line, double &value);
     bool fillBlock(const NgcLine &l, Block &b);

@@ -2,6 +2,7 @@
 
 #include "gcode/diagnostic_sink.h"
 #include "gcode/interpreter.h"
+#include "gcode/interpreter_internal.h"
 #include "gcode/lexer.h"
 #include "gcode/ngc_runner.h"
 
@@ -77,32 +78,18 @@ std::size_t estimateLines(std::string_view text)
     return lines + 1;
 }
 
-/// Big command arrays are written once, front to back: with 4 KiB pages every 57 commands
-/// take a page fault, which costs a third of the parse time (more in a VM). Transparent huge
-/// pages (2 MiB) remove nearly all of them; without THP this is a harmless no-op.
-void adviseHugePages(const void *data, std::size_t bytes)
-{
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    if (bytes < 2 * kHuge)
-        return;
-    const auto first = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const auto last = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-    if (last > first)
-        ::madvise(reinterpret_cast<void *>(first), last - first, MADV_HUGEPAGE);
-#else
-    (void) data;
-    (void) bytes;
-#endif
-}
-
 /// Gives back a reserve that turned out more than a fifth too big (comment-heavy programs):
 /// one copy at the end keeps the memory per motion block low.
 template<typename Vector>
 void shrinkIfWasteful(Vector &v)
 {
-    if (v.capacity() > 1024 && v.capacity() - v.size() > v.size() / 4)
-        v.shrink_to_fit();
+    if (v.capacity() > 1024 && v.capacity() - v.size() > v.size() / 4) {
+        Vector fitted;
+        fitted.reserve(v.size());
+        interp::adviseHugePages(fitted.data(), fitted.capacity() * sizeof(v[0]));
+        fitted.assign(v.begin(), v.end());
+        v.swap(fitted);
+    }
 }
 
 /// How the program is delimited by '%' lines.
@@ -214,7 +201,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
         begin = 3; // UTF-8 byte order mark
 
     program.commands.reserve(estimateLines(text) + 16);
-    adviseHugePages(program.commands.data(), program.commands.capacity() * sizeof(Command));
+    interp::adviseHugePages(program.commands.data(), program.commands.capacity() * sizeof(Command));
 
     const LexerOptions lexerOptions{options.blockDelete, options.maxLineLength};
     Lexer lexer(text, begin, sink, lexerOptions);
@@ -228,6 +215,15 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
         program.texts.clear();
         program.frames.clear();
         program.diagnostics.clear();
+        // Loops make commands no line count foresees: reserve room for 2^20 of them (72 MB of
+        // address space; only the pages written take memory), so that a program of up to a
+        // million moves is never copied while it grows.
+        if (program.commands.capacity() < (std::size_t(1) << 20)) {
+            std::vector<Command> room;
+            room.reserve(std::size_t(1) << 20);
+            interp::adviseHugePages(room.data(), room.capacity() * sizeof(Command));
+            program.commands.swap(room);
+        }
         DiagnosticSink languageSink(program.diagnostics, fileName, options.maxDiagnostics);
         ngc::Runner runner(text, begin, options, program, languageSink, fileName);
         runner.run();

@@ -1,6 +1,7 @@
 // G-code parser throughput on the generated 1,000,000-line five-axis program (in memory and
 // memory-mapped from a file) and on the largest real CAM file of the corpus. Reports MB/s
-// (bytes_per_second), lines/s, and the memory per motion block of the resulting Program.
+// (bytes_per_second), lines/s, and the memory per motion block of the resulting Program; and
+// the RS274/NGC language path: a 10^6-move while loop, and parameters in expressions.
 // Rates are per CPU second of the (single) parsing thread, so that other jobs on a shared
 // machine do not distort them; the wall time is printed beside it.
 
@@ -46,6 +47,7 @@ template<typename Parse>
 void run(benchmark::State &state, std::size_t bytes, Parse parse)
 {
     std::size_t lines = 0, motions = 0, diagnostics = 0;
+    std::string first;
     double perMotion = 0.0;
     for (auto _ : state) {
         Program p = parse();
@@ -54,6 +56,8 @@ void run(benchmark::State &state, std::size_t bytes, Parse parse)
         lines = p.lineCount;
         motions = p.motionCount();
         diagnostics = p.diagnostics.size();
+        if (diagnostics)
+            first = p.diagnostics.front().message;
         perMotion = bytesPerMotion(p);
         {
             const Program freed = std::move(p);
@@ -70,7 +74,7 @@ void run(benchmark::State &state, std::size_t bytes, Parse parse)
     state.counters["motions"] = double(motions);
     state.counters["bytes_per_motion_block"] = perMotion;
     if (diagnostics != 0)
-        state.SkipWithError("the benchmark program has diagnostics");
+        state.SkipWithError(("the benchmark program has diagnostics: " + first).c_str());
 }
 
 void BM_ParseProgram(benchmark::State &state)
@@ -136,6 +140,79 @@ void BM_ParseRealCamFile(benchmark::State &state)
     run(state, text.size(), [&] { return parseProgram(text, options); });
 }
 BENCHMARK(BM_ParseRealCamFile)->Unit(benchmark::kMillisecond);
+
+void BM_LanguageWhileLoop(benchmark::State &state)
+{
+    // The language path's interpreter speed: 10^6 G1 moves made by one while loop (4 lines
+    // executed per move: while, G1, assignment, endwhile), in the same run as the plain parse.
+    const auto moves = static_cast<std::size_t>(state.range(0));
+    const std::string text = "G21 G90 G94 F1000\n#1 = 0\no100 while [#1 LT " + std::to_string(moves)
+                             + "]\n  G1 X[#1 MOD 100] Y[FIX[#1 / 100] MOD 100]\n"
+                               "  #1 = [#1 + 1]\no100 endwhile\nM2\n";
+    ParseOptions options;
+    std::size_t motions = 0;
+    for (auto _ : state) {
+        Program p = parseProgram(text, options);
+        motions = p.motionCount();
+        if (p.hasErrors()) {
+            state.SkipWithError("the loop program has errors");
+            return;
+        }
+        benchmark::DoNotOptimize(p.commands.data());
+        state.PauseTiming();
+        {
+            const Program freed = std::move(p);
+        }
+        state.ResumeTiming();
+    }
+    state.counters["motions"] = double(motions);
+    state.counters["blocks/s"] = benchmark::Counter(
+        double(state.iterations()) * 4.0 * double(moves), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LanguageWhileLoop)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_LanguageExpressions(benchmark::State &state)
+{
+    // Straight-line parameters and expressions (what CAM post-processors with variables
+    // write): the generated program with every X written as an expression of a parameter.
+    bench::GeneratorOptions po;
+    po.lines = 200000;
+    po.seed = 1;
+    const std::string plain = bench::generateProgram(po);
+    // After the opening '%' line, if any.
+    std::string text;
+    text.reserve(plain.size() * 2);
+    std::size_t from = 0;
+    if (!plain.empty() && plain[0] == '%') {
+        from = plain.find('\n') + 1;
+        text = plain.substr(0, from);
+    }
+    text += "#<_off> = 0.5\n";
+    while (from < plain.size()) {
+        std::size_t end = plain.find('\n', from);
+        if (end == std::string::npos)
+            end = plain.size();
+        std::string_view line(plain.data() + from, end - from);
+        const std::size_t x = line.find('X');
+        if (x != std::string_view::npos) {
+            std::size_t e = x + 1;
+            while (e < line.size() && line[e] != ' ')
+                ++e;
+            text.append(line.substr(0, x + 1));
+            text += "[";
+            text.append(line.substr(x + 1, e - x - 1));
+            text += " + #<_off> - 0.5]";
+            text.append(line.substr(e));
+        } else {
+            text.append(line);
+        }
+        text += '\n';
+        from = end + 1;
+    }
+    const ParseOptions options;
+    run(state, text.size(), [&] { return parseProgram(text, options); });
+}
+BENCHMARK(BM_LanguageExpressions)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 } // namespace
 

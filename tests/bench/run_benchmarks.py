@@ -133,6 +133,10 @@ def summarise(results, gui):
     s["fk_cold_failures"] = b and b.get("failures")
     b = find(results, "bench_parse", "BM_ParseProgram")
     s["parse_MB_per_s"] = b and b.get("MB/s")
+    b = find(results, "bench_parse", "BM_LanguageWhileLoop/1000000")
+    s["language_while_1M_moves_s"] = b and to_seconds(b)
+    b = find(results, "bench_parse", "BM_LanguageExpressions")
+    s["language_expressions_MB_per_s"] = b and b.get("MB/s")
     b = find(results, "bench_parse", "BM_ParseFile")
     s["parse_file_MB_per_s"] = b and b.get("MB/s")
     scaling = []
@@ -182,6 +186,7 @@ def summarise(results, gui):
     target("FK failures", (s["fk_warm_failures"] or 0) + (s["fk_cold_failures"] or 0)
            if s["fk_warm_us"] is not None else None, 0)
     target("parse [MB/s]", s["parse_MB_per_s"], 300, "higher")
+    target("language: 10^6-move while loop [s]", s["language_while_1M_moves_s"], 0.3)
     target("validate 10^6 lines [s]", s["validate_1M_lines_s"], 2.0)
     target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 400)
     target("simulation real-time factor (five-axis)",
