@@ -237,6 +237,10 @@ bool Runner::named(std::uint32_t id, std::uint32_t offset, double &value)
         value = values[id];
         return true;
     }
+    if (m_readingPast) {
+        value = 0.0;
+        return true;
+    }
     fail(m_line, offset, code::kParameter,
          cat("#<", name, "> is not defined here",
              global ? std::string(".")

@@ -508,14 +508,9 @@ void Runner::control(SourceFile &f, std::uint32_t oIndex)
         return;
     case OKind::ElseIf:
         if (!entry) { // the branch before ran: on past the endif
-            // LinuxCNC still reads the condition, and refuses a named parameter in it that
-            // does not exist (not a division by zero: it does not evaluate it).
-            for (std::uint32_t k = 0; k < l.condition.count; ++k) {
-                const Instruction &ins = m_pool.code[l.condition.first + k];
-                double ignored = 0.0;
-                if (ins.op == Op::Named && !named(ins.index, ins.offset, ignored))
-                    return;
-            }
+            // LinuxCNC still reads the condition: an error in it is an error (measured).
+            if (!evaluate(l.condition, o.line, v))
+                return;
             jumpAfter(f.os[static_cast<std::size_t>(o.endIf)]);
             return;
         }
@@ -647,6 +642,32 @@ std::int32_t Runner::loadFile(const std::string &label)
         return index;
     }
     return -1;
+}
+
+bool Runner::readPast(std::uint32_t last)
+{
+    SourceFile &f = file();
+    const auto here = f.oByLine.find(m_line);
+    if (here == f.oByLine.end() || last <= m_line)
+        return true;
+    const std::string &label = f.lines[f.os[here->second].compiled].label;
+    const std::uint32_t from = m_line;
+    for (std::uint32_t j = here->second + 1; j < f.os.size() && f.os[j].line <= last; ++j) {
+        const NgcLine &l = f.lines[f.os[j].compiled];
+        if (l.error || l.label != label || l.condition.empty()
+            || !(l.okind == OKind::ElseIf || l.okind == OKind::Return || l.okind == OKind::EndSub))
+            continue;
+        // (rs274 then refuses LN[-1] but not a named parameter undefined here.)
+        double ignored = 0.0;
+        m_line = f.os[j].line;
+        m_readingPast = true;
+        const bool ok = evaluate(l.condition, m_line, ignored);
+        m_readingPast = false;
+        m_line = from;
+        if (!ok)
+            return false;
+    }
+    return true;
 }
 
 bool Runner::skipOver(std::uint32_t line)

@@ -117,14 +117,18 @@ private:
     void seekTo(std::uint32_t fileIndex, std::uint64_t offset, std::uint32_t line);
     void jumpAfter(const OLine &o)
     {
-        if (skipOver(o.line + 1))
+        if (skipOver(o.line + 1) && readPast(o.line))
             seekTo(m_current, o.next, o.line + 1);
     }
     void jumpTo(const OLine &o)
     {
-        if (skipOver(o.line))
+        if (skipOver(o.line) && readPast(o.line - 1))
             seekTo(m_current, o.offset, o.line);
     }
+    /// LinuxCNC reads the lines of the same label on the way to the one it looks for
+    /// (elseif, return, endsub): their expressions are evaluated, and an error in one is an
+    /// error here. `last` is the last line read (inclusive).
+    bool readPast(std::uint32_t last);
     /// A jump forward to `line` skips the lines between; false (and an error) when one of
     /// them reuses a label, which LinuxCNC finds as it reads past them.
     bool skipOver(std::uint32_t line);
@@ -167,6 +171,7 @@ private:
     double m_valueReturned = 0.0;
     std::uint64_t m_blocks = 0;
     bool m_stopped = false;
+    bool m_readingPast = false; ///< readPast(): an undefined named parameter reads 0
     bool m_branchEntry = false; ///< the flow enters an elseif/else from a false condition
     std::uint32_t m_line = 0;   ///< the line running now
     std::unordered_set<std::uint64_t> m_reported; ///< (file, line) that reported already

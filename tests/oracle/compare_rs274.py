@@ -161,8 +161,13 @@ def compare(path, hexamill, rs274, extra_path, tolerance, tools):
         ini_name = ini.name
     try:
         t0 = time.monotonic()
-        rrc, rout, rerr = run([rs274, "-i", ini_name, "-t", tools, "-g", os.path.abspath(path)],
-                               folder)
+        # Now and then (under load) rs274 exits non-zero with no message at all; such a run
+        # says nothing about the program, and is repeated.
+        for _attempt in range(3):
+            rrc, rout, rerr = run([rs274, "-i", ini_name, "-t", tools, "-g",
+                                   os.path.abspath(path)], folder)
+            if rrc == 0 or rrc is None or rerr.strip() not in ("", "executing"):
+                break
         t1 = time.monotonic()
     finally:
         os.unlink(ini_name)
@@ -172,7 +177,8 @@ def compare(path, hexamill, rs274, extra_path, tolerance, tools):
         cmd[3:3] = ["--subroutine-path", ":".join(extra_path)]
     hrc, hout, herr = run(cmd, folder)
     t2 = time.monotonic()
-    result = {"file": path, "rs274_s": round(t1 - t0, 3), "hexamill_s": round(t2 - t1, 3)}
+    result = {"file": path, "rs274_s": round(t1 - t0, 3), "hexamill_s": round(t2 - t1, 3),
+              "rs274_exit": rrc}
     if rrc is None or hrc is None:
         result.update(verdict="differ", why="timeout: " + (rerr if rrc is None else herr))
         return result
