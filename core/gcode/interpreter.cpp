@@ -56,8 +56,12 @@ void Interpreter::endProgram(std::uint32_t line, std::uint32_t column, std::uint
     m_endLine = line;
 }
 
-void Interpreter::endByPercent(std::uint32_t line, std::uint32_t column)
+void Interpreter::endByPercent(std::uint32_t line, std::uint32_t column, bool opened)
 {
+    if (!opened)
+        m_sink.error(code::kStrayPercent, line, column,
+                     "A '%' line ends the program only when the program also starts with a '%' "
+                     "line (LinuxCNC refuses it too): delete it, or add a '%' line at the top.");
     endProgram(line, column, 0);
 }
 

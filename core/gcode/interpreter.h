@@ -32,7 +32,8 @@ public:
 
     void execute(const Block &block);
     /// The closing '%' delimiter: the program ends here.
-    void endByPercent(std::uint32_t line, std::uint32_t column);
+    /// A closing '%' line; `opened`: the program started with one (else LinuxCNC refuses it).
+    void endByPercent(std::uint32_t line, std::uint32_t column, bool opened);
 
     bool ended() const { return m_ended; }
     std::uint32_t endLine() const { return m_endLine; }

@@ -228,14 +228,8 @@ void Runner::structure(SourceFile &f)
             }
             break;
         case OKind::EndWhile:
-            if (closes(OKind::While)) {
-                f.os[open.back()].match = static_cast<std::int32_t>(i);
-                o.match = static_cast<std::int32_t>(open.back());
-                open.pop_back();
-            }
-            break;
         case OKind::EndRepeat:
-            if (closes(OKind::Repeat)) {
+            if (closes(l.okind == OKind::EndWhile ? OKind::While : OKind::Repeat)) {
                 f.os[open.back()].match = static_cast<std::int32_t>(i);
                 o.match = static_cast<std::int32_t>(open.back());
                 open.pop_back();
@@ -401,13 +395,7 @@ bool Runner::step()
                 m_opened = true;
                 m_openLine = b.line;
             } else {
-                if (!m_opened)
-                    m_sink.error(
-                        code::kStrayPercent, b.line, column,
-                        "A '%' line ends the program only when the program also starts with a '%' "
-                        "line "
-                        "(LinuxCNC refuses it too): delete it, or add a '%' line at the top.");
-                m_interpreter.endByPercent(b.line, column);
+                m_interpreter.endByPercent(b.line, column, m_opened);
                 m_closedByPercent = true;
             }
         }

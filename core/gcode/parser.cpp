@@ -104,7 +104,7 @@ struct Delimiters
 /// The one pass: lexes and executes line by line until the end of the text, the end of the
 /// program, or a cancel from the progress callback (then program.cancelled is set).
 Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &lexer,
-                     Interpreter &interpreter, Program &program, DiagnosticSink &sink)
+                     Interpreter &interpreter, Program &program)
 {
     Delimiters delimiters;
     Block block;
@@ -120,13 +120,7 @@ Delimiters readLines(std::string_view text, const ParseOptions &options, Lexer &
                 delimiters.opened = true;
                 delimiters.openLine = block.line;
             } else {
-                if (!delimiters.opened)
-                    sink.error(
-                        code::kStrayPercent, block.line, column,
-                        "A '%' line ends the program only when the program also starts with a '%' "
-                        "line "
-                        "(LinuxCNC refuses it too): delete it, or add a '%' line at the top.");
-                interpreter.endByPercent(block.line, column);
+                interpreter.endByPercent(block.line, column, delimiters.opened);
                 delimiters.closedByPercent = true;
             }
         } else if (block.kind == Block::Kind::Normal) {
@@ -206,7 +200,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
     const LexerOptions lexerOptions{options.blockDelete, options.maxLineLength};
     Lexer lexer(text, begin, sink, lexerOptions);
     Interpreter interpreter(options, program, sink);
-    const Delimiters delimiters = readLines(text, options, lexer, interpreter, program, sink);
+    const Delimiters delimiters = readLines(text, options, lexer, interpreter, program);
     if (delimiters.language) {
         // The program uses the language: the one pass stops at its first such line and the
         // language path reads the program again from the start.
