@@ -27,15 +27,18 @@ extern "C" int HEXAMILL_FUZZ_ENTRY(const std::uint8_t *data, std::size_t size)
     const std::string_view text(reinterpret_cast<const char *>(data), size);
     gcode::ParseOptions options;
     options.fileName = "fuzz.nc";
+    options.maxBlocks = 1000000; // a runaway loop is an error after 10^6 blocks, not 10^8
     const gcode::Program program = gcode::parseProgram(text, options);
+    // Loops and calls of the RS274/NGC language run lines again and out of order.
+    const bool language = text.find_first_of("#[oO") != std::string_view::npos;
 
     FUZZ_CHECK(program.byteCount == size);
     FUZZ_CHECK(!program.cancelled);
     fuzz::checkDiagnostics(program.diagnostics, program.lineCount);
     std::uint32_t previousLine = 0;
     for (const gcode::Command &c : program.commands) {
-        FUZZ_CHECK(c.line >= 1 && c.line <= program.lineCount);
-        FUZZ_CHECK(c.line >= previousLine);
+        FUZZ_CHECK(c.line >= 1 && (language || c.line <= program.lineCount));
+        FUZZ_CHECK(language || c.line >= previousLine);
         FUZZ_CHECK(c.column >= 1);
         previousLine = c.line;
         for (double v : c.end)
