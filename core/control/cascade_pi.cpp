@@ -8,7 +8,11 @@ double cascadePiStep(const ControllerParameters &k, double supplyV, double dt,
                      const CascadePiInput &in, CascadePiState &s)
 {
     const double eL = in.lengthSet - in.measured;
-    const double rateMeasured = s.havePrevious ? (in.measured - s.previousMeasured) / dt : 0.0;
+    double rateMeasured = s.havePrevious ? (in.measured - s.previousMeasured) / dt : 0.0;
+    if (in.rateFilterAlpha < 1.0) {
+        s.rateFiltered += in.rateFilterAlpha * (rateMeasured - s.rateFiltered);
+        rateMeasured = s.rateFiltered;
+    }
     const double lengthIntegral = s.lengthIntegral + k.lengthKi * eL * dt;
     const double rateSet = in.rateFeedForward + k.lengthKp * eL + lengthIntegral;
     const double eV = rateSet - rateMeasured;

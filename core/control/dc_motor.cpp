@@ -9,8 +9,9 @@ DriveSystem DriveSystem::fromDrive(const DriveParameters &drive)
     const MotorParameters &m = drive.motor;
     DriveSystem s;
     s.a << -m.resistanceOhm / m.inductanceH, -m.backEmfConstantVsPerRad / m.inductanceH, 0.0, //
-        m.torqueConstantNmPerA / m.inertiaKgM2, -m.viscousFrictionNmsPerRad / m.inertiaKgM2, 0.0,
-        0.0, drive.screwLeadMmPerRad, 0.0;
+        m.torqueConstantNmPerA / m.inertiaKgM2,
+        -(m.viscousFrictionNmsPerRad + drive.screwViscousNmsPerRad) / m.inertiaKgM2, 0.0, 0.0,
+        drive.screwLeadMmPerRad, 0.0;
     s.b << 1.0 / m.inductanceH, 0.0, 0.0;
     s.e << 0.0, -1.0 / m.inertiaKgM2, 0.0;
     return s;

@@ -36,6 +36,15 @@ const char *machineStateName(MachineState state)
     return "idle";
 }
 
+/// The set point of this period at τ, scaled by the feed scale k.
+struct MachineSimulation::SetPoint
+{
+    motion::TrajectorySample planned; ///< at τ, for k = 1
+    LegVector rate;                   ///< l'·k [mm/s]
+    LegVector acceleration;           ///< l''·k² + l'·dk/dt [mm/s²]
+    LegVector jerk;                   ///< difference of the accelerations [mm/s³]
+};
+
 MachineSimulation::MachineSimulation(const MachineModel &machine,
                                      std::shared_ptr<const motion::Trajectory> trajectory,
                                      const SimulationOptions &options)
@@ -47,6 +56,9 @@ MachineSimulation::MachineSimulation(const MachineModel &machine,
     m_period = c.controlPeriodS;
     m_substeps = std::max(1, c.plantSubsteps);
     m_drive = discretize(DriveSystem::fromDrive(m_machine.drive), m_period / m_substeps);
+    m_sensor = LegSensor(m_machine.sensor, m_machine.actuators, m_period);
+    m_load = StaticLoad(m_machine);
+    initialiseDriveTrain();
     for (int i = 0; i < kLegCount; ++i) {
         m_strokeMin[i] = m_machine.actuators[i].strokeMinMm;
         m_strokeMax[i] = m_machine.actuators[i].strokeMaxMm;
@@ -59,6 +71,28 @@ MachineSimulation::MachineSimulation(const MachineModel &machine,
     for (const ActuatorLimits &a : m_machine.actuators)
         m_kRateMax = std::min(m_kRateMax, 0.25 * a.maxAccelerationMmPerS2 / a.maxVelocityMmPerS);
     initialise();
+}
+
+void MachineSimulation::initialiseDriveTrain()
+{
+    const DriveParameters &d = m_machine.drive;
+    DriveTrain &t = m_train;
+    t.friction = d.coulombFrictionNm > 0.0 || d.staticFrictionNm > 0.0;
+    t.coulombNm = d.coulombFrictionNm;
+    t.stribeckNm = std::max(0.0, d.staticFrictionNm - d.coulombFrictionNm);
+    t.invStribeckSq = 1.0 / (d.stribeckSpeedRadPerS * d.stribeckSpeedRadPerS);
+    // The friction acts like a damper of slope τ_max/ω_ε at rest; an explicit plant step stays
+    // well inside its stability limit with slope · h / J ≤ 1/4.
+    const double peak = t.coulombNm + t.stribeckNm;
+    const double h = m_drive.stepS;
+    t.invRegularisation = 1.0 / std::max(0.02, 4.0 * peak * h / d.motor.inertiaKgM2);
+    t.currentLimit = d.currentLimitA > 0.0;
+    t.currentMaxA = d.currentLimitA;
+    t.supplyV = d.supplyVoltageV;
+    t.backlash = d.backlashMm > 0.0;
+    t.gapLo.setConstant(-0.5 * d.backlashMm);
+    t.gapHi.setConstant(0.5 * d.backlashMm);
+    t.nonlinear = t.friction || t.currentLimit || t.backlash;
 }
 
 void MachineSimulation::initialise()
@@ -75,8 +109,12 @@ void MachineSimulation::initialise()
     m_previousAcceleration.setZero();
     m_previousDesired = m_length;
     m_havePrevious = false;
-    for (int i = 0; i < kLegCount; ++i)
-        m_rng[i].seed(m_machine.sensor.seed + std::uint64_t(i) * 0x9E3779B97F4A7C15ull);
+    m_sensor.reset(m_length);
+    m_takeup.setZero();
+    m_takeupRate.setZero();
+    m_direction = {};
+    m_steps = 0;
+    initialiseLoad(start);
     m_tau = m_k = m_kRate = 0.0;
     m_time = m_runStart = m_settle = 0.0;
     m_blockEnd = -1.0;
@@ -88,10 +126,34 @@ void MachineSimulation::initialise()
     m_fk.reset(start);
     m_steps = 0;
     m_acc = {};
-    m_tipSum = m_tipMax = m_voltMax = 0.0;
+    m_tipSum = m_tipSumSq = m_tipMax = m_voltMax = 0.0;
+    m_tipMaxLine = 0;
     m_counted = 0;
     m_fkMax = 0;
     m_finishTime = 0.0;
+}
+
+void MachineSimulation::initialiseLoad(const Pose &start)
+{
+    // The machine stands still holding its load: the current that balances it, the rate
+    // integrator at the voltage that drives that current, the nut on its loaded flank.
+    m_loadTorque.setConstant(m_machine.drive.loadTorqueNm);
+    m_legForce.setZero();
+    m_loadPosition = start.position;
+    if (m_load.active()) {
+        SetPoint sp;
+        sp.planned.pose = start;
+        updateLoad(sp, false);
+        const MotorParameters &mo = m_machine.drive.motor;
+        for (int i = 0; i < kLegCount; ++i) {
+            const double staticTorque = m_loadTorque[i] - m_machine.drive.loadTorqueNm;
+            m_current[i] = m_loadTorque[i] / mo.torqueConstantNmPerA;
+            m_controller[i].rateIntegral
+                = mo.resistanceOhm * staticTorque / mo.torqueConstantNmPerA;
+        }
+    }
+    m_nut = m_length - m_train.gapLo.cwiseMax(LegVector::Zero())
+            - m_train.gapHi.cwiseMin(LegVector::Zero());
 }
 
 void MachineSimulation::start()
@@ -224,15 +286,6 @@ void MachineSimulation::trip(const std::string &code, const std::string &message
 // are private members in this file only, so the compiler sees the whole period (the plant's
 // leg loops vectorise as before); none allocates.
 
-/// The set point of this period at τ, scaled by the feed scale k.
-struct MachineSimulation::SetPoint
-{
-    motion::TrajectorySample planned; ///< at τ, for k = 1
-    LegVector rate;                   ///< l'·k [mm/s]
-    LegVector acceleration;           ///< l''·k² + l'·dk/dt [mm/s²]
-    LegVector jerk;                   ///< difference of the accelerations [mm/s³]
-};
-
 HEXAMILL_PHASE double MachineSimulation::nextFeedScale(bool moving) const
 {
     // Towards the override (capped by what the limits allow ahead), or to 0 when holding or
@@ -261,28 +314,62 @@ HEXAMILL_PHASE void MachineSimulation::setPoint(double kRate, SetPoint &sp)
                              : LegVector::Zero();
 }
 
-HEXAMILL_PHASE LegVector MachineSimulation::sensor()
+HEXAMILL_PHASE void MachineSimulation::updateLoad(const SetPoint &sp, bool moving)
 {
-    // Linear potentiometer (offset, gain, noise, ADC), ideal by default.
-    const SensorParameters &sp = m_machine.sensor;
-    LegVector measured = m_length;
-    if (sp.offsetMm == 0.0 && sp.gainError == 0.0 && !(sp.noiseStdDevMm > 0.0) && sp.adcBits <= 0)
-        return measured;
-    for (int i = 0; i < kLegCount; ++i) {
-        double m = (m_length[i] + sp.offsetMm) * (1.0 + sp.gainError);
-        if (sp.noiseStdDevMm > 0.0) {
-            std::normal_distribution<double> noise(0.0, sp.noiseStdDevMm);
-            m += noise(m_rng[i]);
-        }
-        if (sp.adcBits > 0) {
-            const double lo = m_machine.actuators[i].strokeMinMm;
-            const double hi = m_machine.actuators[i].strokeMaxMm;
-            const double q = (hi - lo) / (std::ldexp(1.0, sp.adcBits) - 1.0);
-            m = lo + std::round(std::clamp(m - lo, 0.0, hi - lo) / q) * q;
-        }
-        measured[i] = m;
+    if (!m_load.active() || m_steps % kLoadPeriods != 0)
+        return;
+    const motion::TrajectorySample &ts = sp.planned;
+    const Eigen::Vector3d travel = ts.pose.position - m_loadPosition;
+    m_loadPosition = ts.pose.position;
+    bool cutting = false;
+    if (m_load.cuts() && moving && m_k > 0.0 && travel.squaredNorm() > 1e-18) {
+        const auto &pieces = m_traj->pieces();
+        const auto &commands = m_traj->program().commands;
+        cutting = ts.piece < pieces.size() && pieces[ts.piece].moves()
+                  && ts.command < commands.size()
+                  && commands[ts.command].motion != gcode::MotionKind::Rapid;
     }
-    return measured;
+    const LegGeometry &g = m_traj->geometry(ts.tool);
+    const Eigen::Vector3d toolOffset = g.platform[0] - m_machine.platformJoints[0];
+    m_legForce = m_load.legForces(g, ts.pose, toolOffset, travel.normalized(), cutting);
+    // τ = f · r_bs: thrust into shaft torque through the lead [N·m].
+    const double lead = m_machine.drive.screwLeadMmPerRad * 1e-3;
+    const double half = 0.5 * m_machine.drive.backlashMm;
+    for (int i = 0; i < kLegCount; ++i) {
+        m_loadTorque[i] = m_machine.drive.loadTorqueNm + m_legForce[i] * lead;
+        // Compression pushes the leg onto the nut's shortening flank, tension onto the other.
+        const double f = m_legForce[i];
+        m_train.gapLo[i] = f > 0.0 ? -half : f < 0.0 ? half : -half;
+        m_train.gapHi[i] = f > 0.0 ? -half : f < 0.0 ? half : half;
+    }
+}
+
+HEXAMILL_PHASE void MachineSimulation::takeUpBacklash(const SetPoint &sp, LegVector &rate,
+                                                      LegVector &acceleration)
+{
+    // After a reversal of the planned rate, drive the motor across the gap by feed-forward on
+    // a time-optimal ramp (half the speed limit, the acceleration limit); the leg sensor never
+    // sees it, so the PI loops stay on the leg.
+    const double half = 0.5 * m_machine.control.backlashCompensationMm;
+    const double dt = m_period;
+    for (int i = 0; i < kLegCount; ++i) {
+        if (sp.rate[i] > 1e-9)
+            m_direction[i] = 1;
+        else if (sp.rate[i] < -1e-9)
+            m_direction[i] = -1;
+        const ActuatorLimits &a = m_machine.actuators[i];
+        const double e = m_direction[i] * half - m_takeup[i];
+        const double want = std::copysign(
+            std::min({0.5 * a.maxVelocityMmPerS,
+                      std::sqrt(2.0 * a.maxAccelerationMmPerS2 * std::abs(e)), std::abs(e) / dt}),
+            e);
+        const double dv = a.maxAccelerationMmPerS2 * dt;
+        const double v = m_takeupRate[i] + std::clamp(want - m_takeupRate[i], -dv, dv);
+        acceleration[i] = (v - m_takeupRate[i]) / dt;
+        rate[i] = v;
+        m_takeup[i] += v * dt;
+        m_takeupRate[i] = v;
+    }
 }
 
 HEXAMILL_PHASE FkResult MachineSimulation::actualPose(const motion::TrajectorySample &ts)
@@ -330,6 +417,11 @@ HEXAMILL_PHASE LegVector MachineSimulation::controlLaw(const SetPoint &sp,
     const bool drivesOn = m_state != MachineState::Alarm;
     const bool rateFF = c.rateFeedForward && !m_options.paperMode;
     const bool voltageFF = c.voltageFeedForward && !m_options.paperMode;
+    const bool takeUp = c.backlashCompensationMm > 0.0 && !m_options.paperMode && drivesOn;
+    LegVector takeUpRate = LegVector::Zero(), takeUpAcceleration = LegVector::Zero();
+    if (takeUp)
+        takeUpBacklash(sp, takeUpRate, takeUpAcceleration);
+    const double rateAlpha = m_sensor.rateFilterAlpha();
     for (int i = 0; i < kLegCount && drivesOn; ++i) {
         CascadePiInput in;
         in.lengthSet = ts.length[i];
@@ -346,7 +438,12 @@ HEXAMILL_PHASE LegVector MachineSimulation::controlLaw(const SetPoint &sp,
                   ? feedForwardVoltage(m_machine.drive, sp.rate[i] + 0.5 * dt * sp.acceleration[i],
                                        sp.acceleration[i] + 0.5 * dt * sp.jerk[i], sp.jerk[i])
                   : 0.0;
+        if (takeUp) // feedForwardVoltage is affine: this adds the take-up's share only
+            in.voltageFeedForward
+                += feedForwardVoltage(m_machine.drive, takeUpRate[i], takeUpAcceleration[i], 0.0)
+                   - feedForwardVoltage(m_machine.drive, 0.0, 0.0, 0.0);
         in.measured = measured[i];
+        in.rateFilterAlpha = rateAlpha;
         voltage[i] = cascadePiStep(c, vmax, dt, in, m_controller[i]);
     }
     return voltage;
@@ -398,7 +495,11 @@ HEXAMILL_PHASE void MachineSimulation::accumulateMetrics(const SetPoint &sp,
         a.rateMax = std::max(a.rateMax, std::abs(re));
     }
     m_tipSum += tipError;
-    m_tipMax = std::max(m_tipMax, tipError);
+    m_tipSumSq += tipError * tipError;
+    if (tipError > m_tipMax) {
+        m_tipMax = tipError;
+        m_tipMaxLine = sp.planned.line;
+    }
     m_voltMax = std::max(m_voltMax, voltage.cwiseAbs().maxCoeff());
     m_fkMax = std::max(m_fkMax, fkIterations);
     ++m_counted;
@@ -408,17 +509,15 @@ namespace {
 
 /// The exact ZOH step of the six legs' (current, speed, length) with the voltage held over the
 /// control period. The length does not act back on current and speed (Φ's third column is
-/// (0, 0, 1) exactly), and the input terms are constant over the period unless dry friction
-/// depends on the speed: 12 multiply-adds per leg and step, in loops over the six legs that
-/// vectorise.
+/// (0, 0, 1) exactly), and the input terms are constant over the period unless the drive train
+/// is non-linear (friction, current limit, backlash): then they are recomputed every step.
 class LegPlant
 {
 public:
-    LegPlant(const DiscreteDrive &d, const DriveParameters &drive, const LegVector &voltage)
+    LegPlant(const DiscreteDrive &d, const LegVector &voltage, const LegVector &loadTorque)
         : m_d(d)
         , m_voltage(voltage)
-        , m_coulomb(drive.coulombFrictionNm)
-        , m_load(drive.loadTorqueNm)
+        , m_load(loadTorque)
         , m_p00(d.phi(0, 0))
         , m_p01(d.phi(0, 1))
         , m_p10(d.phi(1, 0))
@@ -427,24 +526,16 @@ public:
         , m_p21(d.phi(2, 1))
     {
         for (int i = 0; i < kLegCount; ++i) {
-            m_u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * m_load;
-            m_u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * m_load;
-            m_u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * m_load;
+            m_u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * loadTorque[i];
+            m_u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * loadTorque[i];
+            m_u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * loadTorque[i];
         }
     }
 
-    /// One plant step of (cur, spd, len) [A, rad/s, mm] in place.
+    /// One plant step of (cur, spd, len) [A, rad/s, mm] in place: 12 multiply-adds per leg in
+    /// loops over the six legs that vectorise.
     void substep(double *cur, double *spd, double *len)
     {
-        const DiscreteDrive &d = m_d;
-        if (m_coulomb != 0.0) {
-            for (int i = 0; i < kLegCount; ++i) {
-                const double torque = m_load + m_coulomb * std::tanh(spd[i] / 0.05);
-                m_u0[i] = d.gammaU[0] * m_voltage[i] + d.gammaD[0] * torque;
-                m_u1[i] = d.gammaU[1] * m_voltage[i] + d.gammaD[1] * torque;
-                m_u2[i] = d.gammaU[2] * m_voltage[i] + d.gammaD[2] * torque;
-            }
-        }
         for (int i = 0; i < kLegCount; ++i) {
             const double x0 = cur[i], x1 = spd[i];
             cur[i] = m_p00 * x0 + m_p01 * x1 + m_u0[i];
@@ -453,33 +544,78 @@ public:
         }
     }
 
+    /// The same step through the non-linear drive train: friction (Hess and Soom's Stribeck
+    /// curve with a regularised sign), the amplifier's current limit (it lowers the voltage so
+    /// that the step ends at the limit) and the nut's dead band between `nut` and `len`.
+    template<typename Train>
+    void substep(const Train &t, double *cur, double *spd, double *nut, double *len)
+    {
+        const DiscreteDrive &d = m_d;
+        for (int i = 0; i < kLegCount; ++i) {
+            const double x0 = cur[i], x1 = spd[i];
+            double torque = m_load[i];
+            if (t.friction) {
+                const double sign = std::clamp(x1 * t.invRegularisation, -1.0, 1.0);
+                torque += (t.coulombNm + t.stribeckNm / (1.0 + x1 * x1 * t.invStribeckSq)) * sign;
+            }
+            double v = m_voltage[i];
+            if (t.currentLimit) {
+                const double free = m_p00 * x0 + m_p01 * x1 + d.gammaD[0] * torque;
+                v = std::clamp(v, (-t.currentMaxA - free) / d.gammaU[0],
+                               (t.currentMaxA - free) / d.gammaU[0]);
+                v = std::clamp(v, -t.supplyV, t.supplyV);
+            }
+            cur[i] = m_p00 * x0 + m_p01 * x1 + d.gammaU[0] * v + d.gammaD[0] * torque;
+            spd[i] = m_p10 * x0 + m_p11 * x1 + d.gammaU[1] * v + d.gammaD[1] * torque;
+            nut[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
+            if (t.backlash)
+                len[i] = std::clamp(len[i], nut[i] + t.gapLo[i], nut[i] + t.gapHi[i]);
+        }
+    }
+
 private:
     const DiscreteDrive &m_d;
     const LegVector &m_voltage;
-    const double m_coulomb, m_load;
+    const LegVector &m_load;
     const double m_p00, m_p01, m_p10, m_p11, m_p20, m_p21;
     double m_u0[kLegCount], m_u1[kLegCount], m_u2[kLegCount];
 };
 
 } // namespace
 
-HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
+HEXAMILL_PHASE void MachineSimulation::plantPeriod(const LegVector &voltage, double *lo, double *hi)
 {
-    LegPlant legs(m_drive, m_machine.drive, voltage);
+    LegPlant legs(m_drive, voltage, m_loadTorque);
     double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
-    // Run the period without branching per step, keeping each leg's extremes; only when a leg
-    // left its stroke somewhere in it, redo the period step by step to stop at that step.
-    const LegVector saved[3] = {m_current, m_speed, m_length};
-    double lo[kLegCount], hi[kLegCount];
-    for (int i = 0; i < kLegCount; ++i)
-        lo[i] = hi[i] = len[i];
-    for (int sub = 0; sub < m_substeps; ++sub) {
-        legs.substep(cur, spd, len);
-        for (int i = 0; i < kLegCount; ++i) {
-            lo[i] = std::min(lo[i], len[i]);
-            hi[i] = std::max(hi[i], len[i]);
+    double *nut = m_train.backlash ? m_nut.data() : len;
+    const bool track = lo != nullptr;
+    bool hit = false;
+    for (int sub = 0; sub < m_substeps && !hit; ++sub) {
+        if (m_train.nonlinear)
+            legs.substep(m_train, cur, spd, nut, len);
+        else
+            legs.substep(cur, spd, len);
+        if (track) {
+            for (int i = 0; i < kLegCount; ++i) {
+                lo[i] = std::min(lo[i], len[i]);
+                hi[i] = std::max(hi[i], len[i]);
+            }
+        } else {
+            for (int i = 0; i < kLegCount; ++i)
+                hit |= (len[i] < m_strokeMin[i]) | (len[i] > m_strokeMax[i]);
         }
     }
+}
+
+HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
+{
+    // Run the period without branching per step, keeping each leg's extremes; only when a leg
+    // left its stroke somewhere in it, redo the period step by step to stop at that step.
+    const LegVector saved[4] = {m_current, m_speed, m_length, m_nut};
+    double lo[kLegCount], hi[kLegCount];
+    for (int i = 0; i < kLegCount; ++i)
+        lo[i] = hi[i] = m_length[i];
+    plantPeriod(voltage, lo, hi);
     bool outside = false;
     for (int i = 0; i < kLegCount; ++i)
         outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
@@ -488,13 +624,8 @@ HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
     m_current = saved[0];
     m_speed = saved[1];
     m_length = saved[2];
-    LegPlant replay(m_drive, m_machine.drive, voltage);
-    bool hit = false;
-    for (int sub = 0; sub < m_substeps && !hit; ++sub) {
-        replay.substep(cur, spd, len);
-        for (int i = 0; i < kLegCount; ++i)
-            hit |= (len[i] < m_strokeMin[i]) | (len[i] > m_strokeMax[i]);
-    }
+    m_nut = saved[3];
+    plantPeriod(voltage, nullptr, nullptr);
     return stopAtEndStops();
 }
 
@@ -614,7 +745,8 @@ void MachineSimulation::step(ControlSample *out)
 
     SetPoint sp;
     setPoint(kRate, sp);
-    const LegVector measured = sensor();
+    updateLoad(sp, moving);
+    const LegVector measured = m_sensor.read(m_length);
     const FkResult fk = actualPose(sp.planned);
     const double tipError = (m_actualPose.position - sp.planned.pose.position).norm();
 
@@ -688,6 +820,8 @@ Metrics MachineSimulation::metrics() const
     m.overall.maxAbsRateErrorMmPerS = all.rateMax;
     m.maxTipErrorMm = m_tipMax;
     m.meanTipErrorMm = m_tipSum / n;
+    m.rmsTipErrorMm = std::sqrt(m_tipSumSq / n);
+    m.maxTipErrorLine = m_tipMaxLine;
     const bool done = m_state == MachineState::Finished || m_state == MachineState::Alarm;
     m.cycleTimeS = (done ? m_finishTime : m_time) - m_runStart;
     m.maxVoltageV = m_voltMax;

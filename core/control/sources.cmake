@@ -1,8 +1,10 @@
 set(HEXAMILL_CONTROL_SOURCES
     control/cascade_pi.cpp
     control/dc_motor.cpp
+    control/leg_sensor.cpp
     control/metrics_json.cpp
     control/runner.cpp
     control/simulation.cpp
+    control/static_load.cpp
     control/tuning.cpp
 )

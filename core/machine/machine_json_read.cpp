@@ -254,8 +254,8 @@ void readHeader(FieldReader &r, const json &root, MachineModel &m)
 {
     r.checkKeys(root, "",
                 {"format", "version", "name", "description", "base", "platform", "machineOffsetMm",
-                 "toolOffsetMm", "home", "actuators", "drive", "sensor", "control", "jointLimits",
-                 "planner"});
+                 "toolOffsetMm", "home", "actuators", "drive", "sensor", "load", "control",
+                 "jointLimits", "planner", "profile"});
     std::string format;
     r.string(root, "", "format", format, true);
     if (!format.empty() && format != "hexamill-machine")
@@ -264,6 +264,13 @@ void readHeader(FieldReader &r, const json &root, MachineModel &m)
     r.integer(root, "", "version", version, true, 1, 1);
     r.string(root, "", "name", m.name, false);
     r.string(root, "", "description", m.description, false);
+    // The profile first: the fields the file gives override its values.
+    std::string profileName = "ideal";
+    r.string(root, "", "profile", profileName, false);
+    FidelityProfile profile = FidelityProfile::Ideal;
+    if (!parseFidelityProfile(profileName, profile))
+        r.error("profile", "expected \"ideal\" or \"realistic\", got \"" + profileName + "\"");
+    applyFidelityProfile(m, profile);
 }
 
 void readHome(FieldReader &r, const json &root, Pose &home)
@@ -301,14 +308,21 @@ void readDrive(FieldReader &r, const json &root, DriveParameters &d)
     const json *drive = r.member(root, "", "drive", true);
     if (!drive || !r.object(*drive, "drive"))
         return;
-    r.checkKeys(
-        *drive, "drive",
-        {"motor", "screwLeadMmPerRad", "supplyVoltageV", "coulombFrictionNm", "loadTorqueNm"});
+    r.checkKeys(*drive, "drive",
+                {"motor", "screwLeadMmPerRad", "supplyVoltageV", "coulombFrictionNm",
+                 "loadTorqueNm", "staticFrictionNm", "stribeckSpeedRadPerS",
+                 "screwViscousNmsPerRad", "backlashMm", "currentLimitA"});
     readMotor(r, *drive, d.motor);
     r.number(*drive, "drive", "screwLeadMmPerRad", d.screwLeadMmPerRad, true, 0.0, 1e3, true);
     r.number(*drive, "drive", "supplyVoltageV", d.supplyVoltageV, true, 0.0, 1e4, true);
     r.number(*drive, "drive", "coulombFrictionNm", d.coulombFrictionNm, false, 0.0, 1e3);
     r.number(*drive, "drive", "loadTorqueNm", d.loadTorqueNm, false, -1e3, 1e3);
+    r.number(*drive, "drive", "staticFrictionNm", d.staticFrictionNm, false, 0.0, 1e3);
+    r.number(*drive, "drive", "stribeckSpeedRadPerS", d.stribeckSpeedRadPerS, false, 0.0, 1e4,
+             true);
+    r.number(*drive, "drive", "screwViscousNmsPerRad", d.screwViscousNmsPerRad, false, 0.0, 1e3);
+    r.number(*drive, "drive", "backlashMm", d.backlashMm, false, 0.0, 10.0);
+    r.number(*drive, "drive", "currentLimitA", d.currentLimitA, false, 0.0, 1e4);
 }
 
 /// One object for all six actuators or an array of six; the dynamics a leg does not give are
@@ -349,12 +363,45 @@ void readSensor(FieldReader &r, const json &root, SensorParameters &p)
     const json *s = r.member(root, "", "sensor", false);
     if (!s || !r.object(*s, "sensor"))
         return;
-    r.checkKeys(*s, "sensor", {"offsetMm", "gainError", "noiseStdDevMm", "adcBits", "seed"});
+    r.checkKeys(*s, "sensor",
+                {"offsetMm", "gainError", "noiseStdDevMm", "adcBits", "seed", "spanMm", "noiseLsb",
+                 "antiAliasHz", "rateFilterHz"});
     r.number(*s, "sensor", "offsetMm", p.offsetMm, false, -1e3, 1e3);
     r.number(*s, "sensor", "gainError", p.gainError, false, -0.5, 0.5);
     r.number(*s, "sensor", "noiseStdDevMm", p.noiseStdDevMm, false, 0.0, 100.0);
     r.integer(*s, "sensor", "adcBits", p.adcBits, false, 0, 32);
     r.unsignedInteger(*s, "sensor", "seed", p.seed);
+    r.number(*s, "sensor", "spanMm", p.spanMm, false, 0.0, kMaxCoordinateMm);
+    r.number(*s, "sensor", "noiseLsb", p.noiseLsb, false, 0.0, 1e6);
+    r.number(*s, "sensor", "antiAliasHz", p.antiAliasHz, false, 0.0, 1e7);
+    r.number(*s, "sensor", "rateFilterHz", p.rateFilterHz, false, 0.0, 1e7);
+}
+
+void readCutting(FieldReader &r, const json &l, LoadParameters &p)
+{
+    const std::string k = "load";
+    r.vector3(l, k, "cuttingForceN", p.cuttingForceN, false, 1e6);
+    r.number(l, k, "specificCuttingForceNPerMm2", p.specificCuttingForceNPerMm2, false, 0.0, 1e5);
+    r.number(l, k, "feedPerToothMm", p.feedPerToothMm, false, 0.0, 100.0);
+    r.number(l, k, "depthOfCutMm", p.depthOfCutMm, false, 0.0, 1e3);
+    r.number(l, k, "widthOfCutMm", p.widthOfCutMm, false, 0.0, 1e3);
+    r.number(l, k, "toolDiameterMm", p.toolDiameterMm, false, 0.0, 1e3, true);
+    r.integer(l, k, "teeth", p.teeth, false, 1, 100);
+}
+
+void readLoad(FieldReader &r, const json &root, LoadParameters &p)
+{
+    const json *l = r.member(root, "", "load", false);
+    if (!l || !r.object(*l, "load"))
+        return;
+    r.checkKeys(*l, "load",
+                {"massKg", "centreOfMassMm", "gravityMPerS2", "cuttingForceN",
+                 "specificCuttingForceNPerMm2", "feedPerToothMm", "depthOfCutMm", "widthOfCutMm",
+                 "toolDiameterMm", "teeth"});
+    r.number(*l, "load", "massKg", p.massKg, false, 0.0, 1e5);
+    r.vector3(*l, "load", "centreOfMassMm", p.centreOfMassMm, false, kMaxCoordinateMm);
+    r.number(*l, "load", "gravityMPerS2", p.gravityMPerS2, false, 0.0, 100.0);
+    readCutting(r, *l, p);
 }
 
 void readControl(FieldReader &r, const json &root, ControllerParameters &k)
@@ -365,7 +412,8 @@ void readControl(FieldReader &r, const json &root, ControllerParameters &k)
     const std::string p = "control";
     r.checkKeys(*c, p,
                 {"controlPeriodS", "plantSubsteps", "lengthKp", "lengthKi", "rateKp", "rateKi",
-                 "rateFeedForward", "voltageFeedForward", "followingErrorLimitMm"});
+                 "rateFeedForward", "voltageFeedForward", "followingErrorLimitMm",
+                 "backlashCompensationMm"});
     r.number(*c, p, "controlPeriodS", k.controlPeriodS, false, 1e-5, 0.1);
     r.integer(*c, p, "plantSubsteps", k.plantSubsteps, false, 1, 1000);
     r.number(*c, p, "lengthKp", k.lengthKp, false, 0.0, 1e6);
@@ -375,6 +423,7 @@ void readControl(FieldReader &r, const json &root, ControllerParameters &k)
     r.boolean(*c, p, "rateFeedForward", k.rateFeedForward);
     r.boolean(*c, p, "voltageFeedForward", k.voltageFeedForward);
     r.number(*c, p, "followingErrorLimitMm", k.followingErrorLimitMm, false, 0.0, 1e4, true);
+    r.number(*c, p, "backlashCompensationMm", k.backlashCompensationMm, false, 0.0, 10.0);
 }
 
 void readJointLimits(FieldReader &r, const json &root, JointLimits &limits)
@@ -446,6 +495,7 @@ MachineLoadResult readMachineJson(std::string_view text, const std::string &file
     readDrive(r, root, m.drive); // first: missing actuator dynamics are derived from it
     readActuators(r, root, m.drive, m.actuators);
     readSensor(r, root, m.sensor);
+    readLoad(r, root, m.load);
     readControl(r, root, m.control);
     readJointLimits(r, root, m.jointLimits);
     readPlanner(r, root, m.planner);

@@ -63,6 +63,7 @@ std::string machineToJson(const MachineModel &m)
     root["name"] = m.name;
     if (!m.description.empty())
         root["description"] = m.description;
+    root["profile"] = m.profile;
     root["base"] = layoutJson(m.base);
     root["platform"] = layoutJson(m.platform);
     root["machineOffsetMm"] = vec(m.machineOffset);
@@ -92,12 +93,32 @@ std::string machineToJson(const MachineModel &m)
                          {"screwLeadMmPerRad", m.drive.screwLeadMmPerRad},
                          {"supplyVoltageV", m.drive.supplyVoltageV},
                          {"coulombFrictionNm", m.drive.coulombFrictionNm},
-                         {"loadTorqueNm", m.drive.loadTorqueNm}};
+                         {"loadTorqueNm", m.drive.loadTorqueNm},
+                         {"staticFrictionNm", m.drive.staticFrictionNm},
+                         {"stribeckSpeedRadPerS", m.drive.stribeckSpeedRadPerS},
+                         {"screwViscousNmsPerRad", m.drive.screwViscousNmsPerRad},
+                         {"backlashMm", m.drive.backlashMm},
+                         {"currentLimitA", m.drive.currentLimitA}};
     root["sensor"] = json{{"offsetMm", m.sensor.offsetMm},
                           {"gainError", m.sensor.gainError},
                           {"noiseStdDevMm", m.sensor.noiseStdDevMm},
                           {"adcBits", m.sensor.adcBits},
-                          {"seed", m.sensor.seed}};
+                          {"seed", m.sensor.seed},
+                          {"spanMm", m.sensor.spanMm},
+                          {"noiseLsb", m.sensor.noiseLsb},
+                          {"antiAliasHz", m.sensor.antiAliasHz},
+                          {"rateFilterHz", m.sensor.rateFilterHz}};
+    const LoadParameters &l = m.load;
+    root["load"] = json{{"massKg", l.massKg},
+                        {"centreOfMassMm", vec(l.centreOfMassMm)},
+                        {"gravityMPerS2", l.gravityMPerS2},
+                        {"cuttingForceN", vec(l.cuttingForceN)},
+                        {"specificCuttingForceNPerMm2", l.specificCuttingForceNPerMm2},
+                        {"feedPerToothMm", l.feedPerToothMm},
+                        {"depthOfCutMm", l.depthOfCutMm},
+                        {"widthOfCutMm", l.widthOfCutMm},
+                        {"toolDiameterMm", l.toolDiameterMm},
+                        {"teeth", l.teeth}};
     const ControllerParameters &c = m.control;
     root["control"] = json{{"controlPeriodS", c.controlPeriodS},
                            {"plantSubsteps", c.plantSubsteps},
@@ -107,7 +128,8 @@ std::string machineToJson(const MachineModel &m)
                            {"rateKi", c.rateKi},
                            {"rateFeedForward", c.rateFeedForward},
                            {"voltageFeedForward", c.voltageFeedForward},
-                           {"followingErrorLimitMm", c.followingErrorLimitMm}};
+                           {"followingErrorLimitMm", c.followingErrorLimitMm},
+                           {"backlashCompensationMm", c.backlashCompensationMm}};
     // Degrees as the file gave them (degreesOf), so that a file read and written again is
     // the same text. The home angles keep the plain conversion they were always written with.
     root["jointLimits"] = json{{"baseMaxDeg", degreesOf(m.jointLimits.baseMaxRad)},

@@ -60,3 +60,70 @@ ActuatorLimits deriveActuatorLimits(const DriveParameters &drive, double strokeM
 }
 
 } // namespace hexamill
+
+namespace hexamill {
+
+const char *fidelityProfileName(FidelityProfile profile)
+{
+    return profile == FidelityProfile::Realistic ? "realistic" : "ideal";
+}
+
+bool parseFidelityProfile(const std::string &name, FidelityProfile &profile)
+{
+    if (name == "ideal")
+        profile = FidelityProfile::Ideal;
+    else if (name == "realistic")
+        profile = FidelityProfile::Realistic;
+    else
+        return false;
+    return true;
+}
+
+namespace {
+
+// The realistic values and where they come from: README.md, "Drive fidelity".
+void setRealistic(SensorParameters &s, DriveParameters &d, LoadParameters &l)
+{
+    s.adcBits = 10;               // a microcontroller's 10-bit ADC over the 250 mm stroke: 0.244 mm
+    s.noiseLsb = 0.5;             // about one bit of effective resolution lost to noise
+    s.antiAliasHz = 150.0;        // RC on the wiper (1 kΩ, 1 µF)
+    s.rateFilterHz = 30.0;        // the differenced rate steps by 244 mm/s per LSB: filter it
+    d.coulombFrictionNm = 0.02;   // ball-screw nut and motor brushes: ≈ 17 N of thrust
+    d.staticFrictionNm = 0.03;    // breakaway ≈ 1.5 × Coulomb
+    d.stribeckSpeedRadPerS = 0.5; // ≈ 0.6 mm/s of leg speed
+    d.screwViscousNmsPerRad = 2e-3;
+    d.backlashMm = 0.05;   // single rolled-screw nut without preload
+    d.currentLimitA = 3.0; // a 3 A amplifier (stall would be 8.6 A)
+    l.massKg = 6.0;        // aluminium platform 2.5 kg + spindle with its mount 3.5 kg
+    l.centreOfMassMm = {0.0, 0.0, -60.0};  // the spindle hangs below the platform
+    l.specificCuttingForceNPerMm2 = 700.0; // aluminium alloy, k_c1
+    l.feedPerToothMm = 0.05;
+    l.depthOfCutMm = 2.0;
+    l.widthOfCutMm = 3.0;
+    l.toolDiameterMm = 6.0;
+    l.teeth = 2;
+}
+
+} // namespace
+
+void applyFidelityProfile(MachineModel &m, FidelityProfile profile)
+{
+    const std::uint64_t seed = m.sensor.seed;
+    m.sensor = SensorParameters{};
+    m.sensor.seed = seed;
+    DriveParameters &d = m.drive;
+    d.coulombFrictionNm = 0.0;
+    d.loadTorqueNm = 0.0;
+    d.staticFrictionNm = 0.0;
+    d.stribeckSpeedRadPerS = 1.0;
+    d.screwViscousNmsPerRad = 0.0;
+    d.backlashMm = 0.0;
+    d.currentLimitA = 0.0;
+    m.load = LoadParameters{};
+    m.control.backlashCompensationMm = 0.0;
+    if (profile == FidelityProfile::Realistic)
+        setRealistic(m.sensor, d, m.load);
+    m.profile = fidelityProfileName(profile);
+}
+
+} // namespace hexamill

@@ -111,6 +111,43 @@ void checkActuators(const std::array<ActuatorLimits, 6> &actuators, Failures &fa
     }
 }
 
+void checkSensor(const SensorParameters &s, const std::array<ActuatorLimits, 6> &actuators,
+                 Failures &fail)
+{
+    if (s.noiseLsb > 0.0 && s.adcBits <= 0)
+        fail("machine.sensor", "sensor.noiseLsb needs sensor.adcBits > 0 (an LSB is one ADC step)");
+    if (s.noiseLsb > 0.0 && s.noiseStdDevMm > 0.0)
+        fail("machine.sensor", "give sensor.noiseStdDevMm or sensor.noiseLsb, not both");
+    if (s.spanMm > 0.0)
+        for (int i = 0; i < 6; ++i)
+            if (s.spanMm < actuators[i].strokeMaxMm - actuators[i].strokeMinMm) {
+                fail("machine.sensor", "sensor.spanMm is shorter than actuator "
+                                           + std::to_string(i + 1) + "'s stroke");
+                return;
+            }
+}
+
+void checkDrive(const DriveParameters &d, Failures &fail)
+{
+    if (d.staticFrictionNm > 0.0 && d.staticFrictionNm < d.coulombFrictionNm)
+        fail("machine.drive", "drive.staticFrictionNm must be 0 (no Stribeck term) or at least "
+                              "drive.coulombFrictionNm");
+}
+
+void checkLoad(const LoadParameters &l, Failures &fail)
+{
+    if (!(l.specificCuttingForceNPerMm2 > 0.0))
+        return;
+    if (!(l.feedPerToothMm > 0.0 && l.depthOfCutMm > 0.0 && l.widthOfCutMm > 0.0))
+        fail("machine.load", "load.specificCuttingForceNPerMm2 needs feedPerToothMm, depthOfCutMm "
+                             "and widthOfCutMm > 0");
+    if (l.widthOfCutMm > l.toolDiameterMm)
+        fail("machine.load", "load.widthOfCutMm must not exceed load.toolDiameterMm");
+    if (l.cuttingForceN != Eigen::Vector3d::Zero())
+        fail("machine.load",
+             "give load.cuttingForceN or load.specificCuttingForceNPerMm2, not both");
+}
+
 } // namespace
 
 std::vector<Diagnostic> checkMachineModel(const MachineModel &m, const std::string &fileName)
@@ -124,6 +161,9 @@ std::vector<Diagnostic> checkMachineModel(const MachineModel &m, const std::stri
     if (!m.machineOffset.allFinite() || !m.toolOffset.allFinite() || !m.home.position.allFinite()
         || !m.home.angles.allFinite())
         fail("machine.offset", "offsets and home pose must be finite");
+    checkSensor(m.sensor, m.actuators, fail);
+    checkDrive(m.drive, fail);
+    checkLoad(m.load, fail);
     return out;
 }
 

@@ -6,6 +6,7 @@ hexamill_add_test(tst_motion SOURCES tst_motion.cpp LABELS core motion TIMEOUT 9
 hexamill_add_test(tst_validate SOURCES tst_validate.cpp LABELS core validate)
 hexamill_add_test(tst_path_sampler SOURCES tst_path_sampler.cpp LABELS core motion)
 hexamill_add_test(tst_control SOURCES tst_control.cpp LABELS core control TIMEOUT 600)
+hexamill_add_test(tst_drive SOURCES tst_drive.cpp LABELS core control)
 # Under the sanitizers the stress test outlasts Qt Test's 5-minute limit per function.
 hexamill_add_test(tst_runner SOURCES tst_runner.cpp LABELS core control threads TIMEOUT 900
     ENVIRONMENT QTEST_FUNCTION_TIMEOUT=840000)

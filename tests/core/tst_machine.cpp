@@ -135,6 +135,30 @@ void TestMachine::jsonRoundTrip()
     QCOMPARE(e.machine->sensor.seed, std::uint64_t(99));
     QVERIFY(!e.machine->control.rateFeedForward);
 
+    // The realistic profile: every value written, read back the same; a file that names the
+    // profile and gives one field keeps the profile's other values.
+    MachineModel realistic = m;
+    applyFidelityProfile(realistic, FidelityProfile::Realistic);
+    realistic.load.cuttingForceN = {0, 0, 0};
+    realistic.control.backlashCompensationMm = 0.04;
+    const MachineLoadResult rr = parseMachineJson(machineToJson(realistic), "realistic.json");
+    QVERIFY2(rr.ok(), rr.errorText().c_str());
+    QVERIFY(sameMachine(realistic, *rr.machine));
+    json named = json::parse(machineToJson(m));
+    named["profile"] = "realistic";
+    named.erase("sensor");
+    named.erase("load");
+    named["drive"].erase("backlashMm");
+    named["drive"]["currentLimitA"] = 5.0;
+    const MachineLoadResult n = parseMachineJson(named.dump(), "named.json");
+    QVERIFY2(n.ok(), n.errorText().c_str());
+    QCOMPARE(n.machine->profile, std::string("realistic"));
+    QCOMPARE(n.machine->sensor.adcBits, 10);
+    QCOMPARE(n.machine->drive.backlashMm, 0.05);
+    QCOMPARE(n.machine->drive.currentLimitA, 5.0);
+    QCOMPARE(n.machine->load.massKg, 6.0);
+    QCOMPARE(n.machine->drive.coulombFrictionNm, 0.0); // the file gave it: 0
+
     // Degrees kept in radians are written as they were given, also where
     // radToDeg(degToRad(x)) != x (359.7, 0.3, ...).
     json j = json::parse(machineToJson(m));
@@ -277,6 +301,45 @@ void TestMachine::badFiles_data()
         "sensor.adcBits: out of range");
     row("joint limit zero", edit([](json &j) { j["jointLimits"]["baseMaxDeg"] = 0; }),
         "jointLimits.baseMaxDeg: out of range");
+    row("unknown profile", edit([](json &j) { j["profile"] = "perfect"; }),
+        "profile: expected \"ideal\" or \"realistic\"");
+    row("noise in LSB without ADC", edit([](json &j) { j["sensor"]["noiseLsb"] = 0.5; }),
+        "sensor.noiseLsb needs sensor.adcBits");
+    row("noise given twice", edit([](json &j) {
+            j["sensor"]["adcBits"] = 10;
+            j["sensor"]["noiseLsb"] = 0.5;
+            j["sensor"]["noiseStdDevMm"] = 0.1;
+        }),
+        "give sensor.noiseStdDevMm or sensor.noiseLsb, not both");
+    row("span below stroke", edit([](json &j) { j["sensor"]["spanMm"] = 200; }),
+        "sensor.spanMm is shorter than actuator 1's stroke");
+    row("static below Coulomb", edit([](json &j) {
+            j["drive"]["coulombFrictionNm"] = 0.05;
+            j["drive"]["staticFrictionNm"] = 0.01;
+        }),
+        "drive.staticFrictionNm must be 0");
+    row("Stribeck speed zero", edit([](json &j) { j["drive"]["stribeckSpeedRadPerS"] = 0; }),
+        "drive.stribeckSpeedRadPerS: out of range");
+    row("backlash negative", edit([](json &j) { j["drive"]["backlashMm"] = -0.1; }),
+        "drive.backlashMm: out of range");
+    row("cut wider than the tool", edit([](json &j) {
+            j["load"]["specificCuttingForceNPerMm2"] = 700;
+            j["load"]["feedPerToothMm"] = 0.05;
+            j["load"]["depthOfCutMm"] = 1;
+            j["load"]["widthOfCutMm"] = 12;
+            j["load"]["toolDiameterMm"] = 6;
+        }),
+        "load.widthOfCutMm must not exceed load.toolDiameterMm");
+    row("cutting given twice", edit([](json &j) {
+            j["load"]["specificCuttingForceNPerMm2"] = 700;
+            j["load"]["feedPerToothMm"] = 0.05;
+            j["load"]["depthOfCutMm"] = 1;
+            j["load"]["widthOfCutMm"] = 3;
+            j["load"]["cuttingForceN"] = {10, 0, 0};
+        }),
+        "give load.cuttingForceN or load.specificCuttingForceNPerMm2, not both");
+    row("mass not a number", edit([](json &j) { j["load"]["massKg"] = "6"; }),
+        "load.massKg: expected a number");
 }
 
 void TestMachine::badFiles()

@@ -8,7 +8,8 @@ namespace hexamill::control {
 
 /// One leg's drive as a linear system (paper, Equation 17, plus the ball screw):
 ///   x = (i [A], ω [rad/s], l [mm]),  u = V [V],  d = τ_load [N·m]
-///   L di/dt = V − R i − K_v ω,   J dω/dt = K_t i − B ω − τ_load,   dl/dt = r_bs ω.
+///   L di/dt = V − R i − K_v ω,   J dω/dt = K_t i − (B + b_s) ω − τ_load,   dl/dt = r_bs ω,
+/// with b_s the screw's viscous friction (the non-linear friction is the simulation's).
 struct DriveSystem
 {
     Eigen::Matrix3d a;
@@ -36,7 +37,8 @@ Eigen::MatrixXd matrixExponential(const Eigen::MatrixXd &m);
 double steadySpeedRadPerS(const DriveParameters &drive, double voltage);
 
 /// Voltage that holds a leg rate [mm/s] and acceleration [mm/s²] (and its derivative, jerk
-/// [mm/s³]) on the model: the inverse of the drive, used as feed-forward.
+/// [mm/s³]) on the model: the inverse of the drive, used as feed-forward. The model is what the
+/// controller knows: the motor of Eq. 17 and the constant load torque, not the screw's friction.
 double feedForwardVoltage(const DriveParameters &drive, double rateMmPerS,
                           double accelerationMmPerS2, double jerkMmPerS3);
 

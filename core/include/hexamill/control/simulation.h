@@ -2,6 +2,8 @@
 
 #include "hexamill/control/cascade_pi.h"
 #include "hexamill/control/dc_motor.h"
+#include "hexamill/control/leg_sensor.h"
+#include "hexamill/control/static_load.h"
 #include "hexamill/kinematics/forward_kinematics.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/machine/pose.h"
@@ -10,7 +12,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 
 namespace hexamill::control {
@@ -77,9 +78,11 @@ struct Metrics
     ActuatorMetrics overall; ///< over all legs and samples
     double maxTipErrorMm = 0.0;
     double meanTipErrorMm = 0.0;
-    double cycleTimeS = 0.0;   ///< simulated time from Cycle Start to Finished
-    double maxVoltageV = 0.0;  ///< largest |V| applied
-    std::uint64_t samples = 0; ///< control samples counted (held time excluded)
+    double rmsTipErrorMm = 0.0;
+    std::uint32_t maxTipErrorLine = 0; ///< source line of the largest tool-tip error
+    double cycleTimeS = 0.0;           ///< simulated time from Cycle Start to Finished
+    double maxVoltageV = 0.0;          ///< largest |V| applied
+    std::uint64_t samples = 0;         ///< control samples counted (held time excluded)
     int maxFkIterations = 0;
 };
 
@@ -121,6 +124,8 @@ public:
     std::uint64_t runToEnd(std::uint64_t maxSteps = ~std::uint64_t(0));
 
     MachineState state() const { return m_state; }
+    /// Static leg forces of the load model at the last update (> 0: compression) [N].
+    const LegVector &legForces() const { return m_legForce; }
     double time() const { return m_time; }
     double plannedTime() const { return m_tau; }
     double feedOverride() const { return m_override; }
@@ -144,8 +149,12 @@ private:
     double nextFeedScale(bool moving) const;
     /// Set point: the trajectory at τ, scaled by k and dk/dt = `kRate` [1/s].
     void setPoint(double kRate, SetPoint &sp);
-    /// Sensor: the leg lengths the controller sees [mm].
-    LegVector sensor();
+    /// Load: the static leg forces along the trajectory (every kLoadPeriods periods), as motor
+    /// torques and the flank of the nut they press the leg against.
+    void updateLoad(const SetPoint &sp, bool moving);
+    /// Backlash compensation: the extra motor rate [mm/s] and acceleration [mm/s²] per leg that
+    /// take up the gap after a reversal of the planned rate.
+    void takeUpBacklash(const SetPoint &sp, LegVector &rate, LegVector &acceleration);
     /// Forward kinematics of the actual lengths; updates the actual pose when it converges.
     FkResult actualPose(const motion::TrajectorySample &planned);
     /// Following error: trips the machine when a leg is too far from its set point.
@@ -159,6 +168,11 @@ private:
     /// Plant: integrates the legs over the period; returns the leg stopped at an end stop
     /// (0-based) or -1.
     int plant(const LegVector &voltage);
+    /// The plant steps of one period; with `lo`/`hi` it tracks each leg's extremes, without
+    /// them it stops after the first step that leaves a stroke.
+    void plantPeriod(const LegVector &voltage, double *lo, double *hi);
+    void initialiseDriveTrain();
+    void initialiseLoad(const Pose &start);
     int stopAtEndStops();
     /// Advance: τ and k to the end of the period, then the program stops, block ends and the
     /// end of the trajectory.
@@ -166,10 +180,25 @@ private:
     bool holdAtProgramStop(double tauPrevious);
     bool holdAtBlockEnd(double tauPrevious, double duration);
 
+    /// Non-linear parts of the drive train, fixed for a run (the gaps follow the load).
+    struct DriveTrain
+    {
+        bool nonlinear = false, friction = false, currentLimit = false, backlash = false;
+        double coulombNm = 0.0, stribeckNm = 0.0; ///< τ_c and τ_s − τ_c
+        double invStribeckSq = 0.0;               ///< 1 / ω_s² [s²/rad²]
+        double invRegularisation = 0.0;           ///< 1 / ω_ε: sgn ω ≈ clamp(ω / ω_ε, ±1)
+        double currentMaxA = 0.0, supplyV = 0.0;
+        LegVector gapLo = LegVector::Zero(), gapHi = LegVector::Zero(); ///< leg − nut [mm]
+    };
+    static constexpr int kLoadPeriods = 10;
+
     MachineModel m_machine;
     std::shared_ptr<const motion::Trajectory> m_traj;
     SimulationOptions m_options;
     DiscreteDrive m_drive;
+    DriveTrain m_train;
+    LegSensor m_sensor;
+    StaticLoad m_load;
     double m_period = 1e-3;
     int m_substeps = 10;
     double m_followingLimit = 0.0;
@@ -178,12 +207,16 @@ private:
 
     // Plant: per leg current, speed, length.
     LegVector m_current, m_speed, m_length;
+    LegVector m_nut; ///< motor side of the nut, with backlash (else the leg length) [mm]
+    LegVector m_loadTorque, m_legForce;                       ///< per leg [N·m] at the motor, [N]
+    Eigen::Vector3d m_loadPosition = Eigen::Vector3d::Zero(); ///< tool tip at the last update
+    // Backlash compensation: taken-up gap, its rate, the planned direction per leg.
+    LegVector m_takeup, m_takeupRate;
+    std::array<signed char, 6> m_direction{};
     // Controller.
     std::array<CascadePiState, 6> m_controller{};
     LegVector m_previousAcceleration, m_previousDesired;
     bool m_havePrevious = false;
-    // Sensor noise.
-    std::array<std::mt19937_64, 6> m_rng;
     // Trajectory following.
     double m_tau = 0.0, m_k = 0.0, m_kRate = 0.0;
     double m_time = 0.0, m_runStart = 0.0, m_settle = 0.0;
@@ -206,7 +239,8 @@ private:
         double rateSum = 0, rateSumAbs = 0, rateMax = 0;
     };
     std::array<Acc, 6> m_acc{};
-    double m_tipSum = 0.0, m_tipMax = 0.0, m_voltMax = 0.0;
+    double m_tipSum = 0.0, m_tipSumSq = 0.0, m_tipMax = 0.0, m_voltMax = 0.0;
+    std::uint32_t m_tipMaxLine = 0;
     std::uint64_t m_counted = 0;
     int m_fkMax = 0;
     double m_finishTime = 0.0;
