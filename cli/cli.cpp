@@ -52,8 +52,12 @@ Usage:
         (program frame and units); diagnostics on stderr "file:line:col: severity: ..."
         exit 0; 1 the program has errors; 2 usage, unreadable file or bad tool table
   hexamill simulate FILE [--machine F] [--work-offset X Y Z [A B C]] [--csv OUT] [--json]
-                         [--paper] [--following-error MM]
-        runs the control simulation headless and prints the metrics
+                         [--paper] [--following-error MM] [--profile ideal|realistic]
+                         [--budget]
+        runs the control simulation headless and prints the metrics; --profile sets the
+        drive-fidelity fields (sensor, friction, backlash, load) to a profile's values;
+        --budget runs once with every effect on and once per effect alone and prints the
+        max and RMS tool-tip error of each, and its worst line
         exit 0; 1 invalid program or following-error trip; 2 usage
   hexamill workspace [--machine F] [--orientation A B C] [--step MM] [--csv OUT] [--json]
         reachable tool-tip grid at an orientation: volume and bounds

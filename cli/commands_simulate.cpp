@@ -1,6 +1,7 @@
 #include "cli/args.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "hexamill/control/budget.h"
 #include "hexamill/control/metrics_json.h"
 #include "hexamill/control/simulation.h"
 #include "hexamill/validate/validator.h"
@@ -20,7 +21,9 @@ ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, 
                                  {"--csv", 1, 1},
                                  {"--json", 0, 0},
                                  {"--paper", 0, 0},
-                                 {"--following-error", 1, 1}},
+                                 {"--following-error", 1, 1},
+                                 {"--profile", 1, 1},
+                                 {"--budget", 0, 0}},
                                 error);
     if (!args) {
         err << "hexamill simulate: " << error << '\n';
@@ -34,9 +37,21 @@ ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, 
     gcode::Position workOffset;
     if (!workOffsetFromArgs(*args, workOffset, "simulate", err))
         return ExitCode::Usage;
-    const auto machine = machineFromArgs(*args, err);
+    auto machine = machineFromArgs(*args, err);
     if (!machine)
         return ExitCode::Usage;
+    if (const auto *p = args->values("--profile")) {
+        FidelityProfile profile;
+        if (!parseFidelityProfile(p->front(), profile)) {
+            err << "hexamill simulate: --profile must be ideal or realistic\n";
+            return ExitCode::Usage;
+        }
+        applyFidelityProfile(*machine, profile);
+    }
+    if (args->has("--budget") && args->has("--csv")) {
+        err << "hexamill simulate: --budget runs many simulations; it takes no --csv\n";
+        return ExitCode::Usage;
+    }
     control::SimulationOptions so;
     so.paperMode = args->has("--paper");
     so.holdAtProgramStops = false;
@@ -69,6 +84,17 @@ ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, 
         err << "hexamill simulate: " << file
             << " is not valid on this machine; nothing was simulated\n";
         return ExitCode::Failure;
+    }
+
+    if (args->has("--budget")) {
+        // Every run to its end, so that each effect's figures cover the whole program.
+        if (!args->has("--following-error"))
+            so.followingErrorLimitMm = 0.0;
+        const control::AccuracyBudget budget
+            = control::accuracyBudget(*machine, validation.trajectory, so);
+        out << (args->has("--json") ? control::budgetToJson(budget, file, machine->profile)
+                                    : control::budgetToText(budget, file, machine->profile));
+        return budget.rows[1].tripped ? ExitCode::Failure : ExitCode::Ok;
     }
 
     std::FILE *csv = nullptr;

@@ -3,6 +3,9 @@
 #include "cli/cli.h"
 #include "hexamill/machine/machine_io.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -45,6 +48,7 @@ private slots:
     void machineOption();
     void helpAndVersion();
     void binaryExitCodes();
+    void simulateBudget();
 };
 
 void TestCli::ikHome()
@@ -201,6 +205,35 @@ void TestCli::binaryExitCodes()
     QVERIFY(p.waitForFinished(30000));
     QCOMPARE(p.exitCode(), 0);
     QVERIFY(p.readAllStandardOutput().startsWith("hexamill "));
+}
+
+void TestCli::simulateBudget()
+{
+    const std::string file = HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc";
+    const Run r = runCli({"simulate", file, "--profile", "realistic", "--budget", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+    QCOMPARE(root.value(QStringLiteral("format")).toString(), QStringLiteral("hexamill-budget"));
+    QCOMPARE(root.value(QStringLiteral("profile")).toString(), QStringLiteral("realistic"));
+    const QJsonArray rows = root.value(QStringLiteral("rows")).toArray();
+    QStringList effects;
+    for (const QJsonValue &row : rows)
+        effects << row.toObject().value(QStringLiteral("effect")).toString();
+    QCOMPARE(effects.mid(0, 3), (QStringList{QStringLiteral("none (ideal)"), QStringLiteral("all"),
+                                             QStringLiteral("quantisation")}));
+    QVERIFY(effects.contains(QStringLiteral("backlash")));
+    QVERIFY(effects.contains(QStringLiteral("cutting")));
+    const QJsonObject ideal = rows[0].toObject(), all = rows[1].toObject();
+    QVERIFY(ideal.value(QStringLiteral("maxTipErrorMm")).toDouble() < 0.01);
+    QVERIFY(all.value(QStringLiteral("maxTipErrorMm")).toDouble() > 0.05);
+    QVERIFY(all.value(QStringLiteral("worstLine")).toInt() > 0);
+    // The text form: one row per run, and the ideal machine says there is nothing to budget.
+    const Run t = runCli({"simulate", file, "--budget"});
+    QCOMPARE(t.code, 0);
+    QVERIFY(t.out.find("worst line") != std::string::npos);
+    QVERIFY(t.out.find("no effect is on") != std::string::npos);
+    QCOMPARE(runCli({"simulate", file, "--profile", "perfect"}).code, 2);
+    QCOMPARE(runCli({"simulate", file, "--budget", "--csv", "x.csv"}).code, 2);
 }
 
 QTEST_GUILESS_MAIN(TestCli)

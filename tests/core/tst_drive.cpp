@@ -3,6 +3,7 @@
 // shows at a reversal as its width (less with compensation), sensor noise reaches the rate as
 // the difference formula says; and the ideal profile is today's simulation.
 
+#include "hexamill/control/budget.h"
 #include "hexamill/control/leg_sensor.h"
 #include "hexamill/control/simulation.h"
 #include "hexamill/control/static_load.h"
@@ -122,6 +123,7 @@ private slots:
     void frictionStribeckCurveIsFelt();
     void currentLimitHoldsTheCurrent();
     void realisticProfileStillTracks();
+    void budgetRunsEachEffectAlone();
 };
 
 void TestDrive::idealProfileIsTheDefaultMachine()
@@ -410,6 +412,41 @@ void TestDrive::realisticProfileStillTracks()
              qPrintable(QString::number(r.maxTipErrorMm)));
     QVERIFY(r.rmsTipErrorMm > 0.0 && r.rmsTipErrorMm <= r.maxTipErrorMm);
     QVERIFY(r.maxTipErrorLine > 0);
+}
+
+void TestDrive::budgetRunsEachEffectAlone()
+{
+    // A machine with backlash alone: its row is the "all" row, bit for bit; the ideal row is the
+    // plain simulation.
+    MachineModel m = idealMachine();
+    m.drive.backlashMm = 0.05;
+    const auto traj = planExample("paper-square-reachable.nc", m);
+    SimulationOptions o;
+    o.holdAtProgramStops = false;
+    const AccuracyBudget b = accuracyBudget(m, traj, o);
+    QCOMPARE(b.rows.size(), std::size_t(3));
+    QCOMPARE(b.rows[2].effect, std::string("backlash"));
+    QCOMPARE(b.rows[2].maxTipErrorMm, b.rows[1].maxTipErrorMm);
+    QCOMPARE(b.rows[2].rmsTipErrorMm, b.rows[1].rmsTipErrorMm);
+    MachineSimulation plain(idealMachine(), traj, o);
+    plain.runToEnd();
+    QCOMPARE(b.rows[0].maxTipErrorMm, plain.metrics().maxTipErrorMm);
+    QVERIFY(b.rows[2].maxTipErrorMm > 10.0 * b.rows[0].maxTipErrorMm);
+    QVERIFY(b.rows[2].worstLine > 0);
+
+    // Noise alone, given in ADC steps, becomes millimetres of that ADC; the filters stay on.
+    MachineModel r = defaultMachine();
+    applyFidelityProfile(r, FidelityProfile::Realistic);
+    const MachineModel noise = withEffectAlone(r, Effect::Noise);
+    QCOMPARE(noise.sensor.adcBits, 0);
+    QCOMPARE(noise.sensor.noiseStdDevMm, 0.5 * 250.0 / 1023.0);
+    QCOMPARE(noise.sensor.rateFilterHz, r.sensor.rateFilterHz);
+    QCOMPARE(noise.drive.backlashMm, 0.0);
+    QCOMPARE(noise.load.massKg, 0.0);
+    for (int e = 0; e < kEffectCount; ++e)
+        QVERIFY2(hasEffect(r, Effect(e))
+                     == (Effect(e) != Effect::Calibration && Effect(e) != Effect::LoadTorque),
+                 effectName(Effect(e)));
 }
 
 QTEST_GUILESS_MAIN(TestDrive)
