@@ -49,14 +49,18 @@ std::uint64_t NormalNoise::bits()
 
 double NormalNoise::pair()
 {
-    // u1 in (0, 1] so that the logarithm is finite; u2 in [0, 1).
-    const double u1 = (double(bits() >> 11) + 1.0) * 0x1.0p-53;
-    const double u2 = double(bits() >> 11) * 0x1.0p-53;
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    const double a = 2.0 * std::numbers::pi * u2;
-    m_spare = r * std::sin(a);
+    // Marsaglia's polar method: a point uniform in the unit disc gives two deviates for one
+    // logarithm and one square root (no sine or cosine).
+    double u, v, s;
+    do {
+        u = double(bits() >> 11) * 0x1.0p-52 - 1.0;
+        v = double(bits() >> 11) * 0x1.0p-52 - 1.0;
+        s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    m_spare = v * f;
     m_haveSpare = true;
-    return r * std::cos(a);
+    return u * f;
 }
 
 LegSensor::LegSensor(const SensorParameters &p, const std::array<ActuatorLimits, 6> &actuators,
@@ -73,6 +77,7 @@ LegSensor::LegSensor(const SensorParameters &p, const std::array<ActuatorLimits,
         m_span[i] = p.spanMm > 0.0 ? p.spanMm : stroke;
         m_lo[i] = actuators[i].strokeMinMm - 0.5 * (m_span[i] - stroke);
         m_q[i] = p.adcBits > 0 ? m_span[i] / (std::ldexp(1.0, p.adcBits) - 1.0) : 0.0;
+        m_invQ[i] = p.adcBits > 0 ? 1.0 / m_q[i] : 0.0;
         m_sigma[i] = p.noiseStdDevMm > 0.0 ? p.noiseStdDevMm : p.noiseLsb * m_q[i];
     }
     m_ideal = p.offsetMm == 0.0 && p.gainError == 0.0 && !(m_sigma[0] > 0.0) && p.adcBits <= 0

@@ -89,10 +89,10 @@ void MachineSimulation::initialiseDriveTrain()
     t.currentLimit = d.currentLimitA > 0.0;
     t.currentMaxA = d.currentLimitA;
     t.supplyV = d.supplyVoltageV;
+    t.invGammaU0 = 1.0 / m_drive.gammaU[0];
     t.backlash = d.backlashMm > 0.0;
     t.gapLo.setConstant(-0.5 * d.backlashMm);
     t.gapHi.setConstant(0.5 * d.backlashMm);
-    t.nonlinear = t.friction || t.currentLimit || t.backlash;
 }
 
 void MachineSimulation::initialise()
@@ -547,29 +547,32 @@ public:
     /// The same step through the non-linear drive train: friction (Hess and Soom's Stribeck
     /// curve with a regularised sign), the amplifier's current limit (it lowers the voltage so
     /// that the step ends at the limit) and the nut's dead band between `nut` and `len`.
-    template<typename Train>
+    template<bool Friction, bool CurrentLimit, bool Backlash, typename Train>
     void substep(const Train &t, double *cur, double *spd, double *nut, double *len)
     {
         const DiscreteDrive &d = m_d;
         for (int i = 0; i < kLegCount; ++i) {
             const double x0 = cur[i], x1 = spd[i];
             double torque = m_load[i];
-            if (t.friction) {
+            if constexpr (Friction) {
                 const double sign = std::clamp(x1 * t.invRegularisation, -1.0, 1.0);
                 torque += (t.coulombNm + t.stribeckNm / (1.0 + x1 * x1 * t.invStribeckSq)) * sign;
             }
             double v = m_voltage[i];
-            if (t.currentLimit) {
+            if constexpr (CurrentLimit) {
                 const double free = m_p00 * x0 + m_p01 * x1 + d.gammaD[0] * torque;
-                v = std::clamp(v, (-t.currentMaxA - free) / d.gammaU[0],
-                               (t.currentMaxA - free) / d.gammaU[0]);
+                v = std::clamp(v, (-t.currentMaxA - free) * t.invGammaU0,
+                               (t.currentMaxA - free) * t.invGammaU0);
                 v = std::clamp(v, -t.supplyV, t.supplyV);
             }
             cur[i] = m_p00 * x0 + m_p01 * x1 + d.gammaU[0] * v + d.gammaD[0] * torque;
             spd[i] = m_p10 * x0 + m_p11 * x1 + d.gammaU[1] * v + d.gammaD[1] * torque;
-            nut[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
-            if (t.backlash)
+            if constexpr (Backlash) {
+                nut[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
                 len[i] = std::clamp(len[i], nut[i] + t.gapLo[i], nut[i] + t.gapHi[i]);
+            } else {
+                len[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
+            }
         }
     }
 
@@ -583,27 +586,62 @@ private:
 
 } // namespace
 
-HEXAMILL_PHASE void MachineSimulation::plantPeriod(const LegVector &voltage, double *lo, double *hi)
+namespace {
+
+/// The plant steps of one period with the drive train's effects fixed at compile time (effects
+/// that are off cost nothing); with `lo`/`hi` it tracks each leg's extremes, without them it
+/// stops after the first step that leaves a stroke.
+template<bool Linear, bool Friction, bool CurrentLimit, bool Backlash, typename Train>
+void runPeriod(LegPlant &legs, const Train &train, int substeps, double *cur, double *spd,
+               double *nut, double *len, const double *strokeMin, const double *strokeMax,
+               double *lo, double *hi)
 {
-    LegPlant legs(m_drive, voltage, m_loadTorque);
-    double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
-    double *nut = m_train.backlash ? m_nut.data() : len;
-    const bool track = lo != nullptr;
     bool hit = false;
-    for (int sub = 0; sub < m_substeps && !hit; ++sub) {
-        if (m_train.nonlinear)
-            legs.substep(m_train, cur, spd, nut, len);
-        else
+    for (int sub = 0; sub < substeps && !hit; ++sub) {
+        if constexpr (Linear)
             legs.substep(cur, spd, len);
-        if (track) {
+        else
+            legs.substep<Friction, CurrentLimit, Backlash>(train, cur, spd, nut, len);
+        if (lo) {
             for (int i = 0; i < kLegCount; ++i) {
                 lo[i] = std::min(lo[i], len[i]);
                 hi[i] = std::max(hi[i], len[i]);
             }
         } else {
             for (int i = 0; i < kLegCount; ++i)
-                hit |= (len[i] < m_strokeMin[i]) | (len[i] > m_strokeMax[i]);
+                hit |= (len[i] < strokeMin[i]) | (len[i] > strokeMax[i]);
         }
+    }
+}
+
+} // namespace
+
+HEXAMILL_PHASE void MachineSimulation::plantPeriod(const LegVector &voltage, double *lo, double *hi)
+{
+    LegPlant legs(m_drive, voltage, m_loadTorque);
+    double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
+    double *nut = m_nut.data();
+    const DriveTrain &t = m_train;
+    const int n = m_substeps;
+    const double *a = m_strokeMin, *b = m_strokeMax;
+    const int effects = (t.friction ? 1 : 0) | (t.currentLimit ? 2 : 0) | (t.backlash ? 4 : 0);
+    switch (effects) {
+    case 0:
+        return runPeriod<true, false, false, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 1:
+        return runPeriod<false, true, false, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 2:
+        return runPeriod<false, false, true, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 3:
+        return runPeriod<false, true, true, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 4:
+        return runPeriod<false, false, false, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 5:
+        return runPeriod<false, true, false, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    case 6:
+        return runPeriod<false, false, true, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+    default:
+        return runPeriod<false, true, true, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
     }
 }
 

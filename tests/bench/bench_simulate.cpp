@@ -1,5 +1,7 @@
 // Simulation speed: simulated seconds per wall second for the full six-actuator machine at
-// 10 kHz plant / 1 kHz control with forward kinematics every control sample.
+// 10 kHz plant / 1 kHz control with forward kinematics every control sample, with the ideal
+// drive and with the realistic profile (sensor noise and ADC, friction, backlash, current
+// limit, gravity and cutting load).
 
 #include "hexamill/control/simulation.h"
 #include "hexamill/gcode/parser.h"
@@ -24,7 +26,7 @@ std::shared_ptr<const motion::Trajectory> trajectory(const char *name)
     return motion::planTrajectory(program, defaultMachine()).trajectory;
 }
 
-void BM_Simulate(benchmark::State &state, const char *name)
+void simulate(benchmark::State &state, const char *name, const MachineModel &machine)
 {
     const auto traj = trajectory(name);
     control::SimulationOptions o;
@@ -32,7 +34,7 @@ void BM_Simulate(benchmark::State &state, const char *name)
     double simulated = 0.0;
     std::uint64_t steps = 0;
     for (auto _ : state) {
-        control::MachineSimulation sim(defaultMachine(), traj, o);
+        control::MachineSimulation sim(machine, traj, o);
         sim.runToEnd();
         simulated += sim.time();
         steps += sim.stepCount();
@@ -41,8 +43,25 @@ void BM_Simulate(benchmark::State &state, const char *name)
     state.counters["controlStepsPerS"]
         = benchmark::Counter(double(steps), benchmark::Counter::kIsRate);
 }
+
+void BM_Simulate(benchmark::State &state, const char *name)
+{
+    simulate(state, name, defaultMachine());
+}
+
+void BM_SimulateRealistic(benchmark::State &state, const char *name)
+{
+    MachineModel machine = defaultMachine();
+    applyFidelityProfile(machine, FidelityProfile::Realistic);
+    simulate(state, name, machine);
+}
+
 BENCHMARK_CAPTURE(BM_Simulate, square, "paper-square-reachable.nc")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate, fiveAxis, "five-axis-tilt.nc")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateRealistic, square, "paper-square-reachable.nc")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimulateRealistic, fiveAxis, "five-axis-tilt.nc")
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 

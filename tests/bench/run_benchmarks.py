@@ -161,6 +161,11 @@ def summarise(results, gui):
     for case in ("square", "fiveAxis"):
         b = find(results, "bench_simulate", f"BM_Simulate/{case}")
         s[f"simulate_{case}_real_time_factor"] = b and b.get("realTimeFactor")
+        b = find(results, "bench_simulate", f"BM_SimulateRealistic/{case}")
+        s[f"simulate_{case}_realistic_real_time_factor"] = b and b.get("realTimeFactor")
+    ideal = s["simulate_fiveAxis_real_time_factor"]
+    real = s["simulate_fiveAxis_realistic_real_time_factor"]
+    s["simulate_realistic_over_ideal"] = ideal and real and real / ideal
     b = find(results, "bench_pathgeometry", "BM_BuildPathGeometry/0")
     s["path_geometry_1M_lines_single_thread_s"] = (
         to_seconds(find(results, "bench_pathgeometry", "BM_BuildPathGeometry/1"))
@@ -186,6 +191,8 @@ def summarise(results, gui):
     target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 400)
     target("simulation real-time factor (five-axis)",
            s["simulate_fiveAxis_real_time_factor"], 2000, "higher")
+    target("simulation real-time factor, realistic (five-axis)",
+           s["simulate_fiveAxis_realistic_real_time_factor"], 2000, "higher")
     for mode, g in (gui or {}).items():
         if not g.get("runs"):
             continue

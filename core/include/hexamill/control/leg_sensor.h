@@ -9,8 +9,8 @@
 
 namespace hexamill::control {
 
-/// Standard normal deviates, deterministic per seed: xoshiro256** (Blackman and Vigna) and the
-/// Box–Muller transform, two deviates per pair of uniforms. A few ns per deviate.
+/// Standard normal deviates, deterministic per seed: xoshiro256** (Blackman and Vigna) and
+/// Marsaglia's polar method, two deviates per accepted pair of uniforms.
 class NormalNoise
 {
 public:
@@ -76,8 +76,11 @@ private:
             m_state[i] += m_alpha * (m - m_state[i]);
             m = m_state[i];
         }
-        if (m_q[i] > 0.0)
-            m = m_lo[i] + std::round(std::clamp(m - m_lo[i], 0.0, m_span[i]) / m_q[i]) * m_q[i];
+        if (m_q[i] > 0.0) {
+            // The nearest step; the count is ≥ 0, so truncating x + ½ rounds (and is no call).
+            const double steps = std::clamp(m - m_lo[i], 0.0, m_span[i]) * m_invQ[i];
+            m = m_lo[i] + double(std::int64_t(steps + 0.5)) * m_q[i];
+        }
         return m;
     }
 
@@ -86,7 +89,7 @@ private:
     double m_offset = 0.0, m_gain = 1.0;
     double m_alpha = 1.0, m_rateAlpha = 1.0;
     std::uint64_t m_seed = 1;
-    std::array<double, 6> m_lo{}, m_span{}, m_q{}, m_sigma{}, m_state{};
+    std::array<double, 6> m_lo{}, m_span{}, m_q{}, m_invQ{}, m_sigma{}, m_state{};
     NormalNoise m_noise;
 };
 

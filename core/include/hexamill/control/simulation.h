@@ -183,11 +183,12 @@ private:
     /// Non-linear parts of the drive train, fixed for a run (the gaps follow the load).
     struct DriveTrain
     {
-        bool nonlinear = false, friction = false, currentLimit = false, backlash = false;
+        bool friction = false, currentLimit = false, backlash = false;
         double coulombNm = 0.0, stribeckNm = 0.0; ///< τ_c and τ_s − τ_c
         double invStribeckSq = 0.0;               ///< 1 / ω_s² [s²/rad²]
         double invRegularisation = 0.0;           ///< 1 / ω_ε: sgn ω ≈ clamp(ω / ω_ε, ±1)
         double currentMaxA = 0.0, supplyV = 0.0;
+        double invGammaU0 = 0.0; ///< 1 / Γ_u[0]: volts per ampere of current step
         LegVector gapLo = LegVector::Zero(), gapHi = LegVector::Zero(); ///< leg − nut [mm]
     };
     static constexpr int kLoadPeriods = 10;
