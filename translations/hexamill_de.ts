@@ -686,6 +686,121 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <source>Fidelity</source>
+        <comment>tab: sensor, friction, backlash, load</comment>
+        <translation>Genauigkeit</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>ideal</translation>
+    </message>
+    <message>
+        <source>realistic</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>realistisch</translation>
+    </message>
+    <message>
+        <source>Set all fields below to the profile</source>
+        <translation>Alle Felder unten auf das Profil setzen</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Potentiometer and ADC</source>
+        <translation>Potentiometer und ADU</translation>
+    </message>
+    <message>
+        <source>Span on the ADC (0: the stroke)</source>
+        <translation>Messbereich am ADU (0: der Hub)</translation>
+    </message>
+    <message>
+        <source>Noise in ADC steps</source>
+        <translation>Rauschen in ADU-Stufen</translation>
+    </message>
+    <message>
+        <source>Anti-alias filter (0: none)</source>
+        <translation>Anti-Aliasing-Filter (0: keiner)</translation>
+    </message>
+    <message>
+        <source>Rate filter (0: none)</source>
+        <translation>Geschwindigkeitsfilter (0: keiner)</translation>
+    </message>
+    <message>
+        <source>Drive train</source>
+        <translation>Antriebsstrang</translation>
+    </message>
+    <message>
+        <source>Breakaway friction (0: none)</source>
+        <translation>Losbrechreibung (0: keine)</translation>
+    </message>
+    <message>
+        <source>Stribeck speed</source>
+        <translation>Stribeck-Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Screw viscous friction</source>
+        <translation>Viskose Reibung der Spindel</translation>
+    </message>
+    <message>
+        <source>Nut backlash</source>
+        <translation>Mutterspiel</translation>
+    </message>
+    <message>
+        <source>Backlash compensation</source>
+        <translation>Spielkompensation</translation>
+    </message>
+    <message>
+        <source>Current limit (0: none)</source>
+        <translation>Strombegrenzung (0: keine)</translation>
+    </message>
+    <message>
+        <source>Load: weight and cutting force</source>
+        <translation>Last: Gewicht und Schnittkraft</translation>
+    </message>
+    <message>
+        <source>Platform and spindle mass</source>
+        <translation>Masse von Plattform und Spindel</translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation>Schwerebeschleunigung</translation>
+    </message>
+    <message>
+        <source>Centre of mass (platform frame)</source>
+        <translation>Schwerpunkt (Plattformsystem)</translation>
+    </message>
+    <message>
+        <source>Constant cutting force</source>
+        <translation>Konstante Schnittkraft</translation>
+    </message>
+    <message>
+        <source>Specific cutting force k_c (0: constant)</source>
+        <translation>Spezifische Schnittkraft k_c (0: konstant)</translation>
+    </message>
+    <message>
+        <source>Feed per tooth</source>
+        <translation>Vorschub pro Zahn</translation>
+    </message>
+    <message>
+        <source>Depth of cut</source>
+        <translation>Schnitttiefe</translation>
+    </message>
+    <message>
+        <source>Width of cut</source>
+        <translation>Schnittbreite</translation>
+    </message>
+    <message>
+        <source>Tool diameter</source>
+        <translation>Werkzeugdurchmesser</translation>
+    </message>
+    <message>
+        <source>Teeth</source>
+        <translation>Zähne</translation>
+    </message>
+    <message>
         <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
         <location line="+284"/>
         <source>Machine settings</source>

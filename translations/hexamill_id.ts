@@ -680,6 +680,121 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <source>Fidelity</source>
+        <comment>tab: sensor, friction, backlash, load</comment>
+        <translation>Fidelitas</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>ideal</translation>
+    </message>
+    <message>
+        <source>realistic</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>realistis</translation>
+    </message>
+    <message>
+        <source>Set all fields below to the profile</source>
+        <translation>Atur semua kolom di bawah ke profil</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Potentiometer and ADC</source>
+        <translation>Potensiometer dan ADC</translation>
+    </message>
+    <message>
+        <source>Span on the ADC (0: the stroke)</source>
+        <translation>Rentang pada ADC (0: langkah)</translation>
+    </message>
+    <message>
+        <source>Noise in ADC steps</source>
+        <translation>Derau dalam langkah ADC</translation>
+    </message>
+    <message>
+        <source>Anti-alias filter (0: none)</source>
+        <translation>Filter anti-alias (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Rate filter (0: none)</source>
+        <translation>Filter laju (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Drive train</source>
+        <translation>Sistem penggerak</translation>
+    </message>
+    <message>
+        <source>Breakaway friction (0: none)</source>
+        <translation>Gesekan awal (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Stribeck speed</source>
+        <translation>Kecepatan Stribeck</translation>
+    </message>
+    <message>
+        <source>Screw viscous friction</source>
+        <translation>Gesekan viskos ulir</translation>
+    </message>
+    <message>
+        <source>Nut backlash</source>
+        <translation>Celah mur</translation>
+    </message>
+    <message>
+        <source>Backlash compensation</source>
+        <translation>Kompensasi celah</translation>
+    </message>
+    <message>
+        <source>Current limit (0: none)</source>
+        <translation>Batas arus (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Load: weight and cutting force</source>
+        <translation>Beban: berat dan gaya potong</translation>
+    </message>
+    <message>
+        <source>Platform and spindle mass</source>
+        <translation>Massa platform dan spindel</translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation>Gravitasi</translation>
+    </message>
+    <message>
+        <source>Centre of mass (platform frame)</source>
+        <translation>Pusat massa (kerangka platform)</translation>
+    </message>
+    <message>
+        <source>Constant cutting force</source>
+        <translation>Gaya potong konstan</translation>
+    </message>
+    <message>
+        <source>Specific cutting force k_c (0: constant)</source>
+        <translation>Gaya potong spesifik k_c (0: konstan)</translation>
+    </message>
+    <message>
+        <source>Feed per tooth</source>
+        <translation>Pemakanan per gigi</translation>
+    </message>
+    <message>
+        <source>Depth of cut</source>
+        <translation>Kedalaman potong</translation>
+    </message>
+    <message>
+        <source>Width of cut</source>
+        <translation>Lebar potong</translation>
+    </message>
+    <message>
+        <source>Tool diameter</source>
+        <translation>Diameter pahat</translation>
+    </message>
+    <message>
+        <source>Teeth</source>
+        <translation>Gigi</translation>
+    </message>
+    <message>
         <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
         <location line="+284"/>
         <source>Machine settings</source>

@@ -185,6 +185,7 @@ private slots:
     void unsavedChangesPrompt();
     void editingRevalidates();
     void machineDialogRejectsBadValues();
+    void machineDialogEditsTheDriveModel();
 };
 
 void TestMainWindow::initTestCase()
@@ -613,6 +614,27 @@ void TestMainWindow::machineDialogRejectsBadValues()
     d.field(QStringLiteral("base.angle2"))->setValue(100.0);
     QVERIFY(d.check(&m).empty());
     QCOMPARE(machineToJson(m), machineToJson(defaultMachine()));
+}
+
+void TestMainWindow::machineDialogEditsTheDriveModel()
+{
+    MachineDialog d(defaultMachine());
+    d.field(QStringLiteral("drive.backlashMm"))->setValue(0.05);
+    d.field(QStringLiteral("load.massKg"))->setValue(6.0);
+    d.field(QStringLiteral("load.centreOfMass.z"))->setValue(-60.0);
+    d.field(QStringLiteral("sensor.rateFilterHz"))->setValue(30.0);
+    MachineModel m;
+    QVERIFY(d.check(&m).empty());
+    QCOMPARE(m.drive.backlashMm, 0.05);
+    QCOMPARE(m.load.massKg, 6.0);
+    QCOMPARE(m.load.centreOfMassMm.z(), -60.0);
+    QCOMPARE(m.sensor.rateFilterHz, 30.0);
+    // Noise in ADC steps without an ADC is refused, with the loader's words.
+    d.field(QStringLiteral("sensor.noiseLsb"))->setValue(0.5);
+    const std::vector<Diagnostic> problems = d.check(nullptr);
+    QVERIFY(!problems.empty());
+    QVERIFY(problems.front().message.find("sensor.noiseLsb needs sensor.adcBits")
+            != std::string::npos);
 }
 
 QTEST_MAIN(TestMainWindow)

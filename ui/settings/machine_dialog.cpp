@@ -5,6 +5,7 @@
 #include "hexamill/kinematics/machine_check.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -22,6 +23,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <cstring>
 #include <functional>
 
 namespace hexamill::ui {
@@ -119,6 +121,44 @@ void addControlBindings(std::vector<Binding> &b)
     ctl("control.followingErrorLimitMm", &ControllerParameters::followingErrorLimitMm);
 }
 
+void addFidelityBindings(std::vector<Binding> &b)
+{
+    auto sensor = [&b](const char *n, double SensorParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.sensor.*p; }});
+    };
+    sensor("sensor.spanMm", &SensorParameters::spanMm);
+    sensor("sensor.noiseLsb", &SensorParameters::noiseLsb);
+    sensor("sensor.antiAliasHz", &SensorParameters::antiAliasHz);
+    sensor("sensor.rateFilterHz", &SensorParameters::rateFilterHz);
+    auto drive = [&b](const char *n, double DriveParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.drive.*p; }});
+    };
+    drive("drive.staticFrictionNm", &DriveParameters::staticFrictionNm);
+    drive("drive.stribeckSpeedRadPerS", &DriveParameters::stribeckSpeedRadPerS);
+    drive("drive.screwViscousNmsPerRad", &DriveParameters::screwViscousNmsPerRad);
+    drive("drive.backlashMm", &DriveParameters::backlashMm);
+    drive("drive.currentLimitA", &DriveParameters::currentLimitA);
+    b.push_back({"control.backlashCompensationMm",
+                 [](MachineModel &m) -> double & { return m.control.backlashCompensationMm; }});
+    auto load = [&b](const char *n, double LoadParameters::*p) {
+        b.push_back({n, [p](MachineModel &m) -> double & { return m.load.*p; }});
+    };
+    load("load.massKg", &LoadParameters::massKg);
+    load("load.gravityMPerS2", &LoadParameters::gravityMPerS2);
+    load("load.specificCuttingForceNPerMm2", &LoadParameters::specificCuttingForceNPerMm2);
+    load("load.feedPerToothMm", &LoadParameters::feedPerToothMm);
+    load("load.depthOfCutMm", &LoadParameters::depthOfCutMm);
+    load("load.widthOfCutMm", &LoadParameters::widthOfCutMm);
+    load("load.toolDiameterMm", &LoadParameters::toolDiameterMm);
+    const char *com[3] = {"load.centreOfMass.x", "load.centreOfMass.y", "load.centreOfMass.z"};
+    const char *cut[3] = {"load.cuttingForce.x", "load.cuttingForce.y", "load.cuttingForce.z"};
+    for (int k = 0; k < 3; ++k) {
+        b.push_back(
+            {com[k], [k](MachineModel &m) -> double & { return m.load.centreOfMassMm[k]; }});
+        b.push_back({cut[k], [k](MachineModel &m) -> double & { return m.load.cuttingForceN[k]; }});
+    }
+}
+
 void addCheckBindings(std::vector<Binding> &b)
 {
     b.push_back({"jointLimits.baseMaxDeg",
@@ -143,6 +183,7 @@ std::vector<Binding> makeBindings()
     addActuatorBindings(b);
     addDriveBindings(b);
     addControlBindings(b);
+    addFidelityBindings(b);
     addCheckBindings(b);
     return b;
 }
@@ -208,6 +249,7 @@ MachineDialog::MachineDialog(const MachineModel &machine, QWidget *parent)
     buildGeometryPage(addPage(tabs, tr("Geometry")), machine);
     buildActuatorsPage(addPage(tabs, tr("Actuators", "tab")));
     buildControlPage(addPage(tabs, tr("Control", "tab: controller and sensor")));
+    buildFidelityPage(addPage(tabs, tr("Fidelity", "tab: sensor, friction, backlash, load")));
     buildChecksPage(addPage(tabs, tr("Checks", "tab: validation and planning limits")));
 
     m_problems = new QListWidget(this);
@@ -389,6 +431,107 @@ void MachineDialog::buildControlPage(QVBoxLayout *v)
     v->addStretch(1);
 }
 
+void MachineDialog::buildFidelityPage(QVBoxLayout *v)
+{
+    auto *p = new QHBoxLayout;
+    m_profile = new QComboBox(this);
+    m_profile->addItem(tr("ideal", "drive-fidelity profile"), QStringLiteral("ideal"));
+    m_profile->addItem(tr("realistic", "drive-fidelity profile"), QStringLiteral("realistic"));
+    auto *apply = new QPushButton(tr("Set all fields below to the profile"), this);
+    connect(apply, &QPushButton::clicked, this, &MachineDialog::applyProfile);
+    p->addWidget(new QLabel(tr("Profile"), this));
+    p->addWidget(m_profile);
+    p->addWidget(apply, 1);
+    v->addLayout(p);
+    const QString hz = QStringLiteral(" Hz"), nm = QStringLiteral(" N·m");
+    auto *s = new QGroupBox(tr("Potentiometer and ADC"), this);
+    auto *sf = new QFormLayout(s);
+    sf->addRow(tr("Span on the ADC (0: the stroke)"),
+               addField(QStringLiteral("sensor.spanMm"), 0, 1e5, 2, kMm));
+    sf->addRow(tr("Noise in ADC steps"),
+               addField(QStringLiteral("sensor.noiseLsb"), 0, 1e6, 3, QStringLiteral(" LSB")));
+    sf->addRow(tr("Anti-alias filter (0: none)"),
+               addField(QStringLiteral("sensor.antiAliasHz"), 0, 1e7, 1, hz));
+    sf->addRow(tr("Rate filter (0: none)"),
+               addField(QStringLiteral("sensor.rateFilterHz"), 0, 1e7, 1, hz));
+    v->addWidget(s);
+    auto *d = new QGroupBox(tr("Drive train"), this);
+    auto *df = new QFormLayout(d);
+    df->addRow(tr("Breakaway friction (0: none)"),
+               addField(QStringLiteral("drive.staticFrictionNm"), 0, 1e3, 4, nm));
+    df->addRow(tr("Stribeck speed"), addField(QStringLiteral("drive.stribeckSpeedRadPerS"), 1e-4,
+                                              1e4, 4, QStringLiteral(" rad/s")));
+    df->addRow(tr("Screw viscous friction"), addField(QStringLiteral("drive.screwViscousNmsPerRad"),
+                                                      0, 1e3, 5, QStringLiteral(" N·m·s/rad")));
+    df->addRow(tr("Nut backlash"), addField(QStringLiteral("drive.backlashMm"), 0, 10, 4, kMm));
+    df->addRow(tr("Backlash compensation"),
+               addField(QStringLiteral("control.backlashCompensationMm"), 0, 10, 4, kMm));
+    df->addRow(tr("Current limit (0: none)"),
+               addField(QStringLiteral("drive.currentLimitA"), 0, 1e4, 3, QStringLiteral(" A")));
+    v->addWidget(d);
+    v->addWidget(buildLoadGroup());
+    v->addStretch(1);
+}
+
+QGroupBox *MachineDialog::buildLoadGroup()
+{
+    auto *g = new QGroupBox(tr("Load: weight and cutting force"), this);
+    auto *f = new QFormLayout(g);
+    f->addRow(tr("Platform and spindle mass"),
+              addField(QStringLiteral("load.massKg"), 0, 1e5, 3, QStringLiteral(" kg")));
+    f->addRow(tr("Gravity"),
+              addField(QStringLiteral("load.gravityMPerS2"), 0, 100, 3, QStringLiteral(" m/s²")));
+    auto vector = [this](const QString &prefix, double limit, const QString &unit) {
+        auto *row = new QHBoxLayout;
+        for (const char *axis : {"x", "y", "z"})
+            row->addWidget(addField(prefix + QLatin1String(axis), -limit, limit, 2, unit));
+        return row;
+    };
+    f->addRow(tr("Centre of mass (platform frame)"),
+              vector(QStringLiteral("load.centreOfMass."), 1e5, kMm));
+    f->addRow(tr("Constant cutting force"),
+              vector(QStringLiteral("load.cuttingForce."), 1e6, QStringLiteral(" N")));
+    f->addRow(tr("Specific cutting force k_c (0: constant)"),
+              addField(QStringLiteral("load.specificCuttingForceNPerMm2"), 0, 1e5, 1,
+                       QStringLiteral(" N/mm²")));
+    f->addRow(tr("Feed per tooth"),
+              addField(QStringLiteral("load.feedPerToothMm"), 0, 100, 4, kMm));
+    f->addRow(tr("Depth of cut"), addField(QStringLiteral("load.depthOfCutMm"), 0, 1e3, 3, kMm));
+    f->addRow(tr("Width of cut"), addField(QStringLiteral("load.widthOfCutMm"), 0, 1e3, 3, kMm));
+    f->addRow(tr("Tool diameter"),
+              addField(QStringLiteral("load.toolDiameterMm"), 0.001, 1e3, 3, kMm));
+    m_teeth = new QSpinBox(g);
+    m_teeth->setRange(1, 100);
+    connect(m_teeth, &QSpinBox::valueChanged, this, &MachineDialog::revalidate);
+    f->addRow(tr("Teeth"), m_teeth);
+    return g;
+}
+
+void MachineDialog::applyProfile()
+{
+    // Only the profile's fields change; every other field keeps what was typed.
+    FidelityProfile profile = FidelityProfile::Ideal;
+    parseFidelityProfile(m_profile->currentData().toString().toStdString(), profile);
+    MachineModel m = m_base;
+    applyFidelityProfile(m, profile);
+    std::vector<Binding> fidelity;
+    addFidelityBindings(fidelity);
+    for (const char *name : {"drive.coulombFrictionNm", "drive.loadTorqueNm", "sensor.offsetMm",
+                             "sensor.gainError", "sensor.noiseStdDevMm"})
+        for (const Binding &b : bindings())
+            if (std::strcmp(b.name, name) == 0)
+                fidelity.push_back(b);
+    for (const Binding &b : fidelity)
+        if (QDoubleSpinBox *spin = field(QLatin1String(b.name))) {
+            const QSignalBlocker block(spin);
+            spin->setValue(b.ref(m));
+        }
+    const QSignalBlocker blockBits(m_adcBits), blockTeeth(m_teeth);
+    m_adcBits->setValue(m.sensor.adcBits);
+    m_teeth->setValue(m.load.teeth);
+    revalidate();
+}
+
 void MachineDialog::buildChecksPage(QVBoxLayout *v)
 {
     auto *g = new QGroupBox(tr("Validation and planning"), this);
@@ -427,6 +570,8 @@ void MachineDialog::setFields(const MachineModel &m)
     m_name->setText(QString::fromStdString(m.name));
     m_substeps->setValue(m.control.plantSubsteps);
     m_adcBits->setValue(m.sensor.adcBits);
+    m_teeth->setValue(m.load.teeth);
+    m_profile->setCurrentIndex(m.profile == "realistic" ? 1 : 0);
     m_rateFF->setChecked(m.control.rateFeedForward);
     m_voltageFF->setChecked(m.control.voltageFeedForward);
     bool uniform = true;
@@ -452,6 +597,8 @@ std::vector<Diagnostic> MachineDialog::check(MachineModel *out) const
         m.actuators[i] = m.actuators[0];
     m.control.plantSubsteps = m_substeps->value();
     m.sensor.adcBits = m_adcBits->value();
+    m.load.teeth = m_teeth->value();
+    m.profile = m_profile->currentData().toString().toStdString();
     m.control.rateFeedForward = m_rateFF->isChecked();
     m.control.voltageFeedForward = m_voltageFF->isChecked();
     m.update();

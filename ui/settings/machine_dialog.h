@@ -11,6 +11,7 @@
 class QDoubleSpinBox;
 class QSpinBox;
 class QCheckBox;
+class QComboBox;
 class QLineEdit;
 class QListWidget;
 class QLabel;
@@ -20,7 +21,9 @@ class QVBoxLayout;
 namespace hexamill::ui {
 
 /// View and edit a machine: geometry, offsets M and C, home, stroke and actuator limits, motor
-/// and ball screw, supply, sensor, controller gains, joint limits and planner settings. Every
+/// and ball screw, supply, sensor, controller gains, the drive-fidelity model (sensor chain,
+/// friction, backlash, current limit, load) with its profiles, joint limits and planner
+/// settings. Every
 /// field is range-checked as the machine file loader does, and the whole machine is checked
 /// (geometry degenerate, home out of stroke, singular Jacobian) before it can be applied; a
 /// machine that fails never replaces the one in use. Load and save machine files (atomically).
@@ -52,7 +55,11 @@ private:
     QGroupBox *buildOffsetsGroup();
     void buildActuatorsPage(QVBoxLayout *page);
     void buildControlPage(QVBoxLayout *page);
+    void buildFidelityPage(QVBoxLayout *page);
+    QGroupBox *buildLoadGroup();
     void buildChecksPage(QVBoxLayout *page);
+    /// Sets the drive-fidelity fields to the chosen profile's values.
+    void applyProfile();
     void setFields(const MachineModel &machine);
     void loadFile();
     void saveFile();
@@ -70,6 +77,8 @@ private:
     std::vector<std::pair<QString, QDoubleSpinBox *>> m_fields;
     QSpinBox *m_substeps = nullptr;
     QSpinBox *m_adcBits = nullptr;
+    QSpinBox *m_teeth = nullptr;
+    QComboBox *m_profile = nullptr;
     QCheckBox *m_rateFF = nullptr, *m_voltageFF = nullptr;
     QListWidget *m_problems = nullptr;
     QLabel *m_derived = nullptr;
