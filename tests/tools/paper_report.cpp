@@ -19,6 +19,7 @@
 #include <QTextStream>
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -35,9 +36,9 @@ struct Run
     control::Alarm alarm;
 };
 
-Run simulate(const std::string &path, bool paper, double followingLimit)
+Run simulate(const std::string &path, bool paper, double followingLimit,
+             const MachineModel &m = defaultMachine())
 {
-    const MachineModel &m = defaultMachine();
     validate::ValidateOptions vo;
     vo.paperMode = paper;
     const auto trajectory
@@ -113,6 +114,47 @@ QString f(double v, int d = 3)
     return QString::number(v, 'f', d);
 }
 
+MachineModel realisticMachine()
+{
+    MachineModel m = defaultMachine();
+    applyFidelityProfile(m, FidelityProfile::Realistic);
+    return m;
+}
+
+/// What the realistic profile predicts, and how the paper's figures compare.
+void writeRealistic(QTextStream &s, const Run &paperIdeal, const Run &paperReal,
+                    const Run &oursReal)
+{
+    const control::Metrics &r = paperReal.metrics;
+    double lo = r.legs[0].meanErrorMm, hi = lo;
+    for (const control::ActuatorMetrics &a : r.legs) {
+        lo = std::min(lo, a.meanErrorMm);
+        hi = std::max(hi, a.meanErrorMm);
+    }
+    s << "What the realistic profile predicts for the paper's set-up (README, \"Drive "
+         "fidelity\": 10-bit potentiometers with noise and filters, friction, backlash, a 3 A "
+         "current limit, the platform's weight and a light cut): the legs lag "
+      << f(r.overall.meanAbsErrorMm, 2) << " mm on average (RMS " << f(r.overall.rmsErrorMm, 2)
+      << " mm, at most " << f(r.overall.maxAbsErrorMm, 2)
+      << " mm; ideal drive: " << f(paperIdeal.metrics.overall.meanAbsErrorMm, 2) << " and "
+      << f(paperIdeal.metrics.overall.maxAbsErrorMm, 2) << " mm) and the tool tip is off by up to "
+      << f(r.maxTipErrorMm, 2)
+      << " mm. The lag of a PI without feed-forward dominates; the drive adds its noise on "
+         "top. The signed means per actuator ("
+      << f(lo, 2) << " … " << f(hi, 2)
+      << " mm) stay small because the square's moves are symmetric. The paper's ±0.7–0.9 mm "
+         "are two to three times our mean absolute lag and about our largest errors: signed "
+         "means that large need a lag that does not cancel over the square, which a PI "
+         "without feed-forward gives with gains lower than our tuned ones (the paper does "
+         "not publish its gains); a 10-bit sensor's 0.24 mm step is itself a quarter to a "
+         "third of those figures, so the measurement cannot resolve much better. With "
+         "HexaMill's planner and feed-forward the same realistic machine keeps the tool tip "
+         "within "
+      << f(oursReal.metrics.maxTipErrorMm, 2) << " mm (RMS " << f(oursReal.metrics.rmsTipErrorMm, 3)
+      << " mm), the quantised, noisy sensor first (`hexamill simulate "
+         "resources/examples/paper-square-reachable.nc --profile realistic --budget`).\n\n";
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -131,6 +173,8 @@ int main(int argc, char *argv[])
     QDir().mkpath(out + QStringLiteral("/images"));
 
     const Run ours = simulate(program, false, -1.0);
+    const Run oursReal = simulate(program, false, 0.0, realisticMachine());
+    const Run paperReal = simulate(program, true, 0.0, realisticMachine());
     const Run paper = simulate(program, true, 0.0);      // trip off: the whole run
     const Run paperTrip = simulate(program, true, -1.0); // the machine's 1 mm limit
     const std::string ratePath = HEXAMILL_SOURCE_DIR "/resources/examples/rate-limit.nc";
@@ -162,28 +206,39 @@ int main(int argc, char *argv[])
          "actuator-aware planning), cascade PI without feed-forward, the same tuned gains.\n"
       << "* **HexaMill default**: feeds planned within every actuator's speed, acceleration "
          "and jerk limits (S-curves, look-ahead), the planned rate and the drive's model "
-         "voltage fed forward.\n\n"
-      << "| | Paper | HexaMill --paper | HexaMill default |\n|---|---:|---:|---:|\n";
+         "voltage fed forward.\n"
+      << "* **HexaMill realistic**: the paper's set-up (`--paper`) on the realistic "
+         "drive-fidelity profile, the machine as it would be built (`--profile realistic`).\n\n"
+      << "| | Paper | HexaMill --paper | HexaMill default | HexaMill realistic |\n"
+         "|---|---:|---:|---:|---:|\n";
     for (int i = 0; i < 6; ++i)
         s << "| actuator " << i + 1 << " mean length error [mm] | " << f(paperMeans[i], 1) << " | "
           << f(paper.metrics.legs[i].meanErrorMm, 3) << " | "
-          << f(ours.metrics.legs[i].meanErrorMm, 5) << " |\n";
+          << f(ours.metrics.legs[i].meanErrorMm, 5) << " | "
+          << f(paperReal.metrics.legs[i].meanErrorMm, 3) << " |\n";
     s << "| overall mean length error [mm] | 0.1 | " << f(paper.metrics.overall.meanErrorMm, 3)
-      << " | " << f(ours.metrics.overall.meanErrorMm, 5) << " |\n"
+      << " | " << f(ours.metrics.overall.meanErrorMm, 5) << " | "
+      << f(paperReal.metrics.overall.meanErrorMm, 3) << " |\n"
       << "| mean absolute length error [mm] | – | " << f(paper.metrics.overall.meanAbsErrorMm, 3)
-      << " | " << f(ours.metrics.overall.meanAbsErrorMm, 5) << " |\n"
+      << " | " << f(ours.metrics.overall.meanAbsErrorMm, 5) << " | "
+      << f(paperReal.metrics.overall.meanAbsErrorMm, 3) << " |\n"
       << "| RMS length error [mm] | – | " << f(paper.metrics.overall.rmsErrorMm, 3) << " | "
-      << f(ours.metrics.overall.rmsErrorMm, 5) << " |\n"
+      << f(ours.metrics.overall.rmsErrorMm, 5) << " | "
+      << f(paperReal.metrics.overall.rmsErrorMm, 3) << " |\n"
       << "| max length error [mm] | 26.9 | " << f(paper.metrics.overall.maxAbsErrorMm, 3) << " | "
-      << f(ours.metrics.overall.maxAbsErrorMm, 5) << " |\n"
+      << f(ours.metrics.overall.maxAbsErrorMm, 5) << " | "
+      << f(paperReal.metrics.overall.maxAbsErrorMm, 3) << " |\n"
       << "| mean rate error [mm/s] | 1.8 | " << f(paper.metrics.overall.meanAbsRateErrorMmPerS, 3)
-      << " | " << f(ours.metrics.overall.meanAbsRateErrorMmPerS, 5) << " |\n"
+      << " | " << f(ours.metrics.overall.meanAbsRateErrorMmPerS, 5) << " | "
+      << f(paperReal.metrics.overall.meanAbsRateErrorMmPerS, 3) << " |\n"
       << "| max rate error [mm/s] | – | " << f(paper.metrics.overall.maxAbsRateErrorMmPerS, 2)
-      << " | " << f(ours.metrics.overall.maxAbsRateErrorMmPerS, 4) << " |\n"
+      << " | " << f(ours.metrics.overall.maxAbsRateErrorMmPerS, 4) << " | "
+      << f(paperReal.metrics.overall.maxAbsRateErrorMmPerS, 2) << " |\n"
       << "| max tool-tip error [mm] | – | " << f(paper.metrics.maxTipErrorMm, 3) << " | "
-      << f(ours.metrics.maxTipErrorMm, 5) << " |\n"
+      << f(ours.metrics.maxTipErrorMm, 5) << " | " << f(paperReal.metrics.maxTipErrorMm, 3)
+      << " |\n"
       << "| cycle time [s] | – | " << f(paper.metrics.cycleTimeS, 2) << " | "
-      << f(ours.metrics.cycleTimeS, 2) << " |\n\n";
+      << f(ours.metrics.cycleTimeS, 2) << " | " << f(paperReal.metrics.cycleTimeS, 2) << " |\n\n";
     s << "With the machine's following-error limit ("
       << f(defaultMachine().control.followingErrorLimitMm, 1) << " mm) the paper's set-up "
       << (paperTrip.alarm.active ? QStringLiteral("trips on the square: %1.")
@@ -206,7 +261,9 @@ int main(int argc, char *argv[])
       << " mm, and the signed means cancel over the square's symmetric moves. The paper's "
          "26.9 mm transient is the same cause made worse: a profile that asks more of the "
          "drives than they can give.\n\n"
-      << "## Figure 11: response per actuator\n\n"
+      << "";
+    writeRealistic(s, paper, paperReal, oursReal);
+    s << "## Figure 11: response per actuator\n\n"
       << "![paper set-up](images/paper-response-paper.png)\n\n"
       << "![default set-up](images/paper-response-default.png)\n\n"
       << "## Figure 12: error per actuator\n\n"
