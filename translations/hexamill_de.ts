@@ -2,6 +2,56 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
+    <name>hexamill::ui::BudgetPanel</name>
+    <message>
+        <source>Simulating… %1 %</source>
+        <translation>Simuliere… %1 %</translation>
+    </message>
+    <message>
+        <source>max tool-tip error</source>
+        <translation>max. Fehler der Werkzeugspitze</translation>
+    </message>
+    <message>
+        <source>RMS tool-tip error</source>
+        <translation>RMS-Fehler der Werkzeugspitze</translation>
+    </message>
+    <message>
+        <source>Compute budget</source>
+        <comment>run the accuracy budget</comment>
+        <translation>Budget berechnen</translation>
+    </message>
+    <message>
+        <source>Realistic profile</source>
+        <comment>use the realistic drive profile</comment>
+        <translation>Realistisches Profil</translation>
+    </message>
+    <message>
+        <source>Effect</source>
+        <comment>accuracy budget column</comment>
+        <translation>Effekt</translation>
+    </message>
+    <message>
+        <source>Max tip [mm]</source>
+        <translation>Max. Spitze [mm]</translation>
+    </message>
+    <message>
+        <source>RMS tip [mm]</source>
+        <translation>RMS Spitze [mm]</translation>
+    </message>
+    <message>
+        <source>Max leg [mm]</source>
+        <translation>Max. Bein [mm]</translation>
+    </message>
+    <message>
+        <source>Worst line</source>
+        <translation>Schlechteste Zeile</translation>
+    </message>
+    <message>
+        <source>tool-tip error [mm]</source>
+        <translation>Fehler der Werkzeugspitze [mm]</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
@@ -1295,6 +1345,15 @@ Doppelklick: alles einpassen.</translation>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
+    <message>
+        <source>The budget needs a valid program.</source>
+        <translation>Das Budget braucht ein gültiges Programm.</translation>
+    </message>
+    <message>
+        <source>Accuracy budget</source>
+        <comment>dock title</comment>
+        <translation>Genauigkeitsbudget</translation>
+    </message>
     <message>
         <location filename="../ui/main_window.cpp" line="+223"/>
         <source>Program</source>

@@ -2,6 +2,56 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="id_ID" sourcelanguage="en">
 <context>
+    <name>hexamill::ui::BudgetPanel</name>
+    <message>
+        <source>Simulating… %1 %</source>
+        <translation>Menyimulasikan… %1 %</translation>
+    </message>
+    <message>
+        <source>max tool-tip error</source>
+        <translation>galat maks. ujung pahat</translation>
+    </message>
+    <message>
+        <source>RMS tool-tip error</source>
+        <translation>galat RMS ujung pahat</translation>
+    </message>
+    <message>
+        <source>Compute budget</source>
+        <comment>run the accuracy budget</comment>
+        <translation>Hitung anggaran</translation>
+    </message>
+    <message>
+        <source>Realistic profile</source>
+        <comment>use the realistic drive profile</comment>
+        <translation>Profil realistis</translation>
+    </message>
+    <message>
+        <source>Effect</source>
+        <comment>accuracy budget column</comment>
+        <translation>Efek</translation>
+    </message>
+    <message>
+        <source>Max tip [mm]</source>
+        <translation>Maks. ujung [mm]</translation>
+    </message>
+    <message>
+        <source>RMS tip [mm]</source>
+        <translation>RMS ujung [mm]</translation>
+    </message>
+    <message>
+        <source>Max leg [mm]</source>
+        <translation>Maks. kaki [mm]</translation>
+    </message>
+    <message>
+        <source>Worst line</source>
+        <translation>Baris terburuk</translation>
+    </message>
+    <message>
+        <source>tool-tip error [mm]</source>
+        <translation>galat ujung pahat [mm]</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
@@ -1289,6 +1339,15 @@ Klik ganda: tampilkan semua.</translation>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
+    <message>
+        <source>The budget needs a valid program.</source>
+        <translation>Anggaran memerlukan program yang valid.</translation>
+    </message>
+    <message>
+        <source>Accuracy budget</source>
+        <comment>dock title</comment>
+        <translation>Anggaran akurasi</translation>
+    </message>
     <message>
         <location filename="../ui/main_window.cpp" line="+223"/>
         <source>Program</source>

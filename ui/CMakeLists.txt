@@ -7,6 +7,8 @@ include(charts/sources.cmake)
 add_library(hexamill_ui STATIC
     analysis.cpp analysis.h background_task.h
     application.cpp application.h
+    budget/budget_controller.cpp budget/budget_controller.h
+    budget/budget_panel.cpp budget/budget_panel.h
     dro_panel.cpp dro_panel.h
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h

@@ -7,6 +7,8 @@
 #include "hexamill/version.h"
 #include "ui/analysis.h"
 #include "ui/application.h"
+#include "ui/budget/budget_controller.h"
+#include "ui/budget/budget_panel.h"
 #include "ui/charts/charts_panel.h"
 #include "ui/diagnostics/diagnostics_panel.h"
 #include "ui/dro_panel.h"
@@ -63,6 +65,7 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     m_analysis = new AnalysisController(this);
     m_reader = new LargeFileReader(this);
     m_placement = new PlacementController(this);
+    m_budgetRunner = new BudgetController(this);
     m_fromLine = new RunFromLineController(this);
     m_revalidate.setSingleShot(true);
     m_revalidate.setInterval(700);
@@ -89,6 +92,7 @@ MainWindow::~MainWindow()
     m_analysis->cancel();
     m_analysis->waitForFinished();
     m_placement->cancel();
+    m_budgetRunner->cancel();
     m_fromLine->cancel();
     m_reader->cancel(); // a file still being read is dropped (and waited for by the reader)
 }
@@ -110,6 +114,7 @@ void MainWindow::connectWorkers()
     });
     connect(m_reader, &LargeFileReader::finished, this, &MainWindow::onLargeRead);
     connect(m_placement, &PlacementController::finished, this, &MainWindow::onPlacementFinished);
+    connectBudget();
     connect(m_fromLine, &RunFromLineController::finished, this, &MainWindow::onRunFromLineFinished);
     connect(m_sim, &SimulationController::samplesReady, this, &MainWindow::onSamples);
     connect(m_sim, &SimulationController::statusChanged, this, &MainWindow::onStatus);
@@ -476,6 +481,36 @@ void MainWindow::placeProgram()
         return;
     statusBar()->showMessage(tr("Searching for a placement…"));
     m_placement->start(m_document->utf8(), m_session->machine(), m_session->tools());
+}
+
+void MainWindow::connectBudget()
+{
+    connect(m_budget, &BudgetPanel::computeRequested, this, &MainWindow::onBudgetRequested);
+    connect(m_budget, &BudgetPanel::lineActivated, this,
+            [this](int line) { goToProgramLine(line); });
+    connect(m_budgetRunner, &BudgetController::progress, m_budget, &BudgetPanel::setProgress);
+    connect(m_budgetRunner, &BudgetController::cancelled, m_budget,
+            [this] { m_budget->setProgress(-1.0); });
+    connect(m_budgetRunner, &BudgetController::finished, m_budget,
+            [this](const std::shared_ptr<const control::AccuracyBudget> &budget) {
+                m_budget->setBudget(*budget);
+            });
+}
+
+void MainWindow::onBudgetRequested()
+{
+    const std::shared_ptr<const AnalysisResult> result = m_session->result();
+    const std::shared_ptr<const motion::Trajectory> trajectory = m_session->trajectory();
+    if (!result || !trajectory || !result->report.valid()) {
+        m_budget->setProgress(-1.0);
+        statusBar()->showMessage(tr("The budget needs a valid program."), 5000);
+        return;
+    }
+    MachineModel machine = m_session->machine();
+    if (m_budget->useRealisticProfile())
+        applyFidelityProfile(machine, FidelityProfile::Realistic);
+    m_budget->setProgress(0.0);
+    m_budgetRunner->start(machine, trajectory);
 }
 
 void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement)

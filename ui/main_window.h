@@ -29,6 +29,8 @@ namespace hexamill::ui {
 
 class AnalysisController;
 struct AnalysisResult;
+class BudgetController;
+class BudgetPanel;
 class ChartsPanel;
 class DiagnosticsPanel;
 class DroPanel;
@@ -72,6 +74,8 @@ public:
     DiagnosticsPanel *diagnosticsPanel() const { return m_diagnostics; }
     DroPanel *dro() const { return m_dro; }
     ChartsPanel *charts() const { return m_charts; }
+    BudgetPanel *budget() const { return m_budget; }
+    BudgetController *budgetRunner() const { return m_budgetRunner; }
     MachineView3D *view3d() const { return m_view; }
     RunControls *runControls() const { return m_run; }
     SimulationController *simulation() const { return m_sim; }
@@ -155,6 +159,9 @@ private:
     void onRunFromLineFinished(const std::shared_ptr<const RunFromLineResult> &result);
     void placeProgram();
     void onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement);
+    /// The accuracy budget of the analysed program on the machine in use.
+    void onBudgetRequested();
+    void connectBudget();
     void editWorkOffset();
     void editMachine();
     void editTools();
@@ -181,6 +188,8 @@ private:
     AnalysisController *m_analysis = nullptr;
     LargeFileReader *m_reader = nullptr;
     PlacementController *m_placement = nullptr;
+    BudgetController *m_budgetRunner = nullptr;
+    BudgetPanel *m_budget = nullptr;
     RunFromLineController *m_fromLine = nullptr;
 
     bool m_loading = false;       ///< the document is being replaced (not an edit)

@@ -4,6 +4,7 @@
 
 #include "hexamill/kinematics/machine_check.h"
 #include "ui/analysis.h"
+#include "ui/budget/budget_panel.h"
 #include "ui/charts/charts_panel.h"
 #include "ui/diagnostics/diagnostics_panel.h"
 #include "ui/dro_panel.h"
@@ -64,6 +65,14 @@ void MainWindow::createPanels()
     chartDock->setWidget(m_charts);
     addDockWidget(Qt::BottomDockWidgetArea, chartDock);
 
+    m_budget = new BudgetPanel(this);
+    auto *budgetDock = new QDockWidget(this);
+    budgetDock->setObjectName(QStringLiteral("BudgetDock"));
+    budgetDock->setWidget(m_budget);
+    addDockWidget(Qt::BottomDockWidgetArea, budgetDock);
+    tabifyDockWidget(chartDock, budgetDock);
+    chartDock->raise();
+
     resizeDocks({editorDock, droDock}, {430, 300}, Qt::Horizontal);
     resizeDocks({chartDock}, {260}, Qt::Vertical);
 
@@ -79,11 +88,13 @@ void MainWindow::createPanels()
         diagDock->setWindowTitle(tr("Validation", "dock title: the diagnostics of the program"));
         droDock->setWindowTitle(tr("Read-out", "dock title: digital read-out (DRO)"));
         chartDock->setWindowTitle(tr("Charts"));
+        budgetDock->setWindowTitle(tr("Accuracy budget", "dock title"));
         m_cancel->setText(tr("Cancel", "stop the validation in progress"));
     });
 
     m_dockActions = {editorDock->toggleViewAction(), diagDock->toggleViewAction(),
-                     droDock->toggleViewAction(), chartDock->toggleViewAction()};
+                     droDock->toggleViewAction(), chartDock->toggleViewAction(),
+                     budgetDock->toggleViewAction()};
 }
 
 QDockWidget *MainWindow::createProgramDock()

@@ -155,18 +155,22 @@ MachineModel withEffectAlone(const MachineModel &machine, Effect effect)
 
 AccuracyBudget accuracyBudget(const MachineModel &machine,
                               const std::shared_ptr<const motion::Trajectory> &trajectory,
-                              const SimulationOptions &options)
+                              const SimulationOptions &options,
+                              const std::function<bool(double)> &progress)
 {
-    AccuracyBudget b;
+    std::vector<std::pair<std::string, MachineModel>> runs;
     MachineModel ideal = machine;
     applyFidelityProfile(ideal, FidelityProfile::Ideal);
-    b.rows.push_back(runRow("none (ideal)", ideal, trajectory, options));
-    b.rows.push_back(runRow("all", machine, trajectory, options));
-    for (int e = 0; e < kEffectCount; ++e) {
-        const Effect effect = Effect(e);
-        if (hasEffect(machine, effect))
-            b.rows.push_back(
-                runRow(effectName(effect), withEffectAlone(machine, effect), trajectory, options));
+    runs.emplace_back("none (ideal)", ideal);
+    runs.emplace_back("all", machine);
+    for (int e = 0; e < kEffectCount; ++e)
+        if (hasEffect(machine, Effect(e)))
+            runs.emplace_back(effectName(Effect(e)), withEffectAlone(machine, Effect(e)));
+    AccuracyBudget b;
+    for (const auto &[name, m] : runs) {
+        b.rows.push_back(runRow(name, m, trajectory, options));
+        if (progress && !progress(double(b.rows.size()) / double(runs.size())))
+            break;
     }
     return b;
 }

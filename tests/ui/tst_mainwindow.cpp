@@ -8,7 +8,10 @@
 #include "hexamill/validate/validator.h"
 #include "testutil.h"
 #include "ui/analysis.h"
+#include "ui/budget/budget_controller.h"
+#include "ui/budget/budget_panel.h"
 #include "ui/charts/charts_panel.h"
+#include "ui/charts/qcustomplot_include.h"
 #include "ui/diagnostics/diagnostics_model.h"
 #include "ui/diagnostics/diagnostics_panel.h"
 #include "ui/dro_panel.h"
@@ -25,13 +28,16 @@
 #include "ui/simulation_controller.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QScopeGuard>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
@@ -186,6 +192,7 @@ private slots:
     void editingRevalidates();
     void machineDialogRejectsBadValues();
     void machineDialogEditsTheDriveModel();
+    void budgetPanelShowsEachEffect();
 };
 
 void TestMainWindow::initTestCase()
@@ -635,6 +642,27 @@ void TestMainWindow::machineDialogEditsTheDriveModel()
     QVERIFY(!problems.empty());
     QVERIFY(problems.front().message.find("sensor.noiseLsb needs sensor.adcBits")
             != std::string::npos);
+}
+
+void TestMainWindow::budgetPanelShowsEachEffect()
+{
+    TestWindow tw;
+    MainWindow &w = *tw.window;
+    QVERIFY(w.openFile(kExamples + QStringLiteral("paper-square-reachable.nc")));
+    QVERIFY(waitForAnalysis(w));
+    BudgetPanel *panel = w.budget();
+    panel->findChild<QCheckBox *>()->setChecked(true); // the realistic profile
+    QSignalSpy done(w.budgetRunner(), &BudgetController::finished);
+    panel->findChild<QPushButton *>()->click();
+    QVERIFY(done.wait(120000));
+    // Ideal, all, and every effect of the realistic profile; the chart has the two series.
+    QTableWidget *t = panel->table();
+    QVERIFY(t->rowCount() >= 8);
+    QCOMPARE(t->item(0, 0)->text(), QStringLiteral("none (ideal)"));
+    QCOMPARE(t->item(1, 0)->text(), QStringLiteral("all"));
+    QVERIFY(t->item(1, 1)->text().toDouble() > 0.05);
+    QVERIFY(t->item(1, 4)->text().toInt() > 0);
+    QCOMPARE(panel->chart()->plottableCount(), 2);
 }
 
 QTEST_MAIN(TestMainWindow)

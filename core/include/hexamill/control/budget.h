@@ -4,6 +4,7 @@
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/trajectory.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,9 +57,12 @@ struct AccuracyBudget
 {
     std::vector<BudgetRow> rows; ///< ideal, all, then the effects in enum order
 };
+/// `progress` (optional) gets 0..1 after each run and returns false to stop: then the budget
+/// holds the rows run so far.
 AccuracyBudget accuracyBudget(const MachineModel &machine,
                               const std::shared_ptr<const motion::Trajectory> &trajectory,
-                              const SimulationOptions &options);
+                              const SimulationOptions &options,
+                              const std::function<bool(double)> &progress = {});
 
 /// The budget as an aligned table and as JSON ({format: "hexamill-budget", version: 1, file,
 /// profile, rows[]{effect, maxTipErrorMm, rmsTipErrorMm, maxLegErrorMm, worstLine, tripped,
