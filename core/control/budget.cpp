@@ -189,7 +189,10 @@ std::string budgetToText(const AccuracyBudget &b, const std::string &file,
                                              : "");
         out += buf;
     }
-    out += "(quantisation and noise pass through the sensor's filters, as on the machine)\n";
+    for (const BudgetRow &r : b.rows)
+        if (r.effect == effectName(Effect::Filters))
+            out += "(quantisation and noise pass through the sensor's filters, as on the "
+                   "machine)\n";
     if (b.rows.size() == 2)
         out += "(no effect is on: the machine has the ideal profile; try --profile realistic)\n";
     for (const BudgetRow &r : b.rows)
