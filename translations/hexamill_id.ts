@@ -2,6 +2,56 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="id_ID" sourcelanguage="en">
 <context>
+    <name>hexamill::ui::BudgetPanel</name>
+    <message>
+        <source>Simulating… %1 %</source>
+        <translation>Menyimulasikan… %1 %</translation>
+    </message>
+    <message>
+        <source>max tool-tip error</source>
+        <translation>galat maks. ujung pahat</translation>
+    </message>
+    <message>
+        <source>RMS tool-tip error</source>
+        <translation>galat RMS ujung pahat</translation>
+    </message>
+    <message>
+        <source>Compute budget</source>
+        <comment>run the accuracy budget</comment>
+        <translation>Hitung anggaran</translation>
+    </message>
+    <message>
+        <source>Realistic profile</source>
+        <comment>use the realistic drive profile</comment>
+        <translation>Profil realistis</translation>
+    </message>
+    <message>
+        <source>Effect</source>
+        <comment>accuracy budget column</comment>
+        <translation>Efek</translation>
+    </message>
+    <message>
+        <source>Max tip [mm]</source>
+        <translation>Maks. ujung [mm]</translation>
+    </message>
+    <message>
+        <source>RMS tip [mm]</source>
+        <translation>RMS ujung [mm]</translation>
+    </message>
+    <message>
+        <source>Max leg [mm]</source>
+        <translation>Maks. kaki [mm]</translation>
+    </message>
+    <message>
+        <source>Worst line</source>
+        <translation>Baris terburuk</translation>
+    </message>
+    <message>
+        <source>tool-tip error [mm]</source>
+        <translation>galat ujung pahat [mm]</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
@@ -680,6 +730,121 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <source>Fidelity</source>
+        <comment>tab: sensor, friction, backlash, load</comment>
+        <translation>Fidelitas</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>ideal</translation>
+    </message>
+    <message>
+        <source>realistic</source>
+        <comment>drive-fidelity profile</comment>
+        <translation>realistis</translation>
+    </message>
+    <message>
+        <source>Set all fields below to the profile</source>
+        <translation>Atur semua kolom di bawah ke profil</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Potentiometer and ADC</source>
+        <translation>Potensiometer dan ADC</translation>
+    </message>
+    <message>
+        <source>Span on the ADC (0: the stroke)</source>
+        <translation>Rentang pada ADC (0: langkah)</translation>
+    </message>
+    <message>
+        <source>Noise in ADC steps</source>
+        <translation>Derau dalam langkah ADC</translation>
+    </message>
+    <message>
+        <source>Anti-alias filter (0: none)</source>
+        <translation>Filter anti-alias (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Rate filter (0: none)</source>
+        <translation>Filter laju (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Drive train</source>
+        <translation>Sistem penggerak</translation>
+    </message>
+    <message>
+        <source>Breakaway friction (0: none)</source>
+        <translation>Gesekan awal (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Stribeck speed</source>
+        <translation>Kecepatan Stribeck</translation>
+    </message>
+    <message>
+        <source>Screw viscous friction</source>
+        <translation>Gesekan viskos ulir</translation>
+    </message>
+    <message>
+        <source>Nut backlash</source>
+        <translation>Celah mur</translation>
+    </message>
+    <message>
+        <source>Backlash compensation</source>
+        <translation>Kompensasi celah</translation>
+    </message>
+    <message>
+        <source>Current limit (0: none)</source>
+        <translation>Batas arus (0: tidak ada)</translation>
+    </message>
+    <message>
+        <source>Load: weight and cutting force</source>
+        <translation>Beban: berat dan gaya potong</translation>
+    </message>
+    <message>
+        <source>Platform and spindle mass</source>
+        <translation>Massa platform dan spindel</translation>
+    </message>
+    <message>
+        <source>Gravity</source>
+        <translation>Gravitasi</translation>
+    </message>
+    <message>
+        <source>Centre of mass (platform frame)</source>
+        <translation>Pusat massa (kerangka platform)</translation>
+    </message>
+    <message>
+        <source>Constant cutting force</source>
+        <translation>Gaya potong konstan</translation>
+    </message>
+    <message>
+        <source>Specific cutting force k_c (0: constant)</source>
+        <translation>Gaya potong spesifik k_c (0: konstan)</translation>
+    </message>
+    <message>
+        <source>Feed per tooth</source>
+        <translation>Pemakanan per gigi</translation>
+    </message>
+    <message>
+        <source>Depth of cut</source>
+        <translation>Kedalaman potong</translation>
+    </message>
+    <message>
+        <source>Width of cut</source>
+        <translation>Lebar potong</translation>
+    </message>
+    <message>
+        <source>Tool diameter</source>
+        <translation>Diameter pahat</translation>
+    </message>
+    <message>
+        <source>Teeth</source>
+        <translation>Gigi</translation>
+    </message>
+    <message>
         <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
         <location line="+284"/>
         <source>Machine settings</source>
@@ -1174,6 +1339,15 @@ Klik ganda: tampilkan semua.</translation>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
+    <message>
+        <source>The budget needs a valid program.</source>
+        <translation>Anggaran memerlukan program yang valid.</translation>
+    </message>
+    <message>
+        <source>Accuracy budget</source>
+        <comment>dock title</comment>
+        <translation>Anggaran akurasi</translation>
+    </message>
     <message>
         <location filename="../ui/main_window.cpp" line="+223"/>
         <source>Program</source>
