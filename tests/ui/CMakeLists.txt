@@ -4,3 +4,4 @@ hexamill_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBS hexamill::ui LA
 include(view3d.cmake)
 include(charts.cmake)
 include(translations.cmake)
+hexamill_add_test(tst_ngc SOURCES tst_ngc.cpp LIBS hexamill::ui LABELS ui)

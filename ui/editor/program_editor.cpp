@@ -64,7 +64,8 @@ void ProgramEditor::attachDocument(QTextDocument *document)
     m_highlighter = nullptr;
     setDocument(document);
     if (document->blockCount() <= GcodeHighlighter::kMaxBlocks)
-        m_highlighter = new GcodeHighlighter(document);
+        m_highlighter = new GcodeHighlighter(
+            document, GcodeHighlighter::themeFor(palette().color(QPalette::Base)));
     m_diagnostics.clear();
     m_diagnosticSelections.clear();
     m_executingLine = 0;
@@ -75,6 +76,20 @@ void ProgramEditor::attachDocument(QTextDocument *document)
 bool ProgramEditor::highlighterActive() const
 {
     return m_highlighter != nullptr;
+}
+
+GcodeHighlighter *ProgramEditor::highlighter() const
+{
+    return m_highlighter;
+}
+
+void ProgramEditor::changeEvent(QEvent *event)
+{
+    QPlainTextEdit::changeEvent(event);
+    // A light or dark palette (the system's colour scheme, or one set by the application):
+    // the colours follow the text background.
+    if (event->type() == QEvent::PaletteChange && m_highlighter)
+        m_highlighter->setTheme(GcodeHighlighter::themeFor(palette().color(QPalette::Base)));
 }
 
 int ProgramEditor::currentLine() const

@@ -31,6 +31,8 @@ public:
     void goToLine(int line, int column = 1);
     int currentLine() const;
     bool highlighterActive() const;
+    /// The highlighter (null for huge programs), for tests.
+    GcodeHighlighter *highlighter() const;
 
     // For the line-number gutter.
     int gutterWidth() const;
@@ -41,6 +43,7 @@ signals:
     void cursorLineChanged(int line);
 
 protected:
+    void changeEvent(QEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 
 private:
