@@ -60,6 +60,7 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
     gcode::ParseOptions po = validate::parseOptionsFor(in.machine, in.workOffset);
     po.tools = in.tools;
     po.fileName = in.fileName.toStdString();
+    po.subroutinePath = in.subroutinePath;
     po.progress = [&](double f) { return progress(0.25 * f); };
     std::shared_ptr<gcode::Program> program;
     if (in.text.isNull())

@@ -9,6 +9,8 @@
 #include <QObject>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace hexamill::ui {
 
@@ -17,7 +19,9 @@ struct AnalysisInput
 {
     QString filePath; ///< read from disk when `text` is null
     QByteArray text;  ///< the editor's text (when it has unsaved changes)
-    QString fileName; ///< for diagnostics
+    QString fileName; ///< for diagnostics; its folder is searched first for subroutine files
+    /// Further folders searched for the files of `o<name> call` (gcode::ParseOptions).
+    std::vector<std::string> subroutinePath;
     MachineModel machine;
     gcode::Position workOffset{};
     gcode::ToolTable tools;

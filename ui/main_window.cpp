@@ -213,6 +213,7 @@ void MainWindow::startAnalysis()
     AnalysisInput in;
     in.fileName
         = m_document->filePath().isEmpty() ? m_document->displayName() : m_document->filePath();
+    in.subroutinePath = PreferencesDialog::subroutinePath();
     // Straight from disk (memory-mapped, no copy) while the editor holds the file unchanged.
     if (!m_document->isModified() && !m_document->filePath().isEmpty())
         in.filePath = m_document->filePath();
@@ -475,7 +476,11 @@ void MainWindow::placeProgram()
     if (m_document->isEmpty())
         return;
     statusBar()->showMessage(tr("Searching for a placement…"));
-    m_placement->start(m_document->utf8(), m_session->machine(), m_session->tools());
+    // The editor's text, parsed like the analysis parses it (same subroutine files).
+    ProgramSource source;
+    source.fileName = m_document->filePath().toStdString();
+    source.subroutinePath = PreferencesDialog::subroutinePath();
+    m_placement->start(m_document->utf8(), m_session->machine(), m_session->tools(), source);
 }
 
 void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement)
@@ -554,9 +559,13 @@ void MainWindow::editTools()
 void MainWindow::editPreferences()
 {
     const QString language = PreferencesDialog::language();
+    const QStringList folders = PreferencesDialog::subroutineFolders();
     PreferencesDialog d(this);
     if (d.exec() != QDialog::Accepted)
         return;
+    // Other subroutine folders may find other files: the program is parsed again.
+    if (PreferencesDialog::subroutineFolders() != folders)
+        startAnalysis();
     m_dro->setInches(PreferencesDialog::inches());
     m_sim->setBatchRate(PreferencesDialog::chartRateHz());
     // Every open window gets QEvent::LanguageChange and retranslates.

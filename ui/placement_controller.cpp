@@ -19,10 +19,12 @@ PlacementController::~PlacementController()
 
 std::shared_ptr<validate::Placement> PlacementController::run(
     const QByteArray &text, const MachineModel &machine, const gcode::ToolTable &tools,
-    const std::function<bool(double)> &progress)
+    const std::function<bool(double)> &progress, const ProgramSource &source)
 {
     gcode::ParseOptions po = validate::parseOptionsFor(machine);
     po.tools = tools;
+    po.fileName = source.fileName;
+    po.subroutinePath = source.subroutinePath;
     // The parse is a fifth of the work, the search the rest (it reports no progress itself).
     po.progress = [&](double f) { return progress(0.2 * f); };
     const gcode::Program base
@@ -35,12 +37,12 @@ std::shared_ptr<validate::Placement> PlacementController::run(
 }
 
 void PlacementController::start(const QByteArray &text, const MachineModel &machine,
-                                const gcode::ToolTable &tools)
+                                const gcode::ToolTable &tools, const ProgramSource &source)
 {
     cancel();
     m_watcher.setFuture(runInBackground<validate::Placement>(
-        [text, machine, tools](const std::function<bool(double)> &progress) {
-            return run(text, machine, tools, progress);
+        [text, machine, tools, source](const std::function<bool(double)> &progress) {
+            return run(text, machine, tools, progress, source);
         }));
 }
 

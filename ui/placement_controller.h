@@ -10,8 +10,19 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace hexamill::ui {
+
+/// Where a program's text comes from, for the parser to find its subroutine files: the
+/// program's file (its folder is searched first; empty: an unsaved text) and the folders of
+/// the preferences (PreferencesDialog::subroutinePath()).
+struct ProgramSource
+{
+    std::string fileName;
+    std::vector<std::string> subroutinePath;
+};
 
 /// Searches the work offset that puts a program on the machine (validate::placeProgram) in
 /// the background, like AnalysisController: the text is parsed (with a zero work offset) and
@@ -26,8 +37,10 @@ public:
     explicit PlacementController(QObject *parent = nullptr);
     ~PlacementController() override;
 
-    /// Starts a search for the program `text` (UTF-8) on `machine` with `tools` (all copied).
-    void start(const QByteArray &text, const MachineModel &machine, const gcode::ToolTable &tools);
+    /// Starts a search for the program `text` (UTF-8) from `source` on `machine` with `tools`
+    /// (all copied).
+    void start(const QByteArray &text, const MachineModel &machine, const gcode::ToolTable &tools,
+               const ProgramSource &source = {});
     void cancel();
     bool running() const;
     /// Blocks until the current search (if any) ends - for tests and shutdown.
@@ -38,7 +51,8 @@ public:
     static std::shared_ptr<validate::Placement> run(const QByteArray &text,
                                                     const MachineModel &machine,
                                                     const gcode::ToolTable &tools,
-                                                    const std::function<bool(double)> &progress);
+                                                    const std::function<bool(double)> &progress,
+                                                    const ProgramSource &source = {});
 
 signals:
     void progress(double fraction);

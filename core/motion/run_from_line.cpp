@@ -38,11 +38,39 @@ ModalState modalStateBefore(const gcode::Program &program, std::size_t k)
     return s;
 }
 
-/// The program's header (file, start, arcs, texts, sizes) and its diagnostics from `line` on.
+/// The line of the program (files[0]) that command k belongs to: the line of the call that
+/// led to it for a command of a call, else its own line.
+std::uint32_t programLine(const gcode::Program &program, std::size_t k)
+{
+    const gcode::SourceRun run = program.runOf(k);
+    return run.callLine != 0 ? run.callLine : program.commands[k].line;
+}
+
+/// A line of the program that runs only inside calls: it has commands of its own (file 0,
+/// its line number) and all of them come from calls. The call line of the first, else 0.
+std::uint32_t onlyCalledFrom(const gcode::Program &program, std::uint32_t line)
+{
+    std::uint32_t firstCall = 0;
+    for (std::size_t k = 0; k < program.commands.size(); ++k) {
+        if (program.commands[k].line != line)
+            continue;
+        const gcode::SourceRun run = program.runOf(k);
+        if (run.file != 0)
+            continue;
+        if (run.callLine == 0)
+            return 0;
+        if (firstCall == 0)
+            firstCall = run.callLine;
+    }
+    return firstCall;
+}
+
+/// The program's header (files, start, arcs, texts, sizes) and its diagnostics from `line` on.
 gcode::Program emptyCopy(const gcode::Program &program, std::uint32_t line)
 {
     gcode::Program p;
     p.fileName = program.fileName;
+    p.files = program.files;
     p.start = program.start;
     p.startToolOffset = program.startToolOffset;
     p.arcs = program.arcs;
@@ -85,8 +113,19 @@ RunFromLine programFromLine(const gcode::Program &program, std::uint32_t line,
 {
     RunFromLine out;
     const auto &cmds = program.commands;
+    // Lines are the program's (files[0]): a command of a call counts at the call's line, so a
+    // call line starts the whole call. A line inside a subroutine body cannot be the start (it
+    // runs once per call, with the arguments of each).
+    if (const std::uint32_t call = onlyCalledFrom(program, line)) {
+        out.error = "line " + std::to_string(line)
+                    + " is inside a subroutine (it runs only when called, first from line "
+                    + std::to_string(call)
+                    + "): Run from Line cannot start inside a subroutine; start at the line "
+                      "of a call instead";
+        return out;
+    }
     std::size_t k = 0;
-    while (k < cmds.size() && !(cmds[k].line >= line && cmds[k].isMotion()))
+    while (k < cmds.size() && !(cmds[k].isMotion() && programLine(program, k) >= line))
         ++k;
     if (k == cmds.size()) {
         out.error = "there is no move at or after line " + std::to_string(line);
@@ -100,8 +139,11 @@ RunFromLine programFromLine(const gcode::Program &program, std::uint32_t line,
         }
     const ModalState state = modalStateBefore(program, k);
     gcode::Program p = emptyCopy(program, line);
-    const std::uint32_t at = cmds[k].line;
-    const std::uint32_t column = cmds[k].column;
+    // The re-issued commands and the approach belong to the program's line where the run
+    // starts (the call's line when it starts inside a call).
+    const std::uint32_t at = programLine(program, k);
+    const bool inCall = program.runOf(k).callLine != 0;
+    const std::uint32_t column = inCall ? 1 : cmds[k].column;
     auto reissue = [&](const gcode::Command *c) {
         if (!c)
             return;
@@ -114,6 +156,20 @@ RunFromLine programFromLine(const gcode::Program &program, std::uint32_t line,
     reissue(state.pathMode);
     reissue(state.spindle);
     appendApproach(p, state.position, at, column, approachFeedMmPerMin);
+    // The runs, shifted to the new command indices: the added commands are the program's own,
+    // then come the run holding k (from k on) and the runs after it.
+    if (!program.runs.empty()) {
+        const auto added = std::uint32_t(p.commands.size());
+        if (added > 0)
+            p.runs.push_back({0, 0, 0});
+        gcode::SourceRun current = program.runOf(k);
+        current.firstCommand = added;
+        p.runs.push_back(current);
+        for (const gcode::SourceRun &run : program.runs)
+            if (run.firstCommand > k)
+                p.runs.push_back({std::uint32_t(run.firstCommand - k + added), run.file,
+                                  run.callLine});
+    }
     p.commands.insert(p.commands.end(), cmds.begin() + std::ptrdiff_t(k), cmds.end());
     out.program = std::move(p);
     out.firstLine = at;
