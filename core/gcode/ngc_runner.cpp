@@ -118,6 +118,41 @@ void Runner::scan(SourceFile &f)
     if (f.index == 0)
         m_program.lineCount = line;
     structure(f);
+    if (f.index == 0)
+        recordBlocks(f);
+}
+
+void Runner::recordBlocks(const SourceFile &f)
+{
+    // The closed blocks of the program's own file, for Run from Line (Program::blocks).
+    for (const OLine &o : f.os) {
+        const NgcLine &l = f.lines[o.compiled];
+        std::int32_t close = -1;
+        OBlock::Kind kind = OBlock::Kind::If;
+        switch (l.okind) {
+        case OKind::Sub:
+            kind = OBlock::Kind::Sub;
+            close = o.match;
+            break;
+        case OKind::If:
+            close = o.endIf;
+            break;
+        case OKind::While:
+            kind = OBlock::Kind::Loop;
+            close = o.closesDo ? -1 : o.match;
+            break;
+        case OKind::Do:
+        case OKind::Repeat:
+            kind = OBlock::Kind::Loop;
+            close = o.match;
+            break;
+        default:
+            break;
+        }
+        if (close >= 0)
+            m_program.blocks.push_back(
+                {kind, o.line, f.os[static_cast<std::size_t>(close)].line, oName(l.label)});
+    }
 }
 
 void Runner::structure(SourceFile &f)

@@ -99,6 +99,7 @@ private:
     bool step();
     void scan(SourceFile &f);
     void structure(SourceFile &f);
+    void recordBlocks(const SourceFile &f);
     void control(SourceFile &f, std::uint32_t oIndex);
     void call(SourceFile &f, const OLine &o, const NgcLine &l);
     void leave(const OLine &o, const NgcLine &l);

@@ -26,4 +26,10 @@ SourceRun Program::runOf(std::size_t index) const
     return *(it - 1);
 }
 
+const std::string &Program::fileOf(std::size_t index) const
+{
+    const std::uint32_t file = runOf(index).file;
+    return file < files.size() ? files[file] : fileName;
+}
+
 } // namespace hexamill::gcode

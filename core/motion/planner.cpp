@@ -34,7 +34,8 @@ void TrajectoryBuilder::warn(std::uint32_t command, const std::string &code,
 {
     const gcode::Program &p = *m_traj->m_program;
     const gcode::Command &c = p.commands[command];
-    m_diagnostics.push_back({p.fileName, c.line, c.column, Severity::Warning, code, message});
+    m_diagnostics.push_back(
+        {p.fileOf(command), c.line, c.column, Severity::Warning, code, message});
 }
 
 void TrajectoryBuilder::addEvent(std::uint32_t index, PieceKind kind, double seconds,

@@ -74,7 +74,12 @@ struct PieceLines
                   std::string message) const
     {
         const gcode::Command &c = command(piece);
-        return {program.fileName, c.line, c.column, severity, code, std::move(message)};
+        return {program.fileOf(pieces[piece].command),
+                c.line,
+                c.column,
+                severity,
+                code,
+                std::move(message)};
     }
 };
 

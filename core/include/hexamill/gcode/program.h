@@ -105,6 +105,18 @@ struct SourceRun
     std::uint32_t callLine = 0;
 };
 
+/// An O-word block of the program's own file (files[0]), from its opening line to its closing
+/// one: a subroutine definition (sub ... endsub), an if ... endif, or a loop (while ...
+/// endwhile, do ... while, repeat ... endrepeat). Run from Line cannot start inside one.
+struct OBlock
+{
+    enum class Kind : std::uint8_t { Sub, If, Loop };
+    Kind kind = Kind::If;
+    std::uint32_t firstLine = 0;
+    std::uint32_t lastLine = 0;
+    std::string label; ///< as written in the program, lower case: "o100", "o<name>"
+};
+
 /// A parsed and interpreted program: the commands in execution order, in machine
 /// coordinates, plus every diagnostic. Errors do not stop parsing; a program with errors must
 /// not run.
@@ -117,6 +129,9 @@ struct Program
     /// Runs of commands by source file, in command order; empty when every command comes from
     /// files[0] (every program without subroutine files).
     std::vector<SourceRun> runs;
+    /// The closed O-word blocks of files[0], by opening line; empty for programs without
+    /// O-words (and those read by the one-pass path).
+    std::vector<OBlock> blocks;
     /// One frame per command when ParseOptions::recordFrames is set, else empty.
     std::vector<CanonFrame> frames;
     std::vector<Command> commands;
@@ -133,6 +148,9 @@ struct Program
     std::size_t motionCount() const;
     /// The run of command `index` (a run with file 0 and callLine 0 when `runs` is empty).
     SourceRun runOf(std::size_t index) const;
+    /// The file command `index` comes from: files[runOf(index).file] (fileName when `files`
+    /// is empty).
+    const std::string &fileOf(std::size_t index) const;
 };
 
 } // namespace hexamill::gcode
