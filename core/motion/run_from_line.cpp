@@ -65,7 +65,54 @@ std::uint32_t onlyCalledFrom(const gcode::Program &program, std::uint32_t line)
     return firstCall;
 }
 
-/// The program's header (files, start, arcs, texts, sizes) and its diagnostics from `line` on.
+/// The outermost O-word block of the program's own file that `line` lies inside (null: none):
+/// a subroutine from its `sub` line to its `endsub`, an if or a loop after its opening line
+/// (starting on the opening line runs the whole block).
+const gcode::OBlock *enclosingBlock(const gcode::Program &program, std::uint32_t line)
+{
+    for (const gcode::OBlock &b : program.blocks) {
+        const bool inside = b.kind == gcode::OBlock::Kind::Sub
+                                ? b.firstLine <= line && line <= b.lastLine
+                                : b.firstLine < line && line <= b.lastLine;
+        if (inside)
+            return &b; // (by opening line: the first that holds `line` is the outermost)
+    }
+    return nullptr;
+}
+
+/// Why Run from Line cannot start at `line` of a block, in words an operator understands.
+std::string insideBlockError(const gcode::Program &program, const gcode::OBlock &b,
+                             std::uint32_t line)
+{
+    const std::string at = "line " + std::to_string(line);
+    const std::string span
+        = " (lines " + std::to_string(b.firstLine) + "-" + std::to_string(b.lastLine) + ")";
+    switch (b.kind) {
+    case gcode::OBlock::Kind::Sub: {
+        std::string s = at + " is inside the subroutine " + b.label + span
+                        + ": it runs only when the subroutine is called, with the arguments of "
+                          "each call. Run from Line cannot start inside a subroutine; start at "
+                          "the line of a call instead";
+        if (const std::uint32_t call = onlyCalledFrom(program, b.firstLine + 1))
+            s += " (it is first called from line " + std::to_string(call) + ")";
+        return s;
+    }
+    case gcode::OBlock::Kind::Loop:
+        return at + " is inside the loop " + b.label + span
+               + ": starting there would skip the loop's condition and the passes before it. "
+                 "Run from Line cannot start inside an O-word loop; start at line "
+               + std::to_string(b.firstLine) + " instead";
+    case gcode::OBlock::Kind::If:
+        break;
+    }
+    return at + " is inside " + b.label + " if" + span
+           + ": starting there would skip the condition that chooses the branch. Run from Line "
+             "cannot start inside an O-word if; start at line "
+           + std::to_string(b.firstLine) + " instead";
+}
+
+/// The program's header (files, start, arcs, texts, sizes) and its diagnostics from `line` on
+/// (all of those of its subroutine files).
 gcode::Program emptyCopy(const gcode::Program &program, std::uint32_t line)
 {
     gcode::Program p;
@@ -78,7 +125,7 @@ gcode::Program emptyCopy(const gcode::Program &program, std::uint32_t line)
     p.lineCount = program.lineCount;
     p.byteCount = program.byteCount;
     for (const Diagnostic &d : program.diagnostics)
-        if (d.line == 0 || d.line >= line)
+        if (d.line == 0 || d.line >= line || d.file != program.fileName)
             p.diagnostics.push_back(d);
     return p;
 }
@@ -115,7 +162,12 @@ RunFromLine programFromLine(const gcode::Program &program, std::uint32_t line,
     const auto &cmds = program.commands;
     // Lines are the program's (files[0]): a command of a call counts at the call's line, so a
     // call line starts the whole call. A line inside a subroutine body cannot be the start (it
-    // runs once per call, with the arguments of each).
+    // runs once per call, with the arguments of each), nor one inside an O-word loop or if
+    // (the commands were interpreted with the conditions of each pass).
+    if (const gcode::OBlock *b = enclosingBlock(program, line)) {
+        out.error = insideBlockError(program, *b, line);
+        return out;
+    }
     if (const std::uint32_t call = onlyCalledFrom(program, line)) {
         out.error = "line " + std::to_string(line)
                     + " is inside a subroutine (it runs only when called, first from line "
@@ -167,8 +219,8 @@ RunFromLine programFromLine(const gcode::Program &program, std::uint32_t line,
         p.runs.push_back(current);
         for (const gcode::SourceRun &run : program.runs)
             if (run.firstCommand > k)
-                p.runs.push_back({std::uint32_t(run.firstCommand - k + added), run.file,
-                                  run.callLine});
+                p.runs.push_back(
+                    {std::uint32_t(run.firstCommand - k + added), run.file, run.callLine});
     }
     p.commands.insert(p.commands.end(), cmds.begin() + std::ptrdiff_t(k), cmds.end());
     out.program = std::move(p);

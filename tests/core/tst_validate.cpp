@@ -12,10 +12,12 @@
 #include "testutil.h"
 #include "validate/codes.h"
 
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 using namespace hexamill;
 
@@ -46,6 +48,11 @@ std::vector<Diagnostic> withCode(const validate::Report &r, const std::string &c
     return out;
 }
 
+void writeFile(const std::string &path, const std::string &text)
+{
+    std::ofstream(path, std::ios::binary) << text;
+}
+
 } // namespace
 
 class TestValidate : public QObject
@@ -63,6 +70,8 @@ private slots:
     void workspaceContainsHome();
     void runFromLineRebuildsModalState();
     void runFromLineErrors();
+    void runFromLineRefusesInsideBlocks();
+    void subroutineFileDiagnosticsNameTheirFile();
 };
 
 void TestValidate::validProgram()
@@ -272,6 +281,109 @@ void TestValidate::runFromLineErrors()
     const motion::RunFromLine ended = motion::programFromLine(afterEnd, 4);
     QVERIFY(!ended.program);
     QCOMPARE(ended.error, std::string("the program ends (line 3) before line 4"));
+}
+
+void TestValidate::runFromLineRefusesInsideBlocks()
+{
+    const auto program = parse("G0 X0 Y0 Z400\n"        // 1
+                               "F600\n"                 // 2
+                               "#1 = 0\n"               // 3
+                               "o100 while [#1 LT 2]\n" // 4
+                               "  G1 X[#1 * 10]\n"      // 5
+                               "  #1 = [#1 + 1]\n"      // 6
+                               "o100 endwhile\n"        // 7
+                               "o110 if [#1 EQ 2]\n"    // 8
+                               "  G1 Y10\n"             // 9
+                               "o110 endif\n"           // 10
+                               "o<side> call [5]\n"     // 11
+                               "G1 X0 Y0\n"             // 12
+                               "M2\n"                   // 13
+                               "o<side> sub\n"          // 14
+                               "  G1 X#1\n"             // 15
+                               "o<side> endsub\n");     // 16
+    QVERIFY(!program->hasErrors());
+    // The parser records the blocks of the program's own file.
+    QCOMPARE(program->blocks.size(), std::size_t(3));
+    QCOMPARE(program->blocks[0].kind, gcode::OBlock::Kind::Loop);
+    QCOMPARE(program->blocks[0].firstLine, std::uint32_t(4));
+    QCOMPARE(program->blocks[0].lastLine, std::uint32_t(7));
+    QCOMPARE(program->blocks[0].label, std::string("o100"));
+    QCOMPARE(program->blocks[1].kind, gcode::OBlock::Kind::If);
+    QCOMPARE(program->blocks[2].kind, gcode::OBlock::Kind::Sub);
+    QCOMPARE(program->blocks[2].label, std::string("o<side>"));
+    QCOMPARE(program->blocks[2].lastLine, std::uint32_t(16));
+
+    auto refused = [&](std::uint32_t line, const std::string &says) {
+        const motion::RunFromLine r = motion::programFromLine(*program, line);
+        if (r.program || r.error.find(says) == std::string::npos)
+            qWarning("line %u: %s", line, r.error.c_str());
+        return !r.program && r.error.find(says) != std::string::npos;
+    };
+    QVERIFY(refused(5, "line 5 is inside the loop o100 (lines 4-7)"));
+    QVERIFY(refused(5, "start at line 4 instead"));
+    QVERIFY(refused(7, "inside the loop o100"));
+    QVERIFY(refused(9, "line 9 is inside o110 if (lines 8-10)"));
+    QVERIFY(refused(9, "start at line 8 instead"));
+    QVERIFY(refused(14, "line 14 is inside the subroutine o<side> (lines 14-16)"));
+    QVERIFY(refused(15, "inside the subroutine o<side>"));
+    QVERIFY(refused(15, "first called from line 11"));
+
+    // On an opening line the whole block runs; on a call line the whole call.
+    const motion::RunFromLine loop = motion::programFromLine(*program, 4);
+    QVERIFY2(loop.program, loop.error.c_str());
+    QCOMPARE(loop.firstLine, std::uint32_t(5));
+    QVERIFY(motion::programFromLine(*program, 8).program);
+    const motion::RunFromLine call = motion::programFromLine(*program, 11);
+    QVERIFY2(call.program, call.error.c_str());
+    QCOMPARE(call.firstLine, std::uint32_t(11));
+    const gcode::Program &p = *call.program;
+    bool sawSide = false;
+    for (std::size_t i = 0; i < p.commands.size(); ++i)
+        if (p.commands[i].line == 15) {
+            sawSide = true;
+            QCOMPARE(p.runOf(i).callLine, std::uint32_t(11));
+        }
+    QVERIFY(sawSide);
+    // After the call, nothing of it is left.
+    const motion::RunFromLine after = motion::programFromLine(*program, 12);
+    QVERIFY2(after.program, after.error.c_str());
+    for (const gcode::Command &c : after.program->commands)
+        QVERIFY(c.line == 12 || c.line == 13);
+    QVERIFY(validate::validateProgram(std::make_shared<gcode::Program>(*call.program),
+                                      defaultMachine(), {})
+                .report.valid());
+}
+
+void TestValidate::subroutineFileDiagnosticsNameTheirFile()
+{
+    // A stroke violation inside a subroutine file: the diagnostic names that file and its
+    // line there, not the main program's line of the same number.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const std::string folder = dir.path().toStdString();
+    writeFile(folder + "/main.ngc", "G0 X0 Y0 Z400\nF300\no<deep> call\nM2\n");
+    writeFile(folder + "/deep.ngc", "o<deep> sub\n  G1 X10\n  G1 Z200\no<deep> endsub\n");
+    gcode::ParseOptions o = validate::parseOptionsFor(defaultMachine());
+    o.fileName = folder + "/main.ngc";
+    auto program = std::make_shared<gcode::Program>(gcode::parseFile(o.fileName, o));
+    QVERIFY(!program->hasErrors());
+    QCOMPARE(program->files.size(), std::size_t(2));
+    std::size_t inSub = 0;
+    for (std::size_t i = 0; i < program->commands.size(); ++i)
+        if (program->runOf(i).file == 1) {
+            ++inSub;
+            QCOMPARE(program->fileOf(i), folder + "/deep.ngc");
+        } else {
+            QCOMPARE(program->fileOf(i), o.fileName);
+        }
+    QVERIFY(inSub >= 2);
+    const validate::Validation v = validate::validateProgram(program, defaultMachine(), {});
+    const std::vector<Diagnostic> over = withCode(v.report, validate::codes::kStrokeMax);
+    QVERIFY(!over.empty());
+    for (const Diagnostic &d : over) {
+        QCOMPARE(d.file, folder + "/deep.ngc");
+        QCOMPARE(d.line, std::uint32_t(3));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestValidate)
