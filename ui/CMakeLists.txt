@@ -23,6 +23,7 @@ add_library(hexamill_ui STATIC
     editor/gcode_highlighter.cpp editor/gcode_highlighter.h
     editor/large_program_view.cpp editor/large_program_view.h editor/line_diagnostics.h
     editor/program_editor.cpp editor/program_editor.h
+    editor/source_viewer.cpp editor/source_viewer.h
     settings/machine_dialog.cpp settings/machine_dialog.h
     settings/preferences_dialog.cpp settings/preferences_dialog.h
     settings/tool_table.cpp settings/tool_table.h

@@ -12,6 +12,7 @@
 #include "ui/dro_panel.h"
 #include "ui/editor/large_program_view.h"
 #include "ui/editor/program_editor.h"
+#include "ui/editor/source_viewer.h"
 #include "ui/format.h"
 #include "ui/large_file_reader.h"
 #include "ui/placement_controller.h"
@@ -29,6 +30,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QLabel>
 #include <QProgressBar>
@@ -38,6 +40,76 @@
 #include <QToolButton>
 
 namespace hexamill::ui {
+
+MainWindow::ExecutingLocation MainWindow::executingLocation(const gcode::Program &program,
+                                                            std::uint32_t command,
+                                                            std::uint32_t line)
+{
+    ExecutingLocation at;
+    at.line = line;
+    if (command >= program.commands.size())
+        return at;
+    const gcode::SourceRun run = program.runOf(command);
+    if (run.file == 0 || run.file >= program.files.size())
+        return at; // (a subroutine of the program's own file: its own line is in the editor)
+    at.file = QString::fromStdString(program.files[run.file]);
+    at.fileLine = line;
+    at.line = run.callLine;
+    return at;
+}
+
+std::vector<Diagnostic> MainWindow::ownDiagnostics(const validate::Report &report)
+{
+    if (!report.program)
+        return report.diagnostics;
+    const std::string &own = report.program->fileName;
+    std::vector<Diagnostic> out;
+    out.reserve(report.diagnostics.size());
+    for (const Diagnostic &d : report.diagnostics)
+        if (d.file.empty() || d.file == own)
+            out.push_back(d);
+    return out;
+}
+
+QString MainWindow::lineLabelText() const
+{
+    if (m_shownFile.isEmpty())
+        return tr("Line %1", "status bar: the program line executing").arg(m_shownLine);
+    return tr("Line %1 (%2:%3)",
+              "status bar: the program line executing, a call; then the subroutine file and "
+              "its line executing")
+        .arg(m_shownLine)
+        .arg(QFileInfo(m_shownFile).fileName())
+        .arg(m_shownFileLine);
+}
+
+bool MainWindow::showSourceLine(const QString &file, int line, int column)
+{
+    if (!m_viewer) {
+        m_viewer = new SourceViewer(this);
+        connect(m_viewer, &SourceViewer::openRequested, this, [this](const QString &path) {
+            // openFile() asks about unsaved changes of the program first.
+            if (openFile(path))
+                m_viewer->hide();
+        });
+    }
+    const auto &result = m_session->result();
+    QString error;
+    if (!m_viewer->showFile(file, line, column,
+                            result ? result->report.diagnostics : std::vector<Diagnostic>{},
+                            &error)) {
+        m_prompter->warning(
+            this, tr("Subroutine file"),
+            QStringLiteral("%1:%2\n\n%3").arg(QDir::toNativeSeparators(file)).arg(line).arg(error));
+        return false;
+    }
+    m_viewer->show();
+    m_viewer->raise();
+    statusBar()->showMessage(
+        tr("%1:%2 (a subroutine file, shown read-only)").arg(QFileInfo(file).fileName()).arg(line),
+        6000);
+    return true;
+}
 
 bool MainWindow::isProgramFile(const QString &path)
 {
@@ -162,8 +234,7 @@ void MainWindow::retranslate()
     if (m_statusShown)
         updateStatusLabels(m_sim->status());
     if (m_lineShown)
-        m_lineLabel->setText(
-            tr("Line %1", "status bar: the program line executing").arg(m_shownLine));
+        m_lineLabel->setText(lineLabelText());
     if (m_analysis->running())
         m_diagnostics->setBusy(tr("Validating %1…").arg(m_document->displayName()));
     updateRunState();
@@ -238,9 +309,9 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
     const std::shared_ptr<const motion::Trajectory> trajectory = m_session->trajectory();
     m_diagnostics->setReport(r);
     if (m_document->isLarge())
-        m_largeView->setDiagnostics(r.diagnostics); // (again when the text arrives)
+        m_largeView->setDiagnostics(ownDiagnostics(r)); // (again when the text arrives)
     else
-        m_editor->setDiagnostics(r.diagnostics);
+        m_editor->setDiagnostics(ownDiagnostics(r));
     m_view->setTrajectory(trajectory, r.pieceStrokeMargin);
     m_view->setWorkspace(result->workspace);
     if (m_fitPathOnLoad && trajectory) {
@@ -303,10 +374,18 @@ QString MainWindow::notReadyReason() const
     case Readiness::Edited:
         return tr("the program was edited; it is validated again after a pause");
     case Readiness::Invalid:
-        if (const Diagnostic *d = m_session->firstError())
+        if (const Diagnostic *d = m_session->firstError()) {
+            const auto &r = m_session->result()->report;
+            if (r.program && !d->file.empty() && d->file != r.program->fileName)
+                return tr("the program is not valid on this machine (%1:%2: %3)",
+                          "%1 = a subroutine file, %2 its line")
+                    .arg(QFileInfo(QString::fromStdString(d->file)).fileName())
+                    .arg(d->line)
+                    .arg(QString::fromStdString(d->message));
             return tr("the program is not valid on this machine (line %1: %2)")
                 .arg(d->line)
                 .arg(QString::fromStdString(d->message));
+        }
         return tr("the program is not valid on this machine");
     case Readiness::NotLoaded:
         return tr("the simulation is still running the previous program");
@@ -388,10 +467,17 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
     const control::ControlSample &last = samples.back();
     m_dro->setSample(last);
     m_view->setSample(last);
-    setExecutingLine(int(last.line));
-    m_shownLine = last.line;
+    // A command from a subroutine file shows as its call line in the program's editor.
+    ExecutingLocation at;
+    at.line = last.line;
+    if (const auto &trajectory = m_sim->trajectory())
+        at = executingLocation(trajectory->program(), last.command, last.line);
+    setExecutingLine(int(at.line));
+    m_shownLine = at.line;
+    m_shownFile = at.file;
+    m_shownFileLine = at.fileLine;
     m_lineShown = true;
-    m_lineLabel->setText(tr("Line %1", "status bar: the program line executing").arg(m_shownLine));
+    m_lineLabel->setText(lineLabelText());
 }
 
 void MainWindow::updateStatusLabels(const control::RunnerStatus &st)
@@ -423,7 +509,10 @@ void MainWindow::showAlarm(const control::RunnerStatus &st)
     m_charts->setMetrics(st.metrics, false);
     const QString msg = tr("ALARM: %1").arg(QString::fromStdString(st.alarm.message));
     statusBar()->showMessage(msg);
-    if (st.alarm.line > 0)
+    // (In a subroutine file: the call's line, where the last sample was.)
+    if (!m_shownFile.isEmpty() && m_shownLine > 0)
+        goToProgramLine(int(m_shownLine));
+    else if (st.alarm.line > 0)
         goToProgramLine(int(st.alarm.line));
     m_prompter->alarm(this, tr("Alarm"),
                       tr("%1\nPress Reset to clear it.", "%1 = the alarm").arg(msg));
@@ -448,7 +537,11 @@ void MainWindow::onRunFromLineFinished(const std::shared_ptr<const RunFromLineRe
 {
     const int line = int(result->line);
     if (!result->error.empty()) {
-        m_prompter->warning(this, tr("Run from line"), QString::fromStdString(result->error));
+        // (Also why: a line inside a subroutine, an O-word loop or if.)
+        m_prompter->warning(this, tr("Run from line"),
+                            tr("Starting at line %1 is not possible:\n\n%2")
+                                .arg(line)
+                                .arg(QString::fromStdString(result->error)));
         return;
     }
     if (!result->runnable()) {

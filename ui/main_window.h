@@ -23,7 +23,8 @@ class QToolButton;
 
 namespace hexamill::validate {
 struct Placement;
-}
+struct Report;
+} // namespace hexamill::validate
 
 namespace hexamill::ui {
 
@@ -44,6 +45,7 @@ class RunControls;
 struct RunFromLineResult;
 class RunFromLineController;
 class SimulationController;
+class SourceViewer;
 
 /// The operator's main window. It wires the panels - program editor and diagnostics (left),
 /// 3D view (centre), read-out (right), charts (bottom) - to the program document, the session
@@ -86,6 +88,29 @@ public:
     QString notReadyReason() const;
     /// Whether opening a dropped file with this name is allowed.
     static bool isProgramFile(const QString &path);
+
+    /// Where command `command` (on `line` of its file) of a running program is, as the window
+    /// shows it: `line` is a line of the program's own file - the line of the call that led
+    /// there when the command comes from a subroutine file, which `file` and `fileLine` then
+    /// name (empty file: the command is the program's own).
+    struct ExecutingLocation
+    {
+        std::uint32_t line = 0;
+        QString file;
+        std::uint32_t fileLine = 0;
+    };
+    static ExecutingLocation executingLocation(const gcode::Program &program, std::uint32_t command,
+                                               std::uint32_t line);
+    /// The diagnostics of a report that are in the program's own file (those of its
+    /// subroutine files are listed in the validation panel only).
+    static std::vector<Diagnostic> ownDiagnostics(const validate::Report &report);
+    /// Shows a subroutine file read-only at a line (from a diagnostic); false when it cannot
+    /// be read (the operator is told which file and line).
+    bool showSourceLine(const QString &file, int line, int column = 1);
+    /// The read-only viewer of subroutine files (null until one was shown).
+    SourceViewer *sourceViewer() const { return m_viewer; }
+    /// The status bar's text for the line executing.
+    QString lineLabelText() const;
     gcode::Position workOffset() const;
     void setWorkOffset(const gcode::Position &offset);
 
@@ -182,6 +207,7 @@ private:
     LargeFileReader *m_reader = nullptr;
     PlacementController *m_placement = nullptr;
     RunFromLineController *m_fromLine = nullptr;
+    SourceViewer *m_viewer = nullptr;
 
     bool m_loading = false;       ///< the document is being replaced (not an edit)
     bool m_alarmShown = false;    ///< the alarm of this run was shown
@@ -199,7 +225,9 @@ private:
     std::vector<std::function<void()>> m_translators;
     bool m_statusShown = false;    ///< the state and time labels show a status
     bool m_lineShown = false;      ///< the line label shows m_shownLine
-    std::uint32_t m_shownLine = 0; ///< the line of the last sample
+    std::uint32_t m_shownLine = 0; ///< the line of the last sample (in the program's file)
+    QString m_shownFile;           ///< the subroutine file of the last sample (empty: none)
+    std::uint32_t m_shownFileLine = 0;
 };
 
 } // namespace hexamill::ui

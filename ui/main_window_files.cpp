@@ -156,7 +156,7 @@ void MainWindow::onLargeRead(const QString &path,
             .arg(QFileInfo(path).fileName())
             .arg(ProgramDocument::kEditableBytes >> 20));
     if (const auto &result = m_session->result())
-        m_largeView->setDiagnostics(result->report.diagnostics);
+        m_largeView->setDiagnostics(ownDiagnostics(result->report));
     addRecent(path);
     updateTitle();
     updateRunState();

@@ -69,6 +69,9 @@ void MainWindow::createPanels()
 
     connect(m_diagnostics, &DiagnosticsPanel::lineActivated, this,
             [this](int line, int column) { goToProgramLine(line, column); });
+    connect(
+        m_diagnostics, &DiagnosticsPanel::fileLineActivated, this,
+        [this](const QString &file, int line, int column) { showSourceLine(file, line, column); });
     connect(m_view, &MachineView3D::linePicked, this,
             [this](std::uint32_t line) { goToProgramLine(int(line)); });
     createStatusBar();

@@ -36,17 +36,21 @@ bool SimulationController::load(const MachineModel &machine,
                                 std::shared_ptr<const motion::Trajectory> trajectory,
                                 const control::SimulationOptions &options)
 {
-    const bool ok = m_runner.load(machine, std::move(trajectory), options);
-    if (ok)
+    const bool ok = m_runner.load(machine, trajectory, options);
+    if (ok) {
+        m_trajectory = std::move(trajectory);
         drain();
+    }
     return ok;
 }
 
 bool SimulationController::unload()
 {
     const bool ok = m_runner.unload();
-    if (ok)
+    if (ok) {
+        m_trajectory.reset();
         drain();
+    }
     return ok;
 }
 

@@ -44,6 +44,8 @@ public:
     void setFrozen(bool frozen);
 
     control::RunnerStatus status() const { return m_status; }
+    /// The trajectory loaded last (null: none), to tell where a sample's command comes from.
+    const std::shared_ptr<const motion::Trajectory> &trajectory() const { return m_trajectory; }
     /// Batches per second delivered to the GUI (default 30).
     void setBatchRate(int hz);
 
@@ -58,6 +60,7 @@ private:
     void drain();
 
     control::MachineRunner m_runner;
+    std::shared_ptr<const motion::Trajectory> m_trajectory;
     std::unique_ptr<QThread> m_thread;
     QTimer m_timer;
     control::RunnerStatus m_status;

@@ -1,7 +1,11 @@
 #include "ui/diagnostics/diagnostics_model.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QStyle>
+
+#include <tuple>
 
 namespace hexamill::ui {
 
@@ -9,10 +13,12 @@ DiagnosticsModel::DiagnosticsModel(QObject *parent)
     : QAbstractTableModel(parent)
 {}
 
-void DiagnosticsModel::setDiagnostics(std::vector<Diagnostic> diagnostics)
+void DiagnosticsModel::setDiagnostics(std::vector<Diagnostic> diagnostics,
+                                      const std::string &mainFile)
 {
     beginResetModel();
     m_items = std::move(diagnostics);
+    m_mainFile = mainFile;
     m_counts[0] = m_counts[1] = m_counts[2] = 0;
     for (const Diagnostic &d : m_items)
         ++m_counts[int(d.severity)];
@@ -25,6 +31,11 @@ void DiagnosticsModel::retranslate()
     if (!m_items.empty())
         emit dataChanged(index(0, SeverityColumn), index(rowCount() - 1, SeverityColumn),
                          {Qt::DisplayRole, Qt::ToolTipRole});
+}
+
+bool DiagnosticsModel::isOtherFile(const Diagnostic &d) const
+{
+    return !d.file.empty() && !m_mainFile.empty() && d.file != m_mainFile;
 }
 
 int DiagnosticsModel::count(Severity severity) const
@@ -54,6 +65,8 @@ QVariant DiagnosticsModel::data(const QModelIndex &index, int role) const
         return d.line;
     case ColumnRole:
         return d.column;
+    case FileRole:
+        return isOtherFile(d) ? QString::fromStdString(d.file) : QString();
     case Qt::DecorationRole:
         if (index.column() == SeverityColumn) {
             const QStyle::StandardPixmap icon
@@ -63,14 +76,25 @@ QVariant DiagnosticsModel::data(const QModelIndex &index, int role) const
             return QApplication::style()->standardIcon(icon);
         }
         return {};
-    case Qt::DisplayRole:
     case Qt::ToolTipRole:
+        if (index.column() == LineColumn && isOtherFile(d))
+            return tr("Line %1 of %2 (a subroutine file of the program; double-click to see "
+                      "it)")
+                .arg(d.line)
+                .arg(QDir::toNativeSeparators(QString::fromStdString(d.file)));
+        [[fallthrough]];
+    case Qt::DisplayRole:
         switch (index.column()) {
         case SeverityColumn:
             return d.severity == Severity::Error     ? tr("error", "diagnostic severity")
                    : d.severity == Severity::Warning ? tr("warning", "diagnostic severity")
                                                      : tr("note", "diagnostic severity");
         case LineColumn:
+            if (isOtherFile(d))
+                return d.line > 0 ? QStringLiteral("%1:%2")
+                                        .arg(QFileInfo(QString::fromStdString(d.file)).fileName())
+                                        .arg(d.line)
+                                  : QFileInfo(QString::fromStdString(d.file)).fileName();
             return d.line > 0 ? QVariant(d.line) : QVariant(QString());
         case ColumnColumn:
             return d.line > 0 ? QVariant(d.column) : QVariant(QString());
@@ -148,11 +172,13 @@ bool DiagnosticsFilter::lessThan(const QModelIndex &left, const QModelIndex &rig
                < right.data(DiagnosticsModel::SeverityRole).toInt();
     case DiagnosticsModel::LineColumn:
     case DiagnosticsModel::ColumnColumn: {
-        const auto l = std::make_pair(left.data(DiagnosticsModel::LineRole).toUInt(),
-                                      left.data(DiagnosticsModel::ColumnRole).toUInt());
-        const auto r = std::make_pair(right.data(DiagnosticsModel::LineRole).toUInt(),
-                                      right.data(DiagnosticsModel::ColumnRole).toUInt());
-        return l < r;
+        // The program's own lines first (no file), then each subroutine file's.
+        const auto key = [](const QModelIndex &i) {
+            return std::make_tuple(i.data(DiagnosticsModel::FileRole).toString(),
+                                   i.data(DiagnosticsModel::LineRole).toUInt(),
+                                   i.data(DiagnosticsModel::ColumnRole).toUInt());
+        };
+        return key(left) < key(right);
     }
     default:
         return QSortFilterProxyModel::lessThan(left, right);

@@ -5,11 +5,15 @@
 #include <QAbstractTableModel>
 #include <QSortFilterProxyModel>
 
+#include <string>
 #include <vector>
 
 namespace hexamill::ui {
 
 /// The diagnostics of the current program as a table: severity, line, column, code, message.
+/// A diagnostic from another file than the program's own (a subroutine file) shows that
+/// file's name with its line ("fs_rect.ngc:12"; FileRole gives the path) and sorts after
+/// those of the program.
 class DiagnosticsModel : public QAbstractTableModel
 {
     Q_OBJECT
@@ -23,11 +27,19 @@ public:
         MessageColumn,
         ColumnCount
     };
-    enum Role { SeverityRole = Qt::UserRole + 1, LineRole, ColumnRole };
+    enum Role {
+        SeverityRole = Qt::UserRole + 1,
+        LineRole,
+        ColumnRole,
+        FileRole ///< the path of another file than the program's, else empty
+    };
 
     explicit DiagnosticsModel(QObject *parent = nullptr);
 
-    void setDiagnostics(std::vector<Diagnostic> diagnostics);
+    /// `mainFile`: the program's own file as the diagnostics name it (Program::fileName).
+    void setDiagnostics(std::vector<Diagnostic> diagnostics, const std::string &mainFile = {});
+    /// Whether a diagnostic is from another file than the program's own.
+    bool isOtherFile(const Diagnostic &d) const;
     const Diagnostic &diagnostic(int row) const { return m_items[std::size_t(row)]; }
     int count(Severity severity) const;
     /// Tells the views that the headers and severity names are in another language now.
@@ -40,6 +52,7 @@ public:
 
 private:
     std::vector<Diagnostic> m_items;
+    std::string m_mainFile;
     int m_counts[3] = {0, 0, 0};
 };
 

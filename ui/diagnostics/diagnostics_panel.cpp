@@ -14,6 +14,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexamill::ui {
@@ -66,7 +67,10 @@ DiagnosticsPanel::DiagnosticsPanel(QWidget *parent)
     auto activate = [this](const QModelIndex &index) {
         const QModelIndex src = m_filter->mapToSource(index);
         const Diagnostic &d = m_model->diagnostic(src.row());
-        if (d.line > 0)
+        if (m_model->isOtherFile(d))
+            emit fileLineActivated(QString::fromStdString(d.file), int(d.line),
+                                   int(std::max(1u, d.column)));
+        else if (d.line > 0)
             emit lineActivated(int(d.line), int(std::max(1u, d.column)));
     };
     connect(m_view, &QTableView::doubleClicked, this, activate);
@@ -229,7 +233,14 @@ QString DiagnosticsPanel::limitText(const motion::LimitKey &key)
 
 void DiagnosticsPanel::setReport(const validate::Report &report)
 {
-    m_model->setDiagnostics(report.diagnostics);
+    m_model->setDiagnostics(report.diagnostics,
+                            report.program ? report.program->fileName : std::string());
+    // "file.ngc:12" for the lines of subroutine files: wider than a line number.
+    const bool otherFiles
+        = std::any_of(report.diagnostics.begin(), report.diagnostics.end(),
+                      [this](const Diagnostic &d) { return m_model->isOtherFile(d); });
+    if (otherFiles)
+        m_view->resizeColumnToContents(DiagnosticsModel::LineColumn);
     m_shown = report.summary;
     m_planned = report.planned;
     m_busy = false;

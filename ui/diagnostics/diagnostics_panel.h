@@ -18,7 +18,7 @@ class DiagnosticsFilter;
 
 /// The validation panel: a summary (valid or not, cycle time, envelope, legs, worst margins,
 /// binding limits) above a sortable, filterable table of diagnostics; double-click jumps to
-/// the line.
+/// the line (fileLineActivated() for a line of a subroutine file).
 class DiagnosticsPanel : public QWidget
 {
     Q_OBJECT
@@ -42,7 +42,10 @@ public:
     static QString limitText(const motion::LimitKey &key);
 
 signals:
+    /// A diagnostic of the program's own file was activated.
     void lineActivated(int line, int column);
+    /// A diagnostic of another file (a subroutine file the program calls) was activated.
+    void fileLineActivated(const QString &file, int line, int column);
 
 protected:
     void changeEvent(QEvent *event) override;

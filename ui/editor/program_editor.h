@@ -26,6 +26,7 @@ public:
     void setDiagnostics(const std::vector<Diagnostic> &diagnostics);
     /// The line the machine executes (0 = none); scrolls to it when `follow` is on.
     void setExecutingLine(int line);
+    int executingLine() const { return m_executingLine; }
     void setFollowExecution(bool follow) { m_follow = follow; }
     /// Moves the cursor to a line (and column) and shows it.
     void goToLine(int line, int column = 1);

@@ -134,9 +134,19 @@ private:
     {
         return motion::PathSampler(m_traj, m_options.chordToleranceMm, m_options.maxChordsPerPiece);
     }
+    /// The program's line of piece p: a piece from a subroutine file belongs to the line of
+    /// the call that led there (the editor shows the program, not the subroutine file).
     std::uint32_t lineOf(std::size_t p) const
     {
-        return m_pieces[p].command < m_commands.size() ? m_commands[m_pieces[p].command].line : 0u;
+        const std::uint32_t c = m_pieces[p].command;
+        if (c >= m_commands.size())
+            return 0u;
+        if (!m_traj.program().runs.empty()) {
+            const gcode::SourceRun run = m_traj.program().runOf(c);
+            if (run.file != 0)
+                return run.callLine;
+        }
+        return m_commands[c].line;
     }
     /// Measures pieces [begin, end); false when their lines decrease somewhere.
     bool measureChunk(std::size_t begin, std::size_t end);
