@@ -584,10 +584,11 @@ void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Place
         QStringList lines;
         for (std::uint32_t l : p.obstacleLines)
             lines << QString::number(l);
-        m_prompter->warning(
-            this, tr("Place program"),
-            tr("%1\n\nLines out of reach: %2")
-                .arg(QString::fromStdString(p.obstacle), lines.join(QStringLiteral(", "))));
+        const QString obstacle = QString::fromStdString(p.obstacle);
+        m_prompter->warning(this, tr("Place program"),
+                            lines.isEmpty() ? obstacle
+                                            : tr("%1\n\nLines out of reach: %2")
+                                                  .arg(obstacle, lines.join(QStringLiteral(", "))));
         return;
     }
     const QString g10 = QString::fromStdString(validate::placementGcode(p.offset));

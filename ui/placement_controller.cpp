@@ -31,6 +31,14 @@ std::shared_ptr<validate::Placement> PlacementController::run(
         = gcode::parseProgram(std::string_view(text.constData(), std::size_t(text.size())), po);
     if (base.cancelled || !progress(0.2))
         return nullptr;
+    // A program that does not parse (a subroutine file not found, say) is not placed: its
+    // commands stop at the error, and the rest would be placed without what follows.
+    for (const Diagnostic &d : base.diagnostics)
+        if (d.severity == Severity::Error) {
+            auto refused = std::make_shared<validate::Placement>();
+            refused->obstacle = "the program has errors; the first: " + formatDiagnostic(d);
+            return refused;
+        }
     auto placement = std::make_shared<validate::Placement>(validate::placeProgram(base, machine));
     progress(1.0);
     return placement;
