@@ -1,9 +1,12 @@
 #include "ui/settings/tool_table.h"
 
+#include "hexamill/gcode/tool_table.h"
+
 #include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QJsonArray>
@@ -115,12 +118,48 @@ ToolTableDialog::ToolTableDialog(const gcode::ToolTable &tools, QWidget *parent)
         if (m_table->currentRow() >= 0)
             m_table->removeRow(m_table->currentRow());
     });
+    auto *importButton = buttons->addButton(tr("Import .tbl…", "import a LinuxCNC tool table file"),
+                                            QDialogButtonBox::ActionRole);
+    auto *exportButton = buttons->addButton(
+        tr("Export .tbl…", "export as a LinuxCNC tool table file"), QDialogButtonBox::ActionRole);
+    importButton->setToolTip(tr("Replace the table with the tools of a LinuxCNC tool table "
+                                "(T, Z as the length, D and the remark; lengths in mm)"));
+    exportButton->setToolTip(tr("Save the table as a LinuxCNC tool table (lengths in mm)"));
+    const QString filter = tr("LinuxCNC tool tables (*.tbl);;All files (*)");
+    connect(importButton, &QPushButton::clicked, this, [this, filter] {
+        const QString path
+            = QFileDialog::getOpenFileName(this, tr("Import tool table"), QString(), filter);
+        if (path.isEmpty())
+            return;
+        QString problems;
+        const bool imported = importTbl(path, &problems);
+        if (!imported)
+            QMessageBox::warning(this, tr("Import tool table"),
+                                 tr("%1 was not imported; the table is unchanged:\n\n%2")
+                                     .arg(QDir::toNativeSeparators(path), problems));
+        else if (!problems.isEmpty())
+            QMessageBox::information(this, tr("Import tool table"),
+                                     tr("%n tool(s) imported from %1, with warnings:\n\n%2",
+                                        nullptr, m_table->rowCount())
+                                         .arg(QDir::toNativeSeparators(path), problems));
+    });
+    connect(exportButton, &QPushButton::clicked, this, [this, filter] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Export tool table"),
+                                                    QStringLiteral("tool.tbl"), filter);
+        if (path.isEmpty())
+            return;
+        if (QFileInfo(path).suffix().isEmpty())
+            path += QStringLiteral(".tbl");
+        QString error;
+        if (!exportTbl(path, &error))
+            QMessageBox::warning(this, tr("Export tool table"), error);
+    });
     connect(buttons, &QDialogButtonBox::accepted, this, &ToolTableDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *l = new QVBoxLayout(this);
     l->addWidget(m_table);
     l->addWidget(buttons);
-    resize(560, 360);
+    resize(720, 380);
 }
 
 void ToolTableDialog::addRow(int number, const gcode::ToolEntry &e)
@@ -131,6 +170,49 @@ void ToolTableDialog::addRow(int number, const gcode::ToolEntry &e)
     m_table->setItem(r, 1, new QTableWidgetItem(QString::number(e.lengthMm, 'f', 3)));
     m_table->setItem(r, 2, new QTableWidgetItem(QString::number(e.diameterMm, 'f', 3)));
     m_table->setItem(r, 3, new QTableWidgetItem(QString::fromStdString(e.description)));
+}
+
+bool ToolTableDialog::importTbl(const QString &path, QString *problems)
+{
+    const gcode::ToolTableFile file = gcode::readToolTable(QFile::encodeName(path).toStdString());
+    QStringList lines;
+    for (const Diagnostic &d : file.diagnostics) {
+        Diagnostic shown = d;
+        shown.file = QDir::toNativeSeparators(QString::fromStdString(d.file)).toStdString();
+        lines << QString::fromStdString(formatDiagnostic(shown));
+    }
+    const int kMaxShown = 20;
+    if (lines.size() > kMaxShown) {
+        const qsizetype more = lines.size() - kMaxShown;
+        lines = lines.mid(0, kMaxShown);
+        lines << tr("… and %n more", nullptr, int(more));
+    }
+    if (problems)
+        *problems = lines.join(QLatin1Char('\n'));
+    if (file.hasErrors())
+        return false;
+    if (file.tools.empty()) {
+        if (problems && problems->isEmpty())
+            *problems = tr("The file holds no tools.");
+        return false;
+    }
+    m_table->setRowCount(0);
+    for (const auto &[n, e] : file.tools)
+        addRow(n, e);
+    return true;
+}
+
+bool ToolTableDialog::exportTbl(const QString &path, QString *error) const
+{
+    const QByteArray bytes = QByteArray::fromStdString(gcode::writeToolTable(tools()));
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        if (error)
+            *error = tr("Cannot write the tool table %1: %2")
+                         .arg(QDir::toNativeSeparators(path), f.errorString());
+        return false;
+    }
+    return true;
 }
 
 gcode::ToolTable ToolTableDialog::tools() const

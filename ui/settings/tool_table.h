@@ -16,6 +16,8 @@ QString toolTablePath(const QString &machineFile);
 gcode::ToolTable loadToolTable(const QString &path, QString *error = nullptr);
 bool saveToolTable(const QString &path, const gcode::ToolTable &tools, QString *error);
 
+/// Edits the tool table; imports and exports LinuxCNC tool table files (`.tbl`, lengths in
+/// mm: gcode/tool_table.h).
 class ToolTableDialog : public QDialog
 {
     Q_OBJECT
@@ -23,6 +25,13 @@ class ToolTableDialog : public QDialog
 public:
     ToolTableDialog(const gcode::ToolTable &tools, QWidget *parent = nullptr);
     gcode::ToolTable tools() const;
+
+    /// Replaces the rows with the tools of a `.tbl` file. A file with errors changes nothing;
+    /// `problems` gets every error and warning as `file:line:column: message` lines. False
+    /// when nothing was imported.
+    bool importTbl(const QString &path, QString *problems);
+    /// Writes the rows as a `.tbl` file; false with `error` set when it cannot be written.
+    bool exportTbl(const QString &path, QString *error) const;
 
 public slots:
     void accept() override;
