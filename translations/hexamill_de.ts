@@ -4,14 +4,14 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
-        <location line="+89"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location line="+37"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+83"/>
         <source>Actuators:</source>
         <translation>Aktoren:</translation>
     </message>
@@ -82,7 +82,7 @@ Ziehen: Zeitachse verschieben. Strg+Ziehen oder Ziehen an der Werteachse: Werte 
 Doppelklick: alles einpassen.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+206"/>
         <source>Lengths</source>
         <translation>Längen</translation>
     </message>
@@ -153,13 +153,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Aktor %1 Soll</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktor %1</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+2"/>
         <source>Desired</source>
         <comment>legend: the dashed set points</comment>
         <translation>Soll</translation>
@@ -176,7 +176,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Kennwerte</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-8"/>
         <source>Mean error
 [mm]</source>
         <translation>Mittlere Abweichung
@@ -268,7 +268,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Längenabweichung = Soll − Ist. Die mittlere Abweichung ist vorzeichenbehaftet, wie im Paper angegeben; die übrigen Spalten sind Beträge.</translation>
     </message>
     <message numerus="yes">
-        <location line="+156"/>
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+12"/>
         <source>%Ln sample(s) · %1 s</source>
         <comment>chart status</comment>
         <translation>
@@ -320,7 +320,12 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+70"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+81"/>
+        <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
+        <translation>Zeile %1 von %2 (eine Unterprogrammdatei des Programms; Doppelklick zeigt sie)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>Fehler</translation>
@@ -338,7 +343,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Hinweis</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+28"/>
         <source>Severity</source>
         <translation>Schweregrad</translation>
     </message>
@@ -369,7 +374,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+84"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
         <source>Show or hide notes</source>
         <translation>Hinweise ein- oder ausblenden</translation>
     </message>
@@ -482,7 +487,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Kleinste Reserven: Hub %1 mm (Aktor %2, Zeile %3), Gelenke %4°, Konditionszahl %5, Beinabstand %6 mm</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+27"/>
         <source>Speed bound by: %1</source>
         <translation>Geschwindigkeit begrenzt durch: %1</translation>
     </message>
@@ -490,7 +495,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+158"/>
+        <location filename="../ui/dro_panel.cpp" line="+173"/>
         <source>Tool (machine coordinates)</source>
         <translation>Werkzeug (Maschinenkoordinaten)</translation>
     </message>
@@ -623,7 +628,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
     <message>
-        <location filename="../ui/editor/large_program_view.cpp" line="+60"/>
+        <location filename="../ui/editor/large_program_view.cpp" line="+63"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
@@ -641,7 +646,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::Limit</name>
     <message>
-        <location filename="../ui/format.cpp" line="+60"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+13"/>
         <source>rapid rate</source>
         <comment>speed bound by: G0</comment>
         <translation>Eilgang</translation>
@@ -665,7 +670,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>actuator %1 speed</source>
         <comment>speed bound by: an actuator&apos;s velocity limit</comment>
         <translation>Geschwindigkeit Aktor %1</translation>
@@ -686,24 +691,24 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+206"/>
+        <location line="+279"/>
         <source>Machine settings</source>
         <translation>Maschineneinstellungen</translation>
     </message>
     <message>
-        <location line="-267"/>
+        <location line="-277"/>
         <source>Geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+28"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Name</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+13"/>
         <source>Base joints (universal, in the base frame)</source>
         <translation>Basisgelenke (Kardangelenke, im Basiskoordinatensystem)</translation>
     </message>
@@ -729,12 +734,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Winkel %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>This machine gives the joints as explicit points; edit them in the machine file.</source>
         <translation>Diese Maschine gibt die Gelenke als explizite Punkte an; bearbeiten Sie sie in der Maschinendatei.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>Offsets and home</source>
         <translation>Versätze und Grundstellung</translation>
     </message>
@@ -759,13 +764,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Orientierung der Grundstellung A B C</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="-69"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktoren</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+91"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Hub und Grenzwerte (alle sechs Aktoren)</translation>
     </message>
@@ -790,7 +795,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. Beschleunigung</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Max jerk</source>
         <translation>Max. Ruck</translation>
     </message>
@@ -810,7 +815,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Ankerwiderstand R_a</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Armature inductance L_a</source>
         <translation>Ankerinduktivität L_a</translation>
     </message>
@@ -855,13 +860,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lastmoment</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-131"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Regelung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+139"/>
         <source>Cascade PI per actuator</source>
         <translation>PI-Kaskadenregelung je Aktor</translation>
     </message>
@@ -953,13 +958,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>ADU-Auflösung</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-176"/>
         <source>Checks</source>
         <comment>tab: validation and planning limits</comment>
         <translation>Prüfungen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+183"/>
         <source>Validation and planning</source>
         <translation>Prüfung und Bahnplanung</translation>
     </message>
@@ -1004,7 +1009,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. Konditionszahl</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-194"/>
         <source>Load…</source>
         <translation>Laden…</translation>
     </message>
@@ -1019,7 +1024,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Probleme:</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+213"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Die Datei enthält Grenzwerte je Aktor; die Werte hier ersetzen sie für alle sechs.</translation>
     </message>
@@ -1107,7 +1112,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="-50"/>
+        <location filename="../ui/format.cpp" line="+24"/>
         <source>IDLE</source>
         <translation>BEREIT</translation>
     </message>
@@ -1181,7 +1186,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location filename="../ui/main_window_layout.cpp" line="+81"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Programm</translation>
@@ -1210,7 +1215,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+88"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1256,7 +1261,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
@@ -1291,7 +1296,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Gehe zu Zeile…</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+24"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Programm</translation>
@@ -1332,7 +1337,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Satz&amp;vorlauf…</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>&amp;Machine</source>
         <translation>&amp;Maschine</translation>
     </message>
@@ -1352,7 +1357,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschinendatei &amp;laden…</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+53"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1416,7 +1421,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Über &amp;HexaMill</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Main</source>
         <comment>name of the main toolbar</comment>
         <translation>Hauptwerkzeugleiste</translation>
@@ -1428,13 +1433,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <location line="+521"/>
+        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location line="-520"/>
+        <location filename="../ui/main_window_layout.cpp" line="+1"/>
         <source>%1 cannot be used:
 
 %2</source>
@@ -1443,20 +1448,35 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location line="+552"/>
+        <location filename="../ui/main_window.cpp" line="-354"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
     </message>
     <message>
-        <location line="-550"/>
-        <location line="+366"/>
+        <location line="+1"/>
+        <source>Line %1 (%2:%3)</source>
+        <comment>status bar: the program line executing, a call; then the subroutine file and its line executing</comment>
+        <translation>Zeile %1 (%2:%3)</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Subroutine file</source>
+        <translation>Unterprogrammdatei</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1:%2 (a subroutine file, shown read-only)</source>
+        <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
+    </message>
+    <message>
+        <location line="+130"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
     <message>
-        <location line="-310"/>
+        <location filename="../ui/main_window_files.cpp" line="+47"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
@@ -1466,15 +1486,15 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+33"/>
         <location line="+15"/>
-        <location line="+59"/>
-        <location line="+165"/>
+        <location line="+44"/>
+        <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-238"/>
+        <location line="-230"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
@@ -1489,7 +1509,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lese %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+44"/>
+        <location line="+33"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -1528,7 +1548,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>G-Code-Programme (*.nc *.ngc *.gcode)</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+45"/>
         <source>Built-in: %1</source>
         <translation>Eingebaut: %1</translation>
     </message>
@@ -1538,7 +1558,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschinendatei laden…</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
         <source>Quit</source>
         <translation>Beenden</translation>
     </message>
@@ -1553,12 +1573,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location filename="../ui/main_window.cpp" line="+32"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>no program is loaded</source>
         <translation>kein Programm geladen</translation>
     </message>
@@ -1574,21 +1594,27 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>the program is not valid on this machine (%1:%2: %3)</source>
+        <comment>%1 = a subroutine file, %2 its line</comment>
+        <translation>das Programm ist auf dieser Maschine ungültig (%1:%2: %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>the program is not valid on this machine (line %1: %2)</source>
         <translation>das Programm ist auf dieser Maschine ungültig (Zeile %1: %2)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>the program is not valid on this machine</source>
         <translation>das Programm ist auf dieser Maschine ungültig</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>the simulation is still running the previous program</source>
         <translation>die Simulation führt noch das vorige Programm aus</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;gültig&lt;/span&gt; · Zykluszeit %1</translation>
     </message>
@@ -1601,28 +1627,28 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+19"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+25"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+30"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / noch %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+23"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Alarm</source>
         <translation>Alarm</translation>
     </message>
@@ -1635,19 +1661,20 @@ Press Reset to clear it.</source>
 Zum Quittieren Reset drücken.</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+7"/>
-        <location line="+17"/>
+        <location line="+9"/>
+        <location line="+14"/>
+        <location line="+13"/>
         <source>Run from line</source>
         <translation>Satzvorlauf</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-27"/>
         <source>Start at line:</source>
         <translation>Start ab Zeile:</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+15"/>
+        <location line="+13"/>
         <source>Starting at line %1 is not possible:
 
 %2</source>
@@ -1661,18 +1688,18 @@ Zum Quittieren Reset drücken.</translation>
         <translation>Start ab Zeile %1 (zuerst Anfahrt aus der Grundstellung)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+7"/>
         <source>Searching for a placement…</source>
         <translation>Suche eine Platzierung…</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+9"/>
+        <location line="+17"/>
+        <location line="+8"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-6"/>
         <source>%1
 
 Lines out of reach: %2</source>
@@ -1681,7 +1708,7 @@ Lines out of reach: %2</source>
 Nicht erreichbare Zeilen: %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+9"/>
+        <location line="+7"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 
@@ -1699,7 +1726,7 @@ Für diese Maschine verwenden?</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+28"/>
         <location line="+8"/>
         <source>Load machine file</source>
         <translation>Maschinendatei laden</translation>
@@ -1724,7 +1751,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>Go to line</source>
         <translation>Gehe zu Zeile</translation>
     </message>
@@ -1734,7 +1761,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Zeile:</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+7"/>
         <source>Export run as CSV</source>
         <translation>Lauf als CSV exportieren</translation>
     </message>
@@ -1777,7 +1804,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::PreferencesDialog</name>
     <message>
-        <location filename="../ui/settings/preferences_dialog.cpp" line="+34"/>
+        <location filename="../ui/settings/preferences_dialog.cpp" line="+63"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
@@ -1822,6 +1849,38 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+1"/>
         <source>Chart and read-out updates</source>
         <translation>Aktualisierung von Diagrammen und Anzeige</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Subroutine folders</source>
+        <translation>Unterprogramm-Ordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where &lt;tt&gt;o&amp;lt;name&amp;gt; call&lt;/tt&gt; looks for &lt;tt&gt;name.ngc&lt;/tt&gt; when the program does not define the subroutine itself: the program&apos;s own folder first, then these folders from the top (drag to reorder).</source>
+        <translation>Wo &lt;tt&gt;o&amp;lt;name&amp;gt; call&lt;/tt&gt; nach &lt;tt&gt;name.ngc&lt;/tt&gt; sucht, wenn das Programm das Unterprogramm nicht selbst definiert: zuerst im Ordner des Programms, dann in diesen Ordnern von oben nach unten (zum Umordnen ziehen).</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Add…</source>
+        <comment>add a subroutine folder</comment>
+        <translation>Hinzufügen…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove</source>
+        <comment>remove the selected subroutine folder</comment>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Subroutine folder</source>
+        <translation>Unterprogramm-Ordner</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>This folder does not exist (now): it is searched all the same</source>
+        <translation>Dieser Ordner existiert (derzeit) nicht: er wird trotzdem durchsucht</translation>
     </message>
 </context>
 <context>
@@ -1982,9 +2041,34 @@ Für diese Maschine verwenden?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::SourceViewer</name>
+    <message>
+        <location filename="../ui/editor/source_viewer.cpp" line="+50"/>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1 (read-only)</source>
+        <comment>window title: a subroutine file shown</comment>
+        <translation>%1 (schreibgeschützt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; is a subroutine file that the program calls. It is shown read-only here; to change it, open it in the editor.</source>
+        <comment>%1 = the file&apos;s path</comment>
+        <translation>&lt;b&gt;%1&lt;/b&gt; ist eine Unterprogrammdatei, die das Programm aufruft. Sie wird hier schreibgeschützt gezeigt; um sie zu ändern, öffnen Sie sie im Editor.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open in the editor</source>
+        <translation>Im Editor öffnen</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::ToolTableDialog</name>
     <message>
-        <location filename="../ui/settings/tool_table.cpp" line="+39"/>
+        <location filename="../ui/settings/tool_table.cpp" line="+42"/>
         <source>Cannot read the tool table %1</source>
         <translation>Die Werkzeugtabelle %1 kann nicht gelesen werden</translation>
     </message>
@@ -2000,12 +2084,12 @@ Für diese Maschine verwenden?</numerusform>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+74"/>
+        <location line="+153"/>
         <source>Tool table</source>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-151"/>
         <source>Tool</source>
         <comment>table header: tool number</comment>
         <translation>Werkzeug</translation>
@@ -2037,7 +2121,88 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+12"/>
+        <source>Import .tbl…</source>
+        <comment>import a LinuxCNC tool table file</comment>
+        <translation>Importieren (.tbl)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export .tbl…</source>
+        <comment>export as a LinuxCNC tool table file</comment>
+        <translation>Exportieren (.tbl)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Replace the table with the tools of a LinuxCNC tool table (T, Z as the length, D and the remark; lengths in mm)</source>
+        <translation>Die Tabelle durch die Werkzeuge einer LinuxCNC-Werkzeugtabelle ersetzen (T, Z als Länge, D und die Bemerkung; Längen in mm)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the table as a LinuxCNC tool table (lengths in mm)</source>
+        <translation>Die Tabelle als LinuxCNC-Werkzeugtabelle speichern (Längen in mm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC tool tables (*.tbl);;All files (*)</source>
+        <translation>LinuxCNC-Werkzeugtabellen (*.tbl);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+6"/>
+        <location line="+4"/>
+        <source>Import tool table</source>
+        <translation>Werkzeugtabelle importieren</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1 was not imported; the table is unchanged:
+
+%2</source>
+        <translation>%1 wurde nicht importiert; die Tabelle bleibt unverändert:
+
+%2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n tool(s) imported from %1, with warnings:
+
+%2</source>
+        <translation>
+            <numerusform>%n Werkzeug aus %1 importiert, mit Warnungen:
+
+%2</numerusform>
+            <numerusform>%n Werkzeuge aus %1 importiert, mit Warnungen:
+
+%2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+8"/>
+        <source>Export tool table</source>
+        <translation>Werkzeugtabelle exportieren</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… und %n weitere</numerusform>
+            <numerusform>… und %n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The file holds no tools.</source>
+        <translation>Die Datei enthält keine Werkzeuge.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Cannot write the tool table %1: %2</source>
+        <translation>Die Werkzeugtabelle %1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Row %1: the tool number must be 0-99999</source>
         <translation>Zeile %1: Die Werkzeugnummer muss zwischen 0 und 99999 liegen</translation>
     </message>

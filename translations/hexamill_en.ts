@@ -4,7 +4,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/charts/charts_panel.cpp" line="+693"/>
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+111"/>
         <source>%Ln sample(s) · %1 s</source>
         <comment>chart status</comment>
         <translation>
@@ -16,7 +16,7 @@
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+105"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+111"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n note</numerusform>
@@ -63,7 +63,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+638"/>
+        <location filename="../ui/main_window_files.cpp" line="+153"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>
@@ -71,7 +71,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+300"/>
+        <location filename="../ui/main_window.cpp" line="+413"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -79,7 +79,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+198"/>
+        <location line="+184"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 
@@ -94,6 +94,31 @@ Use it for this machine?</numerusform>
 Worst stroke margin %2 mm over %n points.
 
 Use it for this machine?</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::ToolTableDialog</name>
+    <message numerus="yes">
+        <location filename="../ui/settings/tool_table.cpp" line="+142"/>
+        <source>%n tool(s) imported from %1, with warnings:
+
+%2</source>
+        <translation>
+            <numerusform>%n tool imported from %1, with warnings:
+
+%2</numerusform>
+            <numerusform>%n tools imported from %1, with warnings:
+
+%2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+46"/>
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
         </translation>
     </message>
 </context>

@@ -4,14 +4,14 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/charts_panel.cpp" line="+456"/>
-        <location line="+89"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location line="+37"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
     </message>
     <message>
-        <location line="-79"/>
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+83"/>
         <source>Actuators:</source>
         <translation>Aktuator:</translation>
     </message>
@@ -82,7 +82,7 @@ Seret: geser sumbu waktu. Ctrl+seret, atau seret pada sumbu nilai: geser nilai.
 Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+206"/>
         <source>Lengths</source>
         <translation>Panjang</translation>
     </message>
@@ -153,13 +153,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Aktuator %1 target</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktuator %1</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location filename="../ui/charts/chart_plot_tab.cpp" line="+2"/>
         <source>Desired</source>
         <comment>legend: the dashed set points</comment>
         <translation>Target</translation>
@@ -176,7 +176,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Metrik</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-8"/>
         <source>Mean error
 [mm]</source>
         <translation>Galat rata-rata
@@ -268,7 +268,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Galat panjang = target − aktual. Galat rata-rata bertanda, seperti yang dilaporkan makalah; kolom lainnya berupa nilai mutlak.</translation>
     </message>
     <message numerus="yes">
-        <location line="+156"/>
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+12"/>
         <source>%Ln sample(s) · %1 s</source>
         <comment>chart status</comment>
         <translation>
@@ -319,7 +319,12 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+70"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+81"/>
+        <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
+        <translation>Baris %1 dari %2 (berkas subrutin program ini; klik ganda untuk melihatnya)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>kesalahan</translation>
@@ -337,7 +342,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>catatan</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+28"/>
         <source>Severity</source>
         <translation>Tingkat</translation>
     </message>
@@ -368,7 +373,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+84"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
         <source>Show or hide notes</source>
         <translation>Tampilkan atau sembunyikan catatan</translation>
     </message>
@@ -476,7 +481,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Margin terkecil: langkah %1 mm (aktuator %2, baris %3), sendi %4°, bilangan kondisi %5, celah antarkaki %6 mm</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+27"/>
         <source>Speed bound by: %1</source>
         <translation>Kecepatan dibatasi oleh: %1</translation>
     </message>
@@ -484,7 +489,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+158"/>
+        <location filename="../ui/dro_panel.cpp" line="+173"/>
         <source>Tool (machine coordinates)</source>
         <translation>Pahat (koordinat mesin)</translation>
     </message>
@@ -617,7 +622,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
     <message>
-        <location filename="../ui/editor/large_program_view.cpp" line="+60"/>
+        <location filename="../ui/editor/large_program_view.cpp" line="+63"/>
         <source>Cannot open %1: %2</source>
         <translation>Tidak dapat membuka %1: %2</translation>
     </message>
@@ -635,7 +640,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::Limit</name>
     <message>
-        <location filename="../ui/format.cpp" line="+60"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+13"/>
         <source>rapid rate</source>
         <comment>speed bound by: G0</comment>
         <translation>laju gerak cepat</translation>
@@ -659,7 +664,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>tidak ada</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>actuator %1 speed</source>
         <comment>speed bound by: an actuator&apos;s velocity limit</comment>
         <translation>kecepatan aktuator %1</translation>
@@ -680,24 +685,24 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+206"/>
+        <location line="+279"/>
         <source>Machine settings</source>
         <translation>Pengaturan mesin</translation>
     </message>
     <message>
-        <location line="-267"/>
+        <location line="-277"/>
         <source>Geometry</source>
         <translation>Geometri</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+28"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Nama</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+13"/>
         <source>Base joints (universal, in the base frame)</source>
         <translation>Sendi dasar (universal, dalam kerangka dasar)</translation>
     </message>
@@ -723,12 +728,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Sudut %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
         <source>This machine gives the joints as explicit points; edit them in the machine file.</source>
         <translation>Mesin ini memberikan sendi sebagai titik eksplisit; sunting titik-titik itu di berkas mesin.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>Offsets and home</source>
         <translation>Offset dan posisi home</translation>
     </message>
@@ -753,13 +758,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Orientasi home A B C</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="-69"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktuator</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+91"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Langkah dan batas (keenam aktuator)</translation>
     </message>
@@ -784,7 +789,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Percepatan maks.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Max jerk</source>
         <translation>Sentakan maks.</translation>
     </message>
@@ -804,7 +809,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Resistansi jangkar R_a</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Armature inductance L_a</source>
         <translation>Induktansi jangkar L_a</translation>
     </message>
@@ -849,13 +854,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Torsi beban</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-131"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Kendali</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+139"/>
         <source>Cascade PI per actuator</source>
         <translation>PI kaskade per aktuator</translation>
     </message>
@@ -947,13 +952,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Resolusi ADC</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-176"/>
         <source>Checks</source>
         <comment>tab: validation and planning limits</comment>
         <translation>Pemeriksaan</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+183"/>
         <source>Validation and planning</source>
         <translation>Validasi dan perencanaan</translation>
     </message>
@@ -998,7 +1003,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Bilangan kondisi maks.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-194"/>
         <source>Load…</source>
         <translation>Muat…</translation>
     </message>
@@ -1013,7 +1018,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Masalah:</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+213"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Berkas ini memberi batas per aktuator; nilai di sini menggantikannya untuk keenam aktuator.</translation>
     </message>
@@ -1101,7 +1106,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="-50"/>
+        <location filename="../ui/format.cpp" line="+24"/>
         <source>IDLE</source>
         <translation>SIAGA</translation>
     </message>
@@ -1175,7 +1180,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location filename="../ui/main_window_layout.cpp" line="+81"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Program</translation>
@@ -1204,7 +1209,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+88"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1250,7 +1255,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>&amp;Keluar</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>&amp;Edit</source>
         <translation>&amp;Sunting</translation>
     </message>
@@ -1285,7 +1290,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Pergi ke &amp;Baris…</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+24"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Program</translation>
@@ -1326,7 +1331,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Jalankan dari &amp;Baris…</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>&amp;Machine</source>
         <translation>&amp;Mesin</translation>
     </message>
@@ -1346,7 +1351,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>&amp;Muat Berkas Mesin…</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+53"/>
         <source>&amp;View</source>
         <translation>&amp;Tampilan</translation>
     </message>
@@ -1410,7 +1415,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>&amp;Tentang HexaMill</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Main</source>
         <comment>name of the main toolbar</comment>
         <translation>Bilah alat utama</translation>
@@ -1422,13 +1427,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <location line="+521"/>
+        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location line="-520"/>
+        <location filename="../ui/main_window_layout.cpp" line="+1"/>
         <source>%1 cannot be used:
 
 %2</source>
@@ -1437,20 +1442,35 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location line="+552"/>
+        <location filename="../ui/main_window.cpp" line="-354"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
     </message>
     <message>
-        <location line="-550"/>
-        <location line="+366"/>
+        <location line="+1"/>
+        <source>Line %1 (%2:%3)</source>
+        <comment>status bar: the program line executing, a call; then the subroutine file and its line executing</comment>
+        <translation>Baris %1 (%2:%3)</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Subroutine file</source>
+        <translation>Berkas subrutin</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1:%2 (a subroutine file, shown read-only)</source>
+        <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
+    </message>
+    <message>
+        <location line="+130"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
     <message>
-        <location line="-310"/>
+        <location filename="../ui/main_window_files.cpp" line="+47"/>
         <source>Unsaved changes</source>
         <translation>Perubahan belum disimpan</translation>
     </message>
@@ -1460,15 +1480,15 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1 memiliki perubahan yang belum disimpan. Simpan?</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+33"/>
         <location line="+15"/>
-        <location line="+59"/>
-        <location line="+165"/>
+        <location line="+44"/>
+        <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-238"/>
+        <location line="-230"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
@@ -1483,7 +1503,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+44"/>
+        <location line="+33"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -1521,7 +1541,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Program G-code (*.nc *.ngc *.gcode)</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+45"/>
         <source>Built-in: %1</source>
         <translation>Bawaan: %1</translation>
     </message>
@@ -1531,7 +1551,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Muat berkas mesin…</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
         <source>Quit</source>
         <translation>Keluar</translation>
     </message>
@@ -1546,12 +1566,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location filename="../ui/main_window.cpp" line="+32"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+40"/>
         <source>no program is loaded</source>
         <translation>belum ada program yang dimuat</translation>
     </message>
@@ -1567,21 +1587,27 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>the program is not valid on this machine (%1:%2: %3)</source>
+        <comment>%1 = a subroutine file, %2 its line</comment>
+        <translation>program tidak valid pada mesin ini (%1:%2: %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>the program is not valid on this machine (line %1: %2)</source>
         <translation>program tidak valid pada mesin ini (baris %1: %2)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>the program is not valid on this machine</source>
         <translation>program tidak valid pada mesin ini</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>the simulation is still running the previous program</source>
         <translation>simulasi masih menjalankan program sebelumnya</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · waktu siklus %1</translation>
     </message>
@@ -1593,28 +1619,28 @@ Klik ganda: tampilkan semua.</translation>
         </translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+19"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+25"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+30"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / sisa %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+23"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Alarm</source>
         <translation>Alarm</translation>
     </message>
@@ -1627,19 +1653,20 @@ Press Reset to clear it.</source>
 Tekan Reset untuk menghapusnya.</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+7"/>
-        <location line="+17"/>
+        <location line="+9"/>
+        <location line="+14"/>
+        <location line="+13"/>
         <source>Run from line</source>
         <translation>Jalankan dari baris</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-27"/>
         <source>Start at line:</source>
         <translation>Mulai pada baris:</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+15"/>
+        <location line="+13"/>
         <source>Starting at line %1 is not possible:
 
 %2</source>
@@ -1653,18 +1680,18 @@ Tekan Reset untuk menghapusnya.</translation>
         <translation>Berjalan dari baris %1 (mendekat dari posisi home terlebih dahulu)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+7"/>
         <source>Searching for a placement…</source>
         <translation>Mencari penempatan…</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+9"/>
+        <location line="+17"/>
+        <location line="+8"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-6"/>
         <source>%1
 
 Lines out of reach: %2</source>
@@ -1673,7 +1700,7 @@ Lines out of reach: %2</source>
 Baris di luar jangkauan: %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+9"/>
+        <location line="+7"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 
@@ -1687,7 +1714,7 @@ Gunakan untuk mesin ini?</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+28"/>
         <location line="+8"/>
         <source>Load machine file</source>
         <translation>Muat berkas mesin</translation>
@@ -1712,7 +1739,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>Go to line</source>
         <translation>Pergi ke baris</translation>
     </message>
@@ -1722,7 +1749,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Baris:</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+7"/>
         <source>Export run as CSV</source>
         <translation>Ekspor hasil jalan sebagai CSV</translation>
     </message>
@@ -1765,7 +1792,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::PreferencesDialog</name>
     <message>
-        <location filename="../ui/settings/preferences_dialog.cpp" line="+34"/>
+        <location filename="../ui/settings/preferences_dialog.cpp" line="+63"/>
         <source>Preferences</source>
         <translation>Preferensi</translation>
     </message>
@@ -1810,6 +1837,38 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+1"/>
         <source>Chart and read-out updates</source>
         <translation>Pembaruan grafik dan pembacaan</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Subroutine folders</source>
+        <translation>Folder subrutin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where &lt;tt&gt;o&amp;lt;name&amp;gt; call&lt;/tt&gt; looks for &lt;tt&gt;name.ngc&lt;/tt&gt; when the program does not define the subroutine itself: the program&apos;s own folder first, then these folders from the top (drag to reorder).</source>
+        <translation>Tempat &lt;tt&gt;o&amp;lt;name&amp;gt; call&lt;/tt&gt; mencari &lt;tt&gt;name.ngc&lt;/tt&gt; bila program tidak mendefinisikan subrutin itu sendiri: pertama folder program itu sendiri, lalu folder-folder ini dari atas (seret untuk mengubah urutan).</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Add…</source>
+        <comment>add a subroutine folder</comment>
+        <translation>Tambah…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove</source>
+        <comment>remove the selected subroutine folder</comment>
+        <translation>Hapus</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Subroutine folder</source>
+        <translation>Folder subrutin</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>This folder does not exist (now): it is searched all the same</source>
+        <translation>Folder ini (saat ini) tidak ada: tetap akan dicari</translation>
     </message>
 </context>
 <context>
@@ -1970,9 +2029,34 @@ Gunakan untuk mesin ini?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::SourceViewer</name>
+    <message>
+        <location filename="../ui/editor/source_viewer.cpp" line="+50"/>
+        <source>Cannot read %1: %2</source>
+        <translation>Tidak dapat membaca %1: %2</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1 (read-only)</source>
+        <comment>window title: a subroutine file shown</comment>
+        <translation>%1 (hanya baca)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; is a subroutine file that the program calls. It is shown read-only here; to change it, open it in the editor.</source>
+        <comment>%1 = the file&apos;s path</comment>
+        <translation>&lt;b&gt;%1&lt;/b&gt; adalah berkas subrutin yang dipanggil program. Berkas ini ditampilkan hanya baca di sini; untuk mengubahnya, buka di editor.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open in the editor</source>
+        <translation>Buka di editor</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::ToolTableDialog</name>
     <message>
-        <location filename="../ui/settings/tool_table.cpp" line="+39"/>
+        <location filename="../ui/settings/tool_table.cpp" line="+42"/>
         <source>Cannot read the tool table %1</source>
         <translation>Tidak dapat membaca tabel pahat %1</translation>
     </message>
@@ -1988,12 +2072,12 @@ Gunakan untuk mesin ini?</numerusform>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+74"/>
+        <location line="+153"/>
         <source>Tool table</source>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-151"/>
         <source>Tool</source>
         <comment>table header: tool number</comment>
         <translation>Pahat</translation>
@@ -2025,7 +2109,84 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Hapus</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+12"/>
+        <source>Import .tbl…</source>
+        <comment>import a LinuxCNC tool table file</comment>
+        <translation>Impor .tbl…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export .tbl…</source>
+        <comment>export as a LinuxCNC tool table file</comment>
+        <translation>Ekspor .tbl…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Replace the table with the tools of a LinuxCNC tool table (T, Z as the length, D and the remark; lengths in mm)</source>
+        <translation>Ganti tabel dengan pahat dari tabel pahat LinuxCNC (T, Z sebagai panjang, D dan keterangan; panjang dalam mm)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the table as a LinuxCNC tool table (lengths in mm)</source>
+        <translation>Simpan tabel sebagai tabel pahat LinuxCNC (panjang dalam mm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC tool tables (*.tbl);;All files (*)</source>
+        <translation>Tabel pahat LinuxCNC (*.tbl);;Semua berkas (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+6"/>
+        <location line="+4"/>
+        <source>Import tool table</source>
+        <translation>Impor tabel pahat</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1 was not imported; the table is unchanged:
+
+%2</source>
+        <translation>%1 tidak diimpor; tabel tidak berubah:
+
+%2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n tool(s) imported from %1, with warnings:
+
+%2</source>
+        <translation>
+            <numerusform>%n pahat diimpor dari %1, dengan peringatan:
+
+%2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+8"/>
+        <source>Export tool table</source>
+        <translation>Ekspor tabel pahat</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+33"/>
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… dan %n lainnya</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The file holds no tools.</source>
+        <translation>Berkas ini tidak berisi pahat.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Cannot write the tool table %1: %2</source>
+        <translation>Tidak dapat menulis tabel pahat %1: %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Row %1: the tool number must be 0-99999</source>
         <translation>Baris %1: nomor pahat harus 0–99999</translation>
     </message>
