@@ -3,7 +3,9 @@
 #include "hexamill/common/units.h"
 #include "ui/format.h"
 
+#include <QDir>
 #include <QEvent>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -253,6 +255,23 @@ void DroPanel::setSample(const control::ControlSample &s)
     }
     m_line->setText(QString::number(s.line));
     m_feed->setText(QStringLiteral("%1 %").arg(100.0 * s.feedScale, 0, 'f', 0));
+}
+
+void DroPanel::setLine(std::uint32_t line, const QString &file, std::uint32_t fileLine)
+{
+    if (file.isEmpty()) {
+        m_line->setText(QString::number(line));
+        m_line->setToolTip(QString());
+        return;
+    }
+    const QString name = QFileInfo(file).fileName();
+    m_line->setText(QStringLiteral("%1 (%2:%3)").arg(line).arg(name).arg(fileLine));
+    m_line->setToolTip(QStringLiteral("%1:%2").arg(QDir::toNativeSeparators(file)).arg(fileLine));
+}
+
+QString DroPanel::lineText() const
+{
+    return m_line->text();
 }
 
 void DroPanel::setStatus(const control::RunnerStatus &st)

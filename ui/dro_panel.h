@@ -43,6 +43,10 @@ public:
 
     void setMachine(const MachineModel &machine);
     void setSample(const control::ControlSample &sample);
+    /// The line shown for the last sample, when it is not the sample's own: the program's line
+    /// of a call, with the subroutine file and its line (`file` empty: just `line`).
+    void setLine(std::uint32_t line, const QString &file = {}, std::uint32_t fileLine = 0);
+    QString lineText() const; ///< for tests
     void setStatus(const control::RunnerStatus &status);
     void setPose(const Pose &commanded, const LegVector &lengths); ///< at rest
     void setInches(bool inches);

@@ -473,6 +473,8 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
     if (const auto &trajectory = m_sim->trajectory())
         at = executingLocation(trajectory->program(), last.command, last.line);
     setExecutingLine(int(at.line));
+    if (!at.file.isEmpty())
+        m_dro->setLine(at.line, at.file, at.fileLine);
     m_shownLine = at.line;
     m_shownFile = at.file;
     m_shownFileLine = at.fileLine;

@@ -10,6 +10,7 @@
 #include "ui/analysis.h"
 #include "ui/diagnostics/diagnostics_model.h"
 #include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/dro_panel.h"
 #include "ui/editor/gcode_highlighter.h"
 #include "ui/editor/program_editor.h"
 #include "ui/editor/source_viewer.h"
@@ -626,6 +627,10 @@ void TestNgc::executingLineOfSubroutineFiles()
         if (w.lineLabelText().contains(QStringLiteral("side.ngc:"))) {
             ++inSide;
             if (line != 5 && line != 6)
+                ++wrong;
+            // The read-out too: the call's line, then the file's.
+            if (!w.dro()->lineText().startsWith(QString::number(line)
+                                                + QStringLiteral(" (side.ngc:")))
                 ++wrong;
         } else if (line == 2) {
             ++wrong; // side.ngc's line 2 shown as the program's
