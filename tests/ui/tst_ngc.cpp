@@ -250,6 +250,7 @@ private slots:
     void tokensHaveDistinctFormats();
     void formatsAreReadable();
     void editorFollowsThePalette();
+    void numberedSubroutinesAndUpperCase();
     void preferencesKeepSubroutineFolders();
     void subroutinePathReachesEveryParse();
     void executingLineOfSubroutineFiles();
@@ -438,6 +439,48 @@ void TestNgc::editorFollowsThePalette()
     const QColor darkParam = formatAt(doc, 1, col).foreground().color();
     QVERIFY(darkParam != lightParam);
     QCOMPARE(darkParam, editor.highlighter()->format(Token::Parameter).foreground().color());
+}
+
+void TestNgc::numberedSubroutinesAndUpperCase()
+{
+    // Numbered subroutines, predefined parameters, upper-case O, and every message kind.
+    QTextDocument doc(QStringLiteral("o100 sub\n"                       // 0
+                                     "  #<_x> = [#5420 MOD 2]\n"        // 1
+                                     "O100 ENDSUB\n"                    // 2
+                                     "O<G20sub> CALL [#<_x>]\n"         // 3
+                                     "(print, x=#<_x>)\n"               // 4
+                                     "(ABORT,stop #1)\n"                // 5
+                                     "G1 X[FUP[#<_x>] XOR 1] F100\n")); // 6
+    for (const auto theme : {GcodeHighlighter::Theme::Light, GcodeHighlighter::Theme::Dark}) {
+        GcodeHighlighter h(&doc, theme);
+        h.rehighlight();
+        const auto is = [&](int line, const char *text, int offset, Token t) {
+            const QTextCharFormat got
+                = formatAt(doc, line, columnOf(doc, line, QLatin1String(text)) + offset);
+            if (!(got == h.format(t)))
+                qWarning("'%s' on line %d is not %s", text, line + 1, tokenName(t));
+            return got == h.format(t);
+        };
+        QVERIFY(is(0, "o100", 0, Token::OLabel));
+        QVERIFY(is(0, "sub", 0, Token::OKeyword));
+        QVERIFY(is(1, "#<_x>", 3, Token::Parameter));
+        QVERIFY(is(1, "#5420", 4, Token::Parameter));
+        QVERIFY(is(1, "MOD", 0, Token::Operator));
+        QVERIFY(is(2, "O100", 0, Token::OLabel));
+        QVERIFY(is(2, "ENDSUB", 0, Token::OKeyword));
+        QVERIFY(is(3, "O<G20sub>", 5, Token::OLabel));
+        QVERIFY(is(3, "CALL", 0, Token::OKeyword));
+        QVERIFY(is(3, "[#<_x>]", 2, Token::Parameter));
+        QVERIFY(is(4, "print", 0, Token::Message));
+        // PRINT substitutes: a reference, in the parameters' colour on the message's band.
+        const QTextCharFormat ref = formatAt(doc, 4, columnOf(doc, 4, QStringLiteral("#<_x>")) + 1);
+        QCOMPARE(ref.foreground().color(), h.format(Token::Parameter).foreground().color());
+        QCOMPARE(ref.background().color(), h.format(Token::Message).background().color());
+        QVERIFY(is(5, "ABORT", 0, Token::Abort));
+        QVERIFY(is(6, "FUP", 0, Token::Function));
+        QVERIFY(is(6, "XOR", 0, Token::Operator));
+        QVERIFY(is(6, "F100", 0, Token::Feed));
+    }
 }
 
 void TestNgc::preferencesKeepSubroutineFolders()
