@@ -70,6 +70,15 @@ struct PieceLines
         return program.commands[pieces[piece].command];
     }
     std::uint32_t line(std::uint32_t piece) const { return command(piece).line; }
+    /// The line of the program's own file (files[0]): for a command of a subroutine file, the
+    /// line of the call that led there (the summary's lines name no file).
+    std::uint32_t programLine(std::uint32_t piece) const
+    {
+        if (program.runs.empty())
+            return line(piece);
+        const gcode::SourceRun run = program.runOf(pieces[piece].command);
+        return run.file != 0 ? run.callLine : line(piece);
+    }
     Diagnostic at(std::uint32_t piece, Severity severity, const char *code,
                   std::string message) const
     {
@@ -313,7 +322,7 @@ void summarizeExtremes(const Partial &total, const motion::Trajectory &traj,
         leg.marginMm = any ? total.legMargin[i]
                            : std::min(home[i] - machine.actuators[i].strokeMinMm,
                                       machine.actuators[i].strokeMaxMm - home[i]);
-        leg.marginLine = any ? lines.line(total.legMarginPiece[i]) : 0;
+        leg.marginLine = any ? lines.programLine(total.legMarginPiece[i]) : 0;
         if (leg.marginMm < s.worstStrokeMarginMm) {
             s.worstStrokeMarginMm = leg.marginMm;
             s.worstStrokeLeg = i;
@@ -343,17 +352,17 @@ void summarizeMargins(const Partial &total, const motion::Trajectory &traj, cons
         }
     }
     s.worstJointMarginRad = std::isfinite(jointMargin) ? jointMargin : 0.0;
-    s.worstJointLine = std::isfinite(jointMargin) ? lines.line(jointMarginPiece) : 0;
+    s.worstJointLine = std::isfinite(jointMargin) ? lines.programLine(jointMarginPiece) : 0;
     if (total.maxCondition > 0.0) {
         s.maxConditionNumber = total.maxCondition;
-        s.maxConditionLine = lines.line(total.maxConditionPiece);
+        s.maxConditionLine = lines.programLine(total.maxConditionPiece);
     } else {
         s.maxConditionNumber
             = conditionNumber(traj.geometry(0), traj.startPose(), context.lengthScale);
     }
     if (std::isfinite(total.minClearance)) {
         s.minLegClearanceMm = total.minClearance;
-        s.minLegClearanceLine = lines.line(total.minClearancePiece);
+        s.minLegClearanceLine = lines.programLine(total.minClearancePiece);
         s.minLegClearancePair = total.minClearancePair;
     } else {
         const LegClearance lc = legClearance(traj.geometry(0), traj.startPose());

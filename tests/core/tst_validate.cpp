@@ -361,7 +361,7 @@ void TestValidate::subroutineFileDiagnosticsNameTheirFile()
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const std::string folder = dir.path().toStdString();
-    writeFile(folder + "/main.ngc", "G0 X0 Y0 Z400\nF300\no<deep> call\nM2\n");
+    writeFile(folder + "/main.ngc", "G0 X0 Y0 Z400\nF300\n(deep)\no<deep> call\nM2\n");
     writeFile(folder + "/deep.ngc", "o<deep> sub\n  G1 X10\n  G1 Z200\no<deep> endsub\n");
     gcode::ParseOptions o = validate::parseOptionsFor(defaultMachine());
     o.fileName = folder + "/main.ngc";
@@ -384,6 +384,8 @@ void TestValidate::subroutineFileDiagnosticsNameTheirFile()
         QCOMPARE(d.file, folder + "/deep.ngc");
         QCOMPARE(d.line, std::uint32_t(3));
     }
+    // The summary names no file: its lines are the program's, the call's line here.
+    QCOMPARE(v.report.summary.worstStrokeLine, std::uint32_t(4));
 }
 
 QTEST_GUILESS_MAIN(TestValidate)

@@ -45,6 +45,8 @@ struct LimitUse
     double seconds = 0.0;
 };
 
+/// The whole program at a glance. Its lines (worstStrokeLine, LegSummary::marginLine, ...) are
+/// lines of the program's own file: a command of a subroutine file counts at its call's line.
 struct Summary
 {
     bool valid = false;
