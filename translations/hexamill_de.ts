@@ -495,7 +495,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+173"/>
+        <location filename="../ui/dro_panel.cpp" line="+175"/>
         <source>Tool (machine coordinates)</source>
         <translation>Werkzeug (Maschinenkoordinaten)</translation>
     </message>
@@ -570,7 +570,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+110"/>
         <source>IDLE</source>
         <translation>BEREIT</translation>
     </message>
@@ -1637,7 +1637,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+32"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / noch %2</translation>
@@ -2084,12 +2084,12 @@ Für diese Maschine verwenden?</numerusform>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+153"/>
+        <location line="+144"/>
         <source>Tool table</source>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-142"/>
         <source>Tool</source>
         <comment>table header: tool number</comment>
         <translation>Werkzeug</translation>
@@ -2197,12 +2197,21 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Die Datei enthält keine Werkzeuge.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
+        <source>The table is not exported; correct these rows first:
+
+%1</source>
+        <translation>Die Tabelle wird nicht exportiert; korrigieren Sie zuerst diese Zeilen:
+
+%1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Cannot write the tool table %1: %2</source>
         <translation>Die Werkzeugtabelle %1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+41"/>
         <source>Row %1: the tool number must be 0-99999</source>
         <translation>Zeile %1: Die Werkzeugnummer muss zwischen 0 und 99999 liegen</translation>
     </message>

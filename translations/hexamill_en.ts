@@ -79,7 +79,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+184"/>
+        <location line="+186"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 

@@ -489,7 +489,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+173"/>
+        <location filename="../ui/dro_panel.cpp" line="+175"/>
         <source>Tool (machine coordinates)</source>
         <translation>Pahat (koordinat mesin)</translation>
     </message>
@@ -564,7 +564,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Siaga</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+110"/>
         <source>IDLE</source>
         <translation>SIAGA</translation>
     </message>
@@ -1629,7 +1629,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+32"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / sisa %2</translation>
@@ -2072,12 +2072,12 @@ Gunakan untuk mesin ini?</numerusform>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+153"/>
+        <location line="+144"/>
         <source>Tool table</source>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-142"/>
         <source>Tool</source>
         <comment>table header: tool number</comment>
         <translation>Pahat</translation>
@@ -2181,12 +2181,21 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Berkas ini tidak berisi pahat.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
+        <source>The table is not exported; correct these rows first:
+
+%1</source>
+        <translation>Tabel tidak diekspor; perbaiki dulu baris-baris ini:
+
+%1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Cannot write the tool table %1: %2</source>
         <translation>Tidak dapat menulis tabel pahat %1: %2</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+41"/>
         <source>Row %1: the tool number must be 0-99999</source>
         <translation>Baris %1: nomor pahat harus 0–99999</translation>
     </message>

@@ -37,6 +37,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
@@ -867,6 +868,14 @@ void TestNgc::toolTableImportExport()
     QCOMPARE(back.tools.at(2).diameterMm, 10.0);
     QVERIFY(!d.exportTbl(dir.filePath(QStringLiteral("no/such/dir/out.tbl")), &error));
     QVERIFY(error.contains(QStringLiteral("out.tbl")));
+    // A row that OK would refuse is not exported either.
+    auto *table = d.findChild<QTableWidget *>();
+    QVERIFY(table);
+    table->item(0, 1)->setText(QStringLiteral("long"));
+    const QString refused = dir.filePath(QStringLiteral("refused.tbl"));
+    QVERIFY(!d.exportTbl(refused, &error));
+    QVERIFY2(error.contains(QStringLiteral("Row 1")), qPrintable(error));
+    QVERIFY(!QFile::exists(refused));
 }
 
 QTEST_MAIN(TestNgc)

@@ -204,6 +204,13 @@ bool ToolTableDialog::importTbl(const QString &path, QString *problems)
 
 bool ToolTableDialog::exportTbl(const QString &path, QString *error) const
 {
+    // What is written is what OK would keep: rows that do not pass are not exported.
+    if (const QStringList problems = rowProblems(); !problems.isEmpty()) {
+        if (error)
+            *error = tr("The table is not exported; correct these rows first:\n\n%1")
+                         .arg(problems.join(QLatin1Char('\n')));
+        return false;
+    }
     const QByteArray bytes = QByteArray::fromStdString(gcode::writeToolTable(tools()));
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
@@ -231,6 +238,16 @@ gcode::ToolTable ToolTableDialog::tools() const
 
 void ToolTableDialog::accept()
 {
+    const QStringList problems = rowProblems();
+    if (!problems.isEmpty()) {
+        QMessageBox::warning(this, tr("Tool table"), problems.join(QLatin1Char('\n')));
+        return;
+    }
+    QDialog::accept();
+}
+
+QStringList ToolTableDialog::rowProblems() const
+{
     QStringList problems;
     QSet<int> seen;
     for (int r = 0; r < m_table->rowCount(); ++r) {
@@ -248,11 +265,7 @@ void ToolTableDialog::accept()
         if (!okD || !std::isfinite(d) || d < 0 || d > 1000)
             problems << tr("Row %1: the diameter must be within 0-1000 mm").arg(r + 1);
     }
-    if (!problems.isEmpty()) {
-        QMessageBox::warning(this, tr("Tool table"), problems.join(QLatin1Char('\n')));
-        return;
-    }
-    QDialog::accept();
+    return problems;
 }
 
 } // namespace hexamill::ui

@@ -4,6 +4,7 @@
 
 #include <QDialog>
 #include <QString>
+#include <QStringList>
 
 class QTableWidget;
 
@@ -30,7 +31,8 @@ public:
     /// `problems` gets every error and warning as `file:line:column: message` lines. False
     /// when nothing was imported.
     bool importTbl(const QString &path, QString *problems);
-    /// Writes the rows as a `.tbl` file; false with `error` set when it cannot be written.
+    /// Writes the rows as a `.tbl` file; false with `error` set when a row is not valid (as
+    /// OK would refuse it) or the file cannot be written.
     bool exportTbl(const QString &path, QString *error) const;
 
 public slots:
@@ -38,6 +40,8 @@ public slots:
 
 private:
     void addRow(int number, const gcode::ToolEntry &entry);
+    /// Why rows cannot be kept (bad numbers, a tool listed twice); empty when all can.
+    QStringList rowProblems() const;
     QTableWidget *m_table;
 };
 
