@@ -259,6 +259,11 @@ void DroPanel::setSample(const control::ControlSample &s)
 
 void DroPanel::setLine(std::uint32_t line, const QString &file, std::uint32_t fileLine)
 {
+    if (line == 0) {
+        m_line->setText(QStringLiteral("–"));
+        m_line->setToolTip(QString());
+        return;
+    }
     if (file.isEmpty()) {
         m_line->setText(QString::number(line));
         m_line->setToolTip(QString());

@@ -44,7 +44,8 @@ public:
     void setMachine(const MachineModel &machine);
     void setSample(const control::ControlSample &sample);
     /// The line shown for the last sample, when it is not the sample's own: the program's line
-    /// of a call, with the subroutine file and its line (`file` empty: just `line`).
+    /// of a call, with the subroutine file and its line (`file` empty: just `line`; line 0:
+    /// none, a new run).
     void setLine(std::uint32_t line, const QString &file = {}, std::uint32_t fileLine = 0);
     QString lineText() const; ///< for tests
     void setStatus(const control::RunnerStatus &status);

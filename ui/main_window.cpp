@@ -188,6 +188,7 @@ void MainWindow::connectWorkers()
     connect(m_sim, &SimulationController::runReset, this, [this] {
         m_charts->clear();
         setExecutingLine(0);
+        m_dro->setLine(0);
         if (const auto trajectory = m_session->trajectory())
             m_view->resetToPose(trajectory->startPose());
         m_alarmShown = false;

@@ -686,6 +686,12 @@ void TestNgc::executingLineOfSubroutineFiles()
                              120000);
     QVERIFY(inSide > 0);
     QCOMPARE(wrong, 0);
+    // Reset: a new run, no line on show in the read-out.
+    QSignalSpy reset(w.simulation(), &SimulationController::runReset);
+    w.simulation()->reset();
+    QVERIFY(reset.wait(10000));
+    QCOMPARE(w.dro()->lineText(), QStringLiteral("–"));
+    QCOMPARE(w.editor()->executingLine(), 0);
 }
 
 void TestNgc::diagnosticsOfSubroutineFiles()
