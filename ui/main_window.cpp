@@ -189,6 +189,8 @@ void MainWindow::connectWorkers()
         m_charts->clear();
         setExecutingLine(0);
         m_dro->setLine(0);
+        if (m_viewer)
+            m_viewer->editor()->setExecutingLine(0);
         if (const auto trajectory = m_session->trajectory())
             m_view->resetToPose(trajectory->startPose());
         m_alarmShown = false;
@@ -476,6 +478,10 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
     setExecutingLine(int(at.line));
     if (!at.file.isEmpty())
         m_dro->setLine(at.line, at.file, at.fileLine);
+    // The subroutine file on show in the viewer marks its own line while it runs.
+    if (m_viewer && m_viewer->isVisible())
+        m_viewer->editor()->setExecutingLine(
+            !at.file.isEmpty() && at.file == m_viewer->filePath() ? int(at.fileLine) : 0);
     m_shownLine = at.line;
     m_shownFile = at.file;
     m_shownFileLine = at.fileLine;

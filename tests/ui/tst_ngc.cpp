@@ -665,19 +665,24 @@ void TestNgc::executingLineOfSubroutineFiles()
     QVERIFY(waitForAnalysis(w));
     QVERIFY(w.analysisResult()->report.valid());
     QTRY_VERIFY(w.programReady());
+    // side.ngc on show in the viewer: it marks its own line while it runs.
+    QVERIFY(w.showSourceLine(QDir(subs.path()).filePath(QStringLiteral("side.ngc")), 1));
     int inSide = 0, wrong = 0;
     connect(w.simulation(), &SimulationController::samplesReady, this, [&] {
         const int line = w.editor()->executingLine();
+        const int inViewer = w.sourceViewer()->editor()->executingLine();
         if (w.lineLabelText().contains(QStringLiteral("side.ngc:"))) {
             ++inSide;
             if (line != 5 && line != 6)
+                ++wrong;
+            if (inViewer != 2 && inViewer != 3)
                 ++wrong;
             // The read-out too: the call's line, then the file's.
             if (!w.dro()->lineText().startsWith(QString::number(line)
                                                 + QStringLiteral(" (side.ngc:")))
                 ++wrong;
-        } else if (line == 2) {
-            ++wrong; // side.ngc's line 2 shown as the program's
+        } else if (line == 2 || inViewer != 0) {
+            ++wrong; // side.ngc's line 2 shown as the program's, or side.ngc marked
         }
     });
     w.runControls()->setSpeed(2.0); // (slow enough to see several batches)
@@ -692,6 +697,7 @@ void TestNgc::executingLineOfSubroutineFiles()
     QVERIFY(reset.wait(10000));
     QCOMPARE(w.dro()->lineText(), QStringLiteral("–"));
     QCOMPARE(w.editor()->executingLine(), 0);
+    QCOMPARE(w.sourceViewer()->editor()->executingLine(), 0);
 }
 
 void TestNgc::diagnosticsOfSubroutineFiles()
