@@ -26,11 +26,14 @@ public:
     void setDiagnostics(const std::vector<Diagnostic> &diagnostics);
     /// The line the machine executes (0 = none); scrolls to it when `follow` is on.
     void setExecutingLine(int line);
+    int executingLine() const { return m_executingLine; }
     void setFollowExecution(bool follow) { m_follow = follow; }
     /// Moves the cursor to a line (and column) and shows it.
     void goToLine(int line, int column = 1);
     int currentLine() const;
     bool highlighterActive() const;
+    /// The highlighter (null for huge programs), for tests.
+    GcodeHighlighter *highlighter() const;
 
     // For the line-number gutter.
     int gutterWidth() const;
@@ -41,6 +44,7 @@ signals:
     void cursorLineChanged(int line);
 
 protected:
+    void changeEvent(QEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 
 private:
