@@ -67,4 +67,17 @@ std::optional<Args> parseArgs(const std::vector<std::string> &tokens,
     return args;
 }
 
+std::vector<std::string> splitSearchPath(const std::string &path)
+{
+    std::vector<std::string> out;
+    std::size_t from = 0;
+    while (from <= path.size()) {
+        const std::size_t colon = std::min(path.find(':', from), path.size());
+        if (colon > from)
+            out.push_back(path.substr(from, colon - from));
+        from = colon + 1;
+    }
+    return out;
+}
+
 } // namespace hexamill::cli

@@ -36,6 +36,9 @@ struct Args
 std::optional<Args> parseArgs(const std::vector<std::string> &tokens,
                               const std::vector<OptionSpec> &specs, std::string &error);
 
+/// A search path "DIR:DIR" as its folders (empty parts dropped).
+std::vector<std::string> splitSearchPath(const std::string &path);
+
 /// Strict number: the whole token must be a finite decimal number ("1", "-2.5", ".5", "1e3").
 std::optional<double> parseNumber(const std::string &token);
 

@@ -41,7 +41,7 @@ Usage:
         tool pose X Y Z A B C of the six leg lengths [mm]
         exit 0; 1 when it does not converge; 2 usage
   hexamill validate FILE [--machine F] [--work-offset X Y Z [A B C]] [--strict] [--place]
-                         [--json]
+                         [--subroutine-path DIR:DIR...] [--json]
         diagnostics, one per line "file:line:col: severity: code: message", or JSON
         exit 0 valid; 1 invalid; 2 usage or unreadable file
   hexamill interpret FILE [--machine F] [--work-offset X Y Z [A B C]] [--tool-table F]
@@ -53,7 +53,7 @@ Usage:
         exit 0; 1 the program has errors; 2 usage, unreadable file or bad tool table
   hexamill simulate FILE [--machine F] [--work-offset X Y Z [A B C]] [--csv OUT] [--json]
                          [--paper] [--following-error MM] [--profile ideal|realistic]
-                         [--budget]
+                         [--budget] [--subroutine-path DIR:DIR...]
         runs the control simulation headless and prints the metrics; --profile sets the
         drive-fidelity fields (sensor, friction, backlash, load) to a profile's values;
         --budget runs once with every effect on and once per effect alone and prints the

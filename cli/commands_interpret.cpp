@@ -43,19 +43,6 @@ bool positionFromArgs(const Args &args, const char *option, const char *what, Po
     return true;
 }
 
-std::vector<std::string> splitPath(const std::string &s)
-{
-    std::vector<std::string> out;
-    std::size_t from = 0;
-    while (from <= s.size()) {
-        const std::size_t colon = std::min(s.find(':', from), s.size());
-        if (colon > from)
-            out.push_back(s.substr(from, colon - from));
-        from = colon + 1;
-    }
-    return out;
-}
-
 // ---------------------------------------------------------------------------------------------
 // --canon: the text of `rs274 -g`
 
@@ -485,7 +472,7 @@ ExitCode runInterpret(const std::vector<std::string> &tokens, std::ostream &out,
         || !positionFromArgs(*args, "--home", "--home X Y Z [A B C]", po.home, err))
         return ExitCode::Usage;
     if (const auto *s = args->values("--subroutine-path"))
-        po.subroutinePath = splitPath(s->front());
+        po.subroutinePath = splitSearchPath(s->front());
     double mmPerToolUnit = 1.0;
     if (const auto *u = args->values("--tool-units")) {
         if (u->front() == "inch")

@@ -18,6 +18,7 @@ ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, 
     const auto args = parseArgs(tokens,
                                 {{"--machine", 1, 1},
                                  {"--work-offset", 3, 6},
+                                 {"--subroutine-path", 1, 1},
                                  {"--csv", 1, 1},
                                  {"--json", 0, 0},
                                  {"--paper", 0, 0},
@@ -74,6 +75,8 @@ ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, 
     validate::ValidateOptions vo;
     vo.paperMode = so.paperMode;
     gcode::ParseOptions po = validate::parseOptionsFor(*machine, workOffset);
+    if (const auto *sp = args->values("--subroutine-path"))
+        po.subroutinePath = splitSearchPath(sp->front());
     po.fileName = file;
     const validate::Validation validation = validate::validateFile(file, *machine, po, vo);
     const validate::Report &report = validation.report;

@@ -108,6 +108,7 @@ ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, 
     const auto args = parseArgs(tokens,
                                 {{"--machine", 1, 1},
                                  {"--work-offset", 3, 6},
+                                 {"--subroutine-path", 1, 1},
                                  {"--strict", 0, 0},
                                  {"--place", 0, 0},
                                  {"--paper", 0, 0},
@@ -135,6 +136,8 @@ ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, 
     vo.strict = args->has("--strict");
     vo.paperMode = args->has("--paper");
     gcode::ParseOptions po = validate::parseOptionsFor(*machine, workOffset);
+    if (const auto *sp = args->values("--subroutine-path"))
+        po.subroutinePath = splitSearchPath(sp->front());
     po.fileName = file;
 
     nlohmann::json placementJson;

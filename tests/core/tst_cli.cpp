@@ -49,6 +49,7 @@ private slots:
     void helpAndVersion();
     void binaryExitCodes();
     void simulateBudget();
+    void subroutinePath();
 };
 
 void TestCli::ikHome()
@@ -205,6 +206,26 @@ void TestCli::binaryExitCodes()
     QVERIFY(p.waitForFinished(30000));
     QCOMPARE(p.exitCode(), 0);
     QVERIFY(p.readAllStandardOutput().startsWith("hexamill "));
+}
+
+void TestCli::subroutinePath()
+{
+    // file_sub.ngc calls o<fs_rect> ... from tests/data/ngc/sub: found only with the path.
+    const std::string dir = HEXAMILL_SOURCE_DIR "/tests/data/ngc";
+    const std::string file = dir + "/file_sub.ngc";
+    for (const char *command : {"validate", "interpret"}) {
+        const Run without = runCli({command, file});
+        QCOMPARE(without.code, 1);
+        QVERIFY2(without.out.find("gcode.o-word") != std::string::npos
+                     || without.err.find("gcode.o-word") != std::string::npos,
+                 command);
+        const Run with
+            = runCli({command, file, "--subroutine-path", "/nonexistent:" + dir + "/sub"});
+        QVERIFY2(with.out.find("gcode.o-word") == std::string::npos
+                     && with.err.find("gcode.o-word") == std::string::npos,
+                 (with.out + with.err).c_str());
+    }
+    QCOMPARE(runCli({"validate", file, "--subroutine-path"}).code, 2);
 }
 
 void TestCli::simulateBudget()
