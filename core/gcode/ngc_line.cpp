@@ -215,17 +215,27 @@ private:
         // Only comments may follow.
         while (pos < m_text.size()) {
             if (m_text[pos] == '(') {
-                const std::size_t close = m_text.find(')', pos);
-                if (close == std::string::npos)
-                    return fail(pos, "The comment that starts here is not closed with ')' on "
-                                     "this line.");
-                comment(pos, close);
-                pos = close + 1;
+                if (!skipComment(pos))
+                    return;
                 continue;
             }
             return fail(pos, cat("Nothing but a comment may follow O", m_out.label, " ",
                                  std::string(word), " on its line."));
         }
+    }
+
+    /// The comment at `pos` (its '('): records it and moves past its ')'; false (and the
+    /// line's error) when it is not closed.
+    bool skipComment(std::size_t &pos)
+    {
+        const std::size_t close = m_text.find(')', pos);
+        if (close == std::string::npos) {
+            fail(pos, "The comment that starts here is not closed with ')' on this line.");
+            return false;
+        }
+        comment(pos, close);
+        pos = close + 1;
+        return true;
     }
 
     void comment(std::size_t open, std::size_t close)
@@ -272,12 +282,8 @@ private:
         while (pos < m_text.size() && !m_out.error) {
             const char c = m_text[pos];
             if (c == '(') {
-                const std::size_t close = m_text.find(')', pos);
-                if (close == std::string::npos)
-                    return fail(pos, "The comment that starts here is not closed with ')' on "
-                                     "this line.");
-                comment(pos, close);
-                pos = close + 1;
+                if (!skipComment(pos))
+                    return;
                 continue;
             }
             if (c == '#') {

@@ -479,12 +479,6 @@ bool Runner::finishStep(SourceFile &f, std::uint32_t line, const DiagnosticSink:
     return true;
 }
 
-bool Runner::condition(const NgcLine &l, const ExprRef &expr, std::uint32_t line, double &value)
-{
-    (void) l;
-    return evaluate(expr, line, value);
-}
-
 void Runner::control(SourceFile &f, std::uint32_t oIndex)
 {
     OLine &o = f.os[oIndex];
@@ -522,23 +516,15 @@ void Runner::control(SourceFile &f, std::uint32_t oIndex)
         call(f, o, l);
         return;
     case OKind::If:
+    case OKind::ElseIf:
+        // An elseif's condition is evaluated even after the branch before it ran: LinuxCNC
+        // reads it, and an error in it is an error (measured).
         if (!evaluate(l.condition, o.line, v))
             return;
-        if (v == 0.0) {
-            m_branchEntry = true;
-            jumpTo(f.os[static_cast<std::size_t>(o.match)]);
-        }
-        return;
-    case OKind::ElseIf:
-        if (!entry) { // the branch before ran: on past the endif
-            // LinuxCNC still reads the condition: an error in it is an error (measured).
-            if (!evaluate(l.condition, o.line, v))
-                return;
+        if (l.okind == OKind::ElseIf && !entry) { // the branch before ran: past the endif
             jumpAfter(f.os[static_cast<std::size_t>(o.endIf)]);
             return;
         }
-        if (!evaluate(l.condition, o.line, v))
-            return;
         if (v == 0.0) {
             m_branchEntry = true;
             jumpTo(f.os[static_cast<std::size_t>(o.match)]);

@@ -134,7 +134,6 @@ private:
     /// them reuses a label, which LinuxCNC finds as it reads past them.
     bool skipOver(std::uint32_t line);
     void switchRun();
-    bool condition(const NgcLine &l, const ExprRef &expr, std::uint32_t line, double &value);
 
     // ngc_execute.cpp: a compiled line as a block
     void executeLine(SourceFile &f, const char *lineStart, std::uint32_t line);
