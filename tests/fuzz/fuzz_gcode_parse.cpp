@@ -27,7 +27,7 @@ extern "C" int HEXAMILL_FUZZ_ENTRY(const std::uint8_t *data, std::size_t size)
     const std::string_view text(reinterpret_cast<const char *>(data), size);
     gcode::ParseOptions options;
     options.fileName = "fuzz.nc";
-    options.maxBlocks = 1000000; // a runaway loop is an error after 10^6 blocks, not 10^8
+    options.maxBlocks = 100000; // a runaway loop is an error after 10^5 blocks, not 10^8
     const gcode::Program program = gcode::parseProgram(text, options);
     // Loops and calls of the RS274/NGC language run lines again and out of order.
     const bool language = text.find_first_of("#[oO") != std::string_view::npos;

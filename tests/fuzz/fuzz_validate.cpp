@@ -36,7 +36,8 @@ extern "C" int HEXAMILL_FUZZ_ENTRY(const std::uint8_t *data, std::size_t size)
     static const MachineModel &machine = defaultMachine();
     const std::string_view text(reinterpret_cast<const char *>(data), size);
     gcode::ParseOptions parse = validate::parseOptionsFor(machine);
-    parse.maxBlocks = 1000000; // a runaway loop is an error after 10^6 blocks, not 10^8
+    parse.maxBlocks = 20000; // a runaway loop is an error after 2·10^4 blocks, not 10^8: planning
+                             // 10^6 moves under the sanitizers takes longer than the 10 s timeout
     parse.fileName = "fuzz.nc";
     auto program = std::make_shared<gcode::Program>(gcode::parseProgram(text, parse));
     validate::ValidateOptions options;
