@@ -143,7 +143,7 @@ void Runner::comments(const NgcLine &l, std::uint32_t line)
     for (const CommentItem &c : l.comments) {
         if (c.kind == CommentItem::Kind::Abort) {
             fail(line, c.offset, code::kAbort,
-                 cat("The program aborts here: ", substitute(c.text)));
+                 cat("The program aborts here: ", printableText(substitute(c.text))));
             return;
         }
         if (c.kind == CommentItem::Kind::Debug && m_numbered[5599] == 0.0)
@@ -189,7 +189,7 @@ bool Runner::assign(const std::vector<Assignment> &assigns, std::uint32_t line)
             double ignored = 0.0;
             if (predefined(name, ignored)) {
                 fail(line, a.target.offset, code::kParameter,
-                     cat("#<", name,
+                     cat("#<", printableText(name, 80),
                          "> is read-only: it is one of LinuxCNC's predefined "
                          "parameters."));
                 return false;

@@ -174,7 +174,7 @@ private:
                 m_out.okind = k.kind;
         if (m_out.okind == OKind::None)
             return fail(pos, word.empty()
-                                 ? cat("O", m_out.label,
+                                 ? cat("O", printableText(m_out.label, 80),
                                        " needs a keyword after it (sub, call, "
                                        "if, while, ...).")
                                  : cat("'", printableText(word, 40),
@@ -188,7 +188,7 @@ private:
         case OKind::While:
         case OKind::Repeat:
             if (pos >= m_text.size() || m_text[pos] != '[')
-                return fail(pos, cat("O", m_out.label, " ", std::string(word),
+                return fail(pos, cat("O", printableText(m_out.label, 80), " ", std::string(word),
                                      " needs its condition in brackets, e.g. [#1 LT 10]."));
             if (!m_expr.bracketed(pos, m_out.condition))
                 return failExpr();
@@ -219,8 +219,9 @@ private:
                     return;
                 continue;
             }
-            return fail(pos, cat("Nothing but a comment may follow O", m_out.label, " ",
-                                 std::string(word), " on its line."));
+            return fail(pos,
+                        cat("Nothing but a comment may follow O", printableText(m_out.label, 80),
+                            " ", std::string(word), " on its line."));
         }
     }
 

@@ -242,7 +242,7 @@ bool Runner::named(std::uint32_t id, std::uint32_t offset, double &value)
         return true;
     }
     fail(m_line, offset, code::kParameter,
-         cat("#<", name, "> is not defined here",
+         cat("#<", printableText(name, 80), "> is not defined here",
              global ? std::string(".")
                     : std::string(" (a name without a leading _ is local to its subroutine "
                                   "call; #<_name> is global).")));

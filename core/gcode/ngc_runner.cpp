@@ -41,9 +41,11 @@ bool isLoop(OKind k)
     return k == OKind::While || k == OKind::Do || k == OKind::Repeat;
 }
 
+/// The label as a message shows it: a label may hold any byte (LinuxCNC reads `o<…>` up to the
+/// `>`), and a message is printable UTF-8.
 std::string oName(const std::string &label)
 {
-    return cat("o", label);
+    return cat("o", printableText(label, 80));
 }
 
 } // namespace
@@ -734,7 +736,8 @@ void Runner::call(SourceFile &f, const OLine &o, const NgcLine &l)
         const bool named = label.front() == '<';
         fail(o.line, l.oOffset, code::kOWord,
              named ? cat("There is no subroutine ", oName(label), " in this program, and no file ",
-                         label.substr(1, label.size() - 2), ".ngc in ", folders, ".")
+                         printableText(label.substr(1, label.size() - 2), 80), ".ngc in ", folders,
+                         ".")
                    : cat("There is no subroutine ", oName(label), " in this program."),
              l.nonAscii);
         return;
