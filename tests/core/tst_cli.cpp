@@ -206,6 +206,14 @@ void TestCli::binaryExitCodes()
     QVERIFY(p.waitForFinished(30000));
     QCOMPARE(p.exitCode(), 0);
     QVERIFY(p.readAllStandardOutput().startsWith("hexamill "));
+    // The GUI without a display: a message and the usage exit code, not Qt's abort.
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(HEXAMILL_BINARY), {QStringLiteral("help")});
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY(p.readAllStandardError().contains("there is no display"));
 }
 
 void TestCli::subroutinePath()
