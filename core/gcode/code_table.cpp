@@ -19,6 +19,7 @@ constexpr std::uint32_t words(const char *letters)
 
 constexpr std::uint32_t kAxes = words("XYZABC");
 constexpr std::uint32_t kArcWords = kAxes | words("IJKRP");
+constexpr std::uint32_t kCycleWords = kAxes | words("RL");
 
 using A = Action;
 using G = Group;
@@ -87,19 +88,23 @@ constexpr CodeInfo kCodes[] = {
     refusedG(711, G::Motion, A::OtherMotion, "lathe cycles"),
     refusedG(720, G::Motion, A::OtherMotion, "lathe cycles"),
     refusedG(721, G::Motion, A::OtherMotion, "lathe cycles"),
-    refusedG(730, G::Motion, A::OtherMotion, "canned cycle, peck drilling with chip breaking"),
-    refusedG(740, G::Motion, A::OtherMotion, "canned cycle, left-hand tapping"),
-    refusedG(760, G::Motion, A::OtherMotion, "canned cycle, threading"),
-    refusedG(810, G::Motion, A::OtherMotion, "canned cycle, drilling"),
-    refusedG(820, G::Motion, A::OtherMotion, "canned cycle, drilling with dwell"),
-    refusedG(830, G::Motion, A::OtherMotion, "canned cycle, peck drilling"),
-    refusedG(840, G::Motion, A::OtherMotion, "canned cycle, tapping"),
+    // Canned cycles: R L and the axes, and what each one uses besides
+    g(730, G::Motion, A::CannedCycle, 0, kCycleWords | words("Q")),
+    g(740, G::Motion, A::CannedCycle, 0, kCycleWords | words("P")),
+    refusedG(760, G::Motion, A::OtherMotion,
+             "lathe threading cycle, which needs a spindle-synchronised lathe"),
+    g(810, G::Motion, A::CannedCycle, 0, kCycleWords),
+    g(820, G::Motion, A::CannedCycle, 0, kCycleWords | words("P")),
+    g(830, G::Motion, A::CannedCycle, 0, kCycleWords | words("Q")),
+    g(840, G::Motion, A::CannedCycle, 0, kCycleWords | words("P")),
     refusedG(842, G::Motion, A::OtherMotion, "canned cycle, tapping"),
-    refusedG(850, G::Motion, A::OtherMotion, "canned cycle, boring"),
-    refusedG(860, G::Motion, A::OtherMotion, "canned cycle, boring with spindle stop"),
-    refusedG(870, G::Motion, A::OtherMotion, "canned cycle, back boring"),
-    refusedG(880, G::Motion, A::OtherMotion, "canned cycle, boring with manual retract"),
-    refusedG(890, G::Motion, A::OtherMotion, "canned cycle, boring with dwell"),
+    g(850, G::Motion, A::CannedCycle, 0, kCycleWords),
+    g(860, G::Motion, A::CannedCycle, 0, kCycleWords | words("P")),
+    g(870, G::Motion, A::CannedCycle, 0, kCycleWords | words("IJK")),
+    refusedG(880, G::Motion, A::OtherMotion,
+             "canned cycle, boring with manual retract: the simulated machine has no operator "
+             "to retract the tool by hand"),
+    g(890, G::Motion, A::CannedCycle, 0, kCycleWords | words("P")),
     // Non-modal (group 0)
     g(40, G::NonModal, A::Dwell, 0, words("P"), words("P")),
     g(100, G::NonModal, A::SetCoordSystem, 0, kAxes | words("LPR"), words("L")),
@@ -143,8 +148,8 @@ constexpr CodeInfo kCodes[] = {
     refusedG(432, G::ToolLength, A::None, "additional tool length offsets"),
     g(490, G::ToolLength, A::ToolLengthCancel, 0, words("H")),
     // Return mode (10)
-    g(980, G::ReturnMode, A::None),
-    g(990, G::ReturnMode, A::None),
+    g(980, G::ReturnMode, A::RetractMode, 0),
+    g(990, G::ReturnMode, A::RetractMode, 1),
     // Coordinate system (12)
     g(540, G::CoordSystem, A::CoordSystem, 0),
     g(550, G::CoordSystem, A::CoordSystem, 1),

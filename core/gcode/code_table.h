@@ -12,7 +12,7 @@ namespace hexamill::gcode {
 enum class Group : std::int8_t {
     None = -1,   ///< no group: an M-code that is refused before its group matters
     NonModal,    ///< 0: G4 G10 G28 G30 G52 G53 G92
-    Motion,      ///< 1: G0 G1 G2 G3 G80 (and unsupported cycles)
+    Motion,      ///< 1: G0 G1 G2 G3 G80, canned cycles (and unsupported motions)
     Plane,       ///< 2: G17 G18 G19
     Distance,    ///< 3: G90 G91
     ArcDistance, ///< 4: G90.1 G91.1
@@ -54,14 +54,15 @@ static_assert(toIndex(Group::Other) + 1 == kGroupCount
 /// What a code does when its line runs. For a refused code (CodeInfo::unsupported set) it names
 /// what the code would have done, which decides what becomes unknown after its line.
 enum class Action : std::uint8_t {
-    None, ///< nothing that changes the path (G97, G98, G99, M7 ... M9, M48, ...)
+    None, ///< nothing that changes the path (G97, M7 ... M9, M48, ...)
     // Motion (group 1): the modal motion mode
     Rapid,        ///< G0
     Linear,       ///< G1
     ArcCW,        ///< G2
     ArcCCW,       ///< G3
     CancelMotion, ///< G80: no motion mode
-    OtherMotion,  ///< cycles, probes, splines ...: where they leave the tool is not known
+    CannedCycle,  ///< G73 G74 G81 ... G89 (interpreter_cycles.cpp)
+    OtherMotion,  ///< probes, splines ...: where they leave the tool is not known
     // Modal settings
     Plane,            ///< G17 G18 G19: `param` is the Plane
     OtherPlane,       ///< G17.1 G18.1 G19.1 (UV, UW, VW): no arcs possible
@@ -78,6 +79,7 @@ enum class Action : std::uint8_t {
     ToolLengthCancel, ///< G49
     CoordSystem,      ///< G54 ... G59.3: `param` 0 ... 8
     PathMode,         ///< G61 G61.1 G64 [P Q]
+    RetractMode,      ///< G98 G99: `param` 1 to the R plane (G99), 0 to the old level
     // Non-modal (group 0)
     Dwell,             ///< G4 P
     SetCoordSystem,    ///< G10 L2 / L20 P

@@ -226,7 +226,7 @@ void Interpreter::run(const Block &b, const Decoded &d)
     // 15. Coordinate system: done in applyModal. 16. Path control mode.
     if (d.g(Group::PathMode).code >= 0)
         pathMode(b, d);
-    // 17-18. Distance modes, retract mode: done in applyModal / nothing to do.
+    // 17-18. Distance modes, retract mode: done in applyModal.
     // 19. Home, coordinate system data, axis offsets.
     nonModalCodes(b, d);
     // 20. Motion.
@@ -377,6 +377,10 @@ void Interpreter::runMotion(const Block &b, const Decoded &d, int motion)
                 if (b.has(l))
                     offset = std::min(offset, b.offsetOf(l));
         }
+    }
+    if (gCode(motion).action == Action::CannedCycle) {
+        cannedCycle(b, d, motion, b.column(offset));
+        return;
     }
     const Slot &nonModal = d.g(Group::NonModal);
     const bool g53 = nonModal.action() == Action::MachineCoords;

@@ -119,6 +119,23 @@ private:
     Position target(const Block &b, bool machineCoords) const;
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
     void recordFrame();
+
+    // interpreter_cycles.cpp: canned cycles as rapids, feeds, dwells and spindle commands
+    struct CycleSetup;
+    void cannedCycle(const Block &b, const Decoded &d, int motion, std::uint32_t column);
+    bool cycleChecks(const Block &b, const Decoded &d, int motion, std::uint32_t column);
+    bool cycleSpindleChecks(const Block &b, int motion, std::uint32_t column);
+    bool cycleWords(const Block &b, int motion, std::uint32_t column, CycleSetup &s);
+    bool cycleDwellAndPeck(const Block &b, int motion, std::uint32_t column, bool repeat,
+                           CycleSetup &s);
+    bool cycleBackBore(const Block &b, std::uint32_t column, bool repeat);
+    void cycleGeometry(const Block &b, CycleSetup &s);
+    void cycleRun(int motion, CycleSetup &s);
+    void cycleHole(int motion, const CycleSetup &s, double clear);
+    void cycleBackBoreHole(const CycleSetup &s, double clear);
+    void cycleMove(const CycleSetup &s, bool rapid, double a0, double a1, double level);
+    void cycleDwell(const CycleSetup &s);
+    void cycleSpindle(const CycleSetup &s, int how);
     const char *unitName() const { return m_inch ? "in" : "mm"; }
 
     const ParseOptions &m_options;
@@ -140,6 +157,11 @@ private:
     Plane m_plane = Plane::XY;
     int m_motion = -1; ///< G0/G1/G2/G3 in tenths, -1 none (G80, start), kUnknownMotion
     static constexpr int kUnknownMotion = -2; ///< an unsupported motion mode (G81, G38.2, ...)
+    // Canned cycles: the words a repeated cycle may leave out (program units, seconds), the
+    // level its series started from, and the retract mode (G99 R plane, as rs274 starts).
+    double m_cycleR = 0.0, m_cycleZ = 0.0, m_cycleP = 0.0, m_cycleQ = 0.0, m_cycleLevel = 0.0;
+    std::array<double, 3> m_cycleIJK{}; ///< G87's I J K
+    bool m_retractToR = true;
     bool m_compensation = false; ///< G41/G42 (unsupported) until G40: the path is not known
     int m_coordSystem = 0;
     double m_feedMmPerMin = 0.0;     ///< [mm/min] (0: no feed set)

@@ -18,7 +18,7 @@ void Interpreter::applyErrorLine(const Block &b, const Decoded &d)
     if ((b.unknown & Block::bit('F')) || d.g(Group::FeedMode).action() == Action::FeedPerRev)
         m_feedUnknown = true;
     const Action motion = d.g(Group::Motion).action();
-    if (motion == Action::OtherMotion) {
+    if (motion == Action::OtherMotion || motion == Action::CannedCycle) {
         // A canned cycle, probe, spline ...: where it leaves the tool tip, and what the next
         // axis words would do, is not known (they move X, Y and Z only).
         m_motion = kUnknownMotion;
@@ -92,6 +92,9 @@ void Interpreter::applyModal(const Decoded &d)
             break;
         case Action::CoordSystem:
             m_coordSystem = param;
+            break;
+        case Action::RetractMode:
+            m_retractToR = param != 0;
             break;
         default:
             break;

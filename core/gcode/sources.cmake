@@ -5,6 +5,7 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/dump.cpp
     gcode/expression.cpp
     gcode/interpreter.cpp
+    gcode/interpreter_cycles.cpp
     gcode/interpreter_decode.cpp
     gcode/interpreter_modal.cpp
     gcode/interpreter_motion.cpp

@@ -103,6 +103,15 @@ private slots:
     void codeTable();
     void refusedCodesNameWhatTheyAre_data();
     void refusedCodesNameWhatTheyAre();
+    void cycleDrillExpandsToRapidsAndFeeds();
+    void cycleRetractModes();
+    void cycleRepeatsIncremental();
+    void cyclePeckCount();
+    void cycleInOtherPlanesAndOffsets();
+    void cycleTappingReversesTheSpindle();
+    void cycleErrors_data();
+    void cycleErrors();
+    void cycleInTheLanguagePath();
 };
 
 void TestGcodeParser::diagnostics_data()
@@ -270,11 +279,13 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
     QTest::addColumn<QByteArray>("text");
     QTest::addColumn<QString>("message");
     QTest::addColumn<int>("column");
-    QTest::newRow("G81") << QByteArray("G81 X1 Y1 Z-1 R1 F100\n")
-                         << "unsupported: canned cycle, drilling (G81)" << 1;
-    QTest::newRow("G83") << QByteArray("G0 X0\nG83 Z-1 R1 Q0.5 F100\n")
-                         << "unsupported: canned cycle, peck drilling (G83)" << 1;
-    QTest::newRow("G76") << QByteArray("G76 P1\n") << "unsupported: canned cycle, threading (G76)"
+    QTest::newRow("G88") << QByteArray("G0 X0\nG88 Z-1 R1 P1 F100\n")
+                         << "unsupported: canned cycle, boring with manual retract: the simulated "
+                            "machine has no operator to retract the tool by hand (G88)"
+                         << 1;
+    QTest::newRow("G76") << QByteArray("G76 P1\n")
+                         << "unsupported: lathe threading cycle, which needs a "
+                            "spindle-synchronised lathe (G76)"
                          << 1;
     QTest::newRow("G41") << QByteArray("G41 D1\n")
                          << "unsupported: cutter radius compensation (G41)" << 1;
@@ -778,8 +789,9 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre_data()
 {
     QTest::addColumn<QString>("line");
     QTest::addColumn<QString>("message");
-    QTest::newRow("G81") << "G81 X1 Y1 Z-1 R1"
-                         << "unsupported: canned cycle, drilling (G81)";
+    QTest::newRow("G88") << "G88 X1 Y1 Z-1 R1 P1"
+                         << "unsupported: canned cycle, boring with manual retract: the simulated "
+                            "machine has no operator to retract the tool by hand (G88)";
     QTest::newRow("G84.2") << "G84.2 X1"
                            << "unsupported: canned cycle, tapping (G84.2)";
     QTest::newRow("G41.1") << "G41.1 D1"
@@ -801,6 +813,190 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre()
     QCOMPARE(QString::fromStdString(p.diagnostics.front().code),
              QStringLiteral("gcode.unsupported"));
     QCOMPARE(QString::fromStdString(p.diagnostics.front().message), message);
+}
+
+namespace {
+
+/// "R X Y Z" (rapid) or "F X Y Z" (feed) of every motion from command `from` on, in machine mm.
+QStringList cycleMoves(const Program &p, std::size_t from = 0)
+{
+    QStringList out;
+    for (std::size_t i = from; i < p.commands.size(); ++i) {
+        const Command &c = p.commands[i];
+        if (c.kind == CommandKind::Dwell)
+            out << QStringLiteral("D%1").arg(c.value);
+        if (!c.isMotion())
+            continue;
+        out << QStringLiteral("%1 %2 %3 %4")
+                   .arg(c.motion == MotionKind::Rapid ? "R" : "F")
+                   .arg(c.end[0])
+                   .arg(c.end[1])
+                   .arg(c.end[2]);
+    }
+    return out;
+}
+
+} // namespace
+
+void TestGcodeParser::cycleDrillExpandsToRapidsAndFeeds()
+{
+    // From Z10 above R2, in the default retract mode (G99, as rs274 starts): over the hole,
+    // down to R, feed to the bottom, back to R; every command has the cycle's line and column.
+    const Program p
+        = parse("G21 G90 F100\nG0 X0 Y0 Z10\nG81 X10 Y5 Z-3 R2\nX20\nG80\n", atOrigin());
+    QCOMPARE(describe(p), QString());
+    QCOMPARE(cycleMoves(p, 1), (QStringList{"R 10 5 10", "R 10 5 2", "F 10 5 -3", "R 10 5 2",
+                                            "R 20 5 2", "F 20 5 -3", "R 20 5 2"}));
+    for (std::size_t i = 1; i < 5; ++i) {
+        QCOMPARE(p.commands[i].line, 3u);
+        QCOMPARE(p.commands[i].column, 1u);
+    }
+    QCOMPARE(p.commands[5].line, 4u);
+    QCOMPARE(p.commands[5].column, 1u); // the X word: the modal cycle repeats
+    QCOMPARE(p.commands[3].value, 100.0);
+    QCOMPARE(p.commands[4].value, 0.0);
+}
+
+void TestGcodeParser::cycleRetractModes()
+{
+    // G98: back to the level the series started from (Z10), even on the next hole; G99: to R.
+    const Program old = parse("F100\nG0 Z10\nG98 G81 X1 Z-3 R2\nX2\n", atOrigin());
+    QCOMPARE(cycleMoves(old, 1), (QStringList{"R 1 0 10", "R 1 0 2", "F 1 0 -3", "R 1 0 10",
+                                              "R 2 0 10", "R 2 0 2", "F 2 0 -3", "R 2 0 10"}));
+    // Starting below R: straight up to R first, which is then the level to return to.
+    const Program below = parse("F100\nG0 Z-5\nG98 G81 X1 Z-3 R2\nG81 Z-4 R1\n", atOrigin());
+    QCOMPARE(cycleMoves(below, 1), (QStringList{"R 0 0 2", "R 1 0 2", "F 1 0 -3", "R 1 0 2",
+                                                "R 1 0 1", "R 1 0 1", "F 1 0 -4", "R 1 0 1"}));
+}
+
+void TestGcodeParser::cycleRepeatsIncremental()
+{
+    // G91 L4: four holes 10 mm apart; R and Z relative to the level the series started from.
+    const Program p = parse("F100\nG0 Z5\nG91 G81 X10 Z-4 R-3 L4\n", atOrigin());
+    const QStringList m = cycleMoves(p, 1);
+    QCOMPARE(m.size(), 1 + 4 * 3);
+    QCOMPARE(m.front(), QStringLiteral("R 10 0 5"));
+    QCOMPARE(m[1], QStringLiteral("R 10 0 2"));
+    QCOMPARE(m[2], QStringLiteral("F 10 0 -2"));
+    QCOMPARE(m.back(), QStringLiteral("R 40 0 2"));
+    // Absolute L2 drills the same hole twice.
+    const Program same = parse("F100\nG0 Z5\nG81 X3 Y4 Z-1 R1 L2\n", atOrigin());
+    QCOMPARE(cycleMoves(same, 1).count(QStringLiteral("F 3 4 -1")), 2);
+}
+
+void TestGcodeParser::cyclePeckCount()
+{
+    // G83 R1 Q3 to Z-10: pecks at -2, -5, -8, the last to -10; back to R and down to 0.254 mm
+    // above the last peck (rapids) between them. G73 only backs off 0.254 mm.
+    const Program g83 = parse("F100\nG0 Z10\nG83 Z-10 R1 Q3\n", atOrigin());
+    const QStringList m = cycleMoves(g83, 1);
+    QCOMPARE(m.filter(QStringLiteral("F ")),
+             (QStringList{"F 0 0 -2", "F 0 0 -5", "F 0 0 -8", "F 0 0 -10"}));
+    QVERIFY(m.contains(QStringLiteral("R 0 0 -1.746")));
+    QCOMPARE(m.count(QStringLiteral("R 0 0 1")), 1 + 3 + 1);
+    const Program g73 = parse("F100\nG0 Z10\nG73 Z-10 R1 Q3\n", atOrigin());
+    QCOMPARE(cycleMoves(g73, 1).count(QStringLiteral("R 0 0 1")), 1 + 1);
+    QCOMPARE(cycleMoves(g73, 1).filter(QStringLiteral("F ")).size(), 4);
+}
+
+void TestGcodeParser::cycleInOtherPlanesAndOffsets()
+{
+    // G18 drills along Y, G19 along X; G55 moves the whole cycle.
+    const Program zx = parse("F100\nG0 Y10\nG18 G81 X5 Z5 Y-3 R2\n", atOrigin());
+    QCOMPARE(cycleMoves(zx, 1), (QStringList{"R 5 10 5", "R 5 2 5", "F 5 -3 5", "R 5 2 5"}));
+    const Program yz = parse("F100\nG0 X20\nG19 G81 Y5 Z5 X12 R15\n", atOrigin());
+    QCOMPARE(cycleMoves(yz, 1), (QStringList{"R 20 5 5", "R 15 5 5", "F 12 5 5", "R 15 5 5"}));
+    const Program g55 = parse("F100\nG10 L2 P2 X100 Z-20\nG55 G0 Z10\nG81 X1 Z-3 R2\n", atOrigin());
+    QCOMPARE(cycleMoves(g55, 1),
+             (QStringList{"R 101 0 -10", "R 101 0 -18", "F 101 0 -23", "R 101 0 -18"}));
+}
+
+void TestGcodeParser::cycleTappingReversesTheSpindle()
+{
+    const Program p = parse("F100 S300 M3\nG0 Z10\nG84 X1 Z-3 R2 P0.5\n", atOrigin());
+    QCOMPARE(describe(p), QString());
+    QStringList seen;
+    for (const Command &c : p.commands)
+        if (c.line == 3)
+            seen << (c.kind == CommandKind::Spindle ? QStringLiteral("M%1").arg(c.aux)
+                     : c.kind == CommandKind::Dwell
+                         ? QStringLiteral("D%1").arg(c.value)
+                         : QStringLiteral("%1 %2")
+                               .arg(c.motion == MotionKind::Rapid ? "R" : "F")
+                               .arg(c.end[2]));
+    QCOMPARE(seen, (QStringList{"R 10", "R 2", "F -3", "M5", "M4", "D0.5", "F 2", "M5", "M3"}));
+}
+
+void TestGcodeParser::cycleErrors_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QString>("expected");
+    const QByteArray head("F100 S500 M3\nG0 Z10\n");
+    QTest::newRow("R below bottom") << head + "G81 X1 Z-3 R-4\n"
+                                    << "error gcode.number-range@3:12";
+    QTest::newRow("no R") << head + "G81 X1 Z-3\n"
+                          << "error gcode.missing-word@3:1";
+    QTest::newRow("no Z") << head + "G81 X1 R2\n"
+                          << "error gcode.missing-axis@3:1";
+    QTest::newRow("no Y in G18") << head + "G18 G81 X1 Z1 R2\n"
+                                 << "error gcode.missing-axis@3:5";
+    QTest::newRow("new cycle needs R") << head + "G81 X1 Z-3 R2\nG82 X2 P1\n"
+                                       << "error gcode.missing-word@4:1";
+    QTest::newRow("G83 no Q") << head + "G83 X1 Z-3 R2\n"
+                              << "error gcode.missing-word@3:1";
+    QTest::newRow("Q0") << head + "G73 X1 Z-3 R2 Q0\n"
+                        << "error gcode.number-range@3:15";
+    QTest::newRow("tiny Q") << head + "G83 X1 Z-300 R2 Q0.001\n"
+                            << "error gcode.number-range@3:17";
+    QTest::newRow("G82 no P") << head + "G82 X1 Z-3 R2\n"
+                              << "error gcode.missing-word@3:1";
+    QTest::newRow("G87 no K") << head + "G87 X1 Z-3 R2 I1 J1\n"
+                              << "error gcode.missing-word@3:1";
+    QTest::newRow("A word") << head + "G81 X1 Z-3 R2 A5\n"
+                            << "error gcode.modal-conflict@3:15";
+    QTest::newRow("L0") << head + "G81 X1 Z-3 R2 L0\n"
+                        << "error gcode.number-range@3:15";
+    QTest::newRow("L2.5") << head + "G81 X1 Z-3 R2 L2.5\n"
+                          << "error gcode.number-range@3:15";
+    QTest::newRow("G53") << head + "G53 G81 X1 Z-3 R2\n"
+                         << "error gcode.modal-conflict@3:1";
+    QTest::newRow("G93") << head + "G93 G81 X1 Z-3 R2 F1\n"
+                         << "error gcode.modal-conflict@3:5";
+    QTest::newRow("no feed") << QByteArray("G81 X1 Z-3 R2\n") << "error gcode.missing-feed@1:1";
+    QTest::newRow("G84 with M4") << head + "M4\nG84 X1 Z-3 R2\n"
+                                 << "error gcode.modal-conflict@4:1";
+    QTest::newRow("G74 with M3") << head + "G74 X1 Z-3 R2\n"
+                                 << "error gcode.modal-conflict@3:1";
+    QTest::newRow("G86 stopped") << head + "M5\nG86 X1 Z-3 R2 P1\n"
+                                 << "error gcode.modal-conflict@4:1";
+    // After a failed cycle, its modal repeats do nothing and report nothing (no cascade).
+    QTest::newRow("no cascade") << head + "G81 X1 Z-3\nX2\nX3\n"
+                                << "error gcode.missing-word@3:1";
+}
+
+void TestGcodeParser::cycleErrors()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(QString, expected);
+    const Program p = parse(text.toStdString(), atOrigin());
+    QCOMPARE(describe(p), expected);
+    // The refused line emits nothing.
+    const std::uint32_t line = p.diagnostics.empty() ? 0 : p.diagnostics.front().line;
+    for (const Command &c : p.commands)
+        QVERIFY(c.line < line);
+}
+
+void TestGcodeParser::cycleInTheLanguagePath()
+{
+    // Parameters and a loop: the language path runs the same cycles (one hole per pass).
+    const Program p = parse("#<depth> = -4\n#1 = 0\nF100\nG0 Z5\nG99 G81 X0 Z#<depth> R1\n"
+                            "o100 repeat [3]\n  #1 = [#1 + 10]\n  X#1\no100 endrepeat\nG80\n",
+                            atOrigin());
+    QCOMPARE(describe(p), QString());
+    const QStringList m = cycleMoves(p, 1);
+    QCOMPARE(m.filter(QStringLiteral("F ")),
+             (QStringList{"F 0 0 -4", "F 10 0 -4", "F 20 0 -4", "F 30 0 -4"}));
+    QCOMPARE(m.back(), QStringLiteral("R 30 0 1"));
 }
 
 QTEST_GUILESS_MAIN(TestGcodeParser)
