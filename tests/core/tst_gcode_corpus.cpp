@@ -34,7 +34,7 @@ struct Expectation
 
 // What LinuxCNC's rs274 does with each file is checked by tests/oracle/compare_rs274.py; the
 // refusals below are LinuxCNC's too (stray '%', G1 without F, M-codes above M199), or what
-// HexaMill does not run yet (canned cycles, cutter compensation: gcode.unsupported).
+// HexaMill does not run yet (cutter compensation, polar coordinates: gcode.unsupported).
 // clang-format off
 const std::vector<Expectation> kExpected = {
     {"camotics/bear_bear.nc", 0, 1, {}},
@@ -76,11 +76,10 @@ const std::vector<Expectation> kExpected = {
     {"linuxcnc/cone.ngc", 2, 0, {"U, V and W axes"}, {}, true},
     {"linuxcnc/daisy.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
-    {"linuxcnc/hole-circle.ngc", 2, 0, {"polar coordinates (^60)", "canned cycle, drilling (G81)"},
-     {}, true},
-    {"linuxcnc/mmount.ngc", 25, 6,
-     {"canned cycle, peck drilling (G83)", "cutter radius compensation (G41)",
-      "spindle-synchronized motion (G33.1)"}, {}, true},
+    {"linuxcnc/hole-circle.ngc", 1, 0, {"polar coordinates (^60)"}, {}, true},
+    // Its G83 peck cycles run; G41 and G33.1 do not.
+    {"linuxcnc/mmount.ngc", 11, 6,
+     {"cutter radius compensation (G41)", "spindle-synchronized motion (G33.1)"}, {}, true},
     {"linuxcnc/skeleton.ngc", 0, 1, {}, {}, true},
     {"linuxcnc/tort.ngc", 0, 0, {}},
 };

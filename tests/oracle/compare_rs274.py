@@ -9,7 +9,8 @@ reaches the machine, in order:
     turns), each feed move with the feed rate in force, within --tolerance in program units;
   * DWELL seconds, MESSAGE texts and the bare lines (PRINT, ...) writes;
   * whether the program is refused: when rs274 stops with an error, HexaMill must report an
-    error too, and the motions before it must agree.
+    error too, and the motions before it must agree; for the error programs of tests/data/ngc
+    (a file name with "error" in it) HexaMill's first error must be on rs274's line.
 
 State changes that do not move the machine (SELECT_PLANE, COMMENT, SET_G5X_OFFSET, spindle and
 coolant calls, ...) are not compared: HexaMill's canon writer only prints what its planner uses.
@@ -230,8 +231,27 @@ def compare(path, hexamill, rs274, extra_path, tolerance, tools):
                           f"{h_events[j][:2]}")
             return result
         j += 1
+    if r_refused and "error" in os.path.basename(path):
+        why = same_error_line(path, rerr, h_messages)
+        if why:
+            result.update(verdict="differ", why=why)
+            return result
     result["verdict"] = "refused-by-both" if r_refused else "agree"
     return result
+
+
+def same_error_line(path, rerr, h_messages):
+    """None when HexaMill's first error is on the line rs274 stopped at, else why not. rs274
+    prints the text of that line last; HexaMill "FILE:LINE:COLUMN: error: ..."."""
+    r_text = rerr.strip().splitlines()[-1].strip() if rerr.strip() else ""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        lines = [l.strip() for l in f.read().splitlines()]
+    r_lines = {i + 1 for i, l in enumerate(lines) if l == r_text}
+    m = re.search(r":(\d+):\d+: error: ", h_messages[0]) if h_messages else None
+    h_line = int(m.group(1)) if m else None
+    if h_line in r_lines:
+        return None
+    return f"the first error is on line {h_line} for HexaMill, on {sorted(r_lines)} for rs274"
 
 
 def programs(paths):
