@@ -1,13 +1,16 @@
 // Validation of large programs: parse + plan + every check, exact per segment, on the
 // generated five-axis program of 10^4 ... 10^6 lines (10^7 with HEXAMILL_BENCH_HUGE=1), with
-// peak memory; and the workspace grid of 10^6 points.
+// peak memory; canned cycles (10^5 G81 holes with L repeats) against the same path written out
+// and against plain G1 moves, per motion; and the workspace grid of 10^6 points.
 
 #include "hexamill/gcode/parser.h"
 #include "hexamill/validate/validator.h"
 #include "hexamill/validate/workspace.h"
 #include "program_generator.h"
 
+#include <algorithm>
 #include <benchmark/benchmark.h>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <sys/resource.h>
@@ -62,6 +65,108 @@ BENCHMARK(BM_Validate)
     ->Arg(10000)
     ->Arg(100000)
     ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+/// Rows of G81 holes 0.1 mm apart, 1000 per line (G91 L1000), 100 rows: 10^5 holes; or
+/// (`explicitPath`) the same path written out as the G0/G1 lines the cycle expands to.
+std::string drillProgram(std::size_t holes, bool explicitPath)
+{
+    std::string text = "G21 G90 G17 G94 G99 F600\nG0 X-50 Y-50 Z400\n";
+    const std::size_t perRow = 1000;
+    char line[128];
+    for (std::size_t row = 0; row * perRow < holes; ++row) {
+        const std::size_t n = std::min(perRow, holes - row * perRow);
+        const double y = -50.0 + 0.5 * double(row % 200);
+        std::snprintf(line, sizeof line, "G90 G0 X-50 Y%.1f Z400\n", y);
+        text += line;
+        if (!explicitPath) {
+            std::snprintf(line, sizeof line, "G91 G81 X0.1 Y0 Z-2 R-5 L%zu\n", n);
+            text += line;
+            continue;
+        }
+        text += "G90\n";
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = -50.0 + 0.1 * double(i + 1);
+            std::snprintf(line, sizeof line, "G0 X%.1f Y%.1f Z%d\n", x, y, i == 0 ? 400 : 395);
+            text += line;
+            if (i == 0)
+                text += "G0 Z395\n";
+            text += "G1 Z393\nG0 Z395\n";
+        }
+    }
+    text += "G80\nM2\n";
+    return text;
+}
+
+/// Plain G1 moves, a zigzag of 0.5 ... 2 mm steps in the same region as the holes.
+std::string plainG1Program(std::size_t moves)
+{
+    std::string text = "G21 G90 G17 G94 F600\nG0 X-50 Y-50 Z400\n";
+    char line[96];
+    for (std::size_t i = 0; i < moves; ++i) {
+        const double x = -50.0 + 0.1 * double(i % 1000);
+        const double y = -50.0 + 0.5 * double((i / 1000) % 200);
+        const double z = 393.0 + 2.0 * double(i % 2);
+        std::snprintf(line, sizeof line, "G1 X%.1f Y%.1f Z%.1f\n", x, y, z);
+        text += line;
+    }
+    text += "M2\n";
+    return text;
+}
+
+/// Validates `text` as BM_Validate does; counters per motion (and per hole when `holes`).
+void validateText(benchmark::State &state, const std::string &text, double holes)
+{
+    const MachineModel &m = defaultMachine();
+    std::size_t errors = 0, motions = 0;
+    for (auto _ : state) {
+        gcode::ParseOptions po = validate::parseOptionsFor(m);
+        auto prog = std::make_shared<gcode::Program>(gcode::parseProgram(text, po));
+        motions = prog->motionCount();
+        validate::ValidateOptions vo;
+        vo.threads = 0;
+        const auto [trajectory, r] = validate::validateProgram(prog, m, vo);
+        errors = r.summary.errors;
+        benchmark::DoNotOptimize(r.summary.cycleTimeS);
+    }
+    state.counters["motions"] = double(motions);
+    state.counters["errors"] = double(errors);
+    state.counters["motionsPerS"]
+        = benchmark::Counter(double(motions), benchmark::Counter::kIsIterationInvariantRate);
+    if (holes > 0)
+        state.counters["holes"] = holes;
+}
+
+void BM_ValidateDrillCycles(benchmark::State &state)
+{
+    const auto holes = std::size_t(state.range(0));
+    validateText(state, drillProgram(holes, false), double(holes));
+}
+BENCHMARK(BM_ValidateDrillCycles)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_ValidateDrillExplicit(benchmark::State &state)
+{
+    const auto holes = std::size_t(state.range(0));
+    validateText(state, drillProgram(holes, true), double(holes));
+}
+BENCHMARK(BM_ValidateDrillExplicit)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_ValidatePlainG1(benchmark::State &state)
+{
+    validateText(state, plainG1Program(std::size_t(state.range(0))), 0.0);
+}
+BENCHMARK(BM_ValidatePlainG1)
+    ->Arg(300000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();

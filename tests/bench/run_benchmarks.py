@@ -30,6 +30,8 @@ BENCHMARKS = [
     ("bench_validate", "BM_Validate/1000000/"),
     ("bench_validate", "BM_ValidateHuge/"),
     ("bench_validate", "BM_Workspace"),
+    # Canned cycles against plain G1 moves: one process, so that the ratio compares like with like.
+    ("bench_validate", "BM_Validate(DrillCycles|DrillExplicit|PlainG1)/"),
     ("bench_simulate", None),
     ("bench_pathgeometry", None),
 ]
@@ -160,6 +162,21 @@ def summarise(results, gui):
     v1m = next((r for r in scaling if r["lines"] == 1000000 and "validate_s" in r), None)
     s["validate_1M_lines_s"] = v1m and v1m["validate_s"]
     s["validate_1M_lines_peak_rss_MB"] = v1m and v1m["validate_peak_rss_MB"]
+    # Canned cycles: CPU time per motion against plain G1 in the same process (a ratio, so that
+    # a loaded machine does not matter much); per hole too (a G81 hole is three motions here).
+    drill = find(results, "bench_validate", "BM_ValidateDrillCycles/100000")
+    explicit = find(results, "bench_validate", "BM_ValidateDrillExplicit/100000")
+    g1 = find(results, "bench_validate", "BM_ValidatePlainG1/300000")
+
+    def per_motion(b):
+        return to_seconds(b, "cpu_time") / b["motions"]
+
+    s["drill_1e5_holes_validate_cpu_s"] = drill and to_seconds(drill, "cpu_time")
+    s["drill_per_motion_over_g1"] = drill and g1 and per_motion(drill) / per_motion(g1)
+    s["drill_per_hole_over_g1_move"] = drill and g1 and (
+        to_seconds(drill, "cpu_time") / drill["holes"] / per_motion(g1))
+    s["drill_explicit_per_motion_over_g1"] = explicit and g1 and (
+        per_motion(explicit) / per_motion(g1))
     b = find(results, "bench_validate", "BM_Workspace")
     s["workspace_points_per_s"] = b and b.get("pointsPerS")
     for case in ("square", "fiveAxis"):
@@ -194,6 +211,10 @@ def summarise(results, gui):
     target("language: 10^6-move while loop [s]", s["language_while_1M_moves_s"], 0.3)
     target("validate 10^6 lines [s]", s["validate_1M_lines_s"], 2.0)
     target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 400)
+    target("10^5 G81 holes: validation CPU per motion / plain G1",
+           s["drill_per_motion_over_g1"], 2.0)
+    target("10^5 G81 holes: validation CPU per hole / plain G1 move",
+           s["drill_per_hole_over_g1_move"], 2.0)
     target("simulation real-time factor (five-axis)",
            s["simulate_fiveAxis_real_time_factor"], 2000, "higher")
     target("simulation real-time factor, realistic (five-axis)",
