@@ -18,7 +18,8 @@ namespace {
 
 /// LinuxCNC's G73/G83 rapid stop above the last peck: 0.010 in (0.254 mm).
 constexpr double kPeckClearanceInch = 0.010;
-/// More pecks than this in one hole is a Q that cannot be meant (and would never finish).
+/// More pecks than this on one line (all its L repeats) is a Q that cannot be meant: the line
+/// would make millions of moves (and could exhaust the memory).
 constexpr std::uint64_t kMaxPecks = 100000;
 
 bool cycleNeedsDwell(int motion)
@@ -175,11 +176,11 @@ bool Interpreter::cycleWords(const Block &b, int motion, std::uint32_t column, C
         return false;
     }
     if (cycleNeedsPeck(motion)) {
-        const double pecks = (s.r - s.bottom) / s.peck;
+        const double pecks = (s.r - s.bottom) / s.peck * double(s.repeats);
         if (!(pecks <= double(kMaxPecks))) {
             m_sink.error(code::kNumberRange, b.line, b.has('Q') ? b.columnOf('Q') : column,
-                         cat("Q", formatNumber(s.peck, 6), " would drill this hole in ",
-                             formatNumber(pecks, 0), " pecks (at most ")
+                         cat("Q", formatNumber(s.peck, 6), " would make ", formatNumber(pecks, 0),
+                             " pecks on this line (at most ")
                              + std::to_string(kMaxPecks) + "); give a bigger Q.");
             return false;
         }

@@ -948,6 +948,8 @@ void TestGcodeParser::cycleErrors_data()
                         << "error gcode.number-range@3:15";
     QTest::newRow("tiny Q") << head + "G83 X1 Z-300 R2 Q0.001\n"
                             << "error gcode.number-range@3:17";
+    QTest::newRow("tiny Q, many L") << head + "G91 G83 X1 Z-10 R-2 Q0.01 L1000\n"
+                                    << "error gcode.number-range@3:21";
     QTest::newRow("G82 no P") << head + "G82 X1 Z-3 R2\n"
                               << "error gcode.missing-word@3:1";
     QTest::newRow("G87 no K") << head + "G87 X1 Z-3 R2 I1 J1\n"
