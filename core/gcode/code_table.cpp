@@ -78,10 +78,10 @@ constexpr CodeInfo kCodes[] = {
     refusedG(53, G::Motion, A::OtherMotion, "NURBS"),
     refusedG(330, G::Motion, A::OtherMotion, "spindle-synchronized motion"),
     refusedG(331, G::Motion, A::OtherMotion, "spindle-synchronized motion"),
-    refusedG(382, G::Motion, A::OtherMotion, "probing"),
-    refusedG(383, G::Motion, A::OtherMotion, "probing"),
-    refusedG(384, G::Motion, A::OtherMotion, "probing"),
-    refusedG(385, G::Motion, A::OtherMotion, "probing"),
+    g(382, G::Motion, A::Probe, 0, kAxes),
+    g(383, G::Motion, A::Probe, 0, kAxes),
+    g(384, G::Motion, A::Probe, 0, kAxes),
+    g(385, G::Motion, A::Probe, 0, kAxes),
     refusedG(700, G::Motion, A::OtherMotion, "lathe cycles"),
     refusedG(710, G::Motion, A::OtherMotion, "lathe cycles"),
     refusedG(711, G::Motion, A::OtherMotion, "lathe cycles"),
@@ -102,7 +102,7 @@ constexpr CodeInfo kCodes[] = {
     refusedG(890, G::Motion, A::OtherMotion, "canned cycle, boring with dwell"),
     // Non-modal (group 0)
     g(40, G::NonModal, A::Dwell, 0, words("P"), words("P")),
-    g(100, G::NonModal, A::SetCoordSystem, 0, kAxes | words("LPR"), words("L")),
+    g(100, G::NonModal, A::SetCoordSystem, 0, kAxes | words("LPRIJQ"), words("L")),
     g(280, G::NonModal, A::Home, 28, kAxes),
     g(281, G::NonModal, A::StoreHome, 28),
     g(300, G::NonModal, A::Home, 30, kAxes),
@@ -140,7 +140,7 @@ constexpr CodeInfo kCodes[] = {
     // Tool length (8)
     g(430, G::ToolLength, A::ToolLength, 0, words("H")),
     g(431, G::ToolLength, A::ToolLengthGiven, 0, kAxes | words("H"), words("Z")),
-    refusedG(432, G::ToolLength, A::None, "additional tool length offsets"),
+    g(432, G::ToolLength, A::ToolLengthAdd, 0, kAxes | words("H")),
     g(490, G::ToolLength, A::ToolLengthCancel, 0, words("H")),
     // Return mode (10)
     g(980, G::ReturnMode, A::None),
@@ -189,11 +189,12 @@ constexpr CodeInfo kCodes[] = {
     m(510, M::Override, A::None, 0, words("P")),
     m(520, M::Override, A::None, 0, words("P")),
     m(530, M::Override, A::None, 0, words("P")),
+    // Modal state
+    m(700, M::ModalState, A::SaveModal, 0),
+    m(710, M::ModalState, A::InvalidateModal),
+    m(720, M::ModalState, A::RestoreModal),
+    m(730, M::ModalState, A::SaveModal, 1),
     // Refused
-    refusedM(700, "saving and restoring the modal state"),
-    refusedM(710, "saving and restoring the modal state"),
-    refusedM(720, "saving and restoring the modal state"),
-    refusedM(730, "saving and restoring the modal state"),
     refusedM(980, "subprogram calls"),
     refusedM(990, "subprogram calls"),
 };

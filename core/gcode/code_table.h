@@ -30,14 +30,15 @@ inline constexpr std::size_t kGroupCount = 14;
 
 /// M-code modal groups.
 enum class MGroup : std::int8_t {
-    None = -1, ///< no group: refused (M70 ... M73, M98, M99)
-    Stop,      ///< M0 M1 M2 M30
-    Tool,      ///< M6 M61
-    Spindle,   ///< M3 M4 M5
-    Coolant,   ///< M7 M8 M9
-    Override,  ///< M48 ... M53
+    None = -1,  ///< no group: refused (M98, M99)
+    Stop,       ///< M0 M1 M2 M30
+    Tool,       ///< M6 M61
+    Spindle,    ///< M3 M4 M5
+    Coolant,    ///< M7 M8 M9
+    Override,   ///< M48 ... M53
+    ModalState, ///< M70 ... M73
 };
-inline constexpr std::size_t kMGroupCount = 5;
+inline constexpr std::size_t kMGroupCount = 6;
 
 constexpr std::size_t toIndex(Group group)
 {
@@ -48,7 +49,7 @@ constexpr std::size_t toIndex(MGroup group)
     return static_cast<std::size_t>(group);
 }
 static_assert(toIndex(Group::Other) + 1 == kGroupCount
-                  && toIndex(MGroup::Override) + 1 == kMGroupCount,
+                  && toIndex(MGroup::ModalState) + 1 == kMGroupCount,
               "the group counts must follow the last group");
 
 /// What a code does when its line runs. For a refused code (CodeInfo::unsupported set) it names
@@ -61,7 +62,8 @@ enum class Action : std::uint8_t {
     ArcCW,        ///< G2
     ArcCCW,       ///< G3
     CancelMotion, ///< G80: no motion mode
-    OtherMotion,  ///< cycles, probes, splines ...: where they leave the tool is not known
+    OtherMotion,  ///< cycles, splines ...: where they leave the tool is not known
+    Probe,        ///< G38.2 ... G38.5: a feed to the target (no probe: it never trips)
     // Modal settings
     Plane,            ///< G17 G18 G19: `param` is the Plane
     OtherPlane,       ///< G17.1 G18.1 G19.1 (UV, UW, VW): no arcs possible
@@ -75,6 +77,7 @@ enum class Action : std::uint8_t {
     CompensationOn,   ///< G41 G42: the path is not known until G40
     ToolLength,       ///< G43 [H]: the length of the tool in the table
     ToolLengthGiven,  ///< G43.1 Z: the length as written
+    ToolLengthAdd,    ///< G43.2 H: another tool's length added to the one in effect
     ToolLengthCancel, ///< G49
     CoordSystem,      ///< G54 ... G59.3: `param` 0 ... 8
     PathMode,         ///< G61 G61.1 G64 [P Q]
@@ -90,11 +93,14 @@ enum class Action : std::uint8_t {
     SuspendAxisOffset, ///< G92.2: clear, keep the saved offset
     RestoreAxisOffset, ///< G92.3: back to the saved offset
     // M-codes
-    Stop,       ///< M0, M1 (optional): `param` 0 or 1
-    End,        ///< M2 M30: `param` 2 or 30
-    Spindle,    ///< M3 M4 M5: `param` 3, 4 or 5
-    ToolChange, ///< M6
-    SetTool,    ///< M61 Q: the tool in the spindle, without a change
+    Stop,            ///< M0, M1 (optional): `param` 0 or 1
+    End,             ///< M2 M30: `param` 2 or 30
+    Spindle,         ///< M3 M4 M5: `param` 3, 4 or 5
+    ToolChange,      ///< M6
+    SetTool,         ///< M61 Q: the tool in the spindle, without a change
+    SaveModal,       ///< M70 (`param` 0), M73 (`param` 1: restored when the subroutine returns)
+    InvalidateModal, ///< M71
+    RestoreModal,    ///< M72
 };
 
 /// One G or M code: what the decoder needs to know about it.

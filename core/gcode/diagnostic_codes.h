@@ -34,6 +34,10 @@ inline constexpr std::string_view kUnsupported = "gcode.unsupported";  ///< know
 inline constexpr std::string_view kIgnored = "gcode.ignored";          ///< warning: unknown M code
 inline constexpr std::string_view kUnusedWord = "gcode.unused-word";   ///< warning
 inline constexpr std::string_view kUnknownTool = "gcode.unknown-tool"; ///< warning
+inline constexpr std::string_view kToolTable = "gcode.tool-table"; ///< G10 L1 of a tool not there
+/// G38.n: a warning that the probe never trips here; errors of the probe move itself.
+inline constexpr std::string_view kProbe = "gcode.probe";
+inline constexpr std::string_view kModalState = "gcode.modal-state"; ///< M72 with nothing saved
 // The language: parameters, expressions, O-words (ngc_*.cpp)
 inline constexpr std::string_view kExpression = "gcode.expression"; ///< a line that cannot be read
 inline constexpr std::string_view kEvaluation = "gcode.evaluation"; ///< division by zero, SQRT[-1]

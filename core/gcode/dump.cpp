@@ -109,6 +109,8 @@ void appendMotion(std::string &out, const Program &program, const Command &c)
         out += " home";
     if (c.flags & kMachineCoords)
         out += " machine";
+    if (c.flags & kProbe)
+        out += " probe";
 }
 
 /// One command without its "line:column " prefix.

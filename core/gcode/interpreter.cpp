@@ -23,6 +23,8 @@ Interpreter::Interpreter(const ParseOptions &options, Program &program, Diagnost
     , m_workOffsets(options.workOffsets)
     , m_home28(options.home)
     , m_home30(options.home)
+    , m_tools(options.tools)
+    , m_savedModal(1)
 {}
 
 Command &Interpreter::emit(CommandKind kind, std::uint32_t line, std::uint32_t column)
@@ -47,6 +49,9 @@ void Interpreter::recordFrame()
     for (std::size_t k = 0; k < 6; ++k)
         f.offset[k] = work[k] + m_g92[k];
     f.unit = m_unit;
+    f.rotationDeg = m_rotationDeg[static_cast<std::size_t>(m_coordSystem)];
+    f.localX = m_g92[0];
+    f.localY = m_g92[1];
 }
 
 void Interpreter::endProgram(std::uint32_t line, std::uint32_t column, std::uint32_t how)
@@ -69,6 +74,13 @@ void Interpreter::execute(const Block &b)
 {
     if (!b.content || m_ended)
         return;
+    if (b.polar) [[unlikely]] {
+        Block resolved = b;
+        polarToXY(resolved); // interpreter_frames.cpp
+        resolved.polar = 0;
+        execute(resolved);
+        return;
+    }
     m_oWordDepth = std::max(0, m_oWordDepth + b.nesting);
     if (fastMove(b))
         return;
@@ -129,6 +141,8 @@ void Interpreter::setFeed(const Block &b)
     const double f = b.get('F');
     m_feedWord = f;
     m_feedMmPerMin = m_inverseTime ? f : f * m_unit;
+    if (!m_inverseTime)
+        m_unitsFeedMmPerMin = m_feedMmPerMin;
     m_feedUnknown = false;
     m_feedClearedByG94 = false;
 }
@@ -201,6 +215,9 @@ void Interpreter::run(const Block &b, const Decoded &d)
     // LinuxCNC's order of execution; the numbers are its steps.
     // 1. Comments: operator messages.
     emitMessages(b);
+    // M70/M73 save the modal codes as they were before this line's (see interpreter_state.cpp).
+    const bool modalState = d.m(MGroup::ModalState).code >= 0;
+    const ModalState before = modalState ? captureModal() : ModalState{};
     // Units first: an F word on a G20/G21 line is read in the units that line selects.
     // 2-3. Feed mode and feed rate.
     applyModal(d);
@@ -215,6 +232,9 @@ void Interpreter::run(const Block &b, const Decoded &d)
     toolChange(b, d);
     // 7. Spindle on and off.
     spindleCodes(b, d);
+    // 7a. Save, discard or restore the modal state (M70 ... M73).
+    if (modalState)
+        modalStateCodes(b, d, before);
     // 8-9. Coolant and overrides: accepted, no effect on the path.
     // 10. Dwell.
     if (d.g(Group::NonModal).action() == Action::Dwell)
@@ -329,6 +349,8 @@ void Interpreter::pathMode(const Block &b, const Decoded &d)
             tolerance = -1.0; // the machine's default blending
         }
     }
+    m_pathCode = mode.code;
+    m_pathTolerance = tolerance;
     Command &c = emit(CommandKind::PathMode, b.line, b.column(mode.offset));
     c.value = tolerance;
     c.aux = static_cast<std::uint32_t>(mode.code);
@@ -386,6 +408,11 @@ void Interpreter::runMotion(const Block &b, const Decoded &d, int motion)
     } else if (g53 && m_incremental && hasAxis) {
         m_sink.error(code::kModalConflict, b.line, b.column(nonModal.offset),
                      "G53 (machine coordinates) cannot be used in incremental mode (G91).");
+    } else if (isProbe(motion) && g53) {
+        m_sink.error(code::kModalConflict, b.line, b.column(nonModal.offset),
+                     "G53 (machine coordinates) works only with G0 or G1, not with probing.");
+    } else if (isProbe(motion)) {
+        probe(b, motion, b.column(offset));
     } else if (arcMotion || hasAxis) {
         move(b, motion, g53, b.column(offset));
     }

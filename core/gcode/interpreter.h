@@ -106,6 +106,35 @@ private:
     void emitToolOffset(int tool, double lengthMm, std::uint32_t line, std::uint32_t column);
     double toolLength(int tool, std::uint32_t line, std::uint32_t column);
 
+    // interpreter_frames.cpp: the tool table changed by the program (G10 L1/L10/L11), G43.2
+    void setToolEntry(const Block &b, int l, std::uint32_t column);
+    void addToolLength(const Block &b, std::uint32_t column);
+    // interpreter_probe.cpp: G38.2 ... G38.5 (no probe: it never trips)
+    static bool isProbe(int motion) { return motion >= 382 && motion <= 385; }
+    void probe(const Block &b, int motion, std::uint32_t column);
+    // interpreter_state.cpp: M70 ... M73 (save and restore the modal state)
+    struct ModalState;
+    ModalState captureModal() const;
+    void modalStateCodes(const Block &b, const Decoded &d, const ModalState &before);
+    void restoreModal(const ModalState &s, std::uint32_t line, std::uint32_t column);
+    /// A subroutine call opens a new level of saved modal state; leaving it restores the state
+    /// saved by M73 there (at the endsub or return line).
+    void enterCallLevel();
+    void leaveCallLevel(std::uint32_t line, std::uint32_t column);
+    // interpreter_frames.cpp: the XY rotation of a coordinate system (G10 L2 R). LinuxCNC's
+    // frame: machine = origin + R(rotation) * (program + G52/G92 offset) in X and Y.
+    bool rotated() const { return m_rotationDeg[static_cast<std::size_t>(m_coordSystem)] != 0.0; }
+    /// program + G52/G92 offset [mm, deg] of a machine point in coordinate system `system`.
+    Position framePoint(const Position &machine, int system) const;
+    /// The program coordinates [mm, deg] of a machine point in the active frame.
+    Position programOf(const Position &machine) const;
+    Position machineOf(const Position &program) const;
+    Position rotatedTarget(const Block &b) const;
+    void rotateOffset(double &dx, double &dy) const;
+    void setOriginRotated(const Block &b, std::size_t system);
+    /// "@distance ^angle" as the X and Y words they mean (an error marks the block).
+    void polarToXY(Block &b);
+
     // interpreter_motion.cpp: moves and arcs
     void move(const Block &b, int motion, bool machineCoords, std::uint32_t column);
     [[gnu::always_inline]] inline bool feedOf(const Block &b, int motion, const Position &end,
@@ -160,6 +189,41 @@ private:
     bool m_feedUnknown = false;
     int m_oWordDepth = 0;           ///< inside O-word sub/if/while: M2/M30 there may never run
     std::vector<int> m_warnedTools; ///< tools already reported missing from the table
+
+    // The tool table as the program changed it (G10 L1/L10/L11); starts as the options' table.
+    ToolTable m_tools;
+    double m_unitsFeedMmPerMin = 0.0; ///< the last G94 feed [mm/min]: probes use it in G93 too
+    // The last probe (G38.n): where it ended in program coordinates, for #5061 ... #5070.
+    Position m_probeEnd{};
+    std::uint32_t m_probeCount = 0;
+    // M70 ... M73: the path mode in force (restored by M72), the saved states by call level.
+    int m_pathCode = 640;
+    double m_pathTolerance = -1.0;
+    std::vector<ModalState> m_savedModal;
+    std::array<double, 9> m_rotationDeg{}; ///< G10 L2 R of G54 ... G59.3 [deg, CCW about Z]
+};
+
+/// What M70 and M73 save and M72 restores (LinuxCNC's list; the motion mode is not in it).
+struct Interpreter::ModalState
+{
+    bool valid = false;
+    bool autoRestore = false; ///< saved by M73: restored when the subroutine returns
+    bool inch = false;
+    bool incremental = false;
+    bool arcAbsolute = false;
+    bool inverseTime = false;
+    bool otherPlane = false;
+    bool compensation = false;
+    Plane plane = Plane::XY;
+    int coordSystem = 0;
+    int spindle = 5;
+    int pathCode = 640;
+    double pathTolerance = -1.0;
+    double feedMmPerMin = 0.0;
+    double feedWord = 0.0;
+    double unitsFeedMmPerMin = 0.0;
+    double spindleRpm = 0.0;
+    double toolLengthMm = 0.0;
 };
 
 } // namespace hexamill::gcode

@@ -37,7 +37,8 @@ void Interpreter::applyErrorLine(const Block &b, const Decoded &d)
         else if (nonModal == Action::Home)
             m_unknownAxes |= axes;
     } else if (motion == Action::Rapid || motion == Action::Linear || motion == Action::ArcCW
-               || motion == Action::ArcCCW || (d.g(Group::Motion).code < 0 && m_motion != -1)) {
+               || motion == Action::ArcCCW || motion == Action::Probe
+               || (d.g(Group::Motion).code < 0 && m_motion != -1)) {
         m_unknownAxes |= axes;
     }
 }
@@ -59,6 +60,7 @@ void Interpreter::applyModal(const Decoded &d)
         case Action::Linear:
         case Action::ArcCW:
         case Action::ArcCCW:
+        case Action::Probe:
             m_motion = slot.code;
             break;
         case Action::Plane:
@@ -87,6 +89,7 @@ void Interpreter::applyModal(const Decoded &d)
                 m_inverseTime = false;
                 m_feedMmPerMin = 0.0;
                 m_feedWord = 0.0;
+                m_unitsFeedMmPerMin = 0.0;
                 m_feedClearedByG94 = true;
             }
             break;
@@ -106,8 +109,8 @@ double Interpreter::toolLength(int tool, std::uint32_t line, std::uint32_t colum
 {
     if (tool == 0)
         return 0.0; // T0: no tool
-    const auto it = m_options.tools.find(tool);
-    if (it == m_options.tools.end()) {
+    const auto it = m_tools.find(tool);
+    if (it == m_tools.end()) {
         if (std::find(m_warnedTools.begin(), m_warnedTools.end(), tool) != m_warnedTools.end())
             return 0.0;
         m_warnedTools.push_back(tool);
@@ -154,6 +157,8 @@ void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)
             return;
         }
         emitToolOffset(m_currentTool, b.get('Z') * m_unit, b.line, column);
+    } else if (slot.action() == Action::ToolLengthAdd) {
+        addToolLength(b, column);
     } else { // G49
         emitToolOffset(m_currentTool, 0.0, b.line, column);
     }
@@ -205,6 +210,8 @@ void Interpreter::setAxisOffset(const Block &b, const CodeInfo &info, std::uint3
         return;
     }
     const bool g92 = info.action == Action::AxisOffset;
+    // G92 measures in the frame before the offset: program + offset (rotated back).
+    const Position here = framePoint(m_position, m_coordSystem);
     for (int i = 0; i < 6; ++i) {
         const char l = kAxisLetters[i];
         if (!b.has(l))
@@ -218,9 +225,7 @@ void Interpreter::setAxisOffset(const Block &b, const CodeInfo &info, std::uint3
         else
             m_unknownOffsets = static_cast<std::uint8_t>(m_unknownOffsets & ~axis);
         // G92: the current point gets the coordinate v; G52: the offset is v.
-        m_g92[k]
-            = g92 ? m_position[k] - m_workOffsets[static_cast<std::size_t>(m_coordSystem)][k] - v
-                  : v;
+        m_g92[k] = g92 ? here[k] - v : v;
     }
     m_g92Saved = m_g92;
 }
@@ -229,25 +234,25 @@ void Interpreter::setCoordinateSystem(const Block &b, std::uint32_t column)
 {
     if (!b.has('L')) {
         m_sink.error(code::kMissingWord, b.line, column,
-                     "G10 needs an L word (L2 or L20 to set a coordinate system).");
+                     "G10 needs an L word (L2 or L20 to set a coordinate system, L1, L10 or L11 "
+                     "to change the tool table).");
         return;
     }
     const int l = static_cast<int>(b.get('L'));
     if (l == 1 || l == 10 || l == 11) {
-        m_sink.error(code::kUnsupported, b.line, b.columnOf('L'),
-                     cat("unsupported: changing the tool table from the program (G10 L",
-                         std::to_string(l), ")"));
+        setToolEntry(b, l, column);
         return;
     }
     if (l != 2 && l != 20) {
         m_sink.error(code::kUnsupported, b.line, b.columnOf('L'),
-                     cat("unsupported: G10 L", std::to_string(l), " (only L2 and L20 are known)"));
+                     cat("unsupported: G10 L", std::to_string(l),
+                         " (only L1, L2, L10, L11 and L20 are known)"));
         return;
     }
-    if (b.has('R')) {
-        m_sink.error(
-            code::kUnsupported, b.line, b.columnOf('R'),
-            cat("unsupported: coordinate system rotation (G10 L", std::to_string(l), " R)"));
+    if (b.has('R') && l == 20) {
+        m_sink.error(code::kModalConflict, b.line, b.columnOf('R'),
+                     "G10 L20 cannot set a rotation (R); set it with G10 L2 R (LinuxCNC refuses "
+                     "it too).");
         return;
     }
     if (!b.has('P')) {
@@ -266,9 +271,14 @@ void Interpreter::setCoordinateSystem(const Block &b, std::uint32_t column)
         return;
     }
     const auto system = static_cast<std::size_t>(p == 0 ? m_coordSystem : static_cast<int>(p) - 1);
+    if (b.has('R'))
+        m_rotationDeg[system] = b.get('R');
+    const bool rotatedL20 = l == 20 && m_rotationDeg[system] != 0.0;
+    if (rotatedL20 && (b.has('X') || b.has('Y')))
+        setOriginRotated(b, system);
     for (int i = 0; i < 6; ++i) {
         const char letter = kAxisLetters[i];
-        if (!b.has(letter))
+        if (!b.has(letter) || (rotatedL20 && i < 2))
             continue;
         const auto k = static_cast<std::size_t>(i);
         const double v = b.get(letter) * (i < 3 ? m_unit : 1.0);

@@ -38,6 +38,8 @@ struct Interpreter::ArcFrame
 
 Position Interpreter::target(const Block &b, bool machineCoords) const
 {
+    if (!machineCoords && rotated()) [[unlikely]]
+        return rotatedTarget(b);
     Position e = m_position;
     const Position &work = m_workOffsets[static_cast<std::size_t>(m_coordSystem)];
     for (int i = 0; i < 6; ++i) {
@@ -175,6 +177,12 @@ bool Interpreter::arc(const Block &b, bool clockwise, const Position &end, std::
         f.a0 = 1, f.a1 = 2, f.normal = 0, f.c0 = 'J', f.c1 = 'K', f.wrong = 'I';
         f.planeName = "YZ plane (G19)";
     }
+    if (m_plane != Plane::XY && rotated()) {
+        m_sink.error(code::kUnsupported, b.line, column,
+                     "unsupported: arcs in the ZX and YZ planes (G18, G19) in a coordinate "
+                     "system rotated with G10 L2 R (their plane would be tilted)");
+        return false;
+    }
     f.k0 = static_cast<std::size_t>(f.a0), f.k1 = static_cast<std::size_t>(f.a1);
     f.s0 = m_position[f.k0], f.s1 = m_position[f.k1];
     f.e0 = end[f.k0], f.e1 = end[f.k1];
@@ -225,9 +233,20 @@ bool Interpreter::centreFromIjk(const Block &b, const ArcFrame &f, std::uint32_t
         const Position &work = m_workOffsets[static_cast<std::size_t>(m_coordSystem)];
         centre0 = b.get(f.c0) * unit + work[f.k0] + m_g92[f.k0];
         centre1 = b.get(f.c1) * unit + work[f.k1] + m_g92[f.k1];
+        if (rotated()) { // (only XY arcs get here)
+            Position p = programOf(m_position);
+            p[0] = b.get('I') * unit;
+            p[1] = b.get('J') * unit;
+            const Position m = machineOf(p);
+            centre0 = m[0], centre1 = m[1];
+        }
     } else {
-        centre0 = f.s0 + (b.has(f.c0) ? b.get(f.c0) * unit : 0.0);
-        centre1 = f.s1 + (b.has(f.c1) ? b.get(f.c1) * unit : 0.0);
+        double d0 = b.has(f.c0) ? b.get(f.c0) * unit : 0.0;
+        double d1 = b.has(f.c1) ? b.get(f.c1) * unit : 0.0;
+        if (rotated())
+            rotateOffset(d0, d1);
+        centre0 = f.s0 + d0;
+        centre1 = f.s1 + d1;
     }
     const double r1 = std::hypot(centre0 - f.s0, centre1 - f.s1);
     const double r2 = std::hypot(centre0 - f.e0, centre1 - f.e1);

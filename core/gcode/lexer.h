@@ -114,6 +114,11 @@ struct Block
     std::array<std::uint16_t, kMaxCodes> m;       ///< M codes in tenths
     std::array<std::uint32_t, kMaxCodes> mOffset;
     std::array<TextSlice, kMaxMessages> messages; ///< (MSG, text): the text
+    /// Polar coordinates (the language path reads them): bit 0 "@distance", bit 1 "^angle";
+    /// the interpreter turns them into X and Y.
+    std::uint8_t polar = 0;
+    std::array<double, 2> polarValue;
+    std::array<std::uint32_t, 2> polarOffset; ///< byte offsets of '@' and '^'
 
     static constexpr std::uint32_t bit(char letter) { return 1u << (letter - 'A'); }
     bool has(char letter) const { return (words & bit(letter)) != 0; }
@@ -136,6 +141,7 @@ struct Block
         nesting = 0;
         words = unknown = 0;
         gCount = mCount = messageCount = 0;
+        polar = 0;
     }
 };
 

@@ -120,6 +120,8 @@ const char *Lexer::unsupportedAxis(Block &b, const char *start, const char *q, s
 
 const char *Lexer::lexOther(Block &b, const char *q)
 {
+    if (*q == '@' || *q == '^')
+        return language(b, q); // polar coordinates: rare, the language path reads them
     b.content = true;
     b.error = true;
     const char c = *q;
@@ -153,19 +155,6 @@ const char *Lexer::lexOther(Block &b, const char *q)
         return e;
     }
     switch (c) {
-    case '@':
-    case '^': {
-        const ScannedNumber n = scanNumber(q + 1, m_end, false);
-        const char *e = n.end > q + 1 ? n.end : q + 1;
-        if (!(b.unsupportedKinds & Block::kOncePolar)) {
-            b.unsupportedKinds |= Block::kOncePolar;
-            m_sink.error(
-                code::kUnsupported, b.line, column,
-                cat("unsupported: polar coordinates (",
-                    printableText(std::string_view(q, static_cast<std::size_t>(e - q)), 40), ")"));
-        }
-        return e;
-    }
     case ')':
         m_sink.error(code::kUnknownWord, b.line, column, "')' without a '(' that opens a comment.");
         break;

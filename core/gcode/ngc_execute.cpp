@@ -50,7 +50,12 @@ bool Runner::fillBlock(const NgcLine &l, Block &b)
         double v = 0.0;
         if (!wordValue(w, b.line, v))
             return false;
-        if (w.letter == 'G' || w.letter == 'M') {
+        if (w.letter == '@' || w.letter == '^') {
+            const std::size_t k = w.letter == '@' ? 0 : 1;
+            b.polar = static_cast<std::uint8_t>(b.polar | (1u << k));
+            b.polarValue[k] = v;
+            b.polarOffset[k] = w.offset;
+        } else if (w.letter == 'G' || w.letter == 'M') {
             const double tenths = v * 10.0;
             const double rounded = std::nearbyint(tenths);
             const bool whole = std::abs(v - std::nearbyint(v)) <= 1e-4;

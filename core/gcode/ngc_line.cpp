@@ -331,8 +331,29 @@ private:
                 m_out.words.push_back(w);
                 continue;
             }
-            if (c == '@' || c == '^')
-                return fail(pos, "unsupported: polar coordinates");
+            if (c == '@' || c == '^') {
+                // Polar coordinates: a word like any other (bits 26 and 27 of `seen`).
+                const std::size_t at = pos++;
+                WordItem w;
+                w.letter = c;
+                w.offset = originOf(at);
+                if (!m_expr.realValue(pos, w.expr))
+                    return failExpr();
+                const Instruction &first = m_pool.code[w.expr.first];
+                if (w.expr.count == 1 && first.op == Op::Constant) {
+                    w.value = first.value;
+                    m_pool.code.resize(w.expr.first);
+                    w.expr = {};
+                } else {
+                    w.constant = false;
+                }
+                const std::uint32_t bit = c == '@' ? 1u << 26 : 1u << 27;
+                if (seen & bit)
+                    return fail(at, cat(std::string(1, c), " appears twice on this line."));
+                seen |= bit;
+                m_out.words.push_back(w);
+                continue;
+            }
             if (c == ']')
                 return fail(pos, "']' without a '[' that opens an expression.");
             if (c == ')')

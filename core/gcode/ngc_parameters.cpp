@@ -27,13 +27,9 @@ int axisOf(int k)
 Position Runner::programPosition() const
 {
     const Interpreter &in = m_interpreter;
-    const Position &work = in.m_workOffsets[static_cast<std::size_t>(in.m_coordSystem)];
-    Position p{};
-    for (std::size_t k = 0; k < 6; ++k) {
-        p[k] = in.m_position[k] - work[k] - in.m_g92[k];
-        if (k < 3)
-            p[k] /= in.m_unit;
-    }
+    Position p = in.programOf(in.m_position);
+    for (std::size_t k = 0; k < 3; ++k)
+        p[k] /= in.m_unit;
     return p;
 }
 
@@ -73,19 +69,25 @@ bool Runner::systemRead(int index, double &value) const
         const int k = (index - 5221) % 20;
         if (k > 9)
             return false;
+        if (k == 9) { // #5230, #5250, ...: the XY rotation [deg]
+            value = in.m_rotationDeg[static_cast<std::size_t>(system)];
+            return true;
+        }
         return group(5221 + system * 20, in.m_workOffsets[static_cast<std::size_t>(system)]);
     }
     if (index == 5400) {
         value = in.m_currentTool;
         return true;
     }
-    if (index >= 5401 && index <= 5409) {
-        value = index == 5403 ? in.m_toolLengthMm : 0.0;
-        return true;
-    }
-    if (index == 5410) {
-        const auto it = m_options.tools.find(in.m_currentTool);
-        value = it == m_options.tools.end() ? 0.0 : it->second.diameterMm;
+    if (index >= 5401 && index <= 5410) {
+        // The current tool's entry of the tool table (as G10 L1 left it), not the offset in
+        // effect (rs274: G10 L1 of the current tool shows here at once, before any G43).
+        const auto it = in.m_tools.find(in.m_currentTool);
+        const bool found = it != in.m_tools.end();
+        value = !found          ? 0.0
+                : index == 5403 ? it->second.lengthMm
+                : index == 5410 ? it->second.diameterMm
+                                : 0.0;
         return true;
     }
     if (index >= 5420 && index <= 5428) {
@@ -121,10 +123,25 @@ bool Runner::systemWrite(int index, double value, std::uint32_t line, std::uint3
     if (index >= 5221 && index <= 5390) {
         const int system = (index - 5221) / 20;
         const int k = (index - 5221) % 20;
-        if (k <= 9)
+        if (k == 9)
+            in.m_rotationDeg[static_cast<std::size_t>(system)] = value;
+        else if (k < 9)
             group(5221 + system * 20, in.m_workOffsets[static_cast<std::size_t>(system)]);
     }
     return true;
+}
+
+void Runner::syncProbe()
+{
+    // After a probe (G38.n): #5061 ... #5069 the point it reached (its target: it never trips
+    // here), #5070 whether it tripped. Copied once per probe, so a program may write #5070.
+    const Interpreter &in = m_interpreter;
+    if (in.m_probeCount == m_probesSeen)
+        return;
+    m_probesSeen = in.m_probeCount;
+    for (std::size_t k = 0; k < 9; ++k)
+        m_numbered[5061 + k] = k < 6 ? in.m_probeEnd[k] : 0.0;
+    m_numbered[5070] = 0.0;
 }
 
 bool Runner::numbered(double index, std::uint32_t offset, double &value)

@@ -463,6 +463,7 @@ bool Runner::finishStep(SourceFile &f, std::uint32_t line, const DiagnosticSink:
         if (!m_reported.insert(key).second)
             m_sink.rollback(mark);
     }
+    syncProbe();
     if (m_interpreter.ended()) {
         m_endFile = m_current;
         return false;
@@ -766,6 +767,7 @@ void Runner::call(SourceFile &f, const OLine &o, const NgcLine &l)
         m_numbered[i + 1] = i < l.args.size() ? args[i] : 0.0;
     (void) f; // #<_value> keeps the last return's value inside the call (as in rs274)
     m_frames.push_back(std::move(frame));
+    m_interpreter.enterCallLevel(); // M70 ... M73 save per call level
     seekTo(fileIndex, sub.next, sub.line + 1);
     switchRun();
 }
@@ -788,6 +790,7 @@ void Runner::leave(const OLine &o, const NgcLine &l)
     m_valueReturned = l.condition.empty() ? 0.0 : 1.0;
     const Frame frame = std::move(m_frames.back());
     m_frames.pop_back();
+    m_interpreter.leaveCallLevel(o.line, l.oOffset + 1); // restores what M73 saved there
     for (std::size_t i = 0; i < 30; ++i)
         m_numbered[i + 1] = frame.saved[i];
     seekTo(frame.returnFile, frame.returnOffset, frame.returnLine);

@@ -153,6 +153,7 @@ private:
     bool systemWrite(int index, double value, std::uint32_t line, std::uint32_t offset);
     bool predefined(std::string_view name, double &value) const;
     Position programPosition() const;
+    void syncProbe();
 
     const ParseOptions &m_options;
     Program &m_program;
@@ -170,6 +171,7 @@ private:
     double m_value = 0.0;
     double m_valueReturned = 0.0;
     std::uint64_t m_blocks = 0;
+    std::uint32_t m_probesSeen = 0; ///< probes already copied into #5061 ... #5070
     bool m_stopped = false;
     bool m_readingPast = false; ///< readPast(): an undefined named parameter reads 0
     bool m_branchEntry = false; ///< the flow enters an elseif/else from a false condition

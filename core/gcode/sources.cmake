@@ -6,8 +6,11 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/expression.cpp
     gcode/interpreter.cpp
     gcode/interpreter_decode.cpp
+    gcode/interpreter_frames.cpp
     gcode/interpreter_modal.cpp
     gcode/interpreter_motion.cpp
+    gcode/interpreter_probe.cpp
+    gcode/interpreter_state.cpp
     gcode/lexer.cpp
     gcode/lexer_comments.cpp
     gcode/lexer_errors.cpp

@@ -74,6 +74,11 @@ private slots:
     void messagesAndDebugSwitch();
     void g80BesideMotion();
     void plainProgramsStayOnTheFastPath();
+    void toolParametersAfterG10L1();
+    void probeParameters();
+    void m73RestoresWhenTheSubroutineReturns();
+    void savedStateBelongsToItsCallLevel();
+    void polarCoordinates();
 };
 
 void TestGcodeLanguage::expressions_data()
@@ -289,6 +294,96 @@ void TestGcodeLanguage::plainProgramsStayOnTheFastPath()
     QCOMPARE(errors(p), std::string());
     QCOMPARE(p.files.size(), 1u);
     QVERIFY(p.runs.size() <= 1);
+}
+
+void TestGcodeLanguage::toolParametersAfterG10L1()
+{
+    // #5401 ... #5410 show the current tool's table entry [mm] as G10 L1 left it, at once
+    // (rs274: before any G43); #5400 the tool number.
+    ParseOptions o;
+    o.tools[1].lengthMm = 2.0;
+    o.tools[2].lengthMm = 0.0;
+    const Program p = parse("T1 M6\n(DEBUG, #5400 #5403 #5410)\nG10 L1 P1 Z5 R3\n"
+                            "(DEBUG, #5403 #5410)\nG10 L1 P2 Z7\n(DEBUG, #5403)\n"
+                            "T2 M6\n(DEBUG, #5400 #5403)\nM2\n",
+                            o);
+    QCOMPARE(errors(p), std::string());
+    QCOMPARE(messages(p),
+             (std::vector<std::string>{"1.000000 2.000000 0.000000", "5.000000 6.000000",
+                                       "5.000000", "2.000000 7.000000"}));
+}
+
+void TestGcodeLanguage::probeParameters()
+{
+    // No probe trips here: #5061 ... #5069 hold the target in program coordinates, #5070 is 0
+    // after every probe, also when the program set it (smartprobe.ngc loops on #5070).
+    ParseOptions o;
+    o.start = {0, 0, 0, 0, 0, 0};
+    o.workOffsets[0] = {10, 0, 0, 0, 0, 0};
+    const Program p
+        = parse("F100\n#5070 = 1\n#1 = 0\n"
+                "o1 while [#5070 NE 0]\n  G38.3 X2 Y3 Z-4\n  #1 = [#1 + 1]\no1 endwhile\n"
+                "(DEBUG, #1 #5061 #5062 #5063 #5064 #5070)\n"
+                "G20\nG38.5 Z1\n(DEBUG, #5063)\nM2\n",
+                o);
+    QCOMPARE(errors(p), std::string());
+    QCOMPARE(messages(p),
+             (std::vector<std::string>{"1.000000 2.000000 3.000000 -4.000000 0.000000 0.000000",
+                                       "1.000000"}));
+    QCOMPARE(xs(p), (std::vector<double>{12.0, 12.0}));
+}
+
+void TestGcodeLanguage::m73RestoresWhenTheSubroutineReturns()
+{
+    // M73 saves the caller's state; endsub and return bring it back (measured with rs274).
+    const Program p = parse("o<s> sub\n  M73\n  G20 G91 F5\n  G1 X1\n"
+                            "  o2 if [#1 GT 0]\n    o<s> return\n  o2 endif\no<s> endsub\n"
+                            "G21 G90 F300\no<s> call [0]\nG1 X10\no<s> call [1]\nG1 X20\n"
+                            "(DEBUG, #<_imperial> #<_absolute> #<_feed>)\nM2\n");
+    QCOMPARE(errors(p), std::string());
+    const std::vector<double> x = xs(p);
+    QCOMPARE(x.size(), 4u);
+    QVERIFY(std::abs(x[0] - 25.4) < 1e-9);
+    QCOMPARE(x[1], 10.0);
+    QVERIFY(std::abs(x[2] - 35.4) < 1e-9);
+    QCOMPARE(x[3], 20.0);
+    QCOMPARE(messages(p), (std::vector<std::string>{"0.000000 1.000000 300.000000"}));
+}
+
+void TestGcodeLanguage::savedStateBelongsToItsCallLevel()
+{
+    // An M70 of the caller cannot be restored inside a call (rs274: "invalid stack frame").
+    const Program p = parse("o<s> sub\n  G0 X1\n  M72\no<s> endsub\nM70\no<s> call\nM2\n");
+    QCOMPARE(errors(p), std::string("gcode.modal-state@3:3"));
+}
+
+void TestGcodeLanguage::polarCoordinates()
+{
+    // "@r ^a" from the program's XY zero; in G91 both add to the current distance and angle
+    // (measured with rs274: from (1, 1), "G91 @1 ^90" ends at (-1.7071, 1.7071)).
+    ParseOptions o;
+    o.start = {0, 0, 0, 0, 0, 0};
+    o.workOffsets[0] = {5, 0, 0, 0, 0, 0};
+    const Program p = parse("G0 @10 ^30\nG0 X1 Y1\nG91 G0 @1 ^90\n@[0.5 * 2]\nG90 ^0\nM2\n", o);
+    QCOMPARE(errors(p), std::string());
+    std::vector<Position> ends;
+    for (const Command &c : p.commands)
+        if (c.isMotion())
+            ends.push_back(c.end);
+    QCOMPARE(ends.size(), 5u);
+    const auto near = [](const Position &e, double x, double y) {
+        return std::abs(e[0] - x) < 1e-9 && std::abs(e[1] - y) < 1e-9;
+    };
+    QVERIFY(near(ends[0], 5 + 10 * std::sqrt(0.75), 5));
+    const double r2 = std::sqrt(2.0) + 1, r3 = r2 + 1;
+    QVERIFY(near(ends[2], 5 - r2 / std::sqrt(2.0), r2 / std::sqrt(2.0)));
+    QVERIFY(near(ends[3], 5 - r3 / std::sqrt(2.0), r3 / std::sqrt(2.0)));
+    QVERIFY(near(ends[4], 5 + r3, 0));
+    // LinuxCNC's errors, at the polar word (at the XY zero: no angle to keep or add to).
+    o.workOffsets[0] = {};
+    QCOMPARE(errors(parse("G0 @10\nM2\n", o)), std::string("gcode.modal-conflict@1:4"));
+    QCOMPARE(errors(parse("G91 G0 @1 ^0\nM2\n", o)), std::string("gcode.modal-conflict@1:8"));
+    QCOMPARE(errors(parse("G0 X1 ^45\nM2\n", o)), std::string("gcode.modal-conflict@1:7"));
 }
 
 QTEST_GUILESS_MAIN(TestGcodeLanguage)

@@ -364,7 +364,8 @@ void TestGcodeLexer::diagnostics_data()
     QTest::newRow("Latin-1 outside comments")
         << QByteArray("G1 X1 \xe9\n") << "error gcode.encoding@1:7";
     QTest::newRow("U axis") << QByteArray("G1 U5\n") << "error gcode.unsupported@1:4";
-    QTest::newRow("polar") << QByteArray("G1 @1.5 ^60\n") << "error gcode.unsupported@1:4";
+    // Polar coordinates are read by the language path: the lexer hands the line over.
+    QTest::newRow("polar") << QByteArray("G1 @1.5 ^60\n") << "";
     QTest::newRow("clean") << QByteArray("G1 X1 (ok) ; fine\n") << "";
 }
 

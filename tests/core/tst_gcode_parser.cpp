@@ -5,6 +5,7 @@
 #include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/dump.h"
+#include "hexamill/common/units.h"
 #include "hexamill/gcode/parser.h"
 #include "testutil.h"
 
@@ -103,6 +104,15 @@ private slots:
     void codeTable();
     void refusedCodesNameWhatTheyAre_data();
     void refusedCodesNameWhatTheyAre();
+    void toolTableFromTheProgram();
+    void toolTableErrors_data();
+    void toolTableErrors();
+    void additionalToolLength();
+    void probeRunsToItsTarget();
+    void probeErrors_data();
+    void probeErrors();
+    void modalStateSaveAndRestore();
+    void rotatedCoordinateSystem();
 };
 
 void TestGcodeParser::diagnostics_data()
@@ -285,26 +295,26 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
                         << 1;
     QTest::newRow("G33") << QByteArray("G33 Z-1 K0.1\n")
                          << "unsupported: spindle-synchronized motion (G33)" << 1;
-    QTest::newRow("G38.2") << QByteArray("G38.2 Z-10 F50\n") << "unsupported: probing (G38.2)" << 1;
     QTest::newRow("G95") << QByteArray("G95\n") << "unsupported: feed per revolution (G95)" << 1;
     QTest::newRow("G96") << QByteArray("G96 S100\n") << "unsupported: constant surface speed (G96)"
                          << 1;
     QTest::newRow("G68") << QByteArray("G68 X0 Y0 R45\n")
                          << "unsupported: coordinate system rotation (G68)" << 1;
-    QTest::newRow("G10 L1") << QByteArray("G10 L1 P1 Z5\n")
-                            << "unsupported: changing the tool table from the program (G10 L1)"
-                            << 5;
-    QTest::newRow("G10 L2 R") << QByteArray("G10 L2 P1 R45\n")
-                              << "unsupported: coordinate system rotation (G10 L2 R)" << 11;
+    QTest::newRow("G43.2 Z") << QByteArray("G43.2 Z1\n")
+                             << "unsupported: G43.2 with axis words (LinuxCNC 2.9 refuses them "
+                                "too); add a tool's length with G43.2 H, or set the whole length "
+                                "with G43.1 Z"
+                             << 7;
+    QTest::newRow("G18 arc, rotated")
+        << QByteArray("G10 L2 P1 R45\nG18 G2 X1 Z1 I1 K0 F100\n")
+        << "unsupported: arcs in the ZX and YZ planes (G18, G19) in a coordinate system rotated "
+           "with G10 L2 R (their plane would be tilted)"
+        << 5;
     QTest::newRow("G43.1 X") << QByteArray("G43.1 X1 Z5\n")
                              << "unsupported: tool offsets other than the length along Z (G43.1 X)"
                              << 7;
     QTest::newRow("W axis") << QByteArray("G0 W5\n") << "unsupported: U, V and W axes (W5)" << 4;
-    QTest::newRow("polar words") << QByteArray("G0 @10 ^45\n")
-                                 << "unsupported: polar coordinates (@10)" << 4;
     QTest::newRow("M98") << QByteArray("M98 P100\n") << "unsupported: subprogram calls (M98)" << 1;
-    QTest::newRow("M70") << QByteArray("M70\n")
-                         << "unsupported: saving and restoring the modal state (M70)" << 1;
 }
 
 void TestGcodeParser::unsupportedNamesTheConstruct()
@@ -788,8 +798,8 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre_data()
                          << "unsupported: feed per revolution (G95)";
     QTest::newRow("M98") << "M98 P100"
                          << "unsupported: subprogram calls (M98)";
-    QTest::newRow("M72") << "M72"
-                         << "unsupported: saving and restoring the modal state (M72)";
+    QTest::newRow("M99") << "M99"
+                         << "unsupported: subprogram calls (M99)";
 }
 
 void TestGcodeParser::refusedCodesNameWhatTheyAre()
@@ -801,6 +811,204 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre()
     QCOMPARE(QString::fromStdString(p.diagnostics.front().code),
              QStringLiteral("gcode.unsupported"));
     QCOMPARE(QString::fromStdString(p.diagnostics.front().message), message);
+}
+
+namespace {
+
+/// The tool lengths [mm] of the ToolOffset commands, in order.
+std::vector<double> toolLengths(const Program &p)
+{
+    std::vector<double> out;
+    for (const Command &c : p.commands)
+        if (c.kind == CommandKind::ToolOffset)
+            out.push_back(c.value);
+    return out;
+}
+
+ParseOptions withTools()
+{
+    ParseOptions o = atOrigin();
+    o.tools[1].lengthMm = 10.0;
+    o.tools[2].lengthMm = 3.0;
+    return o;
+}
+
+} // namespace
+
+void TestGcodeParser::toolTableFromTheProgram()
+{
+    // G10 L1 sets the entry, the next G43 reads it; L10/L11 compute it from where the tool
+    // tip is (LinuxCNC: the length that makes the current point read Z; measured with rs274).
+    const ParseOptions o = withTools();
+    const Program p = parse("G21 G90\n"
+                            "T1 M6\n"           // M6 applies 10
+                            "G10 L1 P1 Z5 R2\n" // table only
+                            "G43\n"             // 5
+                            "G0 X0 Y0 Z20\n"    // tip at Z20, length 5 in effect
+                            "G10 L10 P1 Z4\n"   // 20 + 5 - 0 - 4 = 21
+                            "G43\n"             // 21
+                            "G10 L2 P9 Z1\n"    // G59.3 origin Z1
+                            "G92 Z10\n"         // G92 offset 10
+                            "G10 L10 P2 Z4\n"   // 20 + 21 - 10 - 4 = 27
+                            "G10 L11 P1 Z2\n"   // 20 + 21 - 1 - 2 = 38 (no G92)
+                            "G43 H2\nG43\n"
+                            "G20\nG10 L1 P2 Z0.5\nG43 H2\n" // 12.7
+                            "M2\n",
+                            o);
+    QCOMPARE(describe(p), QString());
+    const std::vector<double> expected{10.0, 5.0, 21.0, 27.0, 38.0, 12.7};
+    const std::vector<double> got = toolLengths(p);
+    QCOMPARE(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i)
+        QVERIFY2(std::abs(got[i] - expected[i]) < 1e-9, qPrintable(QString::number(got[i])));
+    // The caller's table is not changed.
+    QCOMPARE(o.tools.at(1).lengthMm, 10.0);
+}
+
+void TestGcodeParser::toolTableErrors_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("no P") << QByteArray("G10 L1 Z1\n") << "error gcode.missing-word@1:1";
+    QTest::newRow("P0") << QByteArray("G10 L1 P0 Z1\n") << "error gcode.number-range@1:8";
+    QTest::newRow("not in the table")
+        << QByteArray("G0 X1\nG10 L10 P7 Z1\n") << "error gcode.tool-table@2:9";
+    QTest::newRow("X of L10") << QByteArray("G10 L10 P1 X0\n") << "error gcode.unsupported@1:12";
+    QTest::newRow("X of L1") << QByteArray("G10 L1 P1 X2 Z5\n") << "error gcode.unsupported@1:11";
+    QTest::newRow("zero X of L1 is fine") << QByteArray("G10 L1 P1 X0 Z1\n") << "";
+    QTest::newRow("lathe words warn")
+        << QByteArray("G10 L1 P1 Z1 Q3\n") << "warning gcode.ignored@1:14";
+    QTest::newRow("unknown L") << QByteArray("G10 L3 P1\n") << "error gcode.unsupported@1:5";
+}
+
+void TestGcodeParser::toolTableErrors()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(QString, expected);
+    const Program p = parse(text.toStdString(), withTools());
+    QCOMPARE(describe(p), expected);
+}
+
+void TestGcodeParser::additionalToolLength()
+{
+    const Program p
+        = parse("T1 M6\nG43\nG43.2 H2\nG43.2 H2\nG43.1 Z1\nG43.2 H1\nG49\nM2\n", withTools());
+    QCOMPARE(describe(p), QString());
+    QCOMPARE(toolLengths(p), (std::vector<double>{10.0, 10.0, 13.0, 16.0, 1.0, 11.0, 0.0}));
+    QCOMPARE(describe(parse("G43.2 H1 Z1\n", withTools())),
+             QStringLiteral("error gcode.modal-conflict@1:7"));
+    QCOMPARE(describe(parse("G43.2\n", withTools())),
+             QStringLiteral("error gcode.missing-word@1:1"));
+    QCOMPARE(describe(parse("G1 F10\nG43.2 H1 X1\n", withTools())),
+             QStringLiteral("error gcode.modal-conflict@2:7"));
+}
+
+void TestGcodeParser::probeRunsToItsTarget()
+{
+    ParseOptions o = atOrigin();
+    o.workOffsets[0] = {1, 2, 0, 0, 0, 0};
+    const Program p = parse("G21 G90 F100\n"
+                            "G38.2 Z-5 F50\n"
+                            "X3\n"                     // modal: another probe
+                            "F200\nG93\nG38.3 Z2 F1\n" // G93: the G94 feed
+                            "M2\n",
+                            o);
+    const std::vector<Command> m = motions(p);
+    QCOMPARE(m.size(), 3u);
+    QCOMPARE(m[0].end, (Position{0, 0, -5, 0, 0, 0})); // X and Y stay where they are
+    QCOMPARE(m[0].value, 50.0);
+    QCOMPARE(m[0].motion, MotionKind::Linear);
+    QVERIFY(m[0].flags & kProbe);
+    QCOMPARE(m[1].end, (Position{4, 0, -5, 0, 0, 0}));
+    QVERIFY(m[1].flags & kProbe);
+    QCOMPARE(m[2].value, 200.0);
+    QVERIFY(!(m[2].flags & kInverseTime));
+    // One warning at each probe line: the probe never trips here.
+    QCOMPARE(describe(p), QStringLiteral("warning gcode.probe@2:1; warning gcode.probe@3:1; "
+                                         "warning gcode.probe@6:1"));
+    QVERIFY(p.diagnostics[0].message.find("never trips") != std::string::npos);
+    QVERIFY(p.diagnostics[0].message.find("G38.2 would then stop") != std::string::npos);
+    QVERIFY(p.diagnostics[2].message.find("would then stop") == std::string::npos);
+}
+
+void TestGcodeParser::probeErrors_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("zero feed") << QByteArray("G38.2 Z-5\n") << "error gcode.missing-feed@1:1";
+    QTest::newRow("G93 without a G94 feed")
+        << QByteArray("G93\nG38.2 Z-5 F10\n") << "error gcode.missing-feed@2:1";
+    QTest::newRow("no axis") << QByteArray("G38.3 F10\n") << "error gcode.missing-axis@1:1";
+    QTest::newRow("already there")
+        << QByteArray("G0 X1\nG38.4 X1 F10\n") << "error gcode.probe@2:1";
+    QTest::newRow("G53") << QByteArray("G53 G38.2 Z-1 F10\n") << "error gcode.modal-conflict@1:1";
+    QTest::newRow("G38.5 already there: nothing moves")
+        << QByteArray("G0 X1\nG38.5 X1 F10\n") << "";
+}
+
+void TestGcodeParser::probeErrors()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(QString, expected);
+    const Program p = parse(text.toStdString(), atOrigin());
+    QCOMPARE(describe(p), expected);
+    for (const Command &c : p.commands)
+        QVERIFY(!(c.flags & kProbe));
+}
+
+void TestGcodeParser::modalStateSaveAndRestore()
+{
+    // M70 saves units, distance mode, feed ... (not the motion mode); M72 brings them back. On
+    // one line M70 saves the state before the line's G-codes, and M72 runs before them.
+    const Program p = parse("G21 G90 G1 F100\n"
+                            "M70\n"
+                            "G20 G91 F5\n"
+                            "M72\n"
+                            "X10\n"          // G1 (not saved), mm, absolute, F100
+                            "G20 M70\n"      // saves mm
+                            "G21\nM72 G91\n" // mm, then G91
+                            "X1\n"
+                            "M71\nM72\n" // nothing to restore
+                            "M2\n",
+                            atOrigin());
+    QCOMPARE(describe(p), QStringLiteral("error gcode.modal-state@11:1"));
+    const std::vector<Command> m = motions(p);
+    QCOMPARE(m.size(), 2u);
+    QCOMPARE(m[0].end[0], 10.0);
+    QCOMPARE(m[0].value, 100.0);
+    QCOMPARE(m[1].end[0], 11.0);
+}
+
+void TestGcodeParser::rotatedCoordinateSystem()
+{
+    // machine = origin + R(30°) (program + G92) in X and Y (measured with rs274 -g).
+    const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
+    const Program p = parse("G21 G90\n"
+                            "G10 L2 P1 X10 Y5 R30\n"
+                            "G0 X2 Y0\n"             // 10 + 2c, 5 + 2s
+                            "G91 G1 X0 Y1 F100\n"    // one step along the turned Y
+                            "G90 G3 X-2 Y1 I-2 J0\n" // centre: program (0, 1)
+                            "G92 X0 Y0\n"            // the offset is (-2, 1), unrotated
+                            "G0 X1 Y0\n"             // program (1, 0) + G92 before turning
+                            "G10 L2 P1 R0\n"
+                            "G0 X0 Y0\n"
+                            "G10 L20 P1 X0 R1\n"
+                            "M2\n",
+                            atOrigin());
+    QCOMPARE(describe(p), QStringLiteral("error gcode.modal-conflict@10:15"));
+    const std::vector<Command> m = motions(p);
+    QCOMPARE(m.size(), 5u);
+    const auto near = [](const Position &a, double x, double y) {
+        return std::abs(a[0] - x) < 1e-9 && std::abs(a[1] - y) < 1e-9;
+    };
+    QVERIFY(near(m[0].end, 10 + 2 * c, 5 + 2 * s));
+    QVERIFY(near(m[1].end, 10 + 2 * c - s, 5 + 2 * s + c));
+    QVERIFY(near(m[2].end, 10 - 2 * c - s, 5 - 2 * s + c));
+    const ArcData &arc = p.arcs[m[2].aux];
+    QVERIFY(std::abs(arc.centre.x() - (10 - s)) < 1e-9
+            && std::abs(arc.centre.y() - (5 + c)) < 1e-9);
+    QVERIFY(near(m[3].end, 10 - c - s, 5 - s + c));
+    QVERIFY(near(m[4].end, 8, 6)); // no rotation: origin + G92 (-2, 1)
 }
 
 QTEST_GUILESS_MAIN(TestGcodeParser)
