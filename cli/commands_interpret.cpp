@@ -106,6 +106,14 @@ private:
         Position out;
         for (std::size_t k = 0; k < 6; ++k)
             out[k] = k < 3 ? (p[k] - f.offset[k]) / f.unit : p[k] - f.offset[k];
+        if (f.rotationDeg != 0.0) {
+            // Turned back about the origin, then the G52/G92 offset (ARCHITECTURE.md §4.3).
+            const double x = p[0] - (f.offset[0] - f.localX);
+            const double y = p[1] - (f.offset[1] - f.localY);
+            const double r = -f.rotationDeg * M_PI / 180.0;
+            out[0] = (std::cos(r) * x - std::sin(r) * y - f.localX) / f.unit;
+            out[1] = (std::sin(r) * x + std::cos(r) * y - f.localY) / f.unit;
+        }
         return out;
     }
 
@@ -201,6 +209,12 @@ private:
         if (feed != m_feed) {
             m_feed = feed;
             emit(n, "SET_FEED_RATE(" + num(feed) + ")");
+        }
+        if (c.flags & gcode::kProbe) {
+            emit(n, "TURN_PROBE_ON()");
+            emit(n, "STRAIGHT_PROBE(" + list(p, 6, 1.0) + ")");
+            emit(n, "TURN_PROBE_OFF()");
+            return;
         }
         if (!c.isArc()) {
             emit(n, "STRAIGHT_FEED(" + list(p, 6, 1.0) + ")");

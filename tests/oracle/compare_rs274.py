@@ -5,7 +5,7 @@ For every program, both interpreters print the canonical machine commands: Linux
 and `hexamill interpret --canon`, which writes the same text form. The script compares what
 reaches the machine, in order:
 
-  * STRAIGHT_TRAVERSE, STRAIGHT_FEED and ARC_FEED with their end points (and the arc's centre and
+  * STRAIGHT_TRAVERSE, STRAIGHT_FEED, STRAIGHT_PROBE and ARC_FEED with their end points (and the arc's centre and
     turns), each feed move with the feed rate in force, within --tolerance in program units;
   * DWELL seconds, MESSAGE texts and the bare lines (PRINT, ...) writes;
   * whether the program is refused: when rs274 stops with an error, HexaMill must report an
@@ -43,7 +43,8 @@ sys.path.insert(0, HERE)
 
 SUFFIXES = (".ngc", ".nc", ".gcode", ".tap")
 CANON = re.compile(r"^\s*\d+ N\S*\s+([A-Z_0-9]+)\((.*)\)\s*$")
-COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "DWELL", "MESSAGE"}
+COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "STRAIGHT_PROBE", "ARC_FEED", "DWELL",
+            "MESSAGE"}
 TIMEOUT_S = 60
 ZERO_MOVE = 2e-4  # [program units] twice the resolution of the printed numbers
 
@@ -109,11 +110,11 @@ def canon_events(text):
             continue
         values = numbers(args)
         zero = False
-        if kind in ("STRAIGHT_TRAVERSE", "STRAIGHT_FEED"):
+        if kind in ("STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "STRAIGHT_PROBE"):
             zero = last is not None and all(abs(x - y) <= ZERO_MOVE for x, y in
                                             zip(values[:6], last))
             last = values[:6]
-        if kind in ("STRAIGHT_FEED", "ARC_FEED"):
+        if kind in ("STRAIGHT_FEED", "STRAIGHT_PROBE", "ARC_FEED"):
             values.append(feed)
         events.append((kind, values, zero))
     return events
