@@ -33,6 +33,16 @@ char frameOtherAxis(const Block &b, bool anyValue)
 void Interpreter::setToolEntry(const Block &b, int l, std::uint32_t column)
 {
     const std::string name = cat("G10 L", std::to_string(l));
+    if (l == 0) {
+        // G10 L0 reloads the tool table file. LinuxCNC's G10 L1 has rewritten that file, so
+        // the reloaded table is the one the program made: nothing changes here.
+        if (m_currentTool != 0)
+            m_sink.error(code::kToolTable, b.line, column,
+                         cat("G10 L0 reloads the tool table only with no tool in the spindle; "
+                             "tool ",
+                             std::to_string(m_currentTool), " is loaded (unload it with T0 M6)."));
+        return;
+    }
     if (m_compensation) {
         m_sink.error(code::kModalConflict, b.line, column,
                      name

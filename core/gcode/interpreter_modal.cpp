@@ -239,14 +239,14 @@ void Interpreter::setCoordinateSystem(const Block &b, std::uint32_t column)
         return;
     }
     const int l = static_cast<int>(b.get('L'));
-    if (l == 1 || l == 10 || l == 11) {
+    if (l == 0 || l == 1 || l == 10 || l == 11) {
         setToolEntry(b, l, column);
         return;
     }
     if (l != 2 && l != 20) {
         m_sink.error(code::kUnsupported, b.line, b.columnOf('L'),
                      cat("unsupported: G10 L", std::to_string(l),
-                         " (only L1, L2, L10, L11 and L20 are known)"));
+                         " (only L0, L1, L2, L10, L11 and L20 are known)"));
         return;
     }
     if (b.has('R') && l == 20) {

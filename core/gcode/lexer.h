@@ -90,7 +90,6 @@ struct Block
         kOnceParameters = 1 << 0,  ///< "#1", "#<name>"
         kOnceExpressions = 1 << 1, ///< "[1 + 2]"
         kOnceUvwAxes = 1 << 2,     ///< U, V and W words
-        kOncePolar = 1 << 3,       ///< "@", "^"
         kOnceOWords = 1 << 4,      ///< O-words
         kOnceManyG = 1 << 5,       ///< more than kMaxCodes G codes
         kOnceManyM = 1 << 6,       ///< more than kMaxCodes M codes

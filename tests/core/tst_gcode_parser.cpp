@@ -879,6 +879,9 @@ void TestGcodeParser::toolTableErrors_data()
     QTest::newRow("lathe words warn")
         << QByteArray("G10 L1 P1 Z1 Q3\n") << "warning gcode.ignored@1:14";
     QTest::newRow("unknown L") << QByteArray("G10 L3 P1\n") << "error gcode.unsupported@1:5";
+    QTest::newRow("G10 L0") << QByteArray("G10 L0\n") << "";
+    QTest::newRow("G10 L0, tool loaded")
+        << QByteArray("T1 M6\nG10 L0\n") << "error gcode.tool-table@2:1";
 }
 
 void TestGcodeParser::toolTableErrors()
