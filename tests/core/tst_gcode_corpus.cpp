@@ -76,7 +76,7 @@ const std::vector<Expectation> kExpected = {
     {"linuxcnc/cone.ngc", 2, 0, {"U, V and W axes"}, {}, true},
     {"linuxcnc/daisy.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
-    {"linuxcnc/hole-circle.ngc", 1, 0, {"polar coordinates (^60)"}, {}, true},
+    {"linuxcnc/hole-circle.ngc", 0, 0, {}, {}, true},
     // Its G83 peck cycles run; G41 and G33.1 do not.
     {"linuxcnc/mmount.ngc", 11, 6,
      {"cutter radius compensation (G41)", "spindle-synchronized motion (G33.1)"}, {}, true},
