@@ -69,8 +69,16 @@ public:
         emit("N.....", "SET_FEED_REFERENCE(CANON_XYZ)");
         emit("N.....", "ON_RESET()");
         m_last = m_program.start;
-        for (std::size_t i = 0; i < m_program.commands.size(); ++i)
+        std::size_t spline = 0;
+        for (std::size_t i = 0; i < m_program.commands.size(); ++i) {
+            const auto &splines = m_program.splines;
+            if (spline < splines.size() && splines[spline].firstCommand == i
+                && splines[spline].commandCount > 0) {
+                i = nurbsFeed(splines[spline++]);
+                continue;
+            }
             command(i);
+        }
     }
 
 private:
@@ -179,6 +187,31 @@ private:
             break;
         }
         }
+    }
+
+    /// A spline (G5, G5.1, G5.2 ... G5.3): LinuxCNC's canon gets one NURBS_FEED with the
+    /// number of control points (rs274 -g prints nothing else of it); its arcs are skipped.
+    /// Returns the index of the spline's last command.
+    std::size_t nurbsFeed(const gcode::SplineRun &run)
+    {
+        const std::size_t first = run.firstCommand;
+        const std::size_t last = first + run.commandCount - 1;
+        const gcode::CanonFrame f = frame(first);
+        const std::string n = nWord(first);
+        if (f.unit != m_unit) {
+            m_unit = f.unit;
+            emit(n, m_unit == 1.0 ? "USE_LENGTH_UNITS(CANON_UNITS_MM)"
+                                  : "USE_LENGTH_UNITS(CANON_UNITS_INCHES)");
+        }
+        // In G93 LinuxCNC sets no feed rate for a NURBS.
+        const double feed = m_program.commands[first].value / f.unit;
+        if (!run.inverseTime && feed != m_feed) {
+            m_feed = feed;
+            emit(n, "SET_FEED_RATE(" + num(feed) + ")");
+        }
+        emit(n, "NURBS_FEED(" + std::to_string(run.controlPoints) + ", ...)");
+        m_last = m_program.commands[last].end;
+        return last;
     }
 
     void motion(const gcode::Command &c, const gcode::CanonFrame &f, const std::string &n)

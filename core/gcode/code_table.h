@@ -12,7 +12,7 @@ namespace hexamill::gcode {
 enum class Group : std::int8_t {
     None = -1,   ///< no group: an M-code that is refused before its group matters
     NonModal,    ///< 0: G4 G10 G28 G30 G52 G53 G92
-    Motion,      ///< 1: G0 G1 G2 G3 G80 (and unsupported cycles)
+    Motion,      ///< 1: G0 G1 G2 G3 G5 ... G5.3 G80 (and unsupported cycles)
     Plane,       ///< 2: G17 G18 G19
     Distance,    ///< 3: G90 G91
     ArcDistance, ///< 4: G90.1 G91.1
@@ -61,6 +61,7 @@ enum class Action : std::uint8_t {
     ArcCW,        ///< G2
     ArcCCW,       ///< G3
     CancelMotion, ///< G80: no motion mode
+    Spline,       ///< G5 G5.1 G5.2 G5.3: `param` 0 ... 3 (interpreter_splines.cpp)
     OtherMotion,  ///< cycles, probes, splines ...: where they leave the tool is not known
     // Modal settings
     Plane,            ///< G17 G18 G19: `param` is the Plane

@@ -30,6 +30,7 @@ inline constexpr std::string_view kArcBadFormat = "gcode.arc-bad-format"; ///< R
 inline constexpr std::string_view kArcRadiusMismatch = "gcode.arc-radius-mismatch";
 inline constexpr std::string_view kArcImpossibleRadius = "gcode.arc-impossible-radius";
 inline constexpr std::string_view kArcZeroRadius = "gcode.arc-zero-radius";
+inline constexpr std::string_view kSpline = "gcode.spline";            ///< G5 ... G5.3 misused
 inline constexpr std::string_view kUnsupported = "gcode.unsupported";  ///< known, not implemented
 inline constexpr std::string_view kIgnored = "gcode.ignored";          ///< warning: unknown M code
 inline constexpr std::string_view kUnusedWord = "gcode.unused-word";   ///< warning

@@ -51,6 +51,8 @@ void Interpreter::recordFrame()
 
 void Interpreter::endProgram(std::uint32_t line, std::uint32_t column, std::uint32_t how)
 {
+    if (m_spline.open)
+        dropNurbs(line, column, "the end of the program");
     emit(CommandKind::End, line, column).aux = how;
     m_ended = true;
     m_endLine = line;
@@ -95,7 +97,8 @@ bool Interpreter::fastMove(const Block &b)
     // that would give a diagnostic) takes the full one, which does the same for them.
     constexpr std::uint32_t kAllowed = kAxisWords | Block::bit('F') | Block::bit('N');
     if (b.error || b.mCount != 0 || b.messageCount != 0 || b.gCount > 1
-        || (b.words & ~kAllowed) != 0 || (b.words & kAxisWords) == 0 || m_inverseTime)
+        || (b.words & ~kAllowed) != 0 || (b.words & kAxisWords) == 0 || m_inverseTime
+        || m_spline.open)
         return false;
     const int motion = b.gCount == 1 ? b.g[0] : m_motion;
     if (motion != 0 && motion != 10)
@@ -380,6 +383,8 @@ void Interpreter::runMotion(const Block &b, const Decoded &d, int motion)
     }
     const Slot &nonModal = d.g(Group::NonModal);
     const bool g53 = nonModal.action() == Action::MachineCoords;
+    if (splineMotion(b, motion, d.g(Group::Motion).code >= 0, g53, b.column(offset)))
+        return; // G5 ... G5.3 set the motion mode themselves
     if (g53 && arcMotion) {
         m_sink.error(code::kModalConflict, b.line, b.column(nonModal.offset),
                      "G53 (machine coordinates) works only with G0 or G1, not with arcs.");

@@ -3,6 +3,7 @@
 #include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
+#include "gcode/splines.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/gcode/program.h"
 
@@ -117,6 +118,15 @@ private:
     bool centreFromRadius(const Block &b, const ArcFrame &f, bool clockwise, std::uint32_t column,
                           double &centre0, double &centre1);
     Position target(const Block &b, bool machineCoords) const;
+
+    // interpreter_splines.cpp: G5, G5.1, G5.2 ... G5.3 (the work is done by its Splines)
+    struct Splines;
+    /// Runs a spline code; true when `motion` was one. Any other motion while a NURBS block is
+    /// open drops the block (as LinuxCNC does), with a warning.
+    bool splineMotion(const Block &b, int motion, bool codeOnLine, bool machineCoords,
+                      std::uint32_t column);
+    void dropNurbs(std::uint32_t line, std::uint32_t column, const std::string &why);
+
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
     void recordFrame();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
@@ -160,6 +170,7 @@ private:
     bool m_feedUnknown = false;
     int m_oWordDepth = 0;           ///< inside O-word sub/if/while: M2/M30 there may never run
     std::vector<int> m_warnedTools; ///< tools already reported missing from the table
+    splines::SplineState m_spline;
 };
 
 } // namespace hexamill::gcode

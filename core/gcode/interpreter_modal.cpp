@@ -37,7 +37,8 @@ void Interpreter::applyErrorLine(const Block &b, const Decoded &d)
         else if (nonModal == Action::Home)
             m_unknownAxes |= axes;
     } else if (motion == Action::Rapid || motion == Action::Linear || motion == Action::ArcCW
-               || motion == Action::ArcCCW || (d.g(Group::Motion).code < 0 && m_motion != -1)) {
+               || motion == Action::ArcCCW || motion == Action::Spline
+               || (d.g(Group::Motion).code < 0 && m_motion != -1)) {
         m_unknownAxes |= axes;
     }
 }

@@ -206,6 +206,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
         // language path reads the program again from the start.
         program.commands.clear();
         program.arcs.clear();
+        program.splines.clear();
         program.texts.clear();
         program.frames.clear();
         program.diagnostics.clear();

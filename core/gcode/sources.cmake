@@ -8,6 +8,7 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/interpreter_decode.cpp
     gcode/interpreter_modal.cpp
     gcode/interpreter_motion.cpp
+    gcode/interpreter_splines.cpp
     gcode/lexer.cpp
     gcode/lexer_comments.cpp
     gcode/lexer_errors.cpp
@@ -18,5 +19,6 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/ngc_runner.cpp
     gcode/parser.cpp
     gcode/program.cpp
+    gcode/splines.cpp
     gcode/tool_table.cpp
 )

@@ -4,6 +4,7 @@ hexamill_add_test(tst_gcode_parser SOURCES tst_gcode_parser.cpp LABELS core gcod
 hexamill_add_test(tst_gcode_golden SOURCES tst_gcode_golden.cpp LABELS core gcode)
 hexamill_add_test(tst_gcode_corpus SOURCES tst_gcode_corpus.cpp LABELS core gcode)
 hexamill_add_test(tst_gcode_language SOURCES tst_gcode_language.cpp LABELS core gcode)
+hexamill_add_test(tst_gcode_splines SOURCES tst_gcode_splines.cpp LABELS core gcode)
 # The benchmark's program generator is tested here too: the planner and validator benchmarks
 # rely on its program being valid and reachable.
 hexamill_add_test(tst_gcode_generator

@@ -281,8 +281,6 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
     QTest::newRow("G42.1") << QByteArray("G42.1 D0.5\n")
                            << "unsupported: cutter radius compensation (G42.1)" << 1;
     QTest::newRow("G16") << QByteArray("G16\n") << "unsupported: polar coordinates (G16)" << 1;
-    QTest::newRow("G5") << QByteArray("G5 I1 J1 P1 Q1 X2 Y2\n") << "unsupported: cubic splines (G5)"
-                        << 1;
     QTest::newRow("G33") << QByteArray("G33 Z-1 K0.1\n")
                          << "unsupported: spindle-synchronized motion (G33)" << 1;
     QTest::newRow("G38.2") << QByteArray("G38.2 Z-10 F50\n") << "unsupported: probing (G38.2)" << 1;

@@ -7,6 +7,9 @@ reaches the machine, in order:
 
   * STRAIGHT_TRAVERSE, STRAIGHT_FEED and ARC_FEED with their end points (and the arc's centre and
     turns), each feed move with the feed rate in force, within --tolerance in program units;
+  * NURBS_FEED (G5, G5.1, G5.2 splines) with its number of control points and the feed rate:
+    rs274 -g prints nothing more of a spline (HexaMill's own arcs are checked by its unit tests;
+    the feature programs read the position after each spline back with (DEBUG, #5420 ...));
   * DWELL seconds, MESSAGE texts and the bare lines (PRINT, ...) writes;
   * whether the program is refused: when rs274 stops with an error, HexaMill must report an
     error too, and the motions before it must agree.
@@ -43,7 +46,7 @@ sys.path.insert(0, HERE)
 
 SUFFIXES = (".ngc", ".nc", ".gcode", ".tap")
 CANON = re.compile(r"^\s*\d+ N\S*\s+([A-Z_0-9]+)\((.*)\)\s*$")
-COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "DWELL", "MESSAGE"}
+COMPARED = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "NURBS_FEED", "DWELL", "MESSAGE"}
 TIMEOUT_S = 60
 ZERO_MOVE = 2e-4  # [program units] twice the resolution of the printed numbers
 
@@ -95,6 +98,10 @@ def canon_events(text):
                 end[order[0]], end[order[1]], end[order[2]] = v[0], v[1], v[5]
                 end[3:6] = v[6:9]
                 last = end
+        if kind == "NURBS_FEED":
+            # A spline: rs274 -g prints only its number of control points ("NURBS_FEED(4,
+            # ...)"), not where it ends; the next move's start is not tracked.
+            last = None
         if kind == "SET_FEED_RATE":
             feed = float(args)
             continue

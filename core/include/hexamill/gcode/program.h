@@ -86,6 +86,18 @@ struct Command
 };
 static_assert(sizeof(Command) == 72, "Command must stay compact (120 bytes per block budget)");
 
+/// A spline (G5, G5.1, G5.2 ... G5.3) as the interpreter approximated it: commands
+/// [firstCommand, firstCommand + commandCount) are its arcs and lines (within 0.001 mm of the
+/// curve, docs/ARCHITECTURE.md §4.4). LinuxCNC's canonical interface sees one NURBS_FEED with
+/// `controlPoints` points (the start included) instead; `hexamill interpret --canon` prints that.
+struct SplineRun
+{
+    std::uint32_t firstCommand = 0;
+    std::uint32_t commandCount = 0;
+    std::uint32_t controlPoints = 0;
+    bool inverseTime = false; ///< programmed in G93 (its moves carry the equivalent feed)
+};
+
 /// The program frame of a command as LinuxCNC's canonical interface sees it (recorded only
 /// with ParseOptions::recordFrames): the program coordinate of an axis is
 /// (machine - offset[i]) / unit for X Y Z and machine - offset[i] for A B C.
@@ -136,6 +148,7 @@ struct Program
     std::vector<CanonFrame> frames;
     std::vector<Command> commands;
     std::vector<ArcData> arcs;
+    std::vector<SplineRun> splines; ///< in command order
     std::vector<std::string> texts; ///< (MSG, ...) texts
     std::vector<Diagnostic> diagnostics;
     Position start{}; ///< where the machine is before the first command
