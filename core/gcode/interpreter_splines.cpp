@@ -13,11 +13,11 @@ using namespace interp;
 
 namespace {
 
-constexpr std::uint32_t kXY = Block::bit('X') | Block::bit('Y');
-constexpr std::uint32_t kZabc
+constexpr std::uint32_t kSplineXyWords = Block::bit('X') | Block::bit('Y');
+constexpr std::uint32_t kSplineOtherAxes
     = Block::bit('Z') | Block::bit('A') | Block::bit('B') | Block::bit('C');
 
-Eigen::Vector2d xyOf(const Position &p)
+Eigen::Vector2d splineXyOf(const Position &p)
 {
     return {p[0], p[1]};
 }
@@ -116,7 +116,7 @@ bool Interpreter::Splines::checkLine(const char *name)
                         "first."));
         return false;
     }
-    if (b.words & kZabc) {
+    if (b.words & kSplineOtherAxes) {
         for (char l : {'Z', 'A', 'B', 'C'})
             if (b.has(l)) {
                 error(code::kSpline, b.columnOf(l),
@@ -126,7 +126,7 @@ bool Interpreter::Splines::checkLine(const char *name)
             }
         return false;
     }
-    if (!(b.words & kXY)) {
+    if (!(b.words & kSplineXyWords)) {
         error(code::kMissingAxis, column,
               cat(name, " needs an end point: X, Y or both (the curve would end where it "
                         "starts)."));
@@ -201,7 +201,7 @@ void Interpreter::Splines::cubic()
     in.m_spline.lastP = b.get('P');
     in.m_spline.lastQ = b.get('Q');
     if (ok && known) {
-        const Eigen::Vector2d p0 = xyOf(in.m_position), p3 = xyOf(end);
+        const Eigen::Vector2d p0 = splineXyOf(in.m_position), p3 = splineXyOf(end);
         const Eigen::Vector2d p1 = p0 + in.m_unit * Eigen::Vector2d(i, j);
         const Eigen::Vector2d p2 = p3 + in.m_unit * Eigen::Vector2d(b.get('P'), b.get('Q'));
         emitCurve(splines::Nurbs::cubic(p0, p1, p2, p3), b.line, column, value, in.m_inverseTime);
@@ -224,7 +224,7 @@ void Interpreter::Splines::quadratic()
     const bool known = knownPosition();
     const bool ok = feed(51, value);
     if (ok && known) {
-        const Eigen::Vector2d p0 = xyOf(in.m_position), p2 = xyOf(end);
+        const Eigen::Vector2d p0 = splineXyOf(in.m_position), p2 = splineXyOf(end);
         const Eigen::Vector2d p1 = p0 + in.m_unit * Eigen::Vector2d(b.get('I'), b.get('J'));
         emitCurve(splines::Nurbs::quadratic(p0, p1, p2), b.line, column, value, in.m_inverseTime);
     }
@@ -243,7 +243,7 @@ void Interpreter::Splines::nurbsPoint(bool codeOnLine)
         s.failed = false;
         s.openLine = b.line;
         s.openColumn = column;
-        s.points.assign(1, xyOf(in.m_position));
+        s.points.assign(1, splineXyOf(in.m_position));
         s.weights.assign(1, 1.0);
         s.order = 3;
         if (in.m_unknownAxes & 0x3)
@@ -275,7 +275,7 @@ void Interpreter::Splines::nurbsPoint(bool codeOnLine)
         }
         s.order = std::max(s.order, std::min(order, splines::kMaxOrder));
     }
-    if (b.words & kZabc) {
+    if (b.words & kSplineOtherAxes) {
         for (char l : {'Z', 'A', 'B', 'C'})
             if (b.has(l))
                 in.m_sink.warning(code::kIgnored, b.line, b.columnOf(l),
@@ -326,10 +326,10 @@ void Interpreter::Splines::addPoint(bool codeOnLine)
     }
     // G91: from the start of the block (nothing moves until G5.3).
     const Position p = in.target(b, false);
-    const std::uint8_t present = axisBits(b.words & kXY);
+    const std::uint8_t present = axisBits(b.words & kSplineXyWords);
     if (!in.m_incremental && (in.m_unknownOffsets & present))
         s.failed = true;
-    s.points.push_back(xyOf(p));
+    s.points.push_back(splineXyOf(p));
     s.weights.push_back(weight);
 }
 

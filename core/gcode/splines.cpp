@@ -335,10 +335,20 @@ Nurbs::Jet Nurbs::evaluate(double u, bool fromLeft) const
 // ---------------------------------------------------------------------------------------------
 // The approximation
 
+double effectiveTolerance(const Nurbs &curve, double toleranceMm)
+{
+    Eigen::Vector2d lo = curve.start(), hi = curve.start();
+    for (const Eigen::Vector2d &p : curve.points()) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return std::max(toleranceMm, kRelativeTolerance * (hi - lo).norm());
+}
+
 Approximation approximate(const Nurbs &curve, double toleranceMm)
 {
     Approximation out;
-    Fitter fitter(curve, toleranceMm, out);
+    Fitter fitter(curve, effectiveTolerance(curve, toleranceMm), out);
     const int stretches = curve.spans() * kInitialStretches;
     Fitter::End a{0.0, curve.start(), tangentAt(curve, 0.0, false)};
     for (int s = 1; s <= stretches; ++s) {

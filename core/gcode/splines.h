@@ -15,6 +15,10 @@ namespace hexamill::gcode::splines {
 
 /// Largest distance between a spline and the arcs that replace it [mm].
 inline constexpr double kToleranceMm = 0.001;
+/// Beyond 10 m the tolerance grows with the curve (this fraction of its control points' extent),
+/// so that a curve of kilometres (nothing a machine can cut, but a program can say) costs no
+/// more pieces than one of 10 m.
+inline constexpr double kRelativeTolerance = 1e-7;
 /// At most this many arcs and lines per spline: a curve that needs more (a path of kilometres
 /// at 1 µm) is refused rather than planned for hours.
 inline constexpr std::size_t kMaxPieces = 200000;
@@ -81,9 +85,11 @@ struct Approximation
 };
 
 /// Arcs and lines from curve.start() to exactly curve.end(), tangent to the curve at every
-/// junction where the curve is smooth, no farther than `toleranceMm` from it (and it no
+/// junction where the curve is smooth, no farther than the tolerance from it (and it no
 /// farther from them). A curve of length zero gives one line of length zero.
 Approximation approximate(const Nurbs &curve, double toleranceMm = kToleranceMm);
+/// That tolerance: `toleranceMm`, or kRelativeTolerance of the curve's extent if larger [mm].
+double effectiveTolerance(const Nurbs &curve, double toleranceMm = kToleranceMm);
 
 /// The point at `fraction` (0 ... 1) of the way along a piece that starts at `from`.
 Eigen::Vector2d piecePoint(const Eigen::Vector2d &from, const Piece &piece, double fraction);

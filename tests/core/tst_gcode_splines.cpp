@@ -148,6 +148,7 @@ private slots:
     void approximation_data();
     void approximation();
     void cuspKeepsItsCorner();
+    void hugeCurveCostsFewPieces();
     // The interpreter
     void g5EmitsArcsToTheEndPoint();
     void g5WithoutIjContinuesThePreviousDirection();
@@ -308,6 +309,24 @@ void TestGcodeSplines::cuspKeepsItsCorner()
     QVERIFY(f.curveToPieces <= splines::kToleranceMm);
     QVERIFY(f.worstKink > 3.0); // it reverses
     QVERIFY(a.pieces.size() < 200);
+}
+
+void TestGcodeSplines::hugeCurveCostsFewPieces()
+{
+    // Within the interpreter's ±10^6 mm: the tolerance grows with the size beyond 10 m, so the
+    // piece count stays that of a 10 m curve of the same shape.
+    const auto shape = [](double s) {
+        return Nurbs::cubic(V2(-s, -s), V2(s, 3 * s), V2(3 * s, -5 * s), V2(s, s));
+    };
+    const splines::Approximation small = splines::approximate(shape(2000));
+    const splines::Approximation huge = splines::approximate(shape(200000));
+    QVERIFY(small.complete && huge.complete);
+    QVERIFY2(huge.pieces.size() <= small.pieces.size() + 8,
+             qPrintable(QStringLiteral("%1 %2").arg(huge.pieces.size()).arg(small.pieces.size())));
+    QCOMPARE(splines::effectiveTolerance(shape(1)), splines::kToleranceMm);
+    const double tolerance = splines::effectiveTolerance(shape(200000));
+    QVERIFY(tolerance > splines::kToleranceMm && tolerance < 0.2);
+    QVERIFY(measure(shape(200000), huge.pieces).curveToPieces <= tolerance);
 }
 
 void TestGcodeSplines::g5EmitsArcsToTheEndPoint()
