@@ -203,40 +203,74 @@ private:
         return true;
     }
 
+    /// A piece prepared for distance queries. Valid for arcs of less than a half circle (all
+    /// that candidate() makes): then p lies within the arc's sector iff it is on the inner side
+    /// of both radii, with no angle computed.
+    struct Span
+    {
+        Eigen::Vector2d from, end, centre, a, b;
+        double radius = 0.0, sweep = 0.0;
+        int turn = 0;
+
+        Span(const Eigen::Vector2d &start, const Piece &piece)
+            : from(start)
+            , end(piece.end)
+            , centre(piece.centre)
+            , turn(piece.turn)
+        {
+            if (turn != 0) {
+                a = from - centre;
+                b = end - centre;
+                radius = 0.5 * (a.norm() + b.norm());
+                sweep = arcSweep(from, piece);
+            }
+        }
+        double distance(const Eigen::Vector2d &p) const
+        {
+            if (turn == 0)
+                return segmentDistance(p, from, end);
+            const Eigen::Vector2d q = p - centre;
+            if (turn * cross(a, q) >= 0.0 && turn * cross(q, b) >= 0.0)
+                return std::abs(q.norm() - radius);
+            return std::min((p - from).norm(), (p - end).norm());
+        }
+        Eigen::Vector2d point(double fraction) const
+        {
+            return turn == 0 ? Eigen::Vector2d(from + fraction * (end - from))
+                             : Eigen::Vector2d(centre + rotate(a, fraction * sweep));
+        }
+    };
+
     /// The larger of: the farthest checked curve point from the pieces, and the farthest
-    /// checked piece point from the polyline through the curve points.
+    /// checked piece point from the polyline through the curve points; it stops counting once
+    /// beyond the limit (the stretch is halved then anyway).
     double deviation(const End &a, const End &b, const std::array<Piece, 2> &pieces,
                      int count) const
     {
+        const Span spans[2]
+            = {Span(a.point, pieces[0]), Span(count > 1 ? pieces[0].end : b.point, pieces[1])};
         std::array<Eigen::Vector2d, kCheckSamples + 1> curve;
         curve[0] = a.point;
         curve[kCheckSamples] = b.point;
-        for (int i = 1; i < kCheckSamples; ++i)
-            curve[std::size_t(i)]
-                = m_curve.evaluate(a.u + (b.u - a.u) * double(i) / kCheckSamples).point;
         double worst = 0.0;
-        for (int i = 1; i < kCheckSamples; ++i) {
-            double best = std::numeric_limits<double>::infinity();
-            Eigen::Vector2d from = a.point;
-            for (int k = 0; k < count; ++k) {
-                best = std::min(
-                    best, distanceToPiece(curve[std::size_t(i)], from, pieces[std::size_t(k)]));
-                from = pieces[std::size_t(k)].end;
-            }
+        for (int i = 1; i < kCheckSamples && worst <= limit(); ++i) {
+            const Eigen::Vector2d p
+                = m_curve.evaluate(a.u + (b.u - a.u) * double(i) / kCheckSamples).point;
+            curve[std::size_t(i)] = p;
+            double best = spans[0].distance(p);
+            if (count > 1)
+                best = std::min(best, spans[1].distance(p));
             worst = std::max(worst, best);
         }
-        Eigen::Vector2d from = a.point;
-        for (int k = 0; k < count; ++k) {
-            const Piece &piece = pieces[std::size_t(k)];
-            for (int s = 1; s < 8; ++s) {
-                const Eigen::Vector2d p = piecePoint(from, piece, double(s) / 8.0);
+        for (int k = 0; k < count && worst <= limit(); ++k) {
+            for (int s = 1; s < 4; ++s) {
+                const Eigen::Vector2d p = spans[k].point(double(s) / 4.0);
                 double best = std::numeric_limits<double>::infinity();
                 for (int i = 1; i <= kCheckSamples; ++i)
                     best = std::min(
                         best, segmentDistance(p, curve[std::size_t(i - 1)], curve[std::size_t(i)]));
                 worst = std::max(worst, best);
             }
-            from = piece.end;
         }
         return worst;
     }

@@ -6,6 +6,9 @@
 #include "gcode/diagnostic_codes.h"
 #include "gcode/splines.h"
 #include "hexamill/gcode/parser.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/motion/trajectory.h"
+#include "hexamill/validate/validator.h"
 
 #include <QTest>
 
@@ -160,6 +163,7 @@ private slots:
     void nurbsOrderIsTheHighestL();
     void nurbsDroppedByAnotherMotion();
     void languagePathRunsSplines();
+    void splineProgramPlansAndValidates();
     void errors_data();
     void errors();
 };
@@ -514,6 +518,35 @@ void TestGcodeSplines::languagePathRunsSplines()
         for (std::size_t k = 0; k < 6; ++k)
             QCOMPARE(mb[i].end[k], ma[i].end[k]);
     }
+}
+
+void TestGcodeSplines::splineProgramPlansAndValidates()
+{
+    // The arcs plan and validate like any others: no NaN, and under G64 the tool runs through
+    // the junctions of a smooth chain of splines without slowing down (they meet tangentially).
+    const std::string text = "G21 G90 G94 G64 P0.02\nG0 X0 Y0 Z400\nG1 X-20 Y-20 F600\n"
+                             "G5 I0 J30 P0 Q-30 X0 Y0\nG5 P0 Q-30 X20 Y20\nG5.1 I0 J10 X30 Y-10\n"
+                             "G5.2 P1 L3\nX10 Y-40 P1\nX-30 Y-35 P2\nX-20 Y-20 P1\nG5.3\n"
+                             "G0 X0 Y0\nG0 Z500\nM30\n";
+    const MachineModel &machine = defaultMachine();
+    ParseOptions options = validate::parseOptionsFor(machine);
+    options.fileName = "splines.ngc";
+    auto program = std::make_shared<const Program>(parseProgram(text, options));
+    QVERIFY2(!hasError(*program), qPrintable(describe(*program)));
+    const validate::Validation v = validate::validateProgram(program, machine);
+    QVERIFY(v.report.planned);
+    QVERIFY2(v.report.valid(), qPrintable(QString::number(v.report.diagnostics.size())));
+    QVERIFY(v.trajectory);
+    motion::TrajectorySample sample;
+    motion::TrajectoryCursor cursor;
+    double slowest = 1e300; // [mm/s] along the second G5 (line 5), smooth at both ends
+    for (double t = 0.0; t <= v.trajectory->duration(); t += 0.002) {
+        v.trajectory->sample(t, sample, cursor);
+        QVERIFY(sample.pose.position.allFinite() && std::isfinite(sample.pathSpeed));
+        if (sample.line == 5)
+            slowest = std::min(slowest, sample.pathSpeed);
+    }
+    QVERIFY2(slowest > 0.8 * 10.0, qPrintable(QString::number(slowest))); // F600 = 10 mm/s
 }
 
 void TestGcodeSplines::errors_data()
