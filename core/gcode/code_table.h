@@ -62,7 +62,7 @@ enum class Action : std::uint8_t {
     ArcCCW,       ///< G3
     CancelMotion, ///< G80: no motion mode
     Spline,       ///< G5 G5.1 G5.2 G5.3: `param` 0 ... 3 (interpreter_splines.cpp)
-    OtherMotion,  ///< cycles, probes, splines ...: where they leave the tool is not known
+    OtherMotion,  ///< cycles, probes ...: where they leave the tool is not known
     // Modal settings
     Plane,            ///< G17 G18 G19: `param` is the Plane
     OtherPlane,       ///< G17.1 G18.1 G19.1 (UV, UW, VW): no arcs possible

@@ -382,7 +382,7 @@ bool Interpreter::Splines::emitCurve(const splines::Nurbs &curve, std::uint32_t 
     if (!fit.complete) {
         error(code::kSpline, atColumn,
               cat("The spline cannot be followed within ", formatNumber(splines::kToleranceMm, 6),
-                  " mm in fewer than ", std::to_string(splines::kMaxPieces),
+                  " mm in fewer than ", std::to_string(splines::pieceLimit(curve)),
                   " arcs; split it into shorter curves."));
         return false;
     }

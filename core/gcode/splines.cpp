@@ -14,9 +14,10 @@ namespace hexamill::gcode::splines {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-/// Each knot span is first cut into this many stretches (a closed or looping span has start
-/// and end close together: no single biarc can follow it).
-constexpr int kInitialStretches = 4;
+/// A curve of one knot span (G5, G5.1) is first cut into this many stretches, a NURBS of more
+/// spans into its spans; a stretch that one biarc cannot follow (a loop, a closed curve whose
+/// ends meet) is halved from there.
+constexpr int kBezierStretches = 2;
 /// Curve points compared with a candidate biarc (and biarc points with the curve).
 constexpr int kCheckSamples = 16;
 /// Halving stops here; what is left is followed by a line.
@@ -151,7 +152,7 @@ private:
 
     void push(const Piece &piece)
     {
-        if (m_out.pieces.size() >= kMaxPieces) {
+        if (m_out.pieces.size() >= m_limit) {
             m_out.complete = false;
             return;
         }
@@ -278,6 +279,7 @@ private:
     const Nurbs &m_curve;
     double m_tolerance;
     Approximation &m_out;
+    std::size_t m_limit = pieceLimit(m_curve);
 };
 
 } // namespace
@@ -369,6 +371,11 @@ Nurbs::Jet Nurbs::evaluate(double u, bool fromLeft) const
 // ---------------------------------------------------------------------------------------------
 // The approximation
 
+std::size_t pieceLimit(const Nurbs &curve)
+{
+    return kMaxPieces + kMaxPiecesPerSpan * std::size_t(curve.spans());
+}
+
 double effectiveTolerance(const Nurbs &curve, double toleranceMm)
 {
     Eigen::Vector2d lo = curve.start(), hi = curve.start();
@@ -383,7 +390,7 @@ Approximation approximate(const Nurbs &curve, double toleranceMm)
 {
     Approximation out;
     Fitter fitter(curve, effectiveTolerance(curve, toleranceMm), out);
-    const int stretches = curve.spans() * kInitialStretches;
+    const int stretches = curve.spans() == 1 ? kBezierStretches : curve.spans();
     Fitter::End a{0.0, curve.start(), tangentAt(curve, 0.0, false)};
     for (int s = 1; s <= stretches; ++s) {
         const double u = curve.parameterEnd() * double(s) / stretches;

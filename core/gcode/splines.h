@@ -19,9 +19,10 @@ inline constexpr double kToleranceMm = 0.001;
 /// so that a curve of kilometres (nothing a machine can cut, but a program can say) costs no
 /// more pieces than one of 10 m.
 inline constexpr double kRelativeTolerance = 1e-7;
-/// At most this many arcs and lines per spline: a curve that needs more (a path of kilometres
-/// at 1 µm) is refused rather than planned for hours.
+/// At most this many arcs and lines per spline, plus kMaxPiecesPerSpan per knot span of a
+/// NURBS: a curve that needs more is refused rather than planned for hours.
 inline constexpr std::size_t kMaxPieces = 200000;
+inline constexpr std::size_t kMaxPiecesPerSpan = 64;
 /// The highest NURBS order (L) evaluated; LinuxCNC has no limit, but nobody needs one beyond a
 /// handful, and the cost of a point grows with its square.
 inline constexpr int kMaxOrder = 32;
@@ -81,13 +82,15 @@ struct Piece
 struct Approximation
 {
     std::vector<Piece> pieces;
-    bool complete = true; ///< false: kMaxPieces was not enough (the pieces are then unusable)
+    bool complete = true; ///< false: pieceLimit() was not enough (the pieces are unusable)
 };
 
 /// Arcs and lines from curve.start() to exactly curve.end(), tangent to the curve at every
 /// junction where the curve is smooth, no farther than the tolerance from it (and it no
 /// farther from them). A curve of length zero gives one line of length zero.
 Approximation approximate(const Nurbs &curve, double toleranceMm = kToleranceMm);
+/// The most pieces approximate() makes of `curve` before it gives up.
+std::size_t pieceLimit(const Nurbs &curve);
 /// That tolerance: `toleranceMm`, or kRelativeTolerance of the curve's extent if larger [mm].
 double effectiveTolerance(const Nurbs &curve, double toleranceMm = kToleranceMm);
 
