@@ -10,11 +10,11 @@ namespace hexamill::gcode {
 /// G-code modal groups (LinuxCNC numbering where it has one). At most one code of a group may
 /// be on a line.
 enum class Group : std::int8_t {
-    None = -1,   ///< no group: an M-code that is refused before its group matters
-    NonModal,    ///< 0: G4 G10 G28 G30 G52 G53 G92
-    Motion,      ///< 1: G0 G1 G2 G3 G80, canned cycles (and unsupported motions)
-    Plane,       ///< 2: G17 G18 G19
-    Distance,    ///< 3: G90 G91
+    None = -1, ///< no group: an M-code that is refused before its group matters
+    NonModal,  ///< 0: G4 G10 G28 G30 G52 G53 G92
+    Motion,    ///< 1: G0 G1 G2 G3 G5 ... G5.3 G80, canned cycles, probes (and unsupported motions)
+    Plane,     ///< 2: G17 G18 G19
+    Distance,  ///< 3: G90 G91
     ArcDistance, ///< 4: G90.1 G91.1
     FeedMode,    ///< 5: G93 G94
     Units,       ///< 6: G20 G21
@@ -63,7 +63,8 @@ enum class Action : std::uint8_t {
     ArcCCW,       ///< G3
     CancelMotion, ///< G80: no motion mode
     CannedCycle,  ///< G73 G74 G81 ... G89 (interpreter_cycles.cpp)
-    OtherMotion,  ///< splines ...: where they leave the tool is not known
+    Spline,       ///< G5 G5.1 G5.2 G5.3: `param` 0 ... 3 (interpreter_splines.cpp)
+    OtherMotion,  ///< unsupported motions: where they leave the tool is not known
     Probe,        ///< G38.2 ... G38.5: a feed to the target (no probe: it never trips)
     // Modal settings
     Plane,            ///< G17 G18 G19: `param` is the Plane

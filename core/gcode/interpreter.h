@@ -3,6 +3,7 @@
 #include "gcode/code_table.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
+#include "gcode/splines.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/gcode/program.h"
 
@@ -146,6 +147,15 @@ private:
     bool centreFromRadius(const Block &b, const ArcFrame &f, bool clockwise, std::uint32_t column,
                           double &centre0, double &centre1);
     Position target(const Block &b, bool machineCoords) const;
+
+    // interpreter_splines.cpp: G5, G5.1, G5.2 ... G5.3 (the work is done by its Splines)
+    struct Splines;
+    /// Runs a spline code; true when `motion` was one. Any other motion while a NURBS block is
+    /// open drops the block (as LinuxCNC does), with a warning.
+    bool splineMotion(const Block &b, int motion, bool codeOnLine, bool machineCoords,
+                      std::uint32_t column);
+    void dropNurbs(std::uint32_t line, std::uint32_t column, const std::string &why);
+
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
     void recordFrame();
 
@@ -223,6 +233,7 @@ private:
     double m_pathTolerance = -1.0;
     std::vector<ModalState> m_savedModal;
     std::array<double, 9> m_rotationDeg{}; ///< G10 L2 R of G54 ... G59.3 [deg, CCW about Z]
+    splines::SplineState m_spline;
 };
 
 /// What M70 and M73 save and M72 restores (LinuxCNC's list; the motion mode is not in it).

@@ -11,6 +11,7 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/interpreter_modal.cpp
     gcode/interpreter_motion.cpp
     gcode/interpreter_probe.cpp
+    gcode/interpreter_splines.cpp
     gcode/interpreter_state.cpp
     gcode/lexer.cpp
     gcode/lexer_comments.cpp
@@ -22,5 +23,6 @@ set(HEXAMILL_GCODE_SOURCES
     gcode/ngc_runner.cpp
     gcode/parser.cpp
     gcode/program.cpp
+    gcode/splines.cpp
     gcode/tool_table.cpp
 )
