@@ -23,7 +23,65 @@ Interpreter::Interpreter(const ParseOptions &options, Program &program, Diagnost
     , m_workOffsets(options.workOffsets)
     , m_home28(options.home)
     , m_home30(options.home)
-{}
+{
+    // The state a previous MDI command left (a program starts from the defaults).
+    const ModalState &m = options.modal;
+    m_motion = m.motion;
+    m_plane = m.plane;
+    m_inch = m.inch;
+    m_unit = m_inch ? kMmPerInch : 1.0;
+    m_incremental = m.incremental;
+    m_arcAbsolute = m.arcAbsolute;
+    m_inverseTime = m.inverseTime;
+    m_coordSystem = std::min<int>(m.coordSystem, 8);
+    m_toolLengthCode = m.toolLength;
+    m_toolLengthMm = m.toolLengthMm;
+    m_pathMode = m.pathMode;
+    m_pathToleranceMm = m.pathToleranceMm;
+    m_spindleRpm = m.spindleRpm;
+    m_spindle = m.spindle;
+    m_currentTool = m.tool;
+    m_selectedTool = m.selectedTool;
+    m_feedMmPerMin = options.feedMmPerMin;
+    m_feedWord = m_inverseTime ? m_feedMmPerMin : m_feedMmPerMin / m_unit;
+}
+
+ModalState Interpreter::modalState() const
+{
+    ModalState m;
+    m.motion = static_cast<std::int16_t>(m_motion);
+    m.plane = m_plane;
+    m.inch = m_inch;
+    m.incremental = m_incremental;
+    m.arcAbsolute = m_arcAbsolute;
+    m.inverseTime = m_inverseTime;
+    m.coordSystem = static_cast<std::uint8_t>(m_coordSystem);
+    m.toolLength = static_cast<std::int16_t>(m_toolLengthCode);
+    m.pathMode = static_cast<std::int16_t>(m_pathMode);
+    m.pathToleranceMm = m_pathToleranceMm;
+    m.toolLengthMm = m_toolLengthMm;
+    m.spindleRpm = m_spindleRpm;
+    m.spindle = static_cast<std::uint8_t>(m_spindle);
+    m.tool = m_currentTool;
+    m.selectedTool = m_selectedTool;
+    return m;
+}
+
+void Interpreter::storeEndState() const
+{
+    m_program.endModal = modalState();
+    m_program.endFeedMmPerMin = m_feedMmPerMin;
+}
+
+void Interpreter::recordModal()
+{
+    // A span only where the state changes: CAM programs change it rarely.
+    ModalState m = modalState();
+    auto &spans = m_program.modal;
+    if (!spans.empty() && spans.back().state == m)
+        return;
+    spans.push_back({static_cast<std::uint32_t>(m_program.commands.size() - 1), m});
+}
 
 Command &Interpreter::emit(CommandKind kind, std::uint32_t line, std::uint32_t column)
 {
@@ -37,6 +95,8 @@ Command &Interpreter::emit(CommandKind kind, std::uint32_t line, std::uint32_t c
     c.plane = m_plane;
     if (m_options.recordFrames) [[unlikely]]
         recordFrame();
+    if (m_options.recordModal)
+        recordModal();
     return c;
 }
 
@@ -329,6 +389,8 @@ void Interpreter::pathMode(const Block &b, const Decoded &d)
             tolerance = -1.0; // the machine's default blending
         }
     }
+    m_pathMode = mode.code;
+    m_pathToleranceMm = tolerance;
     Command &c = emit(CommandKind::PathMode, b.line, b.column(mode.offset));
     c.value = tolerance;
     c.aux = static_cast<std::uint32_t>(mode.code);

@@ -39,6 +39,10 @@ public:
     std::uint32_t endLine() const { return m_endLine; }
     /// Where the machine is (machine coordinates, mm and deg).
     const Position &position() const { return m_position; }
+    /// The modal state now (the codes, spindle and tool; not the feed).
+    ModalState modalState() const;
+    /// Stores the state after the last line in Program::endModal and endFeedMmPerMin.
+    void storeEndState() const;
 
 private:
     /// One modal group's code on a line.
@@ -119,6 +123,7 @@ private:
     Position target(const Block &b, bool machineCoords) const;
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
     void recordFrame();
+    void recordModal();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
 
     const ParseOptions &m_options;
@@ -149,7 +154,10 @@ private:
     int m_spindle = 5; ///< 3, 4 or 5
     int m_selectedTool = 0;
     int m_currentTool = 0;
-    double m_toolLengthMm = 0.0; ///< the tool length offset in effect
+    double m_toolLengthMm = 0.0;     ///< the tool length offset in effect
+    int m_toolLengthCode = 490;      ///< G43 (430), G43.1 (431), G49 (490)
+    int m_pathMode = 640;            ///< G61 (610), G61.1 (611), G64 (640)
+    double m_pathToleranceMm = -1.0; ///< G64 P [mm]; -1 the machine's default
     bool m_ended = false;
     std::uint32_t m_endLine = 0;
     // After a line that could not be read (a parameter, an expression, a bad number), what it

@@ -122,12 +122,12 @@ double Interpreter::toolLength(int tool, std::uint32_t line, std::uint32_t colum
 void Interpreter::emitToolOffset(int tool, double lengthMm, std::uint32_t line,
                                  std::uint32_t column)
 {
+    m_toolLengthMm = lengthMm; // (before emit(): the command's modal state has it)
     Command &c = emit(CommandKind::ToolOffset, line, column);
     const Eigen::Vector3d offset = m_options.baseToolOffset + Eigen::Vector3d(0.0, 0.0, lengthMm);
     c.end = {offset.x(), offset.y(), offset.z(), 0.0, 0.0, 0.0};
     c.value = lengthMm;
     c.aux = static_cast<std::uint32_t>(tool);
-    m_toolLengthMm = lengthMm;
 }
 
 void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)
@@ -136,6 +136,7 @@ void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)
     const std::uint32_t column = b.column(slot.offset);
     if (slot.action() == Action::ToolLength) {
         const int tool = b.has('H') ? static_cast<int>(b.get('H')) : m_currentTool;
+        m_toolLengthCode = slot.code;
         emitToolOffset(tool, toolLength(tool, b.line, b.has('H') ? b.columnOf('H') : column),
                        b.line, column);
     } else if (slot.action() == Action::ToolLengthGiven) {
@@ -153,8 +154,10 @@ void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)
                          "G43.1 needs a Z word with the tool length.");
             return;
         }
+        m_toolLengthCode = slot.code;
         emitToolOffset(m_currentTool, b.get('Z') * m_unit, b.line, column);
     } else { // G49
+        m_toolLengthCode = slot.code;
         emitToolOffset(m_currentTool, 0.0, b.line, column);
     }
 }

@@ -346,6 +346,7 @@ void Runner::run()
 {
     m_sink.setFile(m_files[0]->name);
     while (!m_stopped && step()) {}
+    m_interpreter.storeEndState();
     // The end of the text with a '%' opened and never closed.
     if (!m_stopped && !m_program.cancelled && !m_interpreter.ended() && m_opened)
         m_sink.warning(code::kMissingPercent, m_openLine, 1,

@@ -175,7 +175,10 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
     program.fileName = fileName;
     program.files.push_back(fileName);
     program.start = options.start;
-    program.startToolOffset = options.baseToolOffset;
+    program.startToolOffset
+        = options.baseToolOffset + Eigen::Vector3d(0.0, 0.0, options.modal.toolLengthMm);
+    program.endModal = options.modal;
+    program.endFeedMmPerMin = options.feedMmPerMin;
     program.byteCount = text.size();
     DiagnosticSink sink(program.diagnostics, fileName, options.maxDiagnostics);
 
@@ -208,6 +211,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
         program.arcs.clear();
         program.texts.clear();
         program.frames.clear();
+        program.modal.clear();
         program.diagnostics.clear();
         // Loops make commands no line count foresees: reserve room for 2^20 of them (72 MB of
         // address space; only the pages written take memory), so that a program of up to a
@@ -228,6 +232,7 @@ Program parseText(std::string_view text, const ParseOptions &options, const std:
         shrinkIfWasteful(program.arcs);
         return program;
     }
+    interpreter.storeEndState();
     if (!program.cancelled) {
         reportEnd(delimiters, lexer, interpreter, program, sink);
         if (options.progress)

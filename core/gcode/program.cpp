@@ -32,4 +32,14 @@ const std::string &Program::fileOf(std::size_t index) const
     return file < files.size() ? files[file] : fileName;
 }
 
+const ModalState &Program::modalAt(std::size_t index) const
+{
+    if (modal.empty())
+        return endModal;
+    const auto it = std::upper_bound(
+        modal.begin(), modal.end(), index,
+        [](std::size_t i, const ModalSpan &span) { return i < span.firstCommand; });
+    return it == modal.begin() ? modal.front().state : (it - 1)->state;
+}
+
 } // namespace hexamill::gcode

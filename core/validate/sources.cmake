@@ -2,6 +2,7 @@ set(HEXAMILL_VALIDATE_SOURCES
     validate/clearance.cpp
     validate/piece_check.cpp
     validate/placement.cpp
+    validate/reach.cpp
     validate/report_json.cpp
     validate/validator.cpp
     validate/worker_checks.cpp

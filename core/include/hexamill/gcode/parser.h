@@ -53,6 +53,12 @@ struct ParseOptions
     /// calls count every pass), and calls nested at most this deep.
     std::uint64_t maxBlocks = 100'000'000;
     std::uint32_t maxCallDepth = 9; ///< LinuxCNC 2.9: the 10th nested call fails
+    /// The modal state at the start (MDI: the state the last command left) and the feed rate
+    /// in effect [mm/min] (0: none; under G93 the F word).
+    ModalState modal;
+    double feedMmPerMin = 0.0;
+    /// Record Program::modal (the modal state of every command, for the operator's display).
+    bool recordModal = false;
     /// Record Program::frames (one CanonFrame per command), for `hexamill interpret --canon`.
     bool recordFrames = false;
 

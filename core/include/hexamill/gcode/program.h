@@ -95,6 +95,38 @@ struct CanonFrame
     double unit = 1.0; ///< mm per program length unit (25.4 under G20)
 };
 
+/// The interpreter's modal state (what LinuxCNC shows as the active G-codes), plus the spindle
+/// and the tool: recorded per command with ParseOptions::recordModal (Program::modal), and
+/// given to the next parse (ParseOptions::modal) so that one MDI command continues where the
+/// last one left off. The feed rate is not part of it: a motion's feed is its Command::value.
+struct ModalState
+{
+    std::int16_t motion = -1;      ///< G0 G1 G2 G3 in tenths (0, 10, 20, 30); -1 G80 or none
+    Plane plane = Plane::XY;       ///< G17 G18 G19
+    bool inch = false;             ///< G20 (else G21)
+    bool incremental = false;      ///< G91 (else G90)
+    bool arcAbsolute = false;      ///< G90.1 (else G91.1)
+    bool inverseTime = false;      ///< G93 (else G94)
+    std::uint8_t coordSystem = 0;  ///< 0 = G54 ... 5 = G59, 6 ... 8 = G59.1 ... G59.3
+    std::int16_t toolLength = 490; ///< G43 (430), G43.1 (431) or G49 (490)
+    std::int16_t pathMode = 640;   ///< G61 (610), G61.1 (611) or G64 (640)
+    double pathToleranceMm = -1.0; ///< G64 P [mm]; -1: the machine's default blending
+    double toolLengthMm = 0.0;     ///< the tool length offset in effect [mm]
+    double spindleRpm = 0.0;       ///< S [rpm]
+    std::uint8_t spindle = 5;      ///< M3, M4 or M5
+    std::int32_t tool = 0;         ///< the tool in the spindle (M6); 0: none
+    std::int32_t selectedTool = 0; ///< the tool T selected for the next M6
+
+    bool operator==(const ModalState &other) const = default;
+};
+
+/// Program::modal: from command `firstCommand` on (until the next span) the state is `state`.
+struct ModalSpan
+{
+    std::uint32_t firstCommand = 0;
+    ModalState state;
+};
+
 /// Where a run of commands came from, for programs that call subroutine files (see
 /// Program::runs): commands [firstCommand, next run's firstCommand) have their `line` in
 /// files[file]; callLine is the line of the main program whose call led there (0: none).
@@ -134,6 +166,13 @@ struct Program
     std::vector<OBlock> blocks;
     /// One frame per command when ParseOptions::recordFrames is set, else empty.
     std::vector<CanonFrame> frames;
+    /// The modal state of each command, as spans in command order (recorded with
+    /// ParseOptions::recordModal, else empty); see modalAt().
+    std::vector<ModalSpan> modal;
+    /// The modal state and the feed rate after the last line (always set): what the next MDI
+    /// command starts from.
+    ModalState endModal;
+    double endFeedMmPerMin = 0.0; ///< [mm/min] (0: no feed set; under G93 the F word)
     std::vector<Command> commands;
     std::vector<ArcData> arcs;
     std::vector<std::string> texts; ///< (MSG, ...) texts
@@ -146,6 +185,9 @@ struct Program
 
     bool hasErrors() const;
     std::size_t motionCount() const;
+    /// The modal state in effect at command `index` (needs recordModal; else, and before the
+    /// first command, `endModal` when there are no spans).
+    const ModalState &modalAt(std::size_t index) const;
     /// The run of command `index` (a run with file 0 and callLine 0 when `runs` is empty).
     SourceRun runOf(std::size_t index) const;
     /// The file command `index` comes from: files[runOf(index).file] (fileName when `files`
