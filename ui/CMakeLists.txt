@@ -13,6 +13,8 @@ add_library(hexamill_ui STATIC
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
+    main_window_manual.cpp manual_control.cpp manual_control.h
+    mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
     program_document.cpp program_document.h

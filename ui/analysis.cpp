@@ -61,6 +61,9 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
     po.tools = in.tools;
     po.fileName = in.fileName.toStdString();
     po.subroutinePath = in.subroutinePath;
+    if (in.start)
+        po.start = *in.start;
+    po.recordModal = true; // the modal state line follows the executing command
     po.progress = [&](double f) { return progress(0.25 * f); };
     std::shared_ptr<gcode::Program> program;
     if (in.text.isNull())

@@ -9,6 +9,7 @@
 #include <QObject>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct AnalysisInput
     gcode::Position workOffset{};
     gcode::ToolTable tools;
     bool strict = false;
+    /// Where the machine stands (machine coordinates, mm and deg): the program starts there.
+    /// Empty: at the machine's home.
+    std::optional<gcode::Position> start;
 };
 
 /// The outcome: motion's trajectory (what a run executes and the 3D view draws), the

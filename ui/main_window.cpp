@@ -17,6 +17,7 @@
 #include "ui/editor/source_viewer.h"
 #include "ui/format.h"
 #include "ui/large_file_reader.h"
+#include "ui/manual_control.h"
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
@@ -40,6 +41,8 @@
 #include <QStatusBar>
 #include <QTextDocument>
 #include <QToolButton>
+
+#include <utility>
 
 namespace hexamill::ui {
 
@@ -134,6 +137,7 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     m_session = new ProgramSession(this);
     m_document = new ProgramDocument(this);
     m_sim = new SimulationController(this);
+    m_manual = new ManualControl(m_session, m_sim, this);
     m_analysis = new AnalysisController(this);
     m_reader = new LargeFileReader(this);
     m_placement = new PlacementController(this);
@@ -144,7 +148,9 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     connect(&m_revalidate, &QTimer::timeout, this, &MainWindow::startAnalysis);
 
     createPanels();
+    createManualPanels();
     createActions();
+    connectManual();
     connectWorkers();
 
     restoreSettings();
@@ -196,8 +202,8 @@ void MainWindow::connectWorkers()
         m_dro->setLine(0);
         if (m_viewer)
             m_viewer->editor()->setExecutingLine(0);
-        if (const auto trajectory = m_session->trajectory())
-            m_view->resetToPose(trajectory->startPose());
+        // The machine stays where it stands (it does not jump to the program's start).
+        m_view->resetToPose(m_manual->pose());
         m_alarmShown = false;
     });
 }
@@ -299,6 +305,7 @@ void MainWindow::startAnalysis()
     else
         in.text = m_document->utf8();
     m_session->fillInput(in);
+    in.start = m_manual->position(); // validated from where the machine stands
     m_session->analysisRequested();
     m_analysis->analyse(in);
     m_progress->setValue(0);
@@ -339,6 +346,8 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
     statusBar()->showMessage(tr("Validated in %1 s").arg(result->seconds, 0, 'f', 2), 4000);
     loadSimulation();
     updateRunState();
+    if (std::exchange(m_startWhenAnalysed, false) && programReady() && resultStartsHere())
+        cycleStart();
     emit analysisShown();
 }
 
@@ -442,6 +451,7 @@ bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
         return false;
     }
     m_session->setMachine(machine, file);
+    m_manual->machineChanged();
     m_dro->setMachine(machine);
     m_view->setMachine(machine);
     m_view->resetToPose(machine.home);
@@ -465,6 +475,12 @@ void MainWindow::cycleStart()
         statusBar()->showMessage(tr("Cycle Start is disabled: %1").arg(notReadyReason()), 6000);
         return;
     }
+    if (!resultStartsHere()) {
+        // The machine moved since the program was validated: validated again from here first.
+        m_startWhenAnalysed = true;
+        startAnalysis();
+        return;
+    }
     m_charts->clear();
     m_sim->cycleStart();
 }
@@ -475,6 +491,10 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
     const control::ControlSample &last = samples.back();
     m_dro->setSample(last);
     m_view->setSample(last);
+    m_manual->observe(last);
+    showLiveValues(samples);
+    if (m_manual->running() != ManualControl::Kind::None)
+        return; // an MDI command or a jog: not a line of the program
     // A command from a subroutine file shows as its call line in the program's editor.
     ExecutingLocation at;
     at.line = last.line;
@@ -505,6 +525,8 @@ void MainWindow::updateStatusLabels(const control::RunnerStatus &st)
 
 void MainWindow::onStatus(const control::RunnerStatus &st)
 {
+    m_manual->onStatus(st);
+    updateManualState(st);
     m_dro->setStatus(st);
     updateStatusLabels(st);
     if (st.state == control::MachineState::Finished && st.metrics.samples > 0)

@@ -36,9 +36,13 @@ class ChartsPanel;
 class DiagnosticsPanel;
 class DroPanel;
 class LargeFileReader;
+class JogPanel;
 class LargeProgramView;
 struct LineIndexedText;
 class MachineView3D;
+class ManualControl;
+class MdiPanel;
+class ModalStateBar;
 class PlacementController;
 class ProgramDocument;
 class ProgramEditor;
@@ -80,6 +84,10 @@ public:
     BudgetController *budgetRunner() const { return m_budgetRunner; }
     MachineView3D *view3d() const { return m_view; }
     RunControls *runControls() const { return m_run; }
+    ManualControl *manual() const { return m_manual; }
+    MdiPanel *mdi() const { return m_mdi; }
+    JogPanel *jog() const { return m_jog; }
+    ModalStateBar *modalBar() const { return m_modalBar; }
     SimulationController *simulation() const { return m_sim; }
     AnalysisController *analysis() const { return m_analysis; }
     ProgramSession *session() const { return m_session; }
@@ -149,6 +157,19 @@ private:
     void restoreSettings();
     void saveSettings();
 
+    // MDI, jog, home and the modal state (main_window_manual.cpp).
+    void createManualPanels();
+    void connectManual();
+    void runMdi(const QString &command);
+    void onJogPressed(int axis, int sign);
+    void onJogReleased(int axis);
+    void homeAll();
+    void onManualFinished(const QString &message);
+    void updateManualState(const control::RunnerStatus &status);
+    void showLiveValues(const std::vector<control::ControlSample> &samples);
+    /// The analysed program starts where the machine stands (else it is validated again).
+    bool resultStartsHere() const;
+
     // Files (main_window_files.cpp).
     void newFile();
     void openDialog();
@@ -208,6 +229,11 @@ private:
     ChartsPanel *m_charts = nullptr;
     MachineView3D *m_view = nullptr;
     RunControls *m_run = nullptr;
+    ManualControl *m_manual = nullptr;
+    MdiPanel *m_mdi = nullptr;
+    JogPanel *m_jog = nullptr;
+    ModalStateBar *m_modalBar = nullptr;
+    bool m_startWhenAnalysed = false; ///< Cycle Start waits for the validation from here
 
     SimulationController *m_sim = nullptr;
     AnalysisController *m_analysis = nullptr;
