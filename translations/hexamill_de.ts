@@ -4,49 +4,60 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
+        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
         <source>Simulating… %1 %</source>
         <translation>Simuliere… %1 %</translation>
     </message>
     <message>
+        <location line="+29"/>
         <source>max tool-tip error</source>
         <translation>max. Fehler der Werkzeugspitze</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tool-tip error</source>
         <translation>RMS-Fehler der Werkzeugspitze</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>Compute budget</source>
         <comment>run the accuracy budget</comment>
         <translation>Budget berechnen</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Realistic profile</source>
         <comment>use the realistic drive profile</comment>
         <translation>Realistisches Profil</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Effekt</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max tip [mm]</source>
         <translation>Max. Spitze [mm]</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tip [mm]</source>
         <translation>RMS Spitze [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max leg [mm]</source>
         <translation>Max. Bein [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Worst line</source>
         <translation>Schlechteste Zeile</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>tool-tip error [mm]</source>
         <translation>Fehler der Werkzeugspitze [mm]</translation>
     </message>
@@ -620,7 +631,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+115"/>
         <source>IDLE</source>
         <translation>BEREIT</translation>
     </message>
@@ -673,6 +684,74 @@ Doppelklick: alles einpassen.</translation>
         <source>%1 (paused)</source>
         <comment>machine state while the simulation is paused</comment>
         <translation>%1 (pausiert)</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::JogPanel</name>
+    <message>
+        <location filename="../ui/jog_panel.cpp" line="+42"/>
+        <source>Continuous</source>
+        <comment>jog mode</comment>
+        <translation>Kontinuierlich</translation>
+    </message>
+    <message>
+        <location line="+86"/>
+        <source>X Y Z step</source>
+        <comment>jog increment of the linear axes</comment>
+        <translation>Schritt X Y Z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A B C step</source>
+        <comment>jog increment of the rotary axes</comment>
+        <translation>Schritt A B C</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Jog speed</source>
+        <translation>Tippgeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home all</source>
+        <translation>Alle referenzieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move every axis to the machine&apos;s home position (Ctrl+Home)</source>
+        <translation>Alle Achsen in die Grundstellung der Maschine fahren (Strg+Pos1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
+        <translation>Tasten (wenn weder der Editor noch die MDI-Zeile den Fokus hat): ←/→ X, ↓/↑ Y, Bild↓/Bild↑ Z, [ ] A, ; &apos; B, , . C; I Schrittweite, C kontinuierlich, Strg+Pos1 alle referenzieren.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Jog %1 %2: held for continuous, one step per press otherwise</source>
+        <translation>%1 %2 tippen: gedrückt halten für kontinuierlich, sonst ein Schritt pro Druck</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>positive</source>
+        <comment>jog direction</comment>
+        <translation>positiv</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>negative</source>
+        <comment>jog direction</comment>
+        <translation>negativ</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>Homed</source>
+        <translation>Referenziert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&lt;b style=&apos;color:#b07000&apos;&gt;NOT HOMED&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#b07000&apos;&gt;NICHT REFERENZIERT&lt;/b&gt;</translation>
     </message>
 </context>
 <context>
@@ -741,133 +820,161 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
         <source>Fidelity</source>
         <comment>tab: sensor, friction, backlash, load</comment>
         <translation>Genauigkeit</translation>
     </message>
     <message>
+        <location line="+186"/>
         <source>ideal</source>
         <comment>drive-fidelity profile</comment>
         <translation>ideal</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>realistic</source>
         <comment>drive-fidelity profile</comment>
         <translation>realistisch</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Set all fields below to the profile</source>
         <translation>Alle Felder unten auf das Profil setzen</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Potentiometer and ADC</source>
         <translation>Potentiometer und ADU</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Span on the ADC (0: the stroke)</source>
         <translation>Messbereich am ADU (0: der Hub)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Noise in ADC steps</source>
         <translation>Rauschen in ADU-Stufen</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Anti-alias filter (0: none)</source>
         <translation>Anti-Aliasing-Filter (0: keiner)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Rate filter (0: none)</source>
         <translation>Geschwindigkeitsfilter (0: keiner)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Drive train</source>
         <translation>Antriebsstrang</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Breakaway friction (0: none)</source>
         <translation>Losbrechreibung (0: keine)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Stribeck speed</source>
         <translation>Stribeck-Geschwindigkeit</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Screw viscous friction</source>
         <translation>Viskose Reibung der Spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Nut backlash</source>
         <translation>Mutterspiel</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Backlash compensation</source>
         <translation>Spielkompensation</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Current limit (0: none)</source>
         <translation>Strombegrenzung (0: keine)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Load: weight and cutting force</source>
         <translation>Last: Gewicht und Schnittkraft</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Platform and spindle mass</source>
         <translation>Masse von Plattform und Spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Gravity</source>
         <translation>Schwerebeschleunigung</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Centre of mass (platform frame)</source>
         <translation>Schwerpunkt (Plattformsystem)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Constant cutting force</source>
         <translation>Konstante Schnittkraft</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Specific cutting force k_c (0: constant)</source>
         <translation>Spezifische Schnittkraft k_c (0: konstant)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Feed per tooth</source>
         <translation>Vorschub pro Zahn</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Depth of cut</source>
         <translation>Schnitttiefe</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Width of cut</source>
         <translation>Schnittbreite</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Tool diameter</source>
         <translation>Werkzeugdurchmesser</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Teeth</source>
         <translation>Zähne</translation>
     </message>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location line="-259"/>
+        <location line="+385"/>
         <source>Machine settings</source>
         <translation>Maschineneinstellungen</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-383"/>
         <source>Geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Name</translation>
@@ -929,13 +1036,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Orientierung der Grundstellung A B C</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-70"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktoren</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+92"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Hub und Grenzwerte (alle sechs Aktoren)</translation>
     </message>
@@ -1025,13 +1132,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lastmoment</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-132"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Regelung</translation>
     </message>
     <message>
-        <location line="+139"/>
+        <location line="+140"/>
         <source>Cascade PI per actuator</source>
         <translation>PI-Kaskadenregelung je Aktor</translation>
     </message>
@@ -1129,7 +1236,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Prüfungen</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+284"/>
         <source>Validation and planning</source>
         <translation>Prüfung und Bahnplanung</translation>
     </message>
@@ -1174,7 +1281,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. Konditionszahl</translation>
     </message>
     <message>
-        <location line="-194"/>
+        <location line="-295"/>
         <source>Load…</source>
         <translation>Laden…</translation>
     </message>
@@ -1189,12 +1296,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Probleme:</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+316"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Die Datei enthält Grenzwerte je Aktor; die Werte hier ersetzen sie für alle sechs.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>None: the machine is consistent.</source>
         <translation>Keine: Die Maschine ist konsistent.</translation>
     </message>
@@ -1351,16 +1458,18 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
+        <location filename="../ui/main_window.cpp" line="+635"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
+        <location filename="../ui/main_window_layout.cpp" line="+94"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location line="-4"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Programm</translation>
@@ -1383,13 +1492,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Diagramme</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancel</source>
         <comment>stop the validation in progress</comment>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1607,7 +1716,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window.cpp" line="-187"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1622,7 +1731,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-354"/>
+        <location filename="../ui/main_window.cpp" line="-366"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1644,8 +1753,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+130"/>
-        <location line="+60"/>
+        <location line="+139"/>
+        <location line="+61"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1752,7 +1861,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Geprüft in %1 s</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>no program is loaded</source>
         <translation>kein Programm geladen</translation>
     </message>
@@ -1806,18 +1915,18 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+46"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / noch %2</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -1867,7 +1976,7 @@ Zum Quittieren Reset drücken.</translation>
         <translation>Suche eine Platzierung…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+47"/>
         <location line="+8"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
@@ -1973,6 +2082,246 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+1"/>
         <source>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC HMI and simulator for a five-axis milling machine on a 6-UPS Stewart platform.&lt;/p&gt;&lt;p&gt;G-code → interpolation → modified inverse kinematics → feeds planned within every actuator&apos;s limits → cascade PI on six DC-motor ball-screw drives.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <source>MDI and jog</source>
+        <comment>dock title: manual data input, jogging</comment>
+        <translation>MDI und Tippbetrieb</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Active codes</source>
+        <comment>dock title: the modal G-codes in effect</comment>
+        <translation>Aktive Codes</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Jog: %1</source>
+        <translation>Tippen: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Home all: %1</source>
+        <translation>Referenzieren: %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>The machine is in alarm: press Reset first.</source>
+        <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not while the machine moves or a program is held.</source>
+        <translation>Nicht während die Maschine fährt oder ein Programm angehalten ist.</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>MDI</source>
+        <comment>manual data input running</comment>
+        <translation>MDI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Jogging</source>
+        <translation>Tippbetrieb</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Homing</source>
+        <translation>Referenzfahrt</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::ManualControl</name>
+    <message>
+        <location filename="../ui/manual_control.cpp" line="+50"/>
+        <source>the stroke maximum of leg %1</source>
+        <translation>dem oberen Hubende von Bein %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stroke minimum of leg %1</source>
+        <translation>dem unteren Hubende von Bein %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the base joint angle limit of leg %1</source>
+        <translation>der Winkelgrenze des Basisgelenks von Bein %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the platform joint angle limit of leg %1</source>
+        <translation>der Winkelgrenze des Plattformgelenks von Bein %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the singularity margin</source>
+        <translation>der Singularitätsreserve</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the minimum gap between two legs</source>
+        <translation>dem Mindestabstand zweier Beine</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no limit</source>
+        <translation>keiner Grenze</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>MDI</source>
+        <translation>MDI</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No such jog.</source>
+        <translation>Diese Tippbewegung gibt es nicht.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The machine is at %1: it cannot move further this way.</source>
+        <translation>Die Maschine steht an %1: in diese Richtung geht es nicht weiter.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stopped short of %1</source>
+        <translation>vor %1 angehalten</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Jog</source>
+        <translation>Tippen</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Home</source>
+        <translation>Grundstellung</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+19"/>
+        <source>The machine is busy.</source>
+        <translation>Die Maschine ist beschäftigt.</translation>
+    </message>
+    <message>
+        <location line="-17"/>
+        <source>The machine is in alarm: press Reset first.</source>
+        <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Alarm: %1</source>
+        <translation>Alarm: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Homed.</source>
+        <translation>Referenziert.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jog %1.</source>
+        <translation>Tippen %1.</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::MdiPanel</name>
+    <message>
+        <location filename="../ui/mdi_panel.cpp" line="+60"/>
+        <source>Send</source>
+        <comment>MDI: run the command</comment>
+        <translation>Ausführen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MDI: a G-code line, e.g. G0 X10 Y20</source>
+        <comment>placeholder</comment>
+        <translation>MDI: eine G-Code-Zeile, z. B. G0 X10 Y20</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manual data input: Enter runs the line from where the machine is, after it is validated; Up and Down browse the history.</source>
+        <translation>Handeingabe (MDI): Eingabe führt die Zeile von der aktuellen Position aus, nachdem sie geprüft ist; Pfeil auf/ab blättern im Verlauf.</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Column %1: %2</source>
+        <comment>MDI error</comment>
+        <translation>Spalte %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::ModalStateBar</name>
+    <message>
+        <location filename="../ui/modal_state_bar.cpp" line="+114"/>
+        <source>in/min</source>
+        <translation>in/min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>mm/min</source>
+        <translation>mm/min</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>F rapid</source>
+        <comment>the move executing is a rapid (G0)</comment>
+        <translation>F Eilgang</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>F %1 (inverse time)</source>
+        <translation>F %1 (inverse Zeit)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F %1 %2</source>
+        <translation>F %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>F –</source>
+        <comment>no feed rate</comment>
+        <translation>F –</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>actual %1 %2</source>
+        <comment>the tool tip&apos;s speed now</comment>
+        <translation>Ist %1 %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>S %1 M3 (clockwise)</source>
+        <translation>S %1 M3 (rechts)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S %1 M4 (counter-clockwise)</source>
+        <translation>S %1 M4 (links)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S %1 M5 (off)</source>
+        <translation>S %1 M5 (aus)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Tool T%1</source>
+        <translation>Werkzeug T%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>No tool</source>
+        <comment>in the spindle</comment>
+        <translation>Kein Werkzeug</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Line %1 of %2</source>
+        <translation>Zeile %1 von %2</translation>
     </message>
 </context>
 <context>
@@ -2166,9 +2515,9 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Rese&amp;t</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Clear an alarm and rewind to the start</source>
-        <translation>Alarm quittieren und zum Programmanfang zurücksetzen</translation>
+        <location line="+1"/>
+        <source>Clear an alarm or end a held program; the machine stays where it is</source>
+        <translation>Alarm quittieren oder ein angehaltenes Programm beenden; die Maschine bleibt, wo sie steht</translation>
     </message>
     <message>
         <location line="+4"/>

@@ -4,49 +4,60 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
+        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
         <source>Simulating… %1 %</source>
         <translation>Menyimulasikan… %1 %</translation>
     </message>
     <message>
+        <location line="+29"/>
         <source>max tool-tip error</source>
         <translation>galat maks. ujung pahat</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tool-tip error</source>
         <translation>galat RMS ujung pahat</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>Compute budget</source>
         <comment>run the accuracy budget</comment>
         <translation>Hitung anggaran</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Realistic profile</source>
         <comment>use the realistic drive profile</comment>
         <translation>Profil realistis</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Efek</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max tip [mm]</source>
         <translation>Maks. ujung [mm]</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tip [mm]</source>
         <translation>RMS ujung [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max leg [mm]</source>
         <translation>Maks. kaki [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Worst line</source>
         <translation>Baris terburuk</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>tool-tip error [mm]</source>
         <translation>galat ujung pahat [mm]</translation>
     </message>
@@ -614,7 +625,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Siaga</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+115"/>
         <source>IDLE</source>
         <translation>SIAGA</translation>
     </message>
@@ -667,6 +678,74 @@ Klik ganda: tampilkan semua.</translation>
         <source>%1 (paused)</source>
         <comment>machine state while the simulation is paused</comment>
         <translation>%1 (dijeda)</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::JogPanel</name>
+    <message>
+        <location filename="../ui/jog_panel.cpp" line="+42"/>
+        <source>Continuous</source>
+        <comment>jog mode</comment>
+        <translation>Kontinu</translation>
+    </message>
+    <message>
+        <location line="+86"/>
+        <source>X Y Z step</source>
+        <comment>jog increment of the linear axes</comment>
+        <translation>Inkremen X Y Z</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A B C step</source>
+        <comment>jog increment of the rotary axes</comment>
+        <translation>Inkremen A B C</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Jog speed</source>
+        <translation>Kecepatan jog</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home all</source>
+        <translation>Semua ke posisi awal (home)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move every axis to the machine&apos;s home position (Ctrl+Home)</source>
+        <translation>Gerakkan semua sumbu ke posisi awal (home) mesin (Ctrl+Home)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
+        <translation>Tombol (saat fokus tidak di editor maupun baris MDI): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I inkremen, C kontinu, Ctrl+Home semua ke posisi awal (home).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Jog %1 %2: held for continuous, one step per press otherwise</source>
+        <translation>Jog %1 %2: tahan untuk kontinu, selain itu satu inkremen per tekan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>positive</source>
+        <comment>jog direction</comment>
+        <translation>positif</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>negative</source>
+        <comment>jog direction</comment>
+        <translation>negatif</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>Homed</source>
+        <translation>Sudah di posisi awal (home)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&lt;b style=&apos;color:#b07000&apos;&gt;NOT HOMED&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#b07000&apos;&gt;BELUM KE POSISI AWAL (HOME)&lt;/b&gt;</translation>
     </message>
 </context>
 <context>
@@ -735,133 +814,161 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
         <source>Fidelity</source>
         <comment>tab: sensor, friction, backlash, load</comment>
         <translation>Fidelitas</translation>
     </message>
     <message>
+        <location line="+186"/>
         <source>ideal</source>
         <comment>drive-fidelity profile</comment>
         <translation>ideal</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>realistic</source>
         <comment>drive-fidelity profile</comment>
         <translation>realistis</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Set all fields below to the profile</source>
         <translation>Atur semua kolom di bawah ke profil</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Potentiometer and ADC</source>
         <translation>Potensiometer dan ADC</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Span on the ADC (0: the stroke)</source>
         <translation>Rentang pada ADC (0: langkah)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Noise in ADC steps</source>
         <translation>Derau dalam langkah ADC</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Anti-alias filter (0: none)</source>
         <translation>Filter anti-alias (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Rate filter (0: none)</source>
         <translation>Filter laju (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Drive train</source>
         <translation>Sistem penggerak</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Breakaway friction (0: none)</source>
         <translation>Gesekan awal (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Stribeck speed</source>
         <translation>Kecepatan Stribeck</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Screw viscous friction</source>
         <translation>Gesekan viskos ulir</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Nut backlash</source>
         <translation>Celah mur</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Backlash compensation</source>
         <translation>Kompensasi celah</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Current limit (0: none)</source>
         <translation>Batas arus (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Load: weight and cutting force</source>
         <translation>Beban: berat dan gaya potong</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Platform and spindle mass</source>
         <translation>Massa platform dan spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Gravity</source>
         <translation>Gravitasi</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Centre of mass (platform frame)</source>
         <translation>Pusat massa (kerangka platform)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Constant cutting force</source>
         <translation>Gaya potong konstan</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Specific cutting force k_c (0: constant)</source>
         <translation>Gaya potong spesifik k_c (0: konstan)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Feed per tooth</source>
         <translation>Pemakanan per gigi</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Depth of cut</source>
         <translation>Kedalaman potong</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Width of cut</source>
         <translation>Lebar potong</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Tool diameter</source>
         <translation>Diameter pahat</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Teeth</source>
         <translation>Gigi</translation>
     </message>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location line="-259"/>
+        <location line="+385"/>
         <source>Machine settings</source>
         <translation>Pengaturan mesin</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-383"/>
         <source>Geometry</source>
         <translation>Geometri</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Nama</translation>
@@ -923,13 +1030,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Orientasi home A B C</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-70"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktuator</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+92"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Langkah dan batas (keenam aktuator)</translation>
     </message>
@@ -1019,13 +1126,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Torsi beban</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-132"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Kendali</translation>
     </message>
     <message>
-        <location line="+139"/>
+        <location line="+140"/>
         <source>Cascade PI per actuator</source>
         <translation>PI kaskade per aktuator</translation>
     </message>
@@ -1123,7 +1230,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Pemeriksaan</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+284"/>
         <source>Validation and planning</source>
         <translation>Validasi dan perencanaan</translation>
     </message>
@@ -1168,7 +1275,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Bilangan kondisi maks.</translation>
     </message>
     <message>
-        <location line="-194"/>
+        <location line="-295"/>
         <source>Load…</source>
         <translation>Muat…</translation>
     </message>
@@ -1183,12 +1290,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Masalah:</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+316"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Berkas ini memberi batas per aktuator; nilai di sini menggantikannya untuk keenam aktuator.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>None: the machine is consistent.</source>
         <translation>Tidak ada: mesin konsisten.</translation>
     </message>
@@ -1345,16 +1452,18 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
+        <location filename="../ui/main_window.cpp" line="+635"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
+        <location filename="../ui/main_window_layout.cpp" line="+94"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location line="-4"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Program</translation>
@@ -1377,13 +1486,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Grafik</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancel</source>
         <comment>stop the validation in progress</comment>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+89"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1601,7 +1710,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window.cpp" line="-187"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1616,7 +1725,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-354"/>
+        <location filename="../ui/main_window.cpp" line="-366"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1638,8 +1747,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+130"/>
-        <location line="+60"/>
+        <location line="+139"/>
+        <location line="+61"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1745,7 +1854,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>no program is loaded</source>
         <translation>belum ada program yang dimuat</translation>
     </message>
@@ -1798,18 +1907,18 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+46"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / sisa %2</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -1859,7 +1968,7 @@ Tekan Reset untuk menghapusnya.</translation>
         <translation>Mencari penempatan…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+47"/>
         <location line="+8"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
@@ -1961,6 +2070,246 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+1"/>
         <source>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC HMI and simulator for a five-axis milling machine on a 6-UPS Stewart platform.&lt;/p&gt;&lt;p&gt;G-code → interpolation → modified inverse kinematics → feeds planned within every actuator&apos;s limits → cascade PI on six DC-motor ball-screw drives.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <source>MDI and jog</source>
+        <comment>dock title: manual data input, jogging</comment>
+        <translation>MDI dan jog</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Active codes</source>
+        <comment>dock title: the modal G-codes in effect</comment>
+        <translation>Kode aktif</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Jog: %1</source>
+        <translation>Jog: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Home all: %1</source>
+        <translation>Semua ke posisi awal (home): %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>The machine is in alarm: press Reset first.</source>
+        <translation>Mesin dalam alarm: tekan Reset dulu.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not while the machine moves or a program is held.</source>
+        <translation>Tidak bisa selama mesin bergerak atau program sedang ditahan.</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>MDI</source>
+        <comment>manual data input running</comment>
+        <translation>MDI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Jogging</source>
+        <translation>Jog berjalan</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Homing</source>
+        <translation>Menuju posisi awal (home)</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::ManualControl</name>
+    <message>
+        <location filename="../ui/manual_control.cpp" line="+50"/>
+        <source>the stroke maximum of leg %1</source>
+        <translation>batas panjang maksimum aktuator %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stroke minimum of leg %1</source>
+        <translation>batas panjang minimum aktuator %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the base joint angle limit of leg %1</source>
+        <translation>batas sudut sendi dasar aktuator %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the platform joint angle limit of leg %1</source>
+        <translation>batas sudut sendi platform aktuator %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the singularity margin</source>
+        <translation>batas aman singularitas</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the minimum gap between two legs</source>
+        <translation>celah minimum antara dua aktuator</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no limit</source>
+        <translation>tanpa batas</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>MDI</source>
+        <translation>MDI</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No such jog.</source>
+        <translation>Jog ini tidak ada.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The machine is at %1: it cannot move further this way.</source>
+        <translation>Mesin berada di %1: tidak bisa bergerak lebih jauh ke arah ini.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stopped short of %1</source>
+        <translation>berhenti sebelum %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Jog</source>
+        <translation>Jog</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Home</source>
+        <translation>Posisi awal (home)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+19"/>
+        <source>The machine is busy.</source>
+        <translation>Mesin sedang sibuk.</translation>
+    </message>
+    <message>
+        <location line="-17"/>
+        <source>The machine is in alarm: press Reset first.</source>
+        <translation>Mesin dalam alarm: tekan Reset dulu.</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Alarm: %1</source>
+        <translation>Alarm: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Homed.</source>
+        <translation>Sudah di posisi awal (home).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jog %1.</source>
+        <translation>Jog %1.</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::MdiPanel</name>
+    <message>
+        <location filename="../ui/mdi_panel.cpp" line="+60"/>
+        <source>Send</source>
+        <comment>MDI: run the command</comment>
+        <translation>Jalankan</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MDI: a G-code line, e.g. G0 X10 Y20</source>
+        <comment>placeholder</comment>
+        <translation>MDI: satu baris G-code, mis. G0 X10 Y20</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manual data input: Enter runs the line from where the machine is, after it is validated; Up and Down browse the history.</source>
+        <translation>Input data manual (MDI): Enter menjalankan baris dari posisi mesin sekarang setelah divalidasi; panah atas/bawah menelusuri riwayat.</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Column %1: %2</source>
+        <comment>MDI error</comment>
+        <translation>Kolom %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::ModalStateBar</name>
+    <message>
+        <location filename="../ui/modal_state_bar.cpp" line="+114"/>
+        <source>in/min</source>
+        <translation>in/mnt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>mm/min</source>
+        <translation>mm/mnt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>F rapid</source>
+        <comment>the move executing is a rapid (G0)</comment>
+        <translation>F gerak cepat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>F %1 (inverse time)</source>
+        <translation>F %1 (waktu terbalik)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F %1 %2</source>
+        <translation>F %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>F –</source>
+        <comment>no feed rate</comment>
+        <translation>F –</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>actual %1 %2</source>
+        <comment>the tool tip&apos;s speed now</comment>
+        <translation>aktual %1 %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>S %1 M3 (clockwise)</source>
+        <translation>S %1 M3 (searah jarum jam)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S %1 M4 (counter-clockwise)</source>
+        <translation>S %1 M4 (berlawanan jarum jam)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>S %1 M5 (off)</source>
+        <translation>S %1 M5 (mati)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Tool T%1</source>
+        <translation>Pahat T%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>No tool</source>
+        <comment>in the spindle</comment>
+        <translation>Tanpa pahat</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Line %1 of %2</source>
+        <translation>Baris %1 dari %2</translation>
     </message>
 </context>
 <context>
@@ -2154,9 +2503,9 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Clear an alarm and rewind to the start</source>
-        <translation>Hapus alarm dan kembali ke awal program</translation>
+        <location line="+1"/>
+        <source>Clear an alarm or end a held program; the machine stays where it is</source>
+        <translation>Hapus alarm atau akhiri program yang ditahan; mesin tetap di posisinya</translation>
     </message>
     <message>
         <location line="+4"/>

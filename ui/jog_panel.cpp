@@ -283,10 +283,13 @@ bool JogPanel::handleKey(QKeyEvent *event, bool press)
 bool JogPanel::eventFilter(QObject *watched, QEvent *event)
 {
     const QEvent::Type type = event->type();
-    if ((type == QEvent::KeyPress || type == QEvent::KeyRelease) && watched->isWidgetType()
-        && keysActive()) {
-        // Handled for the widget the event is sent to first (it then goes no further).
-        if (static_cast<QWidget *>(watched)->window() == m_window)
+    if ((type == QEvent::KeyPress || type == QEvent::KeyRelease) && keysActive()) {
+        // Handled where the event is sent first (it then goes no further): the window (the
+        // 3D view is a window of its own) or a widget of the main window.
+        const bool ours
+            = watched->isWindowType()
+              || (watched->isWidgetType() && static_cast<QWidget *>(watched)->window() == m_window);
+        if (ours)
             return handleKey(static_cast<QKeyEvent *>(event), type == QEvent::KeyPress);
     }
     return QWidget::eventFilter(watched, event);

@@ -47,13 +47,21 @@ void MainWindow::createManualPanels()
     auto *manualDock = new QDockWidget(this);
     manualDock->setObjectName(QStringLiteral("ManualDock"));
     manualDock->setWidget(manual);
-    addDockWidget(Qt::RightDockWidgetArea, manualDock);
+    // A tab beside the validation: the read-out on the right stays in sight while jogging.
+    if (auto *validation = findChild<QDockWidget *>(QStringLiteral("ValidationDock"))) {
+        addDockWidget(Qt::LeftDockWidgetArea, manualDock);
+        tabifyDockWidget(validation, manualDock);
+        validation->raise();
+    } else {
+        addDockWidget(Qt::RightDockWidgetArea, manualDock);
+    }
 
     m_modalBar = new ModalStateBar(this);
     auto *modalDock = new QDockWidget(this);
     modalDock->setObjectName(QStringLiteral("ModalDock"));
     modalDock->setWidget(m_modalBar);
-    modalDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable);
+    modalDock->setFeatures(QDockWidget::DockWidgetClosable);
+    modalDock->setTitleBarWidget(new QWidget(modalDock)); // one line of codes, no title over it
     addDockWidget(Qt::TopDockWidgetArea, modalDock);
     addTranslated([=, this] {
         manualDock->setWindowTitle(tr("MDI and jog", "dock title: manual data input, jogging"));
@@ -137,16 +145,17 @@ void MainWindow::onManualFinished(const QString &message)
 
 void MainWindow::updateManualState(const control::RunnerStatus &st)
 {
-    // MDI and jog while the machine stands: not while a program (or a manual move) runs or
-    // holds.
+    // MDI and jog while the machine stands: not while a program runs or holds, nor in alarm.
+    // During a manual move the MDI line stays editable (the next command may be typed; Enter
+    // is refused until the machine stands), so it keeps the keyboard focus.
     const bool alarm = st.loaded && st.state == control::MachineState::Alarm;
-    const bool busy = runnerBusy(st) || alarm || m_manual->running() != ManualControl::Kind::None;
-    const QString reason = alarm  ? tr("The machine is in alarm: press Reset first.")
-                           : busy ? tr("Not while the machine moves or a program is held.")
-                                  : QString();
-    m_mdi->setAvailable(!busy, reason);
-    m_jog->setAvailable(!busy, reason);
-    if (!busy && m_manual->running() == ManualControl::Kind::None)
+    const bool manual = m_manual->running() != ManualControl::Kind::None;
+    const bool program = runnerBusy(st) && !manual;
+    const QString reason = alarm ? tr("The machine is in alarm: press Reset first.")
+                                 : tr("Not while the machine moves or a program is held.");
+    m_mdi->setAvailable(!(program || alarm), program || alarm ? reason : QString());
+    m_jog->setAvailable(!(program || alarm || manual), reason);
+    if (!manual && !runnerBusy(st))
         m_modalBar->setActualFeed(-1.0);
 }
 

@@ -101,7 +101,9 @@ void MdiPanel::refused(const QString &reason, int column)
     m_message->setText(column > 0 ? tr("Column %1: %2", "MDI error").arg(column).arg(reason)
                                   : reason);
     m_message->setStyleSheet(QStringLiteral("color:#c03030"));
-    if (column > 0)
+    // The cursor at the word in error (an error of the whole line, column 1, leaves it at the
+    // end, where the operator corrects it).
+    if (column > 1)
         m_line->setCursorPosition(column - 1);
     m_line->setFocus();
 }

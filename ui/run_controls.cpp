@@ -67,7 +67,8 @@ void RunControls::retranslate()
     setTexts(m_single, tr("Single &Block"), tr("Hold at the end of every block"));
     setTexts(m_step, tr("S&tep", "run one block"), tr("Run one block, then hold"));
     setTexts(m_stop, tr("St&op"), tr("Decelerate and end the program"));
-    setTexts(m_reset, tr("R&eset"), tr("Clear an alarm and rewind to the start"));
+    setTexts(m_reset, tr("R&eset"),
+             tr("Clear an alarm or end a held program; the machine stays where it is"));
     updateStartTip();
     if (!m_override)
         return;
