@@ -40,6 +40,10 @@ public:
     std::uint32_t endLine() const { return m_endLine; }
     /// Where the machine is (machine coordinates, mm and deg).
     const Position &position() const { return m_position; }
+    /// The modal state now (the codes, spindle and tool; not the feed).
+    ModalState modalState() const;
+    /// Stores the state after the last line in Program::endModal and endFeedMmPerMin.
+    void storeEndState() const;
 
 private:
     /// One modal group's code on a line.
@@ -114,10 +118,10 @@ private:
     static bool isProbe(int motion) { return motion >= 382 && motion <= 385; }
     void probe(const Block &b, int motion, std::uint32_t column);
     // interpreter_state.cpp: M70 ... M73 (save and restore the modal state)
-    struct ModalState;
-    ModalState captureModal() const;
-    void modalStateCodes(const Block &b, const Decoded &d, const ModalState &before);
-    void restoreModal(const ModalState &s, std::uint32_t line, std::uint32_t column);
+    struct SavedModal;
+    SavedModal captureModal() const;
+    void modalStateCodes(const Block &b, const Decoded &d, const SavedModal &before);
+    void restoreModal(const SavedModal &s, std::uint32_t line, std::uint32_t column);
     /// A subroutine call opens a new level of saved modal state; leaving it restores the state
     /// saved by M73 there (at the endsub or return line).
     void enterCallLevel();
@@ -175,6 +179,7 @@ private:
     void cycleMove(const CycleSetup &s, bool rapid, double a0, double a1, double level);
     void cycleDwell(const CycleSetup &s);
     void cycleSpindle(const CycleSetup &s, int how);
+    void recordModal();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
 
     const ParseOptions &m_options;
@@ -210,7 +215,10 @@ private:
     int m_spindle = 5; ///< 3, 4 or 5
     int m_selectedTool = 0;
     int m_currentTool = 0;
-    double m_toolLengthMm = 0.0; ///< the tool length offset in effect
+    double m_toolLengthMm = 0.0;     ///< the tool length offset in effect
+    int m_toolLengthCode = 490;      ///< G43 (430), G43.1 (431), G49 (490)
+    int m_pathMode = 640;            ///< G61 (610), G61.1 (611), G64 (640)
+    double m_pathToleranceMm = -1.0; ///< G64 P [mm]; -1 the machine's default
     bool m_ended = false;
     std::uint32_t m_endLine = 0;
     // After a line that could not be read (a parameter, an expression, a bad number), what it
@@ -229,15 +237,13 @@ private:
     Position m_probeEnd{};
     std::uint32_t m_probeCount = 0;
     // M70 ... M73: the path mode in force (restored by M72), the saved states by call level.
-    int m_pathCode = 640;
-    double m_pathTolerance = -1.0;
-    std::vector<ModalState> m_savedModal;
+    std::vector<SavedModal> m_savedModal;
     std::array<double, 9> m_rotationDeg{}; ///< G10 L2 R of G54 ... G59.3 [deg, CCW about Z]
     splines::SplineState m_spline;
 };
 
 /// What M70 and M73 save and M72 restores (LinuxCNC's list; the motion mode is not in it).
-struct Interpreter::ModalState
+struct Interpreter::SavedModal
 {
     bool valid = false;
     bool autoRestore = false; ///< saved by M73: restored when the subroutine returns

@@ -14,9 +14,9 @@ namespace hexamill::gcode {
 
 using namespace interp;
 
-Interpreter::ModalState Interpreter::captureModal() const
+Interpreter::SavedModal Interpreter::captureModal() const
 {
-    ModalState s;
+    SavedModal s;
     s.valid = true;
     s.inch = m_inch;
     s.incremental = m_incremental;
@@ -27,8 +27,8 @@ Interpreter::ModalState Interpreter::captureModal() const
     s.plane = m_plane;
     s.coordSystem = m_coordSystem;
     s.spindle = m_spindle;
-    s.pathCode = m_pathCode;
-    s.pathTolerance = m_pathTolerance;
+    s.pathCode = m_pathMode;
+    s.pathTolerance = m_pathToleranceMm;
     s.feedMmPerMin = m_feedMmPerMin;
     s.feedWord = m_feedWord;
     s.unitsFeedMmPerMin = m_unitsFeedMmPerMin;
@@ -37,16 +37,16 @@ Interpreter::ModalState Interpreter::captureModal() const
     return s;
 }
 
-void Interpreter::modalStateCodes(const Block &b, const Decoded &d, const ModalState &before)
+void Interpreter::modalStateCodes(const Block &b, const Decoded &d, const SavedModal &before)
 {
     const Slot &slot = d.m(MGroup::ModalState);
-    ModalState &saved = m_savedModal.back();
+    SavedModal &saved = m_savedModal.back();
     const std::uint32_t column = b.column(slot.offset);
     switch (slot.action()) {
     case Action::SaveModal: {
         // The feed mode, F, S and the spindle ran before this step; the rest of the line's
         // modal codes run after it.
-        const ModalState now = captureModal();
+        const SavedModal now = captureModal();
         saved = before;
         saved.inverseTime = now.inverseTime;
         saved.feedMmPerMin = now.feedMmPerMin;
@@ -58,7 +58,7 @@ void Interpreter::modalStateCodes(const Block &b, const Decoded &d, const ModalS
         break;
     }
     case Action::InvalidateModal:
-        saved = ModalState{};
+        saved = SavedModal{};
         break;
     case Action::RestoreModal: {
         if (!saved.valid) {
@@ -79,7 +79,7 @@ void Interpreter::modalStateCodes(const Block &b, const Decoded &d, const ModalS
     }
 }
 
-void Interpreter::restoreModal(const ModalState &s, std::uint32_t line, std::uint32_t column)
+void Interpreter::restoreModal(const SavedModal &s, std::uint32_t line, std::uint32_t column)
 {
     m_inch = s.inch;
     m_unit = m_inch ? kMmPerInch : 1.0;
@@ -104,9 +104,9 @@ void Interpreter::restoreModal(const ModalState &s, std::uint32_t line, std::uin
     if (s.toolLengthMm != m_toolLengthMm)
         emitToolOffset(m_currentTool, s.toolLengthMm, line, column);
     m_coordSystem = s.coordSystem;
-    if (s.pathCode != m_pathCode || s.pathTolerance != m_pathTolerance) {
-        m_pathCode = s.pathCode;
-        m_pathTolerance = s.pathTolerance;
+    if (s.pathCode != m_pathMode || s.pathTolerance != m_pathToleranceMm) {
+        m_pathMode = s.pathCode;
+        m_pathToleranceMm = s.pathTolerance;
         Command &c = emit(CommandKind::PathMode, line, column);
         c.value = s.pathTolerance;
         c.aux = static_cast<std::uint32_t>(s.pathCode);
@@ -124,7 +124,7 @@ void Interpreter::leaveCallLevel(std::uint32_t line, std::uint32_t column)
 {
     if (m_savedModal.size() <= 1)
         return;
-    const ModalState saved = m_savedModal.back();
+    const SavedModal saved = m_savedModal.back();
     m_savedModal.pop_back();
     if (saved.valid && saved.autoRestore)
         restoreModal(saved, line, column);
