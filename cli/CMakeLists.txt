@@ -1,12 +1,14 @@
-# hexamill_cli: the headless commands (ik, fk, validate, interpret, simulate, workspace) on top of
-# the core's public API. No Qt.
+# hexamill_cli: the headless commands (ik, fk, validate, interpret, simulate, workspace,
+# export-linuxcnc) on top of the core's public API. No Qt.
 add_library(hexamill_cli STATIC
     args.cpp
     cli.cpp
+    commands_export.cpp
     commands_interpret.cpp
     commands_kinematics.cpp
     commands_simulate.cpp
     commands_validate.cpp
+    export_linuxcnc.cpp
 )
 add_library(hexamill::cli ALIAS hexamill_cli)
 target_include_directories(hexamill_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

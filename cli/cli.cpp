@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     {"interpret", &runInterpret},
     {"simulate", &runSimulate},
     {"workspace", &runWorkspace},
+    {"export-linuxcnc", &runExportLinuxcnc},
 };
 
 } // namespace
@@ -62,6 +63,12 @@ Usage:
   hexamill workspace [--machine F] [--orientation A B C] [--step MM] [--csv OUT] [--json]
         reachable tool-tip grid at an orientation: volume and bounds
         exit 0; 2 usage
+  hexamill export-linuxcnc --out DIR [--machine F] [--port N] [--force]
+        writes a LinuxCNC 2.9 configuration of the machine into DIR (hexamill.ini,
+        hexamill.hal, hexamill_sim.hal, hexamill.tbl): genhexkins, simulated drives,
+        DISPLAY = linuxcncrsh on port N (default 5007). DIR may be new, empty or a previous
+        export (its files are rewritten, others kept); any other folder needs --force
+        exit 0; 1 the folder cannot be written or the home pose is out of stroke; 2 usage
   hexamill --version | --help
 
 --machine defaults to the built-in machine of the paper (resources/machines/paper.json).

@@ -23,9 +23,9 @@ constexpr int exitStatus(ExitCode code)
 /// i.e. when the GUI must not start.
 bool isHeadlessInvocation(const std::vector<std::string> &args);
 
-/// Runs a headless command: `ik`, `fk`, `validate`, `interpret`, `simulate`, `workspace`, `--help`,
-/// `--version`. Writes results to `out` and messages to `err`; returns the process exit
-/// status (exitStatus() of an ExitCode).
+/// Runs a headless command: `ik`, `fk`, `validate`, `interpret`, `simulate`, `workspace`,
+/// `export-linuxcnc`, `--help`, `--version`. Writes results to `out` and messages to `err`; returns
+/// the process exit status (exitStatus() of an ExitCode).
 int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 /// The text of --help.

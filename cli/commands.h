@@ -20,6 +20,8 @@ ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, 
 ExitCode runInterpret(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runSimulate(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
 ExitCode runWorkspace(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+ExitCode runExportLinuxcnc(const std::vector<std::string> &tokens, std::ostream &out,
+                           std::ostream &err);
 
 /// The machine named by --machine, or the built-in default; prints the reasons and returns
 /// nullopt when the file cannot be used.

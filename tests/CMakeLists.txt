@@ -29,6 +29,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(oracle)
+add_subdirectory(linuxcnc)
 if(HEXAMILL_BUILD_UI)
     add_subdirectory(ui)
     add_subdirectory(tools)

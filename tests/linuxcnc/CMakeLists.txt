@@ -1,0 +1,21 @@
+# The LinuxCNC export: its own checks (no LinuxCNC needed), and the real LinuxCNC 2.9 started
+# headless on the export, its genhexkins compared with `hexamill ik` (package linuxcnc-uspace;
+# without it the test is skipped, except in CI (CI=true), where it fails).
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_FOUND)
+    return()
+endif()
+add_test(NAME linuxcnc_export
+         COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_export.py"
+                 --hexamill $<TARGET_FILE:hexamill>
+                 --machine "${PROJECT_SOURCE_DIR}/resources/machines/paper.json")
+set_tests_properties(linuxcnc_export PROPERTIES LABELS "linuxcnc;cli" TIMEOUT 120)
+add_test(NAME linuxcnc_genhexkins
+         COMMAND ${CMAKE_COMMAND} -E env "HEXAMILL_ORACLE_REQUIRE=$ENV{CI}"
+                 ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_linuxcnc.py"
+                 --hexamill $<TARGET_FILE:hexamill> --timeout 150
+                 --report "${CMAKE_CURRENT_BINARY_DIR}/linuxcnc_genhexkins.json")
+# One LinuxCNC per host (HAL shared memory, /tmp/linuxcnc.lock): never two at once.
+set_tests_properties(linuxcnc_genhexkins PROPERTIES
+                     LABELS "linuxcnc;slow" TIMEOUT 180 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK linuxcnc)
