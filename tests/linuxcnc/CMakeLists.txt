@@ -13,8 +13,10 @@ set_tests_properties(linuxcnc_export PROPERTIES LABELS "linuxcnc;cli" TIMEOUT 12
 add_test(NAME linuxcnc_genhexkins
          COMMAND ${CMAKE_COMMAND} -E env "HEXAMILL_ORACLE_REQUIRE=$ENV{CI}"
                  ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_linuxcnc.py"
-                 --hexamill $<TARGET_FILE:hexamill> --timeout 150
+                 --hexamill $<TARGET_FILE:hexamill> --timeout 100
                  --report "${CMAKE_CURRENT_BINARY_DIR}/linuxcnc_genhexkins.json")
+# 100 s for start-up and moves (about 75 s needed) + at most ~75 s of forced shutdown stay
+# under the 180 s limit, so CTest never kills the script with LinuxCNC still running.
 # One LinuxCNC per host (HAL shared memory, /tmp/linuxcnc.lock): never two at once.
 set_tests_properties(linuxcnc_genhexkins PROPERTIES
                      LABELS "linuxcnc;slow" TIMEOUT 180 SKIP_RETURN_CODE 77

@@ -131,19 +131,6 @@ def check_folders(hexamill, work):
     r = export(hexamill, afile)
     check(r.returncode == 1 and "not a folder" in r.stderr, "--out naming a file is refused")
 
-    locked = os.path.join(work, "locked")
-    os.makedirs(locked)
-    os.chmod(locked, 0o500)
-    target = os.path.join(locked, "cfg")
-    r = export(hexamill, target)
-    writable = os.access(locked, os.W_OK)  # root ignores the mode
-    if writable:
-        print("note: running as root, the read-only folder is writable; using /proc instead")
-        r = export(hexamill, "/proc/hexamill-export")
-    check(r.returncode == 1 and "cannot create" in r.stderr,
-          f"an unwritable --out fails with a clear message ({r.stderr.strip()})")
-    os.chmod(locked, 0o700)
-
     r = export(hexamill, os.path.join(work, "p"), "--port", "70000")
     check(r.returncode == 2 and "--port" in r.stderr, "a bad --port is a usage error")
     r = export(hexamill, os.path.join(work, "p"), "--port", "5123")
@@ -151,6 +138,33 @@ def check_folders(hexamill, work):
         check("DISPLAY = linuxcncrsh -p 5123\n" in f.read(), "--port goes into DISPLAY")
     r = subprocess.run([hexamill, "export-linuxcnc"], capture_output=True, text=True)
     check(r.returncode == 2 and "--out" in r.stderr, "missing --out is a usage error")
+    check_permissions(hexamill, work)
+
+
+def check_permissions(hexamill, work):
+    # An existing folder without write permission: as root, run the export as `nobody`
+    # (root ignores the mode); the files cannot be written and nothing is left behind.
+    locked = os.path.join(work, "locked")
+    os.makedirs(locked)
+    os.chmod(locked, 0o555)
+    os.chmod(work, 0o755)
+    prefix = []
+    if os.geteuid() == 0:
+        if not shutil.which("setpriv"):
+            print("note: root without setpriv (util-linux): permission checks skipped")
+            return
+        prefix = ["setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups"]
+    r = subprocess.run(prefix + [hexamill, "export-linuxcnc", "--out", locked],
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 1 and "cannot write" in r.stderr and "Permission denied" in r.stderr
+          and os.listdir(locked) == [],
+          f"an unwritable --out fails with a clear message ({r.stderr.strip()})")
+    r = subprocess.run(prefix + [hexamill, "export-linuxcnc", "--out",
+                                 os.path.join(locked, "sub")],
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 1 and "cannot create" in r.stderr,
+          f"an --out that cannot be created fails with a clear message ({r.stderr.strip()})")
+    os.chmod(locked, 0o700)
 
 
 def main():

@@ -69,7 +69,7 @@ class Rsh:
                 if time.monotonic() > deadline:
                     raise RuntimeError(f"linuxcncrsh did not listen on port {port} in time")
                 time.sleep(0.5)
-        self.sock.settimeout(30)
+        self.sock.settimeout(10)
 
     def line(self):
         while b"\n" not in self.buf:
@@ -105,7 +105,7 @@ class Rsh:
         except socket.timeout:
             pass
         finally:
-            self.sock.settimeout(30)
+            self.sock.settimeout(10)
         self.buf = b""
 
     def numbers(self, what):
@@ -228,7 +228,7 @@ def pending_errors(rsh):
 def move_and_compare(rsh, hexamill, machine, pose, deadline):
     x, y, z, a, b, c = pose
     pending_errors(rsh)
-    rsh.set(f"mdi G1 X{x} Y{y} Z{z} A{a} B{b} C{c} F1200")
+    rsh.set(f"mdi G1 X{x} Y{y} Z{z} A{a} B{b} C{c} F3000")  # capped at the axis limits
     # The MDI is acknowledged once queued; it is done when the program status is idle again
     # at the target (or LinuxCNC refused it with an error).
     while True:
@@ -270,7 +270,7 @@ def shut_down(proc, rsh, before, env):
         except (OSError, RuntimeError):
             pass
     try:
-        proc.wait(timeout=40)
+        proc.wait(timeout=20)
         return
     except subprocess.TimeoutExpired:
         print("LinuxCNC did not exit after shutdown; ending linuxcncrsh")
@@ -278,22 +278,45 @@ def shut_down(proc, rsh, before, env):
                          capture_output=True, text=True)
     kill_pids([int(p) for p in out.stdout.split()], signal.SIGTERM)
     try:
-        proc.wait(timeout=30)
+        proc.wait(timeout=15)
         return
     except subprocess.TimeoutExpired:
         print("LinuxCNC's script did not clean up; killing its processes")
     try:
-        os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait(timeout=10)
+        kill_pids([p for p in running_lcnc_pids() if p not in before], signal.SIGTERM)
+        time.sleep(2)
+        kill_pids([p for p in running_lcnc_pids() if p not in before], signal.SIGKILL)
+        subprocess.run(["halrun", "-U"], env=env, capture_output=True, timeout=15)
+        remove_stale_shm()
+    finally:
+        if os.path.exists(LOCKFILE):
+            os.remove(LOCKFILE)
+
+
+def remove_stale_shm():
+    """Removes LinuxCNC's shared memory segments that no process holds any more (what its
+    script's cleanup does, when the script could not): RTAPI (key 100), HAL ('HAL2', 'HHL4')
+    and the NML buffers of linuxcnc.nml."""
+    keys = {100, 0x48414C32, 0x48484C34}
+    try:
+        with open("/usr/share/linuxcnc/linuxcnc.nml") as f:
+            for line in f:
+                parts = line.split()
+                if len(parts) > 9 and parts[0] == "B" and parts[2] == "SHMEM" and parts[9].isdigit():
+                    keys.add(int(parts[9]))
+    except OSError:
         pass
-    proc.wait(timeout=10)
-    left = [p for p in running_lcnc_pids() if p not in before]
-    kill_pids(left, signal.SIGTERM)
-    time.sleep(2)
-    kill_pids([p for p in running_lcnc_pids() if p not in before], signal.SIGKILL)
-    subprocess.run(["halrun", "-U"], env=env, capture_output=True, timeout=60)
-    if os.path.exists(LOCKFILE):
-        os.remove(LOCKFILE)
+    out = subprocess.run(["ipcs", "-m"], capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) >= 6 and parts[0].startswith("0x") and int(parts[0], 16) in keys \
+                and parts[5] == "0":
+            subprocess.run(["ipcrm", "-m", parts[1]], capture_output=True)
 
 
 def script_logs(since):
@@ -371,7 +394,8 @@ def main():
     ap.add_argument("--hexamill", required=True)
     ap.add_argument("--machine", default="")
     ap.add_argument("--tolerance", type=float, default=1e-3)
-    ap.add_argument("--timeout", type=float, default=150, help="seconds for the whole run")
+    ap.add_argument("--timeout", type=float, default=100,
+                    help="seconds for start-up and moves; a forced shutdown takes at most ~75 s more")
     ap.add_argument("--report")
     a = ap.parse_args()
 
