@@ -174,12 +174,13 @@ void TestCli::helpAndVersion()
 {
     const Run h = runCli({"--help"});
     QCOMPARE(h.code, 0);
-    for (const char *cmd : {"ik", "fk", "validate", "simulate", "workspace"})
+    for (const char *cmd : {"ik", "fk", "validate", "simulate", "workspace", "export-linuxcnc"})
         QVERIFY(h.out.find(std::string("hexamill ") + cmd) != std::string::npos);
     const Run v = runCli({"--version"});
     QCOMPARE(v.code, 0);
     QVERIFY(v.out.rfind("hexamill ", 0) == 0);
     QVERIFY(cli::isHeadlessInvocation({"ik"}));
+    QVERIFY(cli::isHeadlessInvocation({"export-linuxcnc"}));
     QVERIFY(!cli::isHeadlessInvocation({"program.nc"}));
     QVERIFY(!cli::isHeadlessInvocation({}));
 }
