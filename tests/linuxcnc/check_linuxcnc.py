@@ -13,9 +13,10 @@ HEXAMILL_ORACLE_REQUIRE=true, where that is a failure. Exit status: 0 pass, 1 fa
 Root: rtapi_app (setuid root) refuses to run when its real uid is 0 unless RTAPI_UID names a
 fallback uid to drop to; as root the script sets RTAPI_UID to the uid of `nobody` (or of
 SUDO_UID), and gives LinuxCNC a HOME owned by that uid (rtapi_app binds its socket
-$HOME/.rtapi_fifo as the fallback uid). A normal user needs nothing beyond its own HOME. LinuxCNC is started in its own session and process
-group; whatever happens, it is shut down (linuxcncrsh `shutdown`, then SIGTERM, SIGKILL of the
-group) and the script checks that none of its processes are left.
+$HOME/.rtapi_fifo as the fallback uid). A normal user needs nothing beyond a HOME of its own
+(see rtapi_env). Whatever happens, LinuxCNC is shut down (see shut_down: linuxcncrsh
+`shutdown`, else ending linuxcncrsh, else killing every LinuxCNC process it started and
+`halrun -U`), within --timeout + ~75 s, and the script fails if any of them is left.
 """
 
 import argparse
