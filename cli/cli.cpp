@@ -68,7 +68,7 @@ Usage:
         hexamill.hal, hexamill_sim.hal, hexamill.tbl): genhexkins, simulated drives,
         DISPLAY = linuxcncrsh on port N (default 5007). DIR may be new, empty or a previous
         export (its files are rewritten, others kept); any other folder needs --force
-        exit 0; 1 the folder cannot be written or the home pose is out of stroke; 2 usage
+        exit 0; 1 the folder cannot be written or needs --force; 2 usage or bad machine file
   hexamill --version | --help
 
 --machine defaults to the built-in machine of the paper (resources/machines/paper.json).

@@ -2,8 +2,6 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/export_linuxcnc.h"
-#include "hexamill/common/format.h"
-#include "hexamill/kinematics/inverse_kinematics.h"
 
 #include <cerrno>
 #include <cstring>
@@ -74,24 +72,6 @@ bool writeExportFile(const fs::path &dir, const ExportedFile &file, std::ostream
     return true;
 }
 
-// LinuxCNC homes every leg to its length at the home pose; outside the stroke it could not.
-bool homeInStroke(const MachineModel &machine, std::ostream &err)
-{
-    const LegVector legs = inverseKinematics(machine, machine.home);
-    bool ok = true;
-    for (int i = 0; i < kLegCount; ++i) {
-        const ActuatorLimits &a = machine.actuators[i];
-        if (legs[i] < a.strokeMinMm || legs[i] > a.strokeMaxMm) {
-            err << "hexamill export-linuxcnc: the home pose needs " << formatNumber(legs[i], 3)
-                << " mm on actuator " << i + 1 << ", outside its stroke ["
-                << formatNumber(a.strokeMinMm, 3) << ", " << formatNumber(a.strokeMaxMm, 3)
-                << "] mm\n";
-            ok = false;
-        }
-    }
-    return ok;
-}
-
 } // namespace
 
 ExitCode runExportLinuxcnc(const std::vector<std::string> &tokens, std::ostream &out,
@@ -124,8 +104,6 @@ ExitCode runExportLinuxcnc(const std::vector<std::string> &tokens, std::ostream 
         return ExitCode::Usage;
     if (const auto *file = args->values("--machine"))
         options.machineSource = file->front();
-    if (!homeInStroke(*machine, err))
-        return ExitCode::Failure;
 
     const fs::path dir = args->values("--out")->front();
     if (!checkOutDir(dir, args->has("--force"), err))

@@ -36,8 +36,8 @@ def export(hexamill, out, *extra):
 
 
 def joints_of(layout):
-    if "pointsMm" in layout:
-        return [tuple(p) for p in layout["pointsMm"]]
+    if "jointsMm" in layout:  # six explicit points
+        return [tuple(p) for p in layout["jointsMm"]]
     r, z = layout["radiusMm"], layout.get("zMm", 0.0)
     return [(r * math.cos(math.radians(a)), r * math.sin(math.radians(a)), z)
             for a in layout["anglesDeg"]]
@@ -90,6 +90,33 @@ def check_geometry(hexamill, machine_file, out):
               and float(s["MAX_VELOCITY"]) == act["maxVelocityMmPerS"]
               and float(s["MAX_ACCELERATION"]) == act["maxAccelerationMmPerS2"],
               f"JOINT_{j} limits are the actuator's stroke, velocity and acceleration")
+
+
+def check_other_machine(hexamill, machine_file, work):
+    """A machine with explicit base points, an offset M off the axis and a longer tool: the
+    pins follow the file; a home pose out of stroke is refused before anything is written."""
+    with open(machine_file) as f:
+        machine = json.load(f)
+    machine["base"] = {"jointsMm": [[x + 3.0 * i, y - 2.0 * i, 5.0 * (i % 2)]
+                                    for i, (x, y, _) in enumerate(joints_of(machine["base"]))]}
+    machine["machineOffsetMm"] = [10.0, -5.0, 1093.0]
+    machine["toolOffsetMm"] = [0.0, 0.0, 180.0]
+    machine["home"]["positionMm"] = [5.0, 0.0, 440.0]
+    other = os.path.join(work, "other.json")
+    with open(other, "w") as f:
+        json.dump(machine, f)
+    out = os.path.join(work, "other")
+    r = export(hexamill, out, "--machine", other)
+    check(r.returncode == 0, f"export of a machine with explicit points exits 0 ({r.stderr.strip()})")
+    if r.returncode == 0:
+        check_geometry(hexamill, other, out)
+    machine["home"]["positionMm"] = [0.0, 0.0, 200.0]
+    with open(other, "w") as f:
+        json.dump(machine, f)
+    r = export(hexamill, os.path.join(work, "unreachable"), "--machine", other)
+    check(r.returncode == 2 and "home" in r.stderr and "stroke" in r.stderr
+          and not os.path.exists(os.path.join(work, "unreachable")),
+          f"a home pose out of stroke is refused before writing ({r.stderr.strip()[:80]}...)")
 
 
 def check_folders(hexamill, work):
@@ -178,6 +205,7 @@ def main():
         r = export(a.hexamill, out, "--machine", a.machine)
         check(r.returncode == 0, f"export --machine exits 0 ({r.stderr.strip()})")
         check_geometry(a.hexamill, a.machine, out)
+        check_other_machine(a.hexamill, a.machine, work)
         check_folders(a.hexamill, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
