@@ -4,49 +4,60 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
+        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
         <source>Simulating… %1 %</source>
         <translation>Simuliere… %1 %</translation>
     </message>
     <message>
+        <location line="+29"/>
         <source>max tool-tip error</source>
         <translation>max. Fehler der Werkzeugspitze</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tool-tip error</source>
         <translation>RMS-Fehler der Werkzeugspitze</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>Compute budget</source>
         <comment>run the accuracy budget</comment>
         <translation>Budget berechnen</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Realistic profile</source>
         <comment>use the realistic drive profile</comment>
         <translation>Realistisches Profil</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Effekt</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max tip [mm]</source>
         <translation>Max. Spitze [mm]</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tip [mm]</source>
         <translation>RMS Spitze [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max leg [mm]</source>
         <translation>Max. Bein [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Worst line</source>
         <translation>Schlechteste Zeile</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>tool-tip error [mm]</source>
         <translation>Fehler der Werkzeugspitze [mm]</translation>
     </message>
@@ -55,7 +66,7 @@
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
-        <location line="+37"/>
+        <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
@@ -203,7 +214,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Aktor %1 Soll</translation>
     </message>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-23"/>
         <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktor %1</translation>
@@ -288,7 +299,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. TCP-Abweichung [mm]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Mean tool-tip error [mm]</source>
         <translation>Mittlere TCP-Abweichung [mm]</translation>
     </message>
@@ -298,7 +309,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Zykluszeit [s]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
+        <source>Time until stopped [s]</source>
+        <comment>metrics of a run ended by Stop or an alarm</comment>
+        <translation>Laufzeit bis zum Stopp [s]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Max voltage [V]</source>
         <translation>Max. Spannung [V]</translation>
     </message>
@@ -308,7 +325,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Regeltakte</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Max FK iterations</source>
         <translation>Max. Iterationen der Vorwärtskinematik</translation>
     </message>
@@ -444,12 +461,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Filter (Code, Meldung)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+36"/>
         <source>No program loaded.</source>
         <translation>Kein Programm geladen.</translation>
     </message>
     <message numerus="yes">
-        <location line="-9"/>
+        <location line="-19"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n Hinweis</numerusform>
@@ -457,8 +474,17 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
-        <location line="+18"/>
+        <location line="+9"/>
+        <source>%1 of %n warning(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 von %n Warnung angezeigt</numerusform>
+            <numerusform>%1 von %n Warnungen angezeigt</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+20"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n Warnung</numerusform>
@@ -466,7 +492,16 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-16"/>
+        <location line="-17"/>
+        <source>%1 of %n error(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 von %n Fehler angezeigt</numerusform>
+            <numerusform>%1 von %n Fehlern angezeigt</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
         <location line="+15"/>
         <source>%n error(s)</source>
         <translation>
@@ -619,61 +654,6 @@ Doppelklick: alles einpassen.</translation>
         <comment>machine state before the first status</comment>
         <translation>Bereit</translation>
     </message>
-    <message>
-        <location line="+110"/>
-        <source>IDLE</source>
-        <translation>BEREIT</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>RUNNING</source>
-        <translation>LÄUFT</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>SINGLE BLOCK</source>
-        <translation>EINZELSATZ</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>FEED HOLD…</source>
-        <comment>decelerating to a feed hold</comment>
-        <translation>VORSCHUBHALT…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>HELD</source>
-        <comment>stopped on the path by feed hold, M0 or single block</comment>
-        <translation>ANGEHALTEN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPING…</source>
-        <translation>STOPPT…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>ALARM</source>
-        <translation>ALARM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPED</source>
-        <comment>the program was ended by Stop</comment>
-        <translation>GESTOPPT</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>FINISHED</source>
-        <comment>the program ran to its end</comment>
-        <translation>BEENDET</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 (paused)</source>
-        <comment>machine state while the simulation is paused</comment>
-        <translation>%1 (pausiert)</translation>
-    </message>
 </context>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
@@ -741,133 +721,161 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
         <source>Fidelity</source>
         <comment>tab: sensor, friction, backlash, load</comment>
         <translation>Genauigkeit</translation>
     </message>
     <message>
+        <location line="+186"/>
         <source>ideal</source>
         <comment>drive-fidelity profile</comment>
         <translation>ideal</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>realistic</source>
         <comment>drive-fidelity profile</comment>
         <translation>realistisch</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Set all fields below to the profile</source>
         <translation>Alle Felder unten auf das Profil setzen</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Potentiometer and ADC</source>
         <translation>Potentiometer und ADU</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Span on the ADC (0: the stroke)</source>
         <translation>Messbereich am ADU (0: der Hub)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Noise in ADC steps</source>
         <translation>Rauschen in ADU-Stufen</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Anti-alias filter (0: none)</source>
         <translation>Anti-Aliasing-Filter (0: keiner)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Rate filter (0: none)</source>
         <translation>Geschwindigkeitsfilter (0: keiner)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Drive train</source>
         <translation>Antriebsstrang</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Breakaway friction (0: none)</source>
         <translation>Losbrechreibung (0: keine)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Stribeck speed</source>
         <translation>Stribeck-Geschwindigkeit</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Screw viscous friction</source>
         <translation>Viskose Reibung der Spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Nut backlash</source>
         <translation>Mutterspiel</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Backlash compensation</source>
         <translation>Spielkompensation</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Current limit (0: none)</source>
         <translation>Strombegrenzung (0: keine)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Load: weight and cutting force</source>
         <translation>Last: Gewicht und Schnittkraft</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Platform and spindle mass</source>
         <translation>Masse von Plattform und Spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Gravity</source>
         <translation>Schwerebeschleunigung</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Centre of mass (platform frame)</source>
         <translation>Schwerpunkt (Plattformsystem)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Constant cutting force</source>
         <translation>Konstante Schnittkraft</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Specific cutting force k_c (0: constant)</source>
         <translation>Spezifische Schnittkraft k_c (0: konstant)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Feed per tooth</source>
         <translation>Vorschub pro Zahn</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Depth of cut</source>
         <translation>Schnitttiefe</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Width of cut</source>
         <translation>Schnittbreite</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Tool diameter</source>
         <translation>Werkzeugdurchmesser</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Teeth</source>
         <translation>Zähne</translation>
     </message>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location line="-259"/>
+        <location line="+385"/>
         <source>Machine settings</source>
         <translation>Maschineneinstellungen</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-383"/>
         <source>Geometry</source>
         <translation>Geometrie</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Name</translation>
@@ -929,13 +937,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Orientierung der Grundstellung A B C</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-70"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktoren</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+92"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Hub und Grenzwerte (alle sechs Aktoren)</translation>
     </message>
@@ -1025,13 +1033,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lastmoment</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-132"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Regelung</translation>
     </message>
     <message>
-        <location line="+139"/>
+        <location line="+140"/>
         <source>Cascade PI per actuator</source>
         <translation>PI-Kaskadenregelung je Aktor</translation>
     </message>
@@ -1129,7 +1137,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Prüfungen</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+284"/>
         <source>Validation and planning</source>
         <translation>Prüfung und Bahnplanung</translation>
     </message>
@@ -1174,7 +1182,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. Konditionszahl</translation>
     </message>
     <message>
-        <location line="-194"/>
+        <location line="-295"/>
         <source>Load…</source>
         <translation>Laden…</translation>
     </message>
@@ -1189,12 +1197,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Probleme:</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+316"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Die Datei enthält Grenzwerte je Aktor; die Werte hier ersetzen sie für alle sechs.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>None: the machine is consistent.</source>
         <translation>Keine: Die Maschine ist konsistent.</translation>
     </message>
@@ -1277,7 +1285,19 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+24"/>
+        <location filename="../ui/format.cpp" line="+30"/>
+        <source>STOPPED</source>
+        <comment>the program was ended by Stop</comment>
+        <translation>GESTOPPT</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (paused)</source>
+        <comment>machine state while the simulation is paused</comment>
+        <translation>%1 (pausiert)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>IDLE</source>
         <translation>BEREIT</translation>
     </message>
@@ -1317,6 +1337,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>FINISHED</source>
+        <comment>the program ran to its end</comment>
         <translation>BEENDET</translation>
     </message>
 </context>
@@ -1351,16 +1372,18 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
+        <location filename="../ui/main_window.cpp" line="+631"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
+        <location filename="../ui/main_window_layout.cpp" line="+98"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location line="-4"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Programm</translation>
@@ -1383,13 +1406,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Diagramme</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancel</source>
         <comment>stop the validation in progress</comment>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+92"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1607,7 +1630,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window.cpp" line="-185"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1622,7 +1645,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-354"/>
+        <location filename="../ui/main_window.cpp" line="-362"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1644,8 +1667,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+130"/>
-        <location line="+60"/>
+        <location line="+143"/>
+        <location line="+59"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1660,20 +1683,20 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+40"/>
         <location line="+15"/>
-        <location line="+44"/>
+        <location line="+46"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-232"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Long program: syntax colouring is off</source>
         <translation>Langes Programm: Syntaxhervorhebung ist aus</translation>
     </message>
@@ -1683,7 +1706,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lese %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+34"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -1747,7 +1770,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+32"/>
+        <location filename="../ui/main_window.cpp" line="+28"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -1806,12 +1829,18 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+23"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+45"/>
+        <source>stopped at line %1 after %2, not finished</source>
+        <comment>status bar: a program ended by Stop</comment>
+        <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / noch %2</translation>
@@ -1867,7 +1896,7 @@ Zum Quittieren Reset drücken.</translation>
         <translation>Suche eine Platzierung…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+47"/>
         <location line="+8"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
@@ -2208,10 +2237,14 @@ Für diese Maschine verwenden?</numerusform>
         <source>Alarm: %1 - press Reset</source>
         <translation>Alarm: %1 – Reset drücken</translation>
     </message>
+</context>
+<context>
+    <name>hexamill::ui::RunPanel</name>
     <message>
-        <location line="+2"/>
-        <source>The program is over - press Reset to run it again</source>
-        <translation>Das Programm ist zu Ende – für einen neuen Lauf Reset drücken</translation>
+        <location filename="../ui/run_panel.cpp" line="+107"/>
+        <source>STOP</source>
+        <comment>the on-screen stop button of the run controls</comment>
+        <translation>STOPP</translation>
     </message>
 </context>
 <context>

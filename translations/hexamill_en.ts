@@ -24,8 +24,17 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
-        <location line="+18"/>
+        <location line="+9"/>
+        <source>%1 of %n warning(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 of %n warning shown</numerusform>
+            <numerusform>%1 of %n warnings shown</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+20"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n warning</numerusform>
@@ -33,7 +42,16 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-16"/>
+        <location line="-17"/>
+        <source>%1 of %n error(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 of %n error shown</numerusform>
+            <numerusform>%1 of %n errors shown</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
         <location line="+15"/>
         <source>%n error(s)</source>
         <translation>
@@ -63,7 +81,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/main_window_files.cpp" line="+153"/>
+        <location filename="../ui/main_window_files.cpp" line="+162"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>
@@ -71,7 +89,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+413"/>
+        <location filename="../ui/main_window.cpp" line="+428"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -79,7 +97,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+186"/>
+        <location line="+231"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 

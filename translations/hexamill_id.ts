@@ -4,49 +4,60 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
+        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
         <source>Simulating… %1 %</source>
         <translation>Menyimulasikan… %1 %</translation>
     </message>
     <message>
+        <location line="+29"/>
         <source>max tool-tip error</source>
         <translation>galat maks. ujung pahat</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tool-tip error</source>
         <translation>galat RMS ujung pahat</translation>
     </message>
     <message>
+        <location line="+14"/>
         <source>Compute budget</source>
         <comment>run the accuracy budget</comment>
         <translation>Hitung anggaran</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Realistic profile</source>
         <comment>use the realistic drive profile</comment>
         <translation>Profil realistis</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Efek</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max tip [mm]</source>
         <translation>Maks. ujung [mm]</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>RMS tip [mm]</source>
         <translation>RMS ujung [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Max leg [mm]</source>
         <translation>Maks. kaki [mm]</translation>
     </message>
     <message>
+        <location line="+0"/>
         <source>Worst line</source>
         <translation>Baris terburuk</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>tool-tip error [mm]</source>
         <translation>galat ujung pahat [mm]</translation>
     </message>
@@ -55,7 +66,7 @@
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
-        <location line="+37"/>
+        <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
@@ -203,7 +214,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Aktuator %1 target</translation>
     </message>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-23"/>
         <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktuator %1</translation>
@@ -288,7 +299,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Galat ujung pahat maks. [mm]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Mean tool-tip error [mm]</source>
         <translation>Galat ujung pahat rata-rata [mm]</translation>
     </message>
@@ -298,7 +309,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Waktu siklus [s]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
+        <source>Time until stopped [s]</source>
+        <comment>metrics of a run ended by Stop or an alarm</comment>
+        <translation>Waktu sampai berhenti [s]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Max voltage [V]</source>
         <translation>Tegangan maks. [V]</translation>
     </message>
@@ -308,7 +325,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Sampel kendali</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Max FK iterations</source>
         <translation>Iterasi kinematika maju maks.</translation>
     </message>
@@ -443,27 +460,43 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Saring kode/pesan</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+36"/>
         <source>No program loaded.</source>
         <translation>Belum ada program yang dimuat.</translation>
     </message>
     <message numerus="yes">
-        <location line="-9"/>
+        <location line="-19"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n catatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
-        <location line="+18"/>
+        <location line="+9"/>
+        <source>%1 of %n warning(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 dari %n peringatan ditampilkan</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+20"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n peringatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-16"/>
+        <location line="-17"/>
+        <source>%1 of %n error(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 dari %n kesalahan ditampilkan</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
         <location line="+15"/>
         <source>%n error(s)</source>
         <translation>
@@ -613,61 +646,6 @@ Klik ganda: tampilkan semua.</translation>
         <comment>machine state before the first status</comment>
         <translation>Siaga</translation>
     </message>
-    <message>
-        <location line="+110"/>
-        <source>IDLE</source>
-        <translation>SIAGA</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>RUNNING</source>
-        <translation>BERJALAN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>SINGLE BLOCK</source>
-        <translation>BLOK TUNGGAL</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>FEED HOLD…</source>
-        <comment>decelerating to a feed hold</comment>
-        <translation>TAHAN PEMAKANAN…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>HELD</source>
-        <comment>stopped on the path by feed hold, M0 or single block</comment>
-        <translation>TERTAHAN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPING…</source>
-        <translation>MENGHENTIKAN…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>ALARM</source>
-        <translation>ALARM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPED</source>
-        <comment>the program was ended by Stop</comment>
-        <translation>DIHENTIKAN</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>FINISHED</source>
-        <comment>the program ran to its end</comment>
-        <translation>SELESAI</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 (paused)</source>
-        <comment>machine state while the simulation is paused</comment>
-        <translation>%1 (dijeda)</translation>
-    </message>
 </context>
 <context>
     <name>hexamill::ui::LargeProgramView</name>
@@ -735,133 +713,161 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
+        <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
         <source>Fidelity</source>
         <comment>tab: sensor, friction, backlash, load</comment>
         <translation>Fidelitas</translation>
     </message>
     <message>
+        <location line="+186"/>
         <source>ideal</source>
         <comment>drive-fidelity profile</comment>
         <translation>ideal</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>realistic</source>
         <comment>drive-fidelity profile</comment>
         <translation>realistis</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Set all fields below to the profile</source>
         <translation>Atur semua kolom di bawah ke profil</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Profile</source>
         <translation>Profil</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Potentiometer and ADC</source>
         <translation>Potensiometer dan ADC</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Span on the ADC (0: the stroke)</source>
         <translation>Rentang pada ADC (0: langkah)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Noise in ADC steps</source>
         <translation>Derau dalam langkah ADC</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Anti-alias filter (0: none)</source>
         <translation>Filter anti-alias (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Rate filter (0: none)</source>
         <translation>Filter laju (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Drive train</source>
         <translation>Sistem penggerak</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Breakaway friction (0: none)</source>
         <translation>Gesekan awal (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Stribeck speed</source>
         <translation>Kecepatan Stribeck</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Screw viscous friction</source>
         <translation>Gesekan viskos ulir</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Nut backlash</source>
         <translation>Celah mur</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Backlash compensation</source>
         <translation>Kompensasi celah</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Current limit (0: none)</source>
         <translation>Batas arus (0: tidak ada)</translation>
     </message>
     <message>
+        <location line="+9"/>
         <source>Load: weight and cutting force</source>
         <translation>Beban: berat dan gaya potong</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Platform and spindle mass</source>
         <translation>Massa platform dan spindel</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Gravity</source>
         <translation>Gravitasi</translation>
     </message>
     <message>
+        <location line="+8"/>
         <source>Centre of mass (platform frame)</source>
         <translation>Pusat massa (kerangka platform)</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Constant cutting force</source>
         <translation>Gaya potong konstan</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Specific cutting force k_c (0: constant)</source>
         <translation>Gaya potong spesifik k_c (0: konstan)</translation>
     </message>
     <message>
+        <location line="+3"/>
         <source>Feed per tooth</source>
         <translation>Pemakanan per gigi</translation>
     </message>
     <message>
+        <location line="+2"/>
         <source>Depth of cut</source>
         <translation>Kedalaman potong</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Width of cut</source>
         <translation>Lebar potong</translation>
     </message>
     <message>
+        <location line="+1"/>
         <source>Tool diameter</source>
         <translation>Diameter pahat</translation>
     </message>
     <message>
+        <location line="+5"/>
         <source>Teeth</source>
         <translation>Gigi</translation>
     </message>
     <message>
-        <location filename="../ui/settings/machine_dialog.cpp" line="+161"/>
-        <location line="+284"/>
+        <location line="-259"/>
+        <location line="+385"/>
         <source>Machine settings</source>
         <translation>Pengaturan mesin</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-383"/>
         <source>Geometry</source>
         <translation>Geometri</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Name</source>
         <comment>name of the machine</comment>
         <translation>Nama</translation>
@@ -923,13 +929,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Orientasi home A B C</translation>
     </message>
     <message>
-        <location line="-69"/>
+        <location line="-70"/>
         <source>Actuators</source>
         <comment>tab</comment>
         <translation>Aktuator</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+92"/>
         <source>Stroke and limits (all six actuators)</source>
         <translation>Langkah dan batas (keenam aktuator)</translation>
     </message>
@@ -1019,13 +1025,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Torsi beban</translation>
     </message>
     <message>
-        <location line="-131"/>
+        <location line="-132"/>
         <source>Control</source>
         <comment>tab: controller and sensor</comment>
         <translation>Kendali</translation>
     </message>
     <message>
-        <location line="+139"/>
+        <location line="+140"/>
         <source>Cascade PI per actuator</source>
         <translation>PI kaskade per aktuator</translation>
     </message>
@@ -1123,7 +1129,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Pemeriksaan</translation>
     </message>
     <message>
-        <location line="+183"/>
+        <location line="+284"/>
         <source>Validation and planning</source>
         <translation>Validasi dan perencanaan</translation>
     </message>
@@ -1168,7 +1174,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Bilangan kondisi maks.</translation>
     </message>
     <message>
-        <location line="-194"/>
+        <location line="-295"/>
         <source>Load…</source>
         <translation>Muat…</translation>
     </message>
@@ -1183,12 +1189,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Masalah:</translation>
     </message>
     <message>
-        <location line="+213"/>
+        <location line="+316"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Berkas ini memberi batas per aktuator; nilai di sini menggantikannya untuk keenam aktuator.</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>None: the machine is consistent.</source>
         <translation>Tidak ada: mesin konsisten.</translation>
     </message>
@@ -1271,7 +1277,19 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+24"/>
+        <location filename="../ui/format.cpp" line="+30"/>
+        <source>STOPPED</source>
+        <comment>the program was ended by Stop</comment>
+        <translation>DIHENTIKAN</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (paused)</source>
+        <comment>machine state while the simulation is paused</comment>
+        <translation>%1 (dijeda)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>IDLE</source>
         <translation>SIAGA</translation>
     </message>
@@ -1301,7 +1319,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+3"/>
         <source>STOPPING</source>
-        <translation>MENGHENTIKAN</translation>
+        <translation>BERHENTI</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1311,6 +1329,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>FINISHED</source>
+        <comment>the program ran to its end</comment>
         <translation>SELESAI</translation>
     </message>
 </context>
@@ -1345,16 +1364,18 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
+        <location filename="../ui/main_window.cpp" line="+631"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
+        <location filename="../ui/main_window_layout.cpp" line="+98"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+223"/>
+        <location line="-4"/>
         <source>Program</source>
         <comment>dock title: the program editor</comment>
         <translation>Program</translation>
@@ -1377,13 +1398,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Grafik</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancel</source>
         <comment>stop the validation in progress</comment>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+92"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1601,7 +1622,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window.cpp" line="-185"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1616,7 +1637,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-354"/>
+        <location filename="../ui/main_window.cpp" line="-362"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1638,8 +1659,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+130"/>
-        <location line="+60"/>
+        <location line="+143"/>
+        <location line="+59"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1654,20 +1675,20 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1 memiliki perubahan yang belum disimpan. Simpan?</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+40"/>
         <location line="+15"/>
-        <location line="+44"/>
+        <location line="+46"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-232"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Long program: syntax colouring is off</source>
         <translation>Program panjang: pewarnaan sintaks dimatikan</translation>
     </message>
@@ -1677,7 +1698,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+34"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -1740,7 +1761,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+32"/>
+        <location filename="../ui/main_window.cpp" line="+28"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -1798,12 +1819,18 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+23"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+45"/>
+        <source>stopped at line %1 after %2, not finished</source>
+        <comment>status bar: a program ended by Stop</comment>
+        <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / sisa %2</translation>
@@ -1859,7 +1886,7 @@ Tekan Reset untuk menghapusnya.</translation>
         <translation>Mencari penempatan…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+47"/>
         <location line="+8"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
@@ -2196,10 +2223,14 @@ Gunakan untuk mesin ini?</numerusform>
         <source>Alarm: %1 - press Reset</source>
         <translation>Alarm: %1 – tekan Reset</translation>
     </message>
+</context>
+<context>
+    <name>hexamill::ui::RunPanel</name>
     <message>
-        <location line="+2"/>
-        <source>The program is over - press Reset to run it again</source>
-        <translation>Program telah selesai – tekan Reset untuk menjalankannya lagi</translation>
+        <location filename="../ui/run_panel.cpp" line="+107"/>
+        <source>STOP</source>
+        <comment>the on-screen stop button of the run controls</comment>
+        <translation>STOP</translation>
     </message>
 </context>
 <context>

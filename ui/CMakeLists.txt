@@ -12,6 +12,7 @@ add_library(hexamill_ui STATIC
     dro_panel.cpp dro_panel.h
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h
+    machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
@@ -19,6 +20,8 @@ add_library(hexamill_ui STATIC
     prompter.cpp prompter.h
     run_from_line_controller.cpp run_from_line_controller.h
     run_controls.cpp run_controls.h
+    run_panel.cpp run_panel.h
+    screen_fit.cpp screen_fit.h
     simulation_controller.cpp simulation_controller.h
     diagnostics/diagnostics_model.cpp diagnostics/diagnostics_model.h
     diagnostics/diagnostics_panel.cpp diagnostics/diagnostics_panel.h

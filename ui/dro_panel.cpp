@@ -213,9 +213,8 @@ namespace {
 QString axisValue(int axis, double value, bool inches)
 {
     if (axis < 3)
-        return inches ? QString::number(value / kMmPerInch, 'f', 4)
-                      : QString::number(value, 'f', 3);
-    return QString::number(value, 'f', 3);
+        return inches ? formatFixed(value / kMmPerInch, 4) : formatFixed(value, 3);
+    return formatFixed(value, 3);
 }
 
 } // namespace
@@ -223,6 +222,11 @@ QString axisValue(int axis, double value, bool inches)
 QString DroPanel::axisText(int axis, bool actual) const
 {
     return (actual ? m_actual : m_commanded)[std::size_t(axis)]->text();
+}
+
+QString DroPanel::legText(int leg) const
+{
+    return m_legLength[std::size_t(leg)]->text();
 }
 
 void DroPanel::setPose(const Pose &commanded, const LegVector &lengths)
@@ -235,8 +239,8 @@ void DroPanel::setPose(const Pose &commanded, const LegVector &lengths)
     }
     for (int i = 0; i < 6; ++i) {
         m_legBars[i]->setLength(lengths[i]);
-        m_legLength[i]->setText(QString::number(lengths[i], 'f', 3));
-        m_legRate[i]->setText(QString::number(0.0, 'f', 2));
+        m_legLength[i]->setText(formatFixed(lengths[i], 3));
+        m_legRate[i]->setText(formatFixed(0.0, 2));
     }
 }
 
@@ -250,8 +254,8 @@ void DroPanel::setSample(const control::ControlSample &s)
     }
     for (int i = 0; i < 6; ++i) {
         m_legBars[i]->setLength(s.lengthActual[i]);
-        m_legLength[i]->setText(QString::number(s.lengthActual[i], 'f', 3));
-        m_legRate[i]->setText(QString::number(s.rateActual[i], 'f', 2));
+        m_legLength[i]->setText(formatFixed(s.lengthActual[i], 3));
+        m_legRate[i]->setText(formatFixed(s.rateActual[i], 2));
     }
     m_line->setText(QString::number(s.line));
     m_feed->setText(QStringLiteral("%1 %").arg(100.0 * s.feedScale, 0, 'f', 0));
@@ -286,6 +290,11 @@ void DroPanel::setStatus(const control::RunnerStatus &st)
     m_shownFrozen = st.frozen;
     m_hasStatus = true;
     showState();
+    if (!st.loaded) { // (no program: no times, not the last program's)
+        m_elapsed->setText(QStringLiteral("–"));
+        m_remaining->setText(QStringLiteral("–"));
+        return;
+    }
     const double elapsed = st.state == control::MachineState::Idle ? 0.0 : st.metrics.cycleTimeS;
     m_elapsed->setText(formatDuration(elapsed));
     m_remaining->setText(formatDuration(std::max(0.0, st.duration - st.plannedTime)));
@@ -298,46 +307,33 @@ QString DroPanel::stateText() const
 
 void DroPanel::showState()
 {
-    QString text;
+    // The words are the status bar's (runStateText); the colours are the banner's own.
     QColor colour;
     switch (m_shownState) {
     case control::MachineState::Idle:
-        text = tr("IDLE");
         colour = QColor(0x60, 0x60, 0x60);
         break;
     case control::MachineState::Running:
-        text = tr("RUNNING");
         colour = QColor(0x2a, 0x8a, 0x3a);
         break;
     case control::MachineState::Stepping:
-        text = tr("SINGLE BLOCK");
         colour = QColor(0x2a, 0x7a, 0xaa);
         break;
     case control::MachineState::Holding:
-        text = tr("FEED HOLD…", "decelerating to a feed hold");
-        colour = QColor(0xd0, 0x8a, 0x10);
-        break;
     case control::MachineState::Held:
-        text = tr("HELD", "stopped on the path by feed hold, M0 or single block");
         colour = QColor(0xd0, 0x8a, 0x10);
         break;
     case control::MachineState::Stopping:
-        text = tr("STOPPING…");
         colour = QColor(0xb0, 0x50, 0x20);
         break;
     case control::MachineState::Alarm:
-        text = tr("ALARM");
         colour = QColor(0xc0, 0x20, 0x20);
         break;
     case control::MachineState::Finished:
-        text = m_shownAborted ? tr("STOPPED", "the program was ended by Stop")
-                              : tr("FINISHED", "the program ran to its end");
         colour = QColor(0x40, 0x40, 0x90);
         break;
     }
-    if (m_shownFrozen)
-        text = tr("%1 (paused)", "machine state while the simulation is paused").arg(text);
-    m_state->setText(text);
+    m_state->setText(runStateText(m_shownState, m_shownAborted, m_shownFrozen));
     QPalette pal = m_state->palette();
     pal.setColor(QPalette::Window, colour);
     pal.setColor(QPalette::WindowText, Qt::white);

@@ -54,6 +54,7 @@ public:
 
     QString axisText(int axis, bool actual) const; ///< for tests
     QString stateText() const;                     ///< for tests
+    QString legText(int leg) const;                ///< for tests: its length
 
 protected:
     void changeEvent(QEvent *event) override;

@@ -16,6 +16,27 @@ QString formatDuration(double seconds)
     return QString::fromStdString(hexamill::formatDuration(seconds, 1, 0));
 }
 
+QString formatFixed(double value, int decimals)
+{
+    const double half = 0.5 * std::pow(10.0, -decimals);
+    if (std::abs(value) < half)
+        value = 0.0; // (also -0.0 itself)
+    return QString::number(value, 'f', decimals);
+}
+
+QString runStateText(control::MachineState state, bool aborted, bool frozen)
+{
+    QString text = state == control::MachineState::Finished && aborted
+                       ? QCoreApplication::translate("hexamill::ui::MachineState", "STOPPED",
+                                                     "the program was ended by Stop")
+                       : machineStateText(state);
+    if (frozen)
+        text = QCoreApplication::translate("hexamill::ui::MachineState", "%1 (paused)",
+                                           "machine state while the simulation is paused")
+                   .arg(text);
+    return text;
+}
+
 QString machineStateText(control::MachineState state)
 {
     using control::MachineState;
@@ -38,7 +59,8 @@ QString machineStateText(control::MachineState state)
     case MachineState::Alarm:
         return QCoreApplication::translate("hexamill::ui::MachineState", "ALARM");
     case MachineState::Finished:
-        return QCoreApplication::translate("hexamill::ui::MachineState", "FINISHED");
+        return QCoreApplication::translate("hexamill::ui::MachineState", "FINISHED",
+                                           "the program ran to its end");
     }
     return QString::fromLatin1(control::machineStateName(state)).toUpper();
 }

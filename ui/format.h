@@ -11,7 +11,15 @@ namespace hexamill::ui {
 /// "1:23.4" below an hour, "2:05:07" above; "–" when unknown (hexamill::formatDuration).
 QString formatDuration(double seconds);
 
+/// `value` with `decimals` decimals, never "-0.000": a value that rounds to zero is shown as
+/// zero (a read-out that flickers between 0.000 and -0.000 at rest is noise to an operator).
+QString formatFixed(double value, int decimals);
+
 /// The machine state as the status bar shows it ("IDLE", "RUNNING", ...), translated.
 QString machineStateText(control::MachineState state);
+/// The state word of a run as the banner and the status bar both show it: machineStateText(),
+/// but STOPPED for a program ended by Stop (FINISHED only when it ran to its end), and
+/// "(paused)" while the simulation is paused.
+QString runStateText(control::MachineState state, bool aborted, bool frozen);
 
 } // namespace hexamill::ui

@@ -17,12 +17,15 @@
 #include "ui/editor/source_viewer.h"
 #include "ui/format.h"
 #include "ui/large_file_reader.h"
+#include "ui/machine_readout.h"
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
 #include "ui/run_from_line_controller.h"
+#include "ui/run_panel.h"
+#include "ui/screen_fit.h"
 #include "ui/settings/machine_dialog.h"
 #include "ui/settings/preferences_dialog.h"
 #include "ui/settings/tool_table.h"
@@ -33,9 +36,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextDocument>
@@ -145,15 +150,18 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
 
     createPanels();
     createActions();
+    m_readout = new MachineReadout(m_dro, m_view, m_charts, this);
+    m_runPanel = new RunPanel(m_run, this);
+    RunPanel::placeAbove(findChild<QDockWidget *>(QStringLiteral("DroDock")), m_runPanel);
+    new RunKeyFilter(m_run, this);
     connectWorkers();
 
     restoreSettings();
     m_editor->attachDocument(m_document->textDocument());
     const MachineModel &machine = m_session->machine();
     m_dro->setMachine(machine);
-    m_dro->setPose(machine.home, inverseKinematics(machine, machine.home));
     m_view->setMachine(machine);
-    m_view->resetToPose(machine.home);
+    m_readout->showAtRest(machine, nullptr);
     updateTitle();
     updateRunState();
 }
@@ -191,13 +199,17 @@ void MainWindow::connectWorkers()
     connect(m_sim, &SimulationController::samplesReady, this, &MainWindow::onSamples);
     connect(m_sim, &SimulationController::statusChanged, this, &MainWindow::onStatus);
     connect(m_sim, &SimulationController::runReset, this, [this] {
-        m_charts->clear();
+        // Every display shows where the simulation now starts: the start of what it holds
+        // (the program, or a run from a line), home when it holds nothing.
+        m_readout->showAtRest(m_session->machine(), m_sim->trajectory());
         setExecutingLine(0);
-        m_dro->setLine(0);
+        m_shownLine = 0;
+        m_shownFile.clear();
+        m_shownFileLine = 0;
+        m_lineShown = false;
+        m_lineLabel->clear();
         if (m_viewer)
             m_viewer->editor()->setExecutingLine(0);
-        if (const auto trajectory = m_session->trajectory())
-            m_view->resetToPose(trajectory->startPose());
         m_alarmShown = false;
     });
 }
@@ -251,10 +263,9 @@ void MainWindow::retranslate()
 void MainWindow::restoreSettings()
 {
     QSettings s;
-    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-    if (s.value(QStringLiteral("window/geometry")).isNull())
-        resize(1400, 900);
-    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    const bool geometry = restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    const bool state = restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    screen_fit::fitFirstStart(this, screen()->availableGeometry(), !geometry, !state);
     m_session->restore();
     if (m_strictAction)
         m_strictAction->setChecked(m_session->strict());
@@ -331,10 +342,6 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
         else
             connect(m_view, &MachineView3D::pathReady, m_view, &MachineView3D::showProgram,
                     Qt::SingleShotConnection);
-    }
-    if (trajectory) {
-        const Pose start = trajectory->startPose();
-        m_dro->setPose(start, inverseKinematics(trajectory->geometry(0), start));
     }
     statusBar()->showMessage(tr("Validated in %1 s").arg(result->seconds, 0, 'f', 2), 4000);
     loadSimulation();
@@ -444,9 +451,7 @@ bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
     m_session->setMachine(machine, file);
     m_dro->setMachine(machine);
     m_view->setMachine(machine);
-    m_view->resetToPose(machine.home);
-    m_dro->setPose(machine.home, inverseKinematics(machine, machine.home));
-    m_sim->unload();
+    m_sim->unload(); // (all displays to the new machine's home, through runReset)
     rebuildRecentMenu();
     startAnalysis();
     return true;
@@ -465,6 +470,10 @@ void MainWindow::cycleStart()
         statusBar()->showMessage(tr("Cycle Start is disabled: %1").arg(notReadyReason()), 6000);
         return;
     }
+    // After M30 or Stop, Cycle Start runs the program again from its start (as LinuxCNC):
+    // the rewind Reset did before, in the same queue, so it happens first.
+    if (st.state == control::MachineState::Finished)
+        m_sim->reset();
     m_charts->clear();
     m_sim->cycleStart();
 }
@@ -473,8 +482,7 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
 {
     m_charts->appendSamples(samples);
     const control::ControlSample &last = samples.back();
-    m_dro->setSample(last);
-    m_view->setSample(last);
+    m_readout->showSample(last);
     // A command from a subroutine file shows as its call line in the program's editor.
     ExecutingLocation at;
     at.line = last.line;
@@ -497,10 +505,20 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
 void MainWindow::updateStatusLabels(const control::RunnerStatus &st)
 {
     m_statusShown = true;
-    m_stateLabel->setText(machineStateText(st.state));
-    m_timeLabel->setText(tr("%1 / %2 left", "status bar: elapsed / remaining time")
-                             .arg(formatDuration(st.metrics.cycleTimeS))
-                             .arg(formatDuration(std::max(0.0, st.duration - st.plannedTime))));
+    // The banner's words (runStateText), and for a run ended by Stop where it ended instead
+    // of a cycle time: it did not finish.
+    m_stateLabel->setText(runStateText(st.state, st.aborted, st.frozen));
+    if (!st.loaded)
+        m_timeLabel->clear();
+    else if (st.state == control::MachineState::Finished && st.aborted)
+        m_timeLabel->setText(
+            tr("stopped at line %1 after %2, not finished", "status bar: a program ended by Stop")
+                .arg(m_shownLine)
+                .arg(formatDuration(st.metrics.cycleTimeS)));
+    else
+        m_timeLabel->setText(tr("%1 / %2 left", "status bar: elapsed / remaining time")
+                                 .arg(formatDuration(st.metrics.cycleTimeS))
+                                 .arg(formatDuration(std::max(0.0, st.duration - st.plannedTime))));
 }
 
 void MainWindow::onStatus(const control::RunnerStatus &st)
@@ -508,7 +526,7 @@ void MainWindow::onStatus(const control::RunnerStatus &st)
     m_dro->setStatus(st);
     updateStatusLabels(st);
     if (st.state == control::MachineState::Finished && st.metrics.samples > 0)
-        m_charts->setMetrics(st.metrics, true);
+        m_charts->setMetrics(st.metrics, true, !st.aborted);
     if (st.state == control::MachineState::Alarm && st.alarm.active && !m_alarmShown)
         showAlarm(st);
     // A program edited or re-validated while the last one ran is loaded once it is over.
@@ -520,7 +538,7 @@ void MainWindow::onStatus(const control::RunnerStatus &st)
 void MainWindow::showAlarm(const control::RunnerStatus &st)
 {
     m_alarmShown = true;
-    m_charts->setMetrics(st.metrics, false);
+    m_charts->setMetrics(st.metrics, false, false);
     const QString msg = tr("ALARM: %1").arg(QString::fromStdString(st.alarm.message));
     statusBar()->showMessage(msg);
     // (In a subroutine file: the call's line, where the last sample was.)

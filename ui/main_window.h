@@ -38,12 +38,14 @@ class DroPanel;
 class LargeFileReader;
 class LargeProgramView;
 struct LineIndexedText;
+class MachineReadout;
 class MachineView3D;
 class PlacementController;
 class ProgramDocument;
 class ProgramEditor;
 class ProgramSession;
 class RunControls;
+class RunPanel;
 struct RunFromLineResult;
 class RunFromLineController;
 class SimulationController;
@@ -80,6 +82,9 @@ public:
     BudgetController *budgetRunner() const { return m_budgetRunner; }
     MachineView3D *view3d() const { return m_view; }
     RunControls *runControls() const { return m_run; }
+    /// Cycle Start, Feed Hold and STOP above the read-out.
+    RunPanel *runPanel() const { return m_runPanel; }
+    MachineReadout *readout() const { return m_readout; }
     SimulationController *simulation() const { return m_sim; }
     AnalysisController *analysis() const { return m_analysis; }
     ProgramSession *session() const { return m_session; }
@@ -161,6 +166,8 @@ private:
     void updateTitle();
     /// The document emptied and the panels cleared (a new file, or a large file that failed).
     void resetProgram();
+    /// Drops the last program's path, line and times from every display (a new file).
+    void forgetLastRun();
 
     bool openLarge(const QString &path);
     void onLargeRead(const QString &path, const std::shared_ptr<const LineIndexedText> &text,
@@ -208,6 +215,8 @@ private:
     ChartsPanel *m_charts = nullptr;
     MachineView3D *m_view = nullptr;
     RunControls *m_run = nullptr;
+    RunPanel *m_runPanel = nullptr;
+    MachineReadout *m_readout = nullptr;
 
     SimulationController *m_sim = nullptr;
     AnalysisController *m_analysis = nullptr;

@@ -69,10 +69,17 @@ void MainWindow::newFile()
     resetProgram();
     m_session->clearResult();
     m_diagnostics->clear();
+    forgetLastRun();
+    updateRunState();
+}
+
+void MainWindow::forgetLastRun()
+{
+    // The path, the line and the times of the program before go at once, not when the new one
+    // is validated: the simulation drops it (runReset shows the machine at rest, no line).
     m_view->setTrajectory(nullptr, {});
     m_sim->unload();
     m_session->setRunLoaded(false);
-    updateRunState();
 }
 
 bool MainWindow::openFile(const QString &path)
@@ -98,6 +105,7 @@ bool MainWindow::openFile(const QString &path)
     }
     m_editor->attachDocument(m_document->textDocument());
     showProgramPage();
+    forgetLastRun();
     if (!m_editor->highlighterActive())
         statusBar()->showMessage(tr("Long program: syntax colouring is off"), 6000);
     addRecent(m_document->filePath());
@@ -119,6 +127,7 @@ bool MainWindow::openLarge(const QString &path)
     m_largeView->setText(nullptr);
     m_largeBanner->setText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
     showProgramPage();
+    forgetLastRun();
     m_session->clearResult();
     m_session->textChanged();
     m_fitPathOnLoad = true;

@@ -14,6 +14,7 @@
 #include "ui/program_session.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
+#include "ui/screen_fit.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
 
@@ -73,6 +74,9 @@ void MainWindow::createPanels()
     tabifyDockWidget(chartDock, budgetDock);
     chartDock->raise();
 
+    // Their minimum sizes would be the window's: they scroll on a small screen instead.
+    screen_fit::scrollDockContent(chartDock);
+    screen_fit::scrollDockContent(budgetDock);
     resizeDocks({editorDock, droDock}, {430, 300}, Qt::Horizontal);
     resizeDocks({chartDock}, {260}, Qt::Vertical);
 
@@ -138,6 +142,9 @@ void MainWindow::createStatusBar()
     m_timeLabel = new QLabel(this);
     m_validLabel = new QLabel(this);
     m_validLabel->setTextFormat(Qt::RichText);
+    m_stateLabel->setObjectName(QStringLiteral("StatusState"));
+    m_lineLabel->setObjectName(QStringLiteral("StatusLine"));
+    m_timeLabel->setObjectName(QStringLiteral("StatusTime"));
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 100);
     m_progress->setMaximumWidth(160);

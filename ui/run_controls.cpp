@@ -170,10 +170,9 @@ void RunControls::update(const control::RunnerStatus &st, bool ready, const QStr
     m_reason = ready ? QString() : reason;
     if (alarm)
         m_reason = tr("Alarm: %1 - press Reset").arg(QString::fromStdString(st.alarm.message));
-    else if (finished)
-        m_reason = tr("The program is over - press Reset to run it again");
 
-    m_start->setEnabled(ready && (idle || s == MachineState::Held));
+    // Finished (M30, M2 or Stop): Cycle Start runs it again from the start, as in LinuxCNC.
+    m_start->setEnabled(ready && (idle || finished || s == MachineState::Held));
     updateStartTip();
     m_hold->setEnabled(ready && moving);
     m_resume->setEnabled(ready && held);

@@ -2,6 +2,9 @@
 hexamill_add_test(tst_mainwindow SOURCES tst_mainwindow.cpp LIBS hexamill::ui LABELS ui
                   TIMEOUT 900)
 include(view3d.cmake)
+include(screen_fit.cmake)
 include(charts.cmake)
 include(translations.cmake)
 hexamill_add_test(tst_ngc SOURCES tst_ngc.cpp LIBS hexamill::ui LABELS ui)
+hexamill_add_test(tst_operator_screen SOURCES tst_operator_screen.cpp LIBS hexamill::ui
+                  LABELS ui TIMEOUT 600)

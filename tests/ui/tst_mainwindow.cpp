@@ -396,8 +396,8 @@ void TestMainWindow::runTheSquareToCompletion()
     QCOMPARE(gui.cycleTimeS, ref.cycleTimeS);
     // The charts hold every sample of the run.
     QTRY_COMPARE(w.charts()->sampleCount(), std::size_t(batch.stepCount()));
-    // Finished: Start needs a reset; Reset rewinds.
-    QVERIFY(!w.runControls()->cycleStart()->isEnabled());
+    // Finished: Cycle Start would run it again (as LinuxCNC); Reset rewinds.
+    QVERIFY(w.runControls()->cycleStart()->isEnabled());
     w.runControls()->reset()->trigger();
     QTRY_COMPARE(state(w), control::MachineState::Idle);
     QTRY_VERIFY(w.runControls()->cycleStart()->isEnabled());

@@ -87,9 +87,14 @@ void ChartsPanel::Private::retranslateMetrics()
     actuatorTable->verticalHeaderItem(kActuators)->setText(ChartsPanel::tr("All actuators"));
     summaryTable->horizontalHeaderItem(0)->setText(ChartsPanel::tr("Value"));
     const QStringList rows
-        = {ChartsPanel::tr("Max tool-tip error [mm]"), ChartsPanel::tr("Mean tool-tip error [mm]"),
-           ChartsPanel::tr("Cycle time [s]"),          ChartsPanel::tr("Max voltage [V]"),
-           ChartsPanel::tr("Control samples"),         ChartsPanel::tr("Max FK iterations")};
+        = {ChartsPanel::tr("Max tool-tip error [mm]"),
+           ChartsPanel::tr("Mean tool-tip error [mm]"),
+           runComplete ? ChartsPanel::tr("Cycle time [s]")
+                       : ChartsPanel::tr("Time until stopped [s]",
+                                         "metrics of a run ended by Stop or an alarm"),
+           ChartsPanel::tr("Max voltage [V]"),
+           ChartsPanel::tr("Control samples"),
+           ChartsPanel::tr("Max FK iterations")};
     for (int r = 0; r < rows.size(); ++r)
         summaryTable->verticalHeaderItem(r)->setText(rows[r]);
     metricsNote->setText(
@@ -104,8 +109,12 @@ void ChartsPanel::Private::retranslateMetrics()
                     item->setText(ChartsPanel::tr("—", "metrics table: no value yet"));
 }
 
-void ChartsPanel::setMetrics(const control::Metrics &metrics, bool show)
+void ChartsPanel::setMetrics(const control::Metrics &metrics, bool show, bool complete)
 {
+    if (d->runComplete != complete) {
+        d->runComplete = complete;
+        d->retranslateMetrics();
+    }
     const QLocale locale;
     auto setCell = [&locale](QTableWidget *table, int row, int column, double value, int decimals) {
         auto *item = new QTableWidgetItem(locale.toString(value, 'f', decimals));

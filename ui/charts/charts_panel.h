@@ -44,8 +44,9 @@ public:
     void clear();
     /// Appends samples in time order (GUI thread, called 30-60 times a second while running).
     void appendSamples(const std::vector<control::ControlSample> &samples);
-    /// Shows the metrics of a run in the metrics tab (and switches to it when `show`).
-    void setMetrics(const control::Metrics &metrics, bool show = false);
+    /// Shows the metrics of a run in the metrics tab (and switches to it when `show`);
+    /// `complete` false: the run was ended by Stop or a trip, and its time is not a cycle time.
+    void setMetrics(const control::Metrics &metrics, bool show = false, bool complete = true);
 
     /// Samples held (for tests).
     std::size_t sampleCount() const;

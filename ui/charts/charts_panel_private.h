@@ -124,6 +124,7 @@ public:
     QWidget *metricsPage = nullptr;
     QTableWidget *actuatorTable = nullptr;
     QTableWidget *summaryTable = nullptr;
+    bool runComplete = true; ///< the metrics shown are of a run that ended by itself
 
     unsigned visibleMask = (1u << kActuators) - 1;
     bool following = true;

@@ -109,10 +109,20 @@ void DiagnosticsPanel::updateCounts()
 {
     m_buttons[int(Severity::Note)]->setText(
         tr("%n note(s)", nullptr, m_model->count(Severity::Note)));
+    // The validator lists at most so many of each kind; the summary counts them all. When the
+    // list is shorter, the buttons say so: "200 of 886 errors shown", not "200 errors".
+    const int warnings = m_model->count(Severity::Warning);
+    const int errors = m_model->count(Severity::Error);
+    const int allWarnings = m_shown ? int(m_shown->warnings) : warnings;
+    const int allErrors = m_shown ? int(m_shown->errors) : errors;
     m_buttons[int(Severity::Warning)]->setText(
-        tr("%n warning(s)", nullptr, m_model->count(Severity::Warning)));
+        warnings < allWarnings
+            ? tr("%1 of %n warning(s) shown", "%1 listed of %n found", allWarnings).arg(warnings)
+            : tr("%n warning(s)", nullptr, warnings));
     m_buttons[int(Severity::Error)]->setText(
-        tr("%n error(s)", nullptr, m_model->count(Severity::Error)));
+        errors < allErrors
+            ? tr("%1 of %n error(s) shown", "%1 listed of %n found", allErrors).arg(errors)
+            : tr("%n error(s)", nullptr, errors));
 }
 
 void DiagnosticsPanel::showSummary()

@@ -352,6 +352,11 @@ void MachineView3D::setSample(const control::ControlSample &sample)
     d->path->setMarker(sample.poseDesired.position, d->geometry && !d->geometry->empty());
 }
 
+Pose MachineView3D::pose() const
+{
+    return d->pose;
+}
+
 void MachineView3D::resetToPose(const Pose &pose)
 {
     d->pose = pose;

@@ -65,6 +65,8 @@ public:
     void setSample(const control::ControlSample &sample);
     /// Back to the machine at rest at `pose` (nothing executed).
     void resetToPose(const Pose &pose);
+    /// The platform's pose shown (the last sample's actual pose, or the pose at rest).
+    Pose pose() const;
     /// Highlights the path of a source line (0 = none).
     void setHighlightedLine(std::uint32_t line);
     void setWorkspace(const validate::Workspace &workspace);

@@ -1,0 +1,132 @@
+// The main window on real screens (issue 16), under xvfb with a window manager: at the screen
+// size and QT_SCALE_FACTOR ctest gives it (1024×600, 1280×720, 1366×768 at 100, 150 and
+// 200 %), the window lies inside the screen, and Cycle Start, Feed Hold, STOP and the
+// read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well.
+
+#include "ui/dro_panel.h"
+#include "ui/main_window.h"
+#include "ui/prompter.h"
+#include "ui/run_panel.h"
+
+#include <QApplication>
+#include <QGroupBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTest>
+#include <QToolButton>
+
+using namespace hexamill;
+using namespace hexamill::ui;
+
+namespace {
+
+class SilentPrompter final : public Prompter
+{
+public:
+    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
+                                         QMessageBox::StandardButtons,
+                                         QMessageBox::StandardButton) override
+    {
+        return QMessageBox::No;
+    }
+    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
+                                        QMessageBox::StandardButtons,
+                                        QMessageBox::StandardButton) override
+    {
+        return QMessageBox::Discard;
+    }
+    void information(QWidget *, const QString &, const QString &) override {}
+    void alarm(QWidget *, const QString &, const QString &) override {}
+    void about(QWidget *, const QString &, const QString &) override {}
+    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
+    {
+        return std::nullopt;
+    }
+};
+
+/// The part of `w` that is drawn (not covered by its parents' edges), in screen pixels.
+QRect shownOnScreen(const QWidget *w)
+{
+    const QRect visible = w->visibleRegion().boundingRect();
+    return QRect(w->mapToGlobal(visible.topLeft()), visible.size());
+}
+
+QString describe(const QRect &r)
+{
+    return QStringLiteral("%1,%2 %3×%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+}
+
+} // namespace
+
+class TestScreenFit : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void windowAndRunControlsOnScreen();
+};
+
+void TestScreenFit::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_screen_fit"));
+}
+
+void TestScreenFit::windowAndRunControlsOnScreen()
+{
+    MainWindow w(nullptr, std::make_unique<SilentPrompter>());
+    QVERIFY(w.openFile(
+        QStringLiteral(HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc")));
+    w.show(); // as the application shows it
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.programReady(), 60000); // the panels hold a validated program
+    QTest::qWait(1500); // the window manager's maximising and frame settle
+    const QRect screen = w.screen()->geometry();
+    qInfo("screen %s at scale %s: window %s, frame %s, minimum %dx%d", qPrintable(describe(screen)),
+          qgetenv("QT_SCALE_FACTOR").constData(), qPrintable(describe(w.geometry())),
+          qPrintable(describe(w.frameGeometry())), w.minimumSizeHint().width(),
+          w.minimumSizeHint().height());
+    if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty())
+        w.screen()->grabWindow(0).save(QString::fromLocal8Bit(shot));
+
+    QVERIFY2(screen.contains(w.frameGeometry()), qPrintable(describe(w.frameGeometry())));
+    QVERIFY(w.minimumSizeHint().width() <= screen.width());
+    QVERIFY(w.minimumSizeHint().height() <= screen.height());
+    // The run controls: whole, on the screen.
+    const QList<QToolButton *> controls
+        = {w.runPanel()->startButton(), w.runPanel()->holdButton(), w.runPanel()->stopButton()};
+    for (QToolButton *b : controls) {
+        QVERIFY2(b->isVisible(), qPrintable(b->text()));
+        QCOMPARE(b->visibleRegion().boundingRect(), b->rect()); // not clipped
+        QVERIFY2(b->width() >= b->minimumSizeHint().width() / 2, qPrintable(b->text()));
+        QVERIFY2(screen.contains(shownOnScreen(b)), qPrintable(describe(shownOnScreen(b))));
+    }
+    // The read-out: its state and the tool's position rows are drawn, on the screen.
+    QVERIFY(w.dro()->isVisible());
+    const auto *axes = w.dro()->findChildren<QGroupBox *>().constFirst();
+    const QRect shownAxes = shownOnScreen(axes);
+    QVERIFY2(screen.contains(shownAxes), qPrintable(describe(shownAxes)));
+    QVERIFY2(shownAxes.height() >= std::min(axes->height(), 3 * axes->height() / 4),
+             qPrintable(
+                 QStringLiteral("%1 of %2 px shown").arg(shownAxes.height()).arg(axes->height())));
+    QVERIFY(shownAxes.width() >= axes->width() * 3 / 4);
+    // The status bar and the menu bar too.
+    QVERIFY(screen.contains(shownOnScreen(w.statusBar())));
+    QVERIFY(screen.contains(shownOnScreen(w.menuBar())));
+}
+
+QTEST_MAIN(TestScreenFit)
+#include "tst_screen_fit.moc"

@@ -1,0 +1,45 @@
+#include "ui/machine_readout.h"
+
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/motion/trajectory.h"
+#include "ui/charts/charts_panel.h"
+#include "ui/dro_panel.h"
+#include "ui/view3d/machine_view3d.h"
+
+namespace hexamill::ui {
+
+MachineReadout::MachineReadout(DroPanel *dro, MachineView3D *view, ChartsPanel *charts,
+                               QObject *parent)
+    : QObject(parent)
+    , m_dro(dro)
+    , m_view(view)
+    , m_charts(charts)
+{}
+
+void MachineReadout::showSample(const control::ControlSample &sample)
+{
+    m_pose = sample.poseActual;
+    m_lengths = sample.lengthActual;
+    m_dro->setSample(sample);
+    m_view->setSample(sample);
+}
+
+void MachineReadout::showAtRest(const MachineModel &machine,
+                                const std::shared_ptr<const motion::Trajectory> &trajectory)
+{
+    // Where MachineSimulation starts (and goes back to on reset): the trajectory's start pose,
+    // with the legs of its first tool.
+    if (trajectory) {
+        m_pose = trajectory->startPose();
+        m_lengths = inverseKinematics(trajectory->geometry(0), m_pose);
+    } else {
+        m_pose = machine.home;
+        m_lengths = inverseKinematics(machine, m_pose);
+    }
+    m_charts->clear();
+    m_dro->setLine(0);
+    m_dro->setPose(m_pose, m_lengths);
+    m_view->resetToPose(m_pose);
+}
+
+} // namespace hexamill::ui
