@@ -75,6 +75,7 @@ void MainWindow::createPanels()
     chartDock->raise();
 
     // Their minimum sizes would be the window's: they scroll on a small screen instead.
+    screen_fit::scrollDockContent(diagDock);
     screen_fit::scrollDockContent(chartDock);
     screen_fit::scrollDockContent(budgetDock);
     resizeDocks({editorDock, droDock}, {430, 300}, Qt::Horizontal);

@@ -101,6 +101,17 @@ RunPanel::RunPanel(RunControls *controls, QWidget *parent)
     retranslate();
 }
 
+void RunPanel::setCompact(bool compact)
+{
+    // Compact: Cycle Start and Feed Hold as icons (their names in the tool tips), the STOP
+    // still says STOP, under a smaller icon.
+    for (QToolButton *b : {m_start, m_hold})
+        b->setToolButtonStyle(compact ? Qt::ToolButtonIconOnly : Qt::ToolButtonTextBesideIcon);
+    m_stop->setToolButtonStyle(compact ? Qt::ToolButtonTextUnderIcon
+                                       : Qt::ToolButtonTextBesideIcon);
+    m_stop->setIconSize(compact ? QSize(16, 16) : QSize(24, 24));
+}
+
 void RunPanel::retranslate()
 {
     // The buttons take text, tip and icon from the actions; the STOP says it in capitals.

@@ -24,6 +24,9 @@ public:
     QToolButton *holdButton() const { return m_hold; }
     QToolButton *stopButton() const { return m_stop; }
 
+    /// Compact, for a very narrow screen: Cycle Start and Feed Hold as icons only.
+    void setCompact(bool compact);
+
     /// Puts `panel` above the dock's widget, which goes into a scroll area (a read-out taller
     /// than a small screen scrolls instead of pushing the window off the screen).
     static void placeAbove(QDockWidget *dock, RunPanel *panel);

@@ -1,5 +1,7 @@
 #include "ui/screen_fit.h"
 
+#include "ui/run_panel.h"
+
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
@@ -63,6 +65,13 @@ void arrangeDocks(QMainWindow *window, const WindowDocks &d, const QRect &availa
     window->tabifyDockWidget(first, d.budget);
     d.validation->raise();
     d.program->raise();
+    if (available.width() < 800) {
+        // The smallest (1024×600 at 200 %: 512×300): the run buttons narrower, so that the 3D
+        // view (a native window, which would overlap a dock squeezed under its minimum), the
+        // read-out and the tabs fit side by side.
+        if (auto *panel = window->findChild<RunPanel *>())
+            panel->setCompact(true);
+    }
     // The read-out as narrow as its numbers allow, the program column a third of the rest.
     const int readout = d.readout->widget()->minimumSizeHint().width();
     const int left = std::clamp((available.width() - readout) / 3, 220, 430);

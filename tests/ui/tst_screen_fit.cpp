@@ -9,13 +9,16 @@
 #include "ui/run_panel.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QGroupBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTest>
+#include <QToolBar>
 #include <QToolButton>
 
 using namespace hexamill;
@@ -99,10 +102,28 @@ void TestScreenFit::windowAndRunControlsOnScreen()
           qgetenv("QT_SCALE_FACTOR").constData(), qPrintable(describe(w.geometry())),
           qPrintable(describe(w.frameGeometry())), w.minimumSizeHint().width(),
           w.minimumSizeHint().height());
+    // What makes the window's minimum, for the log of a failure.
+    for (const QDockWidget *dock : w.findChildren<QDockWidget *>())
+        qInfo("  %s: minimum %dx%d%s", qPrintable(dock->objectName()),
+              dock->minimumSizeHint().width(), dock->minimumSizeHint().height(),
+              dock->isVisible() ? "" : " (hidden)");
+    for (const QTabBar *tabs : w.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly))
+        qInfo("  dock tabs: minimum %dx%d, at %s", tabs->minimumSizeHint().width(),
+              tabs->minimumSizeHint().height(), qPrintable(describe(tabs->geometry())));
+    for (const QToolBar *bar : w.findChildren<QToolBar *>())
+        qInfo("  tool bar: minimum %dx%d", bar->minimumSizeHint().width(),
+              bar->minimumSizeHint().height());
+    qInfo("  central %dx%d, status bar %dx%d, menu bar %dx%d",
+          w.centralWidget()->minimumSizeHint().width(),
+          w.centralWidget()->minimumSizeHint().height(), w.statusBar()->minimumSizeHint().width(),
+          w.statusBar()->minimumSizeHint().height(), w.menuBar()->minimumSizeHint().width(),
+          w.menuBar()->minimumSizeHint().height());
     if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty())
         w.screen()->grabWindow(0).save(QString::fromLocal8Bit(shot));
 
-    QVERIFY2(screen.contains(w.frameGeometry()), qPrintable(describe(w.frameGeometry())));
+    // (One pixel of rounding between device and scaled pixels at 150 and 200 %.)
+    const QRect screenRounded = screen.adjusted(-1, -1, 1, 1);
+    QVERIFY2(screenRounded.contains(w.frameGeometry()), qPrintable(describe(w.frameGeometry())));
     QVERIFY(w.minimumSizeHint().width() <= screen.width());
     QVERIFY(w.minimumSizeHint().height() <= screen.height());
     // The run controls: whole, on the screen.
@@ -112,20 +133,31 @@ void TestScreenFit::windowAndRunControlsOnScreen()
         QVERIFY2(b->isVisible(), qPrintable(b->text()));
         QCOMPARE(b->visibleRegion().boundingRect(), b->rect()); // not clipped
         QVERIFY2(b->width() >= b->minimumSizeHint().width() / 2, qPrintable(b->text()));
-        QVERIFY2(screen.contains(shownOnScreen(b)), qPrintable(describe(shownOnScreen(b))));
+        QVERIFY2(screenRounded.contains(shownOnScreen(b)), qPrintable(describe(shownOnScreen(b))));
     }
-    // The read-out: its state and the tool's position rows are drawn, on the screen.
+    // The read-out: its state and the tool's position are drawn, on the screen, unscrolled:
+    // all six axes where the screen has the height (480 px), X Y Z from 340 px, and on the
+    // smallest (1024×600 at 200 %: 512×300) the state and X, the rest by scrolling.
     QVERIFY(w.dro()->isVisible());
     const auto *axes = w.dro()->findChildren<QGroupBox *>().constFirst();
-    const QRect shownAxes = shownOnScreen(axes);
-    QVERIFY2(screen.contains(shownAxes), qPrintable(describe(shownAxes)));
-    QVERIFY2(shownAxes.height() >= std::min(axes->height(), 3 * axes->height() / 4),
-             qPrintable(
-                 QStringLiteral("%1 of %2 px shown").arg(shownAxes.height()).arg(axes->height())));
-    QVERIFY(shownAxes.width() >= axes->width() * 3 / 4);
+    QStringList rows = {QStringLiteral("X")};
+    if (screen.height() >= 340)
+        rows << QStringLiteral("Y") << QStringLiteral("Z");
+    if (screen.height() >= 480)
+        rows << QStringLiteral("A") << QStringLiteral("B") << QStringLiteral("C");
+    for (const QLabel *label : axes->findChildren<QLabel *>()) {
+        if (!rows.contains(label->text()))
+            continue;
+        QVERIFY2(label->isVisible(), qPrintable(label->text()));
+        QVERIFY2(label->visibleRegion().boundingRect() == label->rect(),
+                 qPrintable(QStringLiteral("%1: %2 of %3")
+                                .arg(label->text(), describe(label->visibleRegion().boundingRect()),
+                                     describe(label->rect()))));
+        QVERIFY2(screenRounded.contains(shownOnScreen(label)), qPrintable(label->text()));
+    }
     // The status bar and the menu bar too.
-    QVERIFY(screen.contains(shownOnScreen(w.statusBar())));
-    QVERIFY(screen.contains(shownOnScreen(w.menuBar())));
+    QVERIFY(screenRounded.contains(shownOnScreen(w.statusBar())));
+    QVERIFY(screenRounded.contains(shownOnScreen(w.menuBar())));
 }
 
 QTEST_MAIN(TestScreenFit)
