@@ -1285,7 +1285,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+30"/>
+        <location filename="../ui/format.cpp" line="+49"/>
         <source>STOPPED</source>
         <comment>the program was ended by Stop</comment>
         <translation>GESTOPPT</translation>
@@ -1372,12 +1372,12 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+631"/>
+        <location filename="../ui/main_window.cpp" line="+647"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+98"/>
+        <location filename="../ui/main_window_layout.cpp" line="+99"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
@@ -1412,7 +1412,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+97"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1645,7 +1645,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-362"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1825,6 +1825,11 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+19"/>
+        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
+        <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Programm ▸ Nullpunktverschiebung…)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
@@ -2241,7 +2246,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::RunPanel</name>
     <message>
-        <location filename="../ui/run_panel.cpp" line="+107"/>
+        <location filename="../ui/run_panel.cpp" line="+118"/>
         <source>STOP</source>
         <comment>the on-screen stop button of the run controls</comment>
         <translation>STOPP</translation>
@@ -2436,6 +2441,21 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+2"/>
         <source>Row %1: the diameter must be within 0-1000 mm</source>
         <translation>Zeile %1: Der Durchmesser muss zwischen 0 und 1000 mm liegen</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::WorkOffset</name>
+    <message>
+        <location filename="../ui/format.cpp" line="-42"/>
+        <source>Work offset none</source>
+        <comment>status bar: no work offset applies</comment>
+        <translation>Nullpunktverschiebung: keine</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Work offset %1</source>
+        <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
+        <translation>Nullpunktverschiebung %1</translation>
     </message>
 </context>
 <context>

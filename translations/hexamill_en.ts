@@ -89,7 +89,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+428"/>
+        <location filename="../ui/main_window.cpp" line="+431"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -97,7 +97,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+231"/>
+        <location line="+244"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 

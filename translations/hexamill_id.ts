@@ -1277,7 +1277,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+30"/>
+        <location filename="../ui/format.cpp" line="+49"/>
         <source>STOPPED</source>
         <comment>the program was ended by Stop</comment>
         <translation>DIHENTIKAN</translation>
@@ -1364,12 +1364,12 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+631"/>
+        <location filename="../ui/main_window.cpp" line="+647"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+98"/>
+        <location filename="../ui/main_window_layout.cpp" line="+99"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
@@ -1404,7 +1404,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+97"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1637,7 +1637,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-362"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1815,6 +1815,11 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+19"/>
+        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
+        <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Program ▸ Offset Benda Kerja…)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
@@ -2227,7 +2232,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::RunPanel</name>
     <message>
-        <location filename="../ui/run_panel.cpp" line="+107"/>
+        <location filename="../ui/run_panel.cpp" line="+118"/>
         <source>STOP</source>
         <comment>the on-screen stop button of the run controls</comment>
         <translation>STOP</translation>
@@ -2418,6 +2423,21 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+2"/>
         <source>Row %1: the diameter must be within 0-1000 mm</source>
         <translation>Baris %1: diameter harus dalam rentang 0–1000 mm</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::WorkOffset</name>
+    <message>
+        <location filename="../ui/format.cpp" line="-42"/>
+        <source>Work offset none</source>
+        <comment>status bar: no work offset applies</comment>
+        <translation>Offset benda kerja: tidak ada</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Work offset %1</source>
+        <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
+        <translation>Offset benda kerja %1</translation>
     </message>
 </context>
 <context>

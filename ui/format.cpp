@@ -3,6 +3,8 @@
 #include "hexamill/common/format.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
+#include <QStringList>
 
 #include <cmath>
 
@@ -22,6 +24,23 @@ QString formatFixed(double value, int decimals)
     if (std::abs(value) < half)
         value = 0.0; // (also -0.0 itself)
     return QString::number(value, 'f', decimals);
+}
+
+QString workOffsetText(const std::array<double, 6> &offset)
+{
+    static const char *const axes[6] = {"X", "Y", "Z", "A", "B", "C"};
+    QStringList parts;
+    for (std::size_t i = 0; i < offset.size(); ++i)
+        if (formatFixed(offset[i], 3) != QLatin1String("0.000"))
+            parts << QLatin1String(axes[i])
+                         + QString::number(offset[i], 'f', 3)
+                               .remove(QRegularExpression(QStringLiteral("\\.?0+$")));
+    return parts.isEmpty()
+               ? QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset none",
+                                             "status bar: no work offset applies")
+               : QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset %1",
+                                             "status bar: %1 = the offset's axes, X10 Z-5")
+                     .arg(parts.join(QLatin1Char(' ')));
 }
 
 QString runStateText(control::MachineState state, bool aborted, bool frozen)

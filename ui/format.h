@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <array>
 #include <string>
 
 namespace hexamill::ui {
@@ -14,6 +15,10 @@ QString formatDuration(double seconds);
 /// `value` with `decimals` decimals, never "-0.000": a value that rounds to zero is shown as
 /// zero (a read-out that flickers between 0.000 and -0.000 at rest is noise to an operator).
 QString formatFixed(double value, int decimals);
+
+/// The work offset a program runs with, as the status bar shows it: "Work offset X10 Z-5",
+/// only the axes that are not zero; "Work offset none" when all are.
+QString workOffsetText(const std::array<double, 6> &offset);
 
 /// The machine state as the status bar shows it ("IDLE", "RUNNING", ...), translated.
 QString machineStateText(control::MachineState state);

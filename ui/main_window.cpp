@@ -46,6 +46,9 @@
 #include <QTextDocument>
 #include <QToolButton>
 
+#include <algorithm>
+#include <cmath>
+
 namespace hexamill::ui {
 
 MainWindow::ExecutingLocation MainWindow::executingLocation(const gcode::Program &program,
@@ -432,6 +435,19 @@ void MainWindow::updateRunState()
     }
     if (!ready && !busy)
         m_stateLabel->setToolTip(m_run->disabledReason());
+    showWorkOffset();
+}
+
+void MainWindow::showWorkOffset()
+{
+    const gcode::Position &offset = m_session->workOffset();
+    const bool none
+        = std::all_of(offset.begin(), offset.end(), [](double v) { return std::abs(v) < 0.0005; });
+    m_offsetLabel->setText(none ? workOffsetText(offset)
+                                : QStringLiteral("<b style='color:#b06000'>%1</b>")
+                                      .arg(workOffsetText(offset).toHtmlEscaped()));
+    m_offsetLabel->setToolTip(
+        tr("The work offset the program is validated and run with (Program ▸ Work Offset…)"));
 }
 
 void MainWindow::setWorkOffset(const gcode::Position &offset)

@@ -184,6 +184,8 @@ private:
     void showAlarm(const control::RunnerStatus &status);
     void updateStatusLabels(const control::RunnerStatus &status);
     void updateRunState();
+    /// The work offset in use, in the status bar (highlighted when it is not zero).
+    void showWorkOffset();
     void loadSimulation();
 
     void cycleStart();
@@ -234,7 +236,7 @@ private:
 
     QMenu *m_recentMenu = nullptr;
     QLabel *m_stateLabel = nullptr, *m_lineLabel = nullptr, *m_timeLabel = nullptr,
-           *m_validLabel = nullptr;
+           *m_validLabel = nullptr, *m_offsetLabel = nullptr;
     QProgressBar *m_progress = nullptr;
     QToolButton *m_cancel = nullptr;
     QComboBox *m_machineBox = nullptr;

@@ -146,6 +146,10 @@ void MainWindow::createStatusBar()
     m_stateLabel->setObjectName(QStringLiteral("StatusState"));
     m_lineLabel->setObjectName(QStringLiteral("StatusLine"));
     m_timeLabel->setObjectName(QStringLiteral("StatusTime"));
+    // The work offset the program runs with, always in sight (issue 16: an offset Place had
+    // found for another program applied unseen).
+    m_offsetLabel = new QLabel(this);
+    m_offsetLabel->setObjectName(QStringLiteral("StatusWorkOffset"));
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 100);
     m_progress->setMaximumWidth(160);
@@ -157,6 +161,7 @@ void MainWindow::createStatusBar()
     statusBar()->addWidget(m_lineLabel);
     statusBar()->addWidget(m_timeLabel);
     statusBar()->addWidget(m_validLabel, 1);
+    statusBar()->addPermanentWidget(m_offsetLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 }

@@ -155,6 +155,7 @@ private slots:
     void countsSayHowManyAreShown();
     void newFileClearsTheLastRunAtOnce();
     void noMinusZeroInTheReadout();
+    void workOffsetInSight();
 };
 
 void TestOperatorScreen::initTestCase()
@@ -354,9 +355,8 @@ void TestOperatorScreen::stopSaysStoppedEverywhere()
     QTRY_VERIFY(w.programReady());
     w.runControls()->setSpeed(0.0);
     w.runControls()->cycleStart()->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(stateOf(w) == control::MachineState::Finished
-                                 && !w.simulation()->status().aborted,
-                             60000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        stateOf(w) == control::MachineState::Finished && !w.simulation()->status().aborted, 60000);
     QCOMPARE(w.dro()->stateText(), QStringLiteral("FINISHED"));
     QTRY_COMPARE(statusText(w, "StatusState"), QStringLiteral("FINISHED"));
     QVERIFY(statusText(w, "StatusTime").endsWith(QStringLiteral("left")));
@@ -480,6 +480,22 @@ void TestOperatorScreen::noMinusZeroInTheReadout()
     dro.setInches(true);
     dro.setSample(s);
     QCOMPARE(dro.axisText(0, true), QStringLiteral("0.0000"));
+}
+
+void TestOperatorScreen::workOffsetInSight()
+{
+    // Issue 16: the work offset applied to the program was never shown in the main window.
+    ReadyWindow rw;
+    QVERIFY(rw.open());
+    MainWindow &w = rw.window;
+    w.setWorkOffset({});
+    QCOMPARE(statusText(w, "StatusWorkOffset"), QStringLiteral("Work offset none"));
+    w.setWorkOffset({10.0, 0.0, -5.25, 0.0, -0.0001, 0.0});
+    QCOMPARE(statusText(w, "StatusWorkOffset"),
+             QStringLiteral("<b style='color:#b06000'>Work offset X10 Z-5.25</b>"));
+    QCOMPARE(workOffsetText({0.0, 0.0, 0.0, 0.0, 0.0, 90.0}), QStringLiteral("Work offset C90"));
+    w.setWorkOffset({});
+    QCOMPARE(statusText(w, "StatusWorkOffset"), QStringLiteral("Work offset none"));
 }
 
 QTEST_MAIN(TestOperatorScreen)

@@ -3,11 +3,14 @@
 // 200 %), the window lies inside the screen, and Cycle Start, Feed Hold, STOP and the
 // read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well.
 
+#include "ui/application.h"
 #include "ui/dro_panel.h"
 #include "ui/main_window.h"
 #include "ui/prompter.h"
+#include "ui/run_controls.h"
 #include "ui/run_panel.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QGroupBox>
@@ -86,6 +89,7 @@ void TestScreenFit::initTestCase()
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_screen_fit"));
+    installTranslations(QStringLiteral("en")); // as the application: "1 error", not "1 error(s)"
 }
 
 void TestScreenFit::windowAndRunControlsOnScreen()
@@ -158,6 +162,16 @@ void TestScreenFit::windowAndRunControlsOnScreen()
     // The status bar and the menu bar too.
     QVERIFY(screenRounded.contains(shownOnScreen(w.statusBar())));
     QVERIFY(screenRounded.contains(shownOnScreen(w.menuBar())));
+
+    // For the documentation: the screen during the run as well (name-running.png).
+    if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty()) {
+        w.runControls()->cycleStart()->trigger();
+        QTest::qWait(5000);
+        QString running = QString::fromLocal8Bit(shot);
+        running.insert(running.lastIndexOf(QLatin1Char('.')), QStringLiteral("-running"));
+        w.screen()->grabWindow(0).save(running);
+        w.runControls()->stop()->trigger();
+    }
 }
 
 QTEST_MAIN(TestScreenFit)
