@@ -461,12 +461,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Filter (Code, Meldung)</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>No program loaded.</source>
         <translation>Kein Programm geladen.</translation>
     </message>
     <message numerus="yes">
-        <location line="-19"/>
+        <location line="-23"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n Hinweis</numerusform>
@@ -484,7 +484,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n Warnung</numerusform>
@@ -492,7 +492,7 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-17"/>
+        <location line="-21"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -502,7 +502,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n Fehler</numerusform>

@@ -460,12 +460,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Saring kode/pesan</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>No program loaded.</source>
         <translation>Belum ada program yang dimuat.</translation>
     </message>
     <message numerus="yes">
-        <location line="-19"/>
+        <location line="-23"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n catatan</numerusform>
@@ -481,14 +481,14 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n peringatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-17"/>
+        <location line="-21"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -497,7 +497,7 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n kesalahan</numerusform>

@@ -57,6 +57,7 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
     QElapsedTimer timer;
     timer.start();
     auto result = std::make_shared<AnalysisResult>();
+    result->workOffset = in.workOffset;
     gcode::ParseOptions po = validate::parseOptionsFor(in.machine, in.workOffset);
     po.tools = in.tools;
     po.fileName = in.fileName.toStdString();

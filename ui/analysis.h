@@ -38,6 +38,7 @@ struct AnalysisResult
     validate::Workspace workspace;
     double seconds = 0.0;
     quint64 id = 0;
+    gcode::Position workOffset{}; ///< the work offset it was validated with
 };
 
 /// Parses and validates programs in the background (QtConcurrent on the pure core functions,

@@ -329,7 +329,7 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
     m_session->setResult(result);
     const validate::Report &r = result->report;
     const std::shared_ptr<const motion::Trajectory> trajectory = m_session->trajectory();
-    m_diagnostics->setReport(r);
+    m_diagnostics->setReport(r, result->workOffset);
     if (m_document->isLarge())
         m_largeView->setDiagnostics(ownDiagnostics(r)); // (again when the text arrives)
     else

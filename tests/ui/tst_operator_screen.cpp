@@ -494,6 +494,10 @@ void TestOperatorScreen::workOffsetInSight()
     QCOMPARE(statusText(w, "StatusWorkOffset"),
              QStringLiteral("<b style='color:#b06000'>Work offset X10 Z-5.25</b>"));
     QCOMPARE(workOffsetText({0.0, 0.0, 0.0, 0.0, 0.0, 90.0}), QStringLiteral("Work offset C90"));
+    // And in the validation summary, once validated with it.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        w.diagnosticsPanel()->summaryText().contains(QStringLiteral("Work offset X10 Z-5.25")),
+        60000);
     w.setWorkOffset({});
     QCOMPARE(statusText(w, "StatusWorkOffset"), QStringLiteral("Work offset none"));
 }

@@ -127,7 +127,11 @@ void DiagnosticsPanel::updateCounts()
 
 void DiagnosticsPanel::showSummary()
 {
-    m_summary->setText(m_shown ? summaryHtml(*m_shown, m_planned) : tr("No program loaded."));
+    // The work offset it was validated with is part of the verdict: valid at this offset.
+    m_summary->setText(m_shown ? QStringLiteral("%1<br>%2")
+                                     .arg(summaryHtml(*m_shown, m_planned),
+                                          workOffsetText(m_workOffset).toHtmlEscaped())
+                               : tr("No program loaded."));
 }
 
 QString DiagnosticsPanel::summaryHtml(const validate::Report &r)
@@ -241,8 +245,9 @@ QString DiagnosticsPanel::limitText(const motion::LimitKey &key)
     return QString::fromStdString(motion::limitName(key));
 }
 
-void DiagnosticsPanel::setReport(const validate::Report &report)
+void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Position &workOffset)
 {
+    m_workOffset = workOffset;
     m_model->setDiagnostics(report.diagnostics,
                             report.program ? report.program->fileName : std::string());
     // "file.ngc:12" for the lines of subroutine files: wider than a line number.

@@ -26,7 +26,8 @@ class DiagnosticsPanel : public QWidget
 public:
     explicit DiagnosticsPanel(QWidget *parent = nullptr);
 
-    void setReport(const validate::Report &report);
+    /// `workOffset`: the offset the program was validated with, named in the summary.
+    void setReport(const validate::Report &report, const gcode::Position &workOffset = {});
     void setBusy(const QString &what); ///< shown instead of the summary while analysing
     void clear();
 
@@ -59,8 +60,9 @@ private:
 
     /// The summary shown, kept to show it again in another language (none: no program).
     std::optional<validate::Summary> m_shown;
-    bool m_planned = false; ///< the shown report's program was planned
-    bool m_busy = false;    ///< the summary line shows setBusy()'s text
+    bool m_planned = false;         ///< the shown report's program was planned
+    gcode::Position m_workOffset{}; ///< the shown report's work offset
+    bool m_busy = false;            ///< the summary line shows setBusy()'s text
 
     DiagnosticsModel *m_model;
     DiagnosticsFilter *m_filter;
