@@ -36,6 +36,18 @@ void MachineReadout::showAtRest(const MachineModel &machine,
         m_pose = machine.home;
         m_lengths = inverseKinematics(machine, m_pose);
     }
+    showRest();
+}
+
+void MachineReadout::showAtRest(const MachineModel &machine, const Pose &pose)
+{
+    m_pose = pose;
+    m_lengths = inverseKinematics(machine, m_pose);
+    showRest();
+}
+
+void MachineReadout::showRest()
+{
     m_charts->clear();
     m_dro->setLine(0);
     m_dro->setPose(m_pose, m_lengths);

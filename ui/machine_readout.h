@@ -36,12 +36,17 @@ public:
     /// start of `trajectory`, or the machine's home when there is none.
     void showAtRest(const MachineModel &machine,
                     const std::shared_ptr<const motion::Trajectory> &trajectory);
+    /// The same, at `pose` with the machine's legs (a machine that keeps its position between
+    /// runs: where it stands).
+    void showAtRest(const MachineModel &machine, const Pose &pose);
 
     /// The pose and leg lengths shown (for tests: what the displays were given last).
     const Pose &pose() const { return m_pose; }
     const LegVector &lengths() const { return m_lengths; }
 
 private:
+    void showRest(); ///< every display at m_pose, m_lengths; no run
+
     DroPanel *m_dro;
     MachineView3D *m_view;
     ChartsPanel *m_charts;
