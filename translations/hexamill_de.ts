@@ -66,7 +66,7 @@
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
-        <location line="+37"/>
+        <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
@@ -214,7 +214,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Aktor %1 Soll</translation>
     </message>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-23"/>
         <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktor %1</translation>
@@ -299,7 +299,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Max. TCP-Abweichung [mm]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Mean tool-tip error [mm]</source>
         <translation>Mittlere TCP-Abweichung [mm]</translation>
     </message>
@@ -309,7 +309,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Zykluszeit [s]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
+        <source>Time until stopped [s]</source>
+        <comment>metrics of a run ended by Stop or an alarm</comment>
+        <translation>Laufzeit bis zum Stopp [s]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Max voltage [V]</source>
         <translation>Max. Spannung [V]</translation>
     </message>
@@ -319,7 +325,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Regeltakte</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Max FK iterations</source>
         <translation>Max. Iterationen der Vorwärtskinematik</translation>
     </message>
@@ -455,12 +461,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Filter (Code, Meldung)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+40"/>
         <source>No program loaded.</source>
         <translation>Kein Programm geladen.</translation>
     </message>
     <message numerus="yes">
-        <location line="-9"/>
+        <location line="-23"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n Hinweis</numerusform>
@@ -468,8 +474,17 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
-        <location line="+18"/>
+        <location line="+9"/>
+        <source>%1 of %n warning(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 von %n Warnung angezeigt</numerusform>
+            <numerusform>%1 von %n Warnungen angezeigt</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+24"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n Warnung</numerusform>
@@ -477,8 +492,17 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-16"/>
-        <location line="+15"/>
+        <location line="-21"/>
+        <source>%1 of %n error(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 von %n Fehler angezeigt</numerusform>
+            <numerusform>%1 von %n Fehlern angezeigt</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+19"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n Fehler</numerusform>
@@ -629,61 +653,6 @@ Doppelklick: alles einpassen.</translation>
         <source>Idle</source>
         <comment>machine state before the first status</comment>
         <translation>Bereit</translation>
-    </message>
-    <message>
-        <location line="+115"/>
-        <source>IDLE</source>
-        <translation>BEREIT</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>RUNNING</source>
-        <translation>LÄUFT</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>SINGLE BLOCK</source>
-        <translation>EINZELSATZ</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>FEED HOLD…</source>
-        <comment>decelerating to a feed hold</comment>
-        <translation>VORSCHUBHALT…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>HELD</source>
-        <comment>stopped on the path by feed hold, M0 or single block</comment>
-        <translation>ANGEHALTEN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPING…</source>
-        <translation>STOPPT…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>ALARM</source>
-        <translation>ALARM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPED</source>
-        <comment>the program was ended by Stop</comment>
-        <translation>GESTOPPT</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>FINISHED</source>
-        <comment>the program ran to its end</comment>
-        <translation>BEENDET</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 (paused)</source>
-        <comment>machine state while the simulation is paused</comment>
-        <translation>%1 (pausiert)</translation>
     </message>
 </context>
 <context>
@@ -1384,7 +1353,19 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+24"/>
+        <location filename="../ui/format.cpp" line="+49"/>
+        <source>STOPPED</source>
+        <comment>the program was ended by Stop</comment>
+        <translation>GESTOPPT</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (paused)</source>
+        <comment>machine state while the simulation is paused</comment>
+        <translation>%1 (pausiert)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>IDLE</source>
         <translation>BEREIT</translation>
     </message>
@@ -1424,6 +1405,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>FINISHED</source>
+        <comment>the program ran to its end</comment>
         <translation>BEENDET</translation>
     </message>
 </context>
@@ -1458,12 +1440,12 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+635"/>
+        <location filename="../ui/main_window.cpp" line="+647"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+94"/>
+        <location filename="../ui/main_window_layout.cpp" line="+99"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
@@ -1498,7 +1480,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+97"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1716,7 +1698,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-187"/>
+        <location filename="../ui/main_window.cpp" line="-185"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1731,7 +1713,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-366"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1753,8 +1735,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+139"/>
-        <location line="+61"/>
+        <location line="+143"/>
+        <location line="+59"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1769,20 +1751,20 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+40"/>
         <location line="+15"/>
-        <location line="+44"/>
+        <location line="+46"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-232"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Long program: syntax colouring is off</source>
         <translation>Langes Programm: Syntaxhervorhebung ist aus</translation>
     </message>
@@ -1792,7 +1774,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Lese %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+34"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -1856,7 +1838,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+32"/>
+        <location filename="../ui/main_window.cpp" line="+28"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -1911,16 +1893,27 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+19"/>
+        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
+        <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Programm ▸ Nullpunktverschiebung…)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+23"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+45"/>
+        <source>stopped at line %1 after %2, not finished</source>
+        <comment>status bar: a program ended by Stop</comment>
+        <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / noch %2</translation>
@@ -2557,10 +2550,14 @@ Für diese Maschine verwenden?</numerusform>
         <source>Alarm: %1 - press Reset</source>
         <translation>Alarm: %1 – Reset drücken</translation>
     </message>
+</context>
+<context>
+    <name>hexamill::ui::RunPanel</name>
     <message>
-        <location line="+2"/>
-        <source>The program is over - press Reset to run it again</source>
-        <translation>Das Programm ist zu Ende – für einen neuen Lauf Reset drücken</translation>
+        <location filename="../ui/run_panel.cpp" line="+118"/>
+        <source>STOP</source>
+        <comment>the on-screen stop button of the run controls</comment>
+        <translation>STOPP</translation>
     </message>
 </context>
 <context>
@@ -2752,6 +2749,21 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+2"/>
         <source>Row %1: the diameter must be within 0-1000 mm</source>
         <translation>Zeile %1: Der Durchmesser muss zwischen 0 und 1000 mm liegen</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::WorkOffset</name>
+    <message>
+        <location filename="../ui/format.cpp" line="-42"/>
+        <source>Work offset none</source>
+        <comment>status bar: no work offset applies</comment>
+        <translation>Nullpunktverschiebung: keine</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Work offset %1</source>
+        <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
+        <translation>Nullpunktverschiebung %1</translation>
     </message>
 </context>
 <context>

@@ -66,7 +66,7 @@
     <name>hexamill::ui::ChartsPanel</name>
     <message>
         <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
-        <location line="+37"/>
+        <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
         <translation>—</translation>
@@ -214,7 +214,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Aktuator %1 target</translation>
     </message>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="-18"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="-23"/>
         <location filename="../ui/charts/chart_plot_tab.cpp" line="+1"/>
         <source>Actuator %1</source>
         <translation>Aktuator %1</translation>
@@ -299,7 +299,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Galat ujung pahat maks. [mm]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Mean tool-tip error [mm]</source>
         <translation>Galat ujung pahat rata-rata [mm]</translation>
     </message>
@@ -309,7 +309,13 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Waktu siklus [s]</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
+        <source>Time until stopped [s]</source>
+        <comment>metrics of a run ended by Stop or an alarm</comment>
+        <translation>Waktu sampai berhenti [s]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Max voltage [V]</source>
         <translation>Tegangan maks. [V]</translation>
     </message>
@@ -319,7 +325,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Sampel kendali</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Max FK iterations</source>
         <translation>Iterasi kinematika maju maks.</translation>
     </message>
@@ -454,28 +460,44 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Saring kode/pesan</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+40"/>
         <source>No program loaded.</source>
         <translation>Belum ada program yang dimuat.</translation>
     </message>
     <message numerus="yes">
-        <location line="-9"/>
+        <location line="-23"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n catatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
-        <location line="+18"/>
+        <location line="+9"/>
+        <source>%1 of %n warning(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 dari %n peringatan ditampilkan</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+24"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n peringatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-16"/>
-        <location line="+15"/>
+        <location line="-21"/>
+        <source>%1 of %n error(s) shown</source>
+        <comment>%1 listed of %n found</comment>
+        <translation>
+            <numerusform>%1 dari %n kesalahan ditampilkan</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+19"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n kesalahan</numerusform>
@@ -623,61 +645,6 @@ Klik ganda: tampilkan semua.</translation>
         <source>Idle</source>
         <comment>machine state before the first status</comment>
         <translation>Siaga</translation>
-    </message>
-    <message>
-        <location line="+115"/>
-        <source>IDLE</source>
-        <translation>SIAGA</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>RUNNING</source>
-        <translation>BERJALAN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>SINGLE BLOCK</source>
-        <translation>BLOK TUNGGAL</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>FEED HOLD…</source>
-        <comment>decelerating to a feed hold</comment>
-        <translation>TAHAN PEMAKANAN…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>HELD</source>
-        <comment>stopped on the path by feed hold, M0 or single block</comment>
-        <translation>TERTAHAN</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPING…</source>
-        <translation>MENGHENTIKAN…</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>ALARM</source>
-        <translation>ALARM</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>STOPPED</source>
-        <comment>the program was ended by Stop</comment>
-        <translation>DIHENTIKAN</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>FINISHED</source>
-        <comment>the program ran to its end</comment>
-        <translation>SELESAI</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 (paused)</source>
-        <comment>machine state while the simulation is paused</comment>
-        <translation>%1 (dijeda)</translation>
     </message>
 </context>
 <context>
@@ -1378,7 +1345,19 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+24"/>
+        <location filename="../ui/format.cpp" line="+49"/>
+        <source>STOPPED</source>
+        <comment>the program was ended by Stop</comment>
+        <translation>DIHENTIKAN</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (paused)</source>
+        <comment>machine state while the simulation is paused</comment>
+        <translation>%1 (dijeda)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>IDLE</source>
         <translation>SIAGA</translation>
     </message>
@@ -1408,7 +1387,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+3"/>
         <source>STOPPING</source>
-        <translation>MENGHENTIKAN</translation>
+        <translation>BERHENTI</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1418,6 +1397,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>FINISHED</source>
+        <comment>the program ran to its end</comment>
         <translation>SELESAI</translation>
     </message>
 </context>
@@ -1452,12 +1432,12 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+635"/>
+        <location filename="../ui/main_window.cpp" line="+647"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+94"/>
+        <location filename="../ui/main_window_layout.cpp" line="+99"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
@@ -1492,7 +1472,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+97"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1710,7 +1690,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-187"/>
+        <location filename="../ui/main_window.cpp" line="-185"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1725,7 +1705,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-366"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1747,8 +1727,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+139"/>
-        <location line="+61"/>
+        <location line="+143"/>
+        <location line="+59"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1763,20 +1743,20 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1 memiliki perubahan yang belum disimpan. Simpan?</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+40"/>
         <location line="+15"/>
-        <location line="+44"/>
+        <location line="+46"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-232"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Long program: syntax colouring is off</source>
         <translation>Program panjang: pewarnaan sintaks dimatikan</translation>
     </message>
@@ -1786,7 +1766,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+33"/>
+        <location line="+34"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -1849,7 +1829,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+32"/>
+        <location filename="../ui/main_window.cpp" line="+28"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -1903,16 +1883,27 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+19"/>
+        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
+        <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Program ▸ Offset Benda Kerja…)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+23"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+45"/>
+        <source>stopped at line %1 after %2, not finished</source>
+        <comment>status bar: a program ended by Stop</comment>
+        <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>%1 / %2 left</source>
         <comment>status bar: elapsed / remaining time</comment>
         <translation>%1 / sisa %2</translation>
@@ -2545,10 +2536,14 @@ Gunakan untuk mesin ini?</numerusform>
         <source>Alarm: %1 - press Reset</source>
         <translation>Alarm: %1 – tekan Reset</translation>
     </message>
+</context>
+<context>
+    <name>hexamill::ui::RunPanel</name>
     <message>
-        <location line="+2"/>
-        <source>The program is over - press Reset to run it again</source>
-        <translation>Program telah selesai – tekan Reset untuk menjalankannya lagi</translation>
+        <location filename="../ui/run_panel.cpp" line="+118"/>
+        <source>STOP</source>
+        <comment>the on-screen stop button of the run controls</comment>
+        <translation>STOP</translation>
     </message>
 </context>
 <context>
@@ -2736,6 +2731,21 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+2"/>
         <source>Row %1: the diameter must be within 0-1000 mm</source>
         <translation>Baris %1: diameter harus dalam rentang 0–1000 mm</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::WorkOffset</name>
+    <message>
+        <location filename="../ui/format.cpp" line="-42"/>
+        <source>Work offset none</source>
+        <comment>status bar: no work offset applies</comment>
+        <translation>Offset benda kerja: tidak ada</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Work offset %1</source>
+        <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
+        <translation>Offset benda kerja %1</translation>
     </message>
 </context>
 <context>

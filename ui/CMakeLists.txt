@@ -12,6 +12,7 @@ add_library(hexamill_ui STATIC
     dro_panel.cpp dro_panel.h
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h
+    machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
     main_window_manual.cpp manual_control.cpp manual_control.h
     mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
@@ -21,6 +22,8 @@ add_library(hexamill_ui STATIC
     prompter.cpp prompter.h
     run_from_line_controller.cpp run_from_line_controller.h
     run_controls.cpp run_controls.h
+    run_panel.cpp run_panel.h
+    screen_fit.cpp screen_fit.h
     simulation_controller.cpp simulation_controller.h
     diagnostics/diagnostics_model.cpp diagnostics/diagnostics_model.h
     diagnostics/diagnostics_panel.cpp diagnostics/diagnostics_panel.h

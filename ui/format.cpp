@@ -3,6 +3,8 @@
 #include "hexamill/common/format.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
+#include <QStringList>
 
 #include <cmath>
 
@@ -14,6 +16,44 @@ QString formatDuration(double seconds)
         return QStringLiteral("–");
     // Tenths below an hour, whole seconds passed from an hour on.
     return QString::fromStdString(hexamill::formatDuration(seconds, 1, 0));
+}
+
+QString formatFixed(double value, int decimals)
+{
+    const double half = 0.5 * std::pow(10.0, -decimals);
+    if (std::abs(value) < half)
+        value = 0.0; // (also -0.0 itself)
+    return QString::number(value, 'f', decimals);
+}
+
+QString workOffsetText(const std::array<double, 6> &offset)
+{
+    static const char *const axes[6] = {"X", "Y", "Z", "A", "B", "C"};
+    QStringList parts;
+    for (std::size_t i = 0; i < offset.size(); ++i)
+        if (formatFixed(offset[i], 3) != QLatin1String("0.000"))
+            parts << QLatin1String(axes[i])
+                         + QString::number(offset[i], 'f', 3)
+                               .remove(QRegularExpression(QStringLiteral("\\.?0+$")));
+    return parts.isEmpty()
+               ? QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset none",
+                                             "status bar: no work offset applies")
+               : QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset %1",
+                                             "status bar: %1 = the offset's axes, X10 Z-5")
+                     .arg(parts.join(QLatin1Char(' ')));
+}
+
+QString runStateText(control::MachineState state, bool aborted, bool frozen)
+{
+    QString text = state == control::MachineState::Finished && aborted
+                       ? QCoreApplication::translate("hexamill::ui::MachineState", "STOPPED",
+                                                     "the program was ended by Stop")
+                       : machineStateText(state);
+    if (frozen)
+        text = QCoreApplication::translate("hexamill::ui::MachineState", "%1 (paused)",
+                                           "machine state while the simulation is paused")
+                   .arg(text);
+    return text;
 }
 
 QString machineStateText(control::MachineState state)
@@ -38,7 +78,8 @@ QString machineStateText(control::MachineState state)
     case MachineState::Alarm:
         return QCoreApplication::translate("hexamill::ui::MachineState", "ALARM");
     case MachineState::Finished:
-        return QCoreApplication::translate("hexamill::ui::MachineState", "FINISHED");
+        return QCoreApplication::translate("hexamill::ui::MachineState", "FINISHED",
+                                           "the program ran to its end");
     }
     return QString::fromLatin1(control::machineStateName(state)).toUpper();
 }

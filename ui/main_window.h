@@ -39,6 +39,7 @@ class LargeFileReader;
 class JogPanel;
 class LargeProgramView;
 struct LineIndexedText;
+class MachineReadout;
 class MachineView3D;
 class ManualControl;
 class MdiPanel;
@@ -48,6 +49,7 @@ class ProgramDocument;
 class ProgramEditor;
 class ProgramSession;
 class RunControls;
+class RunPanel;
 struct RunFromLineResult;
 class RunFromLineController;
 class SimulationController;
@@ -88,6 +90,9 @@ public:
     MdiPanel *mdi() const { return m_mdi; }
     JogPanel *jog() const { return m_jog; }
     ModalStateBar *modalBar() const { return m_modalBar; }
+    /// Cycle Start, Feed Hold and STOP above the read-out.
+    RunPanel *runPanel() const { return m_runPanel; }
+    MachineReadout *readout() const { return m_readout; }
     SimulationController *simulation() const { return m_sim; }
     AnalysisController *analysis() const { return m_analysis; }
     ProgramSession *session() const { return m_session; }
@@ -182,6 +187,8 @@ private:
     void updateTitle();
     /// The document emptied and the panels cleared (a new file, or a large file that failed).
     void resetProgram();
+    /// Drops the last program's path, line and times from every display (a new file).
+    void forgetLastRun();
 
     bool openLarge(const QString &path);
     void onLargeRead(const QString &path, const std::shared_ptr<const LineIndexedText> &text,
@@ -198,6 +205,8 @@ private:
     void showAlarm(const control::RunnerStatus &status);
     void updateStatusLabels(const control::RunnerStatus &status);
     void updateRunState();
+    /// The work offset in use, in the status bar (highlighted when it is not zero).
+    void showWorkOffset();
     void loadSimulation();
 
     void cycleStart();
@@ -234,6 +243,8 @@ private:
     JogPanel *m_jog = nullptr;
     ModalStateBar *m_modalBar = nullptr;
     bool m_startWhenAnalysed = false; ///< Cycle Start waits for the validation from here
+    RunPanel *m_runPanel = nullptr;
+    MachineReadout *m_readout = nullptr;
 
     SimulationController *m_sim = nullptr;
     AnalysisController *m_analysis = nullptr;
@@ -251,7 +262,7 @@ private:
 
     QMenu *m_recentMenu = nullptr;
     QLabel *m_stateLabel = nullptr, *m_lineLabel = nullptr, *m_timeLabel = nullptr,
-           *m_validLabel = nullptr;
+           *m_validLabel = nullptr, *m_offsetLabel = nullptr;
     QProgressBar *m_progress = nullptr;
     QToolButton *m_cancel = nullptr;
     QComboBox *m_machineBox = nullptr;

@@ -14,6 +14,7 @@
 #include "ui/program_session.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
+#include "ui/screen_fit.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
 
@@ -73,6 +74,10 @@ void MainWindow::createPanels()
     tabifyDockWidget(chartDock, budgetDock);
     chartDock->raise();
 
+    // Their minimum sizes would be the window's: they scroll on a small screen instead.
+    screen_fit::scrollDockContent(diagDock);
+    screen_fit::scrollDockContent(chartDock);
+    screen_fit::scrollDockContent(budgetDock);
     resizeDocks({editorDock, droDock}, {430, 300}, Qt::Horizontal);
     resizeDocks({chartDock}, {260}, Qt::Vertical);
 
@@ -138,6 +143,13 @@ void MainWindow::createStatusBar()
     m_timeLabel = new QLabel(this);
     m_validLabel = new QLabel(this);
     m_validLabel->setTextFormat(Qt::RichText);
+    m_stateLabel->setObjectName(QStringLiteral("StatusState"));
+    m_lineLabel->setObjectName(QStringLiteral("StatusLine"));
+    m_timeLabel->setObjectName(QStringLiteral("StatusTime"));
+    // The work offset the program runs with, always in sight (issue 16: an offset Place had
+    // found for another program applied unseen).
+    m_offsetLabel = new QLabel(this);
+    m_offsetLabel->setObjectName(QStringLiteral("StatusWorkOffset"));
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 100);
     m_progress->setMaximumWidth(160);
@@ -149,6 +161,7 @@ void MainWindow::createStatusBar()
     statusBar()->addWidget(m_lineLabel);
     statusBar()->addWidget(m_timeLabel);
     statusBar()->addWidget(m_validLabel, 1);
+    statusBar()->addPermanentWidget(m_offsetLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 }

@@ -109,15 +109,29 @@ void DiagnosticsPanel::updateCounts()
 {
     m_buttons[int(Severity::Note)]->setText(
         tr("%n note(s)", nullptr, m_model->count(Severity::Note)));
+    // The validator lists at most so many of each kind; the summary counts them all. When the
+    // list is shorter, the buttons say so: "200 of 886 errors shown", not "200 errors".
+    const int warnings = m_model->count(Severity::Warning);
+    const int errors = m_model->count(Severity::Error);
+    const int allWarnings = m_shown ? int(m_shown->warnings) : warnings;
+    const int allErrors = m_shown ? int(m_shown->errors) : errors;
     m_buttons[int(Severity::Warning)]->setText(
-        tr("%n warning(s)", nullptr, m_model->count(Severity::Warning)));
+        warnings < allWarnings
+            ? tr("%1 of %n warning(s) shown", "%1 listed of %n found", allWarnings).arg(warnings)
+            : tr("%n warning(s)", nullptr, warnings));
     m_buttons[int(Severity::Error)]->setText(
-        tr("%n error(s)", nullptr, m_model->count(Severity::Error)));
+        errors < allErrors
+            ? tr("%1 of %n error(s) shown", "%1 listed of %n found", allErrors).arg(errors)
+            : tr("%n error(s)", nullptr, errors));
 }
 
 void DiagnosticsPanel::showSummary()
 {
-    m_summary->setText(m_shown ? summaryHtml(*m_shown, m_planned) : tr("No program loaded."));
+    // The work offset it was validated with is part of the verdict: valid at this offset.
+    m_summary->setText(m_shown ? QStringLiteral("%1<br>%2")
+                                     .arg(summaryHtml(*m_shown, m_planned),
+                                          workOffsetText(m_workOffset).toHtmlEscaped())
+                               : tr("No program loaded."));
 }
 
 QString DiagnosticsPanel::summaryHtml(const validate::Report &r)
@@ -231,8 +245,9 @@ QString DiagnosticsPanel::limitText(const motion::LimitKey &key)
     return QString::fromStdString(motion::limitName(key));
 }
 
-void DiagnosticsPanel::setReport(const validate::Report &report)
+void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Position &workOffset)
 {
+    m_workOffset = workOffset;
     m_model->setDiagnostics(report.diagnostics,
                             report.program ? report.program->fileName : std::string());
     // "file.ngc:12" for the lines of subroutine files: wider than a line number.

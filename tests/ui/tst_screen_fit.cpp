@@ -1,0 +1,178 @@
+// The main window on real screens (issue 16), under xvfb with a window manager: at the screen
+// size and QT_SCALE_FACTOR ctest gives it (1024×600, 1280×720, 1366×768 at 100, 150 and
+// 200 %), the window lies inside the screen, and Cycle Start, Feed Hold, STOP and the
+// read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well.
+
+#include "ui/application.h"
+#include "ui/dro_panel.h"
+#include "ui/main_window.h"
+#include "ui/prompter.h"
+#include "ui/run_controls.h"
+#include "ui/run_panel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QGroupBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabBar>
+#include <QTest>
+#include <QToolBar>
+#include <QToolButton>
+
+using namespace hexamill;
+using namespace hexamill::ui;
+
+namespace {
+
+class SilentPrompter final : public Prompter
+{
+public:
+    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
+                                         QMessageBox::StandardButtons,
+                                         QMessageBox::StandardButton) override
+    {
+        return QMessageBox::No;
+    }
+    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
+                                        QMessageBox::StandardButtons,
+                                        QMessageBox::StandardButton) override
+    {
+        return QMessageBox::Discard;
+    }
+    void information(QWidget *, const QString &, const QString &) override {}
+    void alarm(QWidget *, const QString &, const QString &) override {}
+    void about(QWidget *, const QString &, const QString &) override {}
+    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
+    {
+        return {};
+    }
+    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
+    {
+        return std::nullopt;
+    }
+};
+
+/// The part of `w` that is drawn (not covered by its parents' edges), in screen pixels.
+QRect shownOnScreen(const QWidget *w)
+{
+    const QRect visible = w->visibleRegion().boundingRect();
+    return QRect(w->mapToGlobal(visible.topLeft()), visible.size());
+}
+
+QString describe(const QRect &r)
+{
+    return QStringLiteral("%1,%2 %3×%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+}
+
+} // namespace
+
+class TestScreenFit : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void windowAndRunControlsOnScreen();
+};
+
+void TestScreenFit::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_screen_fit"));
+    installTranslations(QStringLiteral("en")); // as the application: "1 error", not "1 error(s)"
+}
+
+void TestScreenFit::windowAndRunControlsOnScreen()
+{
+    MainWindow w(nullptr, std::make_unique<SilentPrompter>());
+    QVERIFY(w.openFile(
+        QStringLiteral(HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc")));
+    w.show(); // as the application shows it
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.programReady(), 60000); // the panels hold a validated program
+    QTest::qWait(1500); // the window manager's maximising and frame settle
+    const QRect screen = w.screen()->geometry();
+    qInfo("screen %s at scale %s: window %s, frame %s, minimum %dx%d", qPrintable(describe(screen)),
+          qgetenv("QT_SCALE_FACTOR").constData(), qPrintable(describe(w.geometry())),
+          qPrintable(describe(w.frameGeometry())), w.minimumSizeHint().width(),
+          w.minimumSizeHint().height());
+    // What makes the window's minimum, for the log of a failure.
+    for (const QDockWidget *dock : w.findChildren<QDockWidget *>())
+        qInfo("  %s: minimum %dx%d%s", qPrintable(dock->objectName()),
+              dock->minimumSizeHint().width(), dock->minimumSizeHint().height(),
+              dock->isVisible() ? "" : " (hidden)");
+    for (const QTabBar *tabs : w.findChildren<QTabBar *>(Qt::FindDirectChildrenOnly))
+        qInfo("  dock tabs: minimum %dx%d, at %s", tabs->minimumSizeHint().width(),
+              tabs->minimumSizeHint().height(), qPrintable(describe(tabs->geometry())));
+    for (const QToolBar *bar : w.findChildren<QToolBar *>())
+        qInfo("  tool bar: minimum %dx%d", bar->minimumSizeHint().width(),
+              bar->minimumSizeHint().height());
+    qInfo("  central %dx%d, status bar %dx%d, menu bar %dx%d",
+          w.centralWidget()->minimumSizeHint().width(),
+          w.centralWidget()->minimumSizeHint().height(), w.statusBar()->minimumSizeHint().width(),
+          w.statusBar()->minimumSizeHint().height(), w.menuBar()->minimumSizeHint().width(),
+          w.menuBar()->minimumSizeHint().height());
+    if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty())
+        w.screen()->grabWindow(0).save(QString::fromLocal8Bit(shot));
+
+    // (One pixel of rounding between device and scaled pixels at 150 and 200 %.)
+    const QRect screenRounded = screen.adjusted(-1, -1, 1, 1);
+    QVERIFY2(screenRounded.contains(w.frameGeometry()), qPrintable(describe(w.frameGeometry())));
+    QVERIFY(w.minimumSizeHint().width() <= screen.width());
+    QVERIFY(w.minimumSizeHint().height() <= screen.height());
+    // The run controls: whole, on the screen.
+    const QList<QToolButton *> controls
+        = {w.runPanel()->startButton(), w.runPanel()->holdButton(), w.runPanel()->stopButton()};
+    for (QToolButton *b : controls) {
+        QVERIFY2(b->isVisible(), qPrintable(b->text()));
+        QCOMPARE(b->visibleRegion().boundingRect(), b->rect()); // not clipped
+        QVERIFY2(b->width() >= b->minimumSizeHint().width() / 2, qPrintable(b->text()));
+        QVERIFY2(screenRounded.contains(shownOnScreen(b)), qPrintable(describe(shownOnScreen(b))));
+    }
+    // The read-out: its state and the tool's position are drawn, on the screen, unscrolled:
+    // all six axes where the screen has the height (480 px), X Y Z from 340 px, and on the
+    // smallest (1024×600 at 200 %: 512×300) the state and X, the rest by scrolling.
+    QVERIFY(w.dro()->isVisible());
+    const auto *axes = w.dro()->findChildren<QGroupBox *>().constFirst();
+    QStringList rows = {QStringLiteral("X")};
+    if (screen.height() >= 340)
+        rows << QStringLiteral("Y") << QStringLiteral("Z");
+    if (screen.height() >= 480)
+        rows << QStringLiteral("A") << QStringLiteral("B") << QStringLiteral("C");
+    for (const QLabel *label : axes->findChildren<QLabel *>()) {
+        if (!rows.contains(label->text()))
+            continue;
+        QVERIFY2(label->isVisible(), qPrintable(label->text()));
+        QVERIFY2(label->visibleRegion().boundingRect() == label->rect(),
+                 qPrintable(QStringLiteral("%1: %2 of %3")
+                                .arg(label->text(), describe(label->visibleRegion().boundingRect()),
+                                     describe(label->rect()))));
+        QVERIFY2(screenRounded.contains(shownOnScreen(label)), qPrintable(label->text()));
+    }
+    // The status bar and the menu bar too.
+    QVERIFY(screenRounded.contains(shownOnScreen(w.statusBar())));
+    QVERIFY(screenRounded.contains(shownOnScreen(w.menuBar())));
+
+    // For the documentation: the screen during the run as well (name-running.png).
+    if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty()) {
+        w.runControls()->cycleStart()->trigger();
+        QTest::qWait(5000);
+        QString running = QString::fromLocal8Bit(shot);
+        running.insert(running.lastIndexOf(QLatin1Char('.')), QStringLiteral("-running"));
+        w.screen()->grabWindow(0).save(running);
+        w.runControls()->stop()->trigger();
+    }
+}
+
+QTEST_MAIN(TestScreenFit)
+#include "tst_screen_fit.moc"
