@@ -133,10 +133,10 @@ constexpr CodeInfo kCodes[] = {
     g(210, G::Units, A::Units, 0),
     // Cutter compensation (7)
     g(400, G::CutterComp, A::CompensationOff),
-    refusedG(410, G::CutterComp, A::CompensationOn, "cutter radius compensation"),
-    refusedG(411, G::CutterComp, A::CompensationOn, "cutter radius compensation"),
-    refusedG(420, G::CutterComp, A::CompensationOn, "cutter radius compensation"),
-    refusedG(421, G::CutterComp, A::CompensationOn, "cutter radius compensation"),
+    g(410, G::CutterComp, A::CompensationOn, 0, words("D")),
+    g(411, G::CutterComp, A::CompensationOn, 0, words("DL")),
+    g(420, G::CutterComp, A::CompensationOn, 0, words("D")),
+    g(421, G::CutterComp, A::CompensationOn, 0, words("DL")),
     // Tool length (8)
     g(430, G::ToolLength, A::ToolLength, 0, words("H")),
     g(431, G::ToolLength, A::ToolLengthGiven, 0, kAxes | words("H"), words("Z")),

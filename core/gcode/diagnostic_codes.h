@@ -34,6 +34,7 @@ inline constexpr std::string_view kUnsupported = "gcode.unsupported";  ///< know
 inline constexpr std::string_view kIgnored = "gcode.ignored";          ///< warning: unknown M code
 inline constexpr std::string_view kUnusedWord = "gcode.unused-word";   ///< warning
 inline constexpr std::string_view kUnknownTool = "gcode.unknown-tool"; ///< warning
+inline constexpr std::string_view kCutterComp = "gcode.cutter-comp"; ///< G41/G42: gouge, entry ...
 // The language: parameters, expressions, O-words (ngc_*.cpp)
 inline constexpr std::string_view kExpression = "gcode.expression"; ///< a line that cannot be read
 inline constexpr std::string_view kEvaluation = "gcode.evaluation"; ///< division by zero, SQRT[-1]

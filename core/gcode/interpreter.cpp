@@ -37,6 +37,8 @@ Command &Interpreter::emit(CommandKind kind, std::uint32_t line, std::uint32_t c
     c.plane = m_plane;
     if (m_options.recordFrames) [[unlikely]]
         recordFrame();
+    if (kind == CommandKind::Message && m_comp.pending) [[unlikely]]
+        return placeMessage();
     return c;
 }
 
@@ -77,6 +79,8 @@ void Interpreter::execute(const Block &b)
     const Slot &units = d.g(Group::Units);
     const double unit = units.code < 0 ? m_unit : units.info->param ? kMmPerInch : 1.0;
     if (!d.bad && !checkRanges(b, unit))
+        d.bad = true;
+    if (!d.bad && !compAllows(b, d))
         d.bad = true;
     if (d.bad || b.error) {
         applyErrorLine(b, d);
@@ -219,7 +223,8 @@ void Interpreter::run(const Block &b, const Decoded &d)
     // 10. Dwell.
     if (d.g(Group::NonModal).action() == Action::Dwell)
         dwell(b, d);
-    // 11-13. Plane, units (done), cutter compensation off (G40: nothing to do).
+    // 11-13. Plane, units, G40 (done), cutter compensation on.
+    compCodes(b, d);
     // 14. Tool length offset.
     if (d.g(Group::ToolLength).code >= 0)
         toolLengthCodes(b, d);

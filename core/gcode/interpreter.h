@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gcode/code_table.h"
+#include "gcode/cutter_comp.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
 #include "hexamill/gcode/parser.h"
@@ -118,8 +119,25 @@ private:
                           double &centre0, double &centre1);
     Position target(const Block &b, bool machineCoords) const;
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
+    Command &emitMotion(std::uint32_t line, std::uint32_t column, int motion, const Position &end,
+                        double value, std::uint8_t flags, const ArcData *arc);
     void recordFrame();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
+
+    // cutter_comp.cpp: cutter radius compensation (G40 G41 G42 G41.1 G42.1)
+    bool compAllows(const Block &b, const Decoded &d);
+    void compCodes(const Block &b, const Decoded &d);
+    void compOff();
+    void compLose();
+    void compMove(const Block &b, int motion, const Position &end, std::uint32_t column,
+                  double value, std::uint8_t flags, const ArcData &arc);
+    void compEntry(const Block &b, int motion, const Position &end, std::uint32_t column,
+                   double value, std::uint8_t flags, const ArcData &arc,
+                   const comp::Element &programmed, const comp::Element &offset);
+    void compCorner(const Block &b, int motion, const Position &end, std::uint32_t column,
+                    double value, std::uint8_t flags, const ArcData &arc,
+                    const comp::Element &programmed, const comp::Element &offset);
+    Command &placeMessage();
 
     const ParseOptions &m_options;
     Program &m_program;
@@ -140,7 +158,7 @@ private:
     Plane m_plane = Plane::XY;
     int m_motion = -1; ///< G0/G1/G2/G3 in tenths, -1 none (G80, start), kUnknownMotion
     static constexpr int kUnknownMotion = -2; ///< an unsupported motion mode (G81, G38.2, ...)
-    bool m_compensation = false; ///< G41/G42 (unsupported) until G40: the path is not known
+    CompState m_comp;                         ///< cutter radius compensation
     int m_coordSystem = 0;
     double m_feedMmPerMin = 0.0;     ///< [mm/min] (0: no feed set)
     double m_feedWord = 0.0;         ///< F as written (deg/min for rotary-only moves)

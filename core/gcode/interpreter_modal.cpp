@@ -25,7 +25,7 @@ void Interpreter::applyErrorLine(const Block &b, const Decoded &d)
         m_unknownAxes = static_cast<std::uint8_t>(m_unknownAxes | 0x07);
     }
     if (d.g(Group::CutterComp).action() == Action::CompensationOn)
-        m_compensation = true;
+        compLose(); // on, on a path not known
     const std::uint8_t axes = axisBits(b.words | b.unknown);
     if (!axes)
         return;
@@ -50,7 +50,7 @@ void Interpreter::applyModal(const Decoded &d)
         const int param = slot.info->param;
         switch (slot.info->action) {
         case Action::CompensationOff:
-            m_compensation = false;
+            compOff();
             break;
         case Action::CancelMotion:
             m_motion = -1;

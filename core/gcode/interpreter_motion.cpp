@@ -71,9 +71,11 @@ void Interpreter::move(const Block &b, int motion, bool machineCoords, std::uint
     else if (!m_incremental)
         unknownAfter
             = static_cast<std::uint8_t>((unknownAfter & ~present) | (m_unknownOffsets & present));
-    const bool known = (m_unknownAxes | unknownAfter) == 0 && !m_compensation;
+    const bool known = (m_unknownAxes | unknownAfter) == 0;
     m_unknownAxes = unknownAfter;
     if (!known) {
+        if (m_comp.active())
+            compLose();
         m_position = end;
         return;
     }
@@ -84,24 +86,38 @@ void Interpreter::move(const Block &b, int motion, bool machineCoords, std::uint
     if (isArc && ok)
         ok = arc(b, motion == 20, end, column, arcData);
     if (ok) {
-        Command &c = emit(CommandKind::Motion, b.line, column);
-        c.end = end;
-        c.value = value;
-        c.motion = rapid          ? MotionKind::Rapid
-                   : motion == 10 ? MotionKind::Linear
-                   : motion == 20 ? MotionKind::ArcCW
-                                  : MotionKind::ArcCCW;
-        c.flags = static_cast<std::uint8_t>((m_inverseTime && !rapid ? kInverseTime : 0)
-                                            | (machineCoords ? kMachineCoords : 0));
-        if (isArc) {
-            c.aux = static_cast<std::uint32_t>(m_program.arcs.size());
-            growGently(m_program.arcs);
-            m_program.arcs.push_back(arcData);
-        }
+        const auto flags = static_cast<std::uint8_t>((m_inverseTime && !rapid ? kInverseTime : 0)
+                                                     | (machineCoords ? kMachineCoords : 0));
+        if (m_comp.active() || m_comp.exiting) [[unlikely]]
+            compMove(b, motion, end, column, value, flags, arcData);
+        else
+            emitMotion(b.line, column, motion, end, value, flags, isArc ? &arcData : nullptr);
+    } else if (m_comp.active()) {
+        compLose(); // the corner with the next move is not known either
     }
     // Even after an error the machine is taken to the programmed end point, so that the
     // following lines are checked from where the programmer meant to be.
     m_position = end;
+}
+
+Command &Interpreter::emitMotion(std::uint32_t line, std::uint32_t column, int motion,
+                                 const Position &end, double value, std::uint8_t flags,
+                                 const ArcData *arc)
+{
+    Command &c = emit(CommandKind::Motion, line, column);
+    c.end = end;
+    c.value = motion == 0 ? 0.0 : value;
+    c.motion = motion == 0    ? MotionKind::Rapid
+               : motion == 10 ? MotionKind::Linear
+               : motion == 20 ? MotionKind::ArcCW
+                              : MotionKind::ArcCCW;
+    c.flags = motion == 0 ? static_cast<std::uint8_t>(flags & ~kInverseTime) : flags;
+    if (arc && (motion == 20 || motion == 30)) {
+        c.aux = static_cast<std::uint32_t>(m_program.arcs.size());
+        growGently(m_program.arcs);
+        m_program.arcs.push_back(*arc);
+    }
+    return c;
 }
 
 bool Interpreter::feedOf(const Block &b, int motion, const Position &end, std::uint32_t column,

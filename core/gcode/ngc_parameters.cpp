@@ -179,7 +179,7 @@ bool Runner::predefined(std::string_view name, double &value) const
         {"line", static_cast<double>(m_line)},
         {"motion_mode", static_cast<double>(motion)},
         {"plane", plane},
-        {"ccomp", in.m_compensation ? 410.0 : 400.0},
+        {"ccomp", static_cast<double>(in.m_comp.code)},
         {"metric", in.m_inch ? 0.0 : 1.0},
         {"imperial", in.m_inch ? 1.0 : 0.0},
         {"absolute", in.m_incremental ? 0.0 : 1.0},

@@ -1,6 +1,7 @@
 # Sources of the G-code front end (relative to core/).
 set(HEXAMILL_GCODE_SOURCES
     gcode/code_table.cpp
+    gcode/cutter_comp.cpp
     gcode/diagnostic_sink.cpp
     gcode/dump.cpp
     gcode/expression.cpp

@@ -30,6 +30,7 @@ BENCHMARKS = [
     ("bench_validate", "BM_Validate/1000000/"),
     ("bench_validate", "BM_ValidateHuge/"),
     ("bench_validate", "BM_Workspace"),
+    ("bench_validate", "BM_ValidateProfile/"),
     ("bench_simulate", None),
     ("bench_pathgeometry", None),
 ]
@@ -162,6 +163,12 @@ def summarise(results, gui):
     s["validate_1M_lines_peak_rss_MB"] = v1m and v1m["validate_peak_rss_MB"]
     b = find(results, "bench_validate", "BM_Workspace")
     s["workspace_points_per_s"] = b and b.get("pointsPerS")
+    # Cutter compensation: 10^5 compensated G1 moves against the same moves plain, in one run
+    # (a ratio, which means something on a loaded machine too).
+    plain = find(results, "bench_validate", "BM_ValidateProfile/100000/0")
+    comp = find(results, "bench_validate", "BM_ValidateProfile/100000/1")
+    s["validate_compensated_over_plain_per_move"] = (
+        plain and comp and to_seconds(comp) / to_seconds(plain))
     for case in ("square", "fiveAxis"):
         b = find(results, "bench_simulate", f"BM_Simulate/{case}")
         s[f"simulate_{case}_real_time_factor"] = b and b.get("realTimeFactor")
@@ -194,6 +201,8 @@ def summarise(results, gui):
     target("language: 10^6-move while loop [s]", s["language_while_1M_moves_s"], 0.3)
     target("validate 10^6 lines [s]", s["validate_1M_lines_s"], 2.0)
     target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 400)
+    target("validate 10^5 compensated moves / plain G1 moves",
+           s["validate_compensated_over_plain_per_move"], 2.0)
     target("simulation real-time factor (five-axis)",
            s["simulate_fiveAxis_real_time_factor"], 2000, "higher")
     target("simulation real-time factor, realistic (five-axis)",

@@ -10,3 +10,4 @@ hexamill_add_test(tst_gcode_generator
     SOURCES tst_gcode_generator.cpp "${PROJECT_SOURCE_DIR}/tests/bench/program_generator.cpp"
     LABELS core gcode)
 target_include_directories(tst_gcode_generator PRIVATE "${PROJECT_SOURCE_DIR}/tests/bench")
+hexamill_add_test(tst_gcode_cutter_comp SOURCES tst_gcode_cutter_comp.cpp LABELS core gcode)

@@ -276,10 +276,10 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
                          << "unsupported: canned cycle, peck drilling (G83)" << 1;
     QTest::newRow("G76") << QByteArray("G76 P1\n") << "unsupported: canned cycle, threading (G76)"
                          << 1;
-    QTest::newRow("G41") << QByteArray("G41 D1\n")
-                         << "unsupported: cutter radius compensation (G41)" << 1;
-    QTest::newRow("G42.1") << QByteArray("G42.1 D0.5\n")
-                           << "unsupported: cutter radius compensation (G42.1)" << 1;
+    QTest::newRow("G41 in G18") << QByteArray("G18 G41 D1\n")
+                                << "unsupported: cutter radius compensation in the XZ plane (G18, "
+                                   "G41), a lathe feature; use it in the XY plane (G17)."
+                                << 5;
     QTest::newRow("G16") << QByteArray("G16\n") << "unsupported: polar coordinates (G16)" << 1;
     QTest::newRow("G5") << QByteArray("G5 I1 J1 P1 Q1 X2 Y2\n") << "unsupported: cubic splines (G5)"
                         << 1;
@@ -782,8 +782,6 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre_data()
                          << "unsupported: canned cycle, drilling (G81)";
     QTest::newRow("G84.2") << "G84.2 X1"
                            << "unsupported: canned cycle, tapping (G84.2)";
-    QTest::newRow("G41.1") << "G41.1 D1"
-                           << "unsupported: cutter radius compensation (G41.1)";
     QTest::newRow("G95") << "G95"
                          << "unsupported: feed per revolution (G95)";
     QTest::newRow("M98") << "M98 P100"

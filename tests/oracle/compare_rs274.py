@@ -146,7 +146,8 @@ def run(cmd, cwd):
 
 def tool_table(path):
     """A LinuxCNC tool table with tools 1 ... 999, all of zero length and diameter: rs274 refuses
-    a T word for a tool not in its table, HexaMill warns; both read the same table here."""
+    a T word for a tool not in its table, HexaMill warns; both read the same table here (unless
+    the program's folder has its own tooltable.tbl)."""
     with open(path, "w") as f:
         for t in range(1, 1000):
             f.write(f"T{t} P{t} Z0 D0 ;oracle tool {t}\n")
@@ -155,6 +156,11 @@ def tool_table(path):
 def compare(path, hexamill, rs274, extra_path, tolerance, tools):
     """One program: a dict with the verdict and, when they differ, the first difference."""
     folder = os.path.dirname(os.path.abspath(path)) or "."
+    # A tooltable.tbl beside the program (the cutter compensation programs need diameters)
+    # replaces the table of zero-size tools.
+    own_table = os.path.join(folder, "tooltable.tbl")
+    if os.path.isfile(own_table):
+        tools = own_table
     sub_path = ":".join([folder] + extra_path)
     with tempfile.NamedTemporaryFile("w", suffix=".ini", delete=False) as ini:
         ini.write(f"[RS274NGC]\nSUBROUTINE_PATH = {sub_path}\n")
@@ -171,8 +177,9 @@ def compare(path, hexamill, rs274, extra_path, tolerance, tools):
         t1 = time.monotonic()
     finally:
         os.unlink(ini_name)
+    # rs274 reads a tool table in inches (its stand-alone machine is an inch one).
     cmd = [hexamill, "interpret", "--canon", "--start", "0", "0", "0", "--home", "0", "0", "0",
-           "--tool-table", tools, os.path.abspath(path)]
+           "--tool-table", tools, "--tool-units", "inch", os.path.abspath(path)]
     if extra_path:
         cmd[3:3] = ["--subroutine-path", ":".join(extra_path)]
     hrc, hout, herr = run(cmd, folder)
