@@ -226,6 +226,22 @@ Vec2 planeOf(const Position &p)
     return {p[0], p[1]};
 }
 
+/// Keeps the move as programmed (Program::programmedPath).
+void recordProgrammed(Program &program, std::uint32_t line, int motion, const Position &start,
+                      const Position &end, const ArcData &arc)
+{
+    ProgrammedMove &move = program.programmedPath.emplace_back();
+    move.start = start;
+    move.end = end;
+    if (motion == 20 || motion == 30)
+        move.centre = arc.centre;
+    move.line = line;
+    move.motion = motion == 0    ? MotionKind::Rapid
+                  : motion == 10 ? MotionKind::Linear
+                  : motion == 20 ? MotionKind::ArcCW
+                                 : MotionKind::ArcCCW;
+}
+
 } // namespace
 
 bool Interpreter::compAllows(const Block &b, const Decoded &d)
@@ -383,27 +399,37 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
     const bool isArc = motion == 20 || motion == 30;
     const Vec2 p0 = planeOf(m_position), p1 = planeOf(end);
     const bool inPlane = isArc || p0.x != p1.x || p0.y != p1.y;
-    if (!m_comp.active()) { // the move after G40
-        if (inPlane && isArc) {
-            m_comp.exiting = false;
+    if (!m_comp.active()) { // the move after G40 (any move: a Z move also goes to the
+                            // programmed point)
+        m_comp.exiting = false;
+        if (isArc) {
             m_sink.error(code::kCutterComp, b.line, column,
                          "The move after turning cutter radius compensation off (G40) must be "
                          "straight, not an arc: it leaves the offset path for the programmed "
                          "point.");
             return;
         }
-        m_comp.exiting = m_comp.exiting && !inPlane;
         emitMotion(b.line, column, motion, end, value, flags, &arc);
         return;
     }
     if (m_comp.lost)
         return;
+    if (!inPlane && !m_comp.entered) {
+        // LinuxCNC takes it for the entry move, of length 0 in the plane.
+        m_sink.error(code::kCutterComp, b.line, column,
+                     "The first move after turning cutter radius compensation on must move in "
+                     "the XY plane, further than the tool radius (the entry move); this one "
+                     "moves only along other axes.");
+        compLose();
+        return;
+    }
     if (!inPlane) {
         // Z (or A B C) only: at the offset point so far; moved with it by an inside corner.
         Position out = end;
         if (m_comp.pending)
             out[0] = m_comp.end.x, out[1] = m_comp.end.y;
         emitMotion(b.line, column, motion, out, value, flags, &arc);
+        recordProgrammed(m_program, b.line, motion, m_position, end, arc);
         return;
     }
     Element programmed;
@@ -429,6 +455,8 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
         compEntry(b, motion, end, column, value, flags, arc, programmed, offset);
     else
         compCorner(b, motion, end, column, value, flags, arc, programmed, offset);
+    if (!m_comp.lost)
+        recordProgrammed(m_program, b.line, motion, m_position, end, arc);
 }
 
 void Interpreter::compEntry(const Block &b, int motion, const Position &end, std::uint32_t column,

@@ -272,6 +272,13 @@ void TestGcodeCutterComp::heldMoveKeepsItsLine()
              QStringLiteral("R 0.0000 0.0000 :2; L 2.0000 -0.5000 :4; "
                             "C 2.5000 0.0000 @2.0000 0.0000 :5; L 2.5000 2.0000 :5; "
                             "L 0.0000 2.0000 :7; "));
+    // The programmed path of the compensated moves, for the 3D view's overlay.
+    QCOMPARE(p.programmedPath.size(), std::size_t(2));
+    QCOMPARE(p.programmedPath[0].line, 4u);
+    QCOMPARE(p.programmedPath[0].end[0] / kIn, 2.0);
+    QCOMPARE(p.programmedPath[1].start[0] / kIn, 2.0);
+    QCOMPARE(p.programmedPath[1].end[1] / kIn, 2.0);
+    QCOMPARE(p.programmedPath[1].line, 5u);
 }
 
 void TestGcodeCutterComp::zMovesAndMessagesWhileHeld()
@@ -369,6 +376,10 @@ void TestGcodeCutterComp::errors_data()
     // same line.
     QTest::newRow("entry too short")
         << QByteArray("G41 D1\nG1 X0.2 Y0\nG40\nM2\n") << "gcode.cutter-comp@4:1; ";
+    QTest::newRow("Z-only entry") << QByteArray("G41 D1\nG1 Z-1\nG1 X2 Y0\nG40\nM2\n")
+                                  << "gcode.cutter-comp@4:1; ";
+    QTest::newRow("arc after G40 and a Z move is fine")
+        << QByteArray("G41 D2\nG1 X2 Y0\nG40\nG1 Z1\nG2 X3 Y1 R1\nM2\n") << "";
     QTest::newRow("gouge") << QByteArray("G41 D2\nG1 X2 Y0\nG1 X2 Y0.3\nG1 X0 Y0.3\nG40\nM2\n")
                            << "gcode.cutter-comp@6:1; ";
     QTest::newRow("tool bigger than arc")

@@ -86,6 +86,16 @@ struct Command
 };
 static_assert(sizeof(Command) == 72, "Command must stay compact (120 bytes per block budget)");
 
+/// A move as programmed, before cutter radius compensation offset it (Program::programmedPath).
+struct ProgrammedMove
+{
+    Position start{};                                 ///< machine coordinates [mm, deg]
+    Position end{};                                   ///< machine coordinates [mm, deg]
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(); ///< an arc's centre (as ArcData::centre)
+    std::uint32_t line = 0;                           ///< source line (as its commands')
+    MotionKind motion = MotionKind::Linear;
+};
+
 /// The program frame of a command as LinuxCNC's canonical interface sees it (recorded only
 /// with ParseOptions::recordFrames): the program coordinate of an axis is
 /// (machine - offset[i]) / unit for X Y Z and machine - offset[i] for A B C.
@@ -136,6 +146,10 @@ struct Program
     std::vector<CanonFrame> frames;
     std::vector<Command> commands;
     std::vector<ArcData> arcs;
+    /// The programmed path of the moves that cutter radius compensation (G41/G42 ... G40)
+    /// offset, for a "programmed path" overlay; `commands` hold the compensated path. Empty
+    /// for programs without compensation.
+    std::vector<ProgrammedMove> programmedPath;
     std::vector<std::string> texts; ///< (MSG, ...) texts
     std::vector<Diagnostic> diagnostics;
     Position start{}; ///< where the machine is before the first command
