@@ -34,7 +34,7 @@ struct Expectation
 
 // What LinuxCNC's rs274 does with each file is checked by tests/oracle/compare_rs274.py; the
 // refusals below are LinuxCNC's too (stray '%', G1 without F, M-codes above M199), or what
-// HexaMill does not run yet (canned cycles, cutter compensation: gcode.unsupported).
+// HexaMill does not run yet (canned cycles: gcode.unsupported).
 // clang-format off
 const std::vector<Expectation> kExpected = {
     {"camotics/bear_bear.nc", 0, 1, {}},
@@ -78,9 +78,10 @@ const std::vector<Expectation> kExpected = {
     {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/hole-circle.ngc", 2, 0, {"polar coordinates (^60)", "canned cycle, drilling (G81)"},
      {}, true},
+    // G41 D15: tool 15 is not in the (empty) tool table, so its diameter is not known.
     {"linuxcnc/mmount.ngc", 25, 6,
-     {"canned cycle, peck drilling (G83)", "cutter radius compensation (G41)",
-      "spindle-synchronized motion (G33.1)"}, {}, true},
+     {"canned cycle, peck drilling (G83)", "spindle-synchronized motion (G33.1)"},
+     {"gcode.cutter-comp"}, true},
     {"linuxcnc/skeleton.ngc", 0, 1, {}, {}, true},
     {"linuxcnc/tort.ngc", 0, 0, {}},
 };

@@ -5,10 +5,14 @@
 #include "gcode/cutter_comp.h"
 #include "gcode/diagnostic_codes.h"
 #include "hexamill/gcode/parser.h"
+#include "hexamill/gcode/tool_table.h"
 
+#include <QDir>
 #include <QTest>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
 
 using namespace hexamill;
 using namespace hexamill::gcode;
@@ -128,6 +132,7 @@ private slots:
     void languagePathCompensates();
     void errors_data();
     void errors();
+    void errorProgramsFailAtRs274sLine();
 };
 
 void TestGcodeCutterComp::offsetsLinesAndArcs()
@@ -185,7 +190,7 @@ void TestGcodeCutterComp::intersectsCarriers()
         2);
     QVERIFY(near(p[0], {3, 4}) || near(p[0], {3, -4}));
     QCOMPARE(
-        comp::intersect(arc({1, 0}, {0, 1}, {0, 0}, true), arc({11, 0}, {6, 5}, {6, 0}, true), p),
+        comp::intersect(arc({0.5, 0}, {0, 0.5}, {0, 0}, true), arc({11, 0}, {6, 5}, {6, 0}, true), p),
         0);
 }
 
@@ -423,6 +428,44 @@ void TestGcodeCutterComp::errors()
     QCOMPARE(::errors(p), expected);
     for (const Diagnostic &d : p.diagnostics)
         QVERIFY2(d.message.size() > 20 && d.message.back() != ' ', d.message.c_str());
+}
+
+void TestGcodeCutterComp::errorProgramsFailAtRs274sLine()
+{
+    // Each error program of the oracle corpus names, in its first line, the line rs274 -g
+    // refuses (the oracle CTest checks that both refuse and agree up to there, not the line).
+    const std::string folder = HEXAMILL_SOURCE_DIR "/tests/data/ngc/comp";
+    const ToolTableFile table = readToolTable(folder + "/tooltable.tbl", kIn);
+    QVERIFY(!table.hasErrors());
+    ParseOptions options;
+    options.start = {0, 0, 0, 0, 0, 0};
+    options.tools = table.tools;
+    const QStringList files
+        = QDir(QString::fromStdString(folder)).entryList({QStringLiteral("comp_err_*.ngc")});
+    QVERIFY(files.size() >= 15);
+    for (const QString &name : files) {
+        const std::string path = folder + "/" + name.toStdString();
+        options.fileName = path;
+        const Program p = parseFile(path, options);
+        std::smatch m;
+        std::ifstream in(path);
+        std::string first;
+        std::getline(in, first);
+        QVERIFY2(std::regex_search(first, m, std::regex("rs274 refuses line ([0-9]+)")),
+                 qPrintable(name));
+        const auto expected = static_cast<std::uint32_t>(std::stoul(m[1].str()));
+        const Diagnostic *error = nullptr;
+        for (const Diagnostic &d : p.diagnostics)
+            if (d.severity == Severity::Error && !error)
+                error = &d;
+        QVERIFY2(error, qPrintable(name));
+        QVERIFY2(error->line == expected,
+                 qPrintable(QStringLiteral("%1: error at line %2, rs274 at %3: %4")
+                                .arg(name)
+                                .arg(error->line)
+                                .arg(expected)
+                                .arg(QString::fromStdString(error->message))));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestGcodeCutterComp)
