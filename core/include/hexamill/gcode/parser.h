@@ -15,7 +15,7 @@ namespace hexamill::gcode {
 struct ToolEntry
 {
     double lengthMm = 0.0;   ///< added to the machine's tool offset C along the platform's z
-    double diameterMm = 0.0; ///< for display (cutter compensation is not supported)
+    double diameterMm = 0.0; ///< cutter radius compensation (G41/G42 D) offsets by half of it
     std::string description;
 };
 using ToolTable = std::map<int, ToolEntry>;
