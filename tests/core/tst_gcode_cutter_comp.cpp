@@ -189,9 +189,9 @@ void TestGcodeCutterComp::intersectsCarriers()
         comp::intersect(arc({5, 0}, {0, 5}, {0, 0}, true), arc({11, 0}, {6, 5}, {6, 0}, true), p),
         2);
     QVERIFY(near(p[0], {3, 4}) || near(p[0], {3, -4}));
-    QCOMPARE(
-        comp::intersect(arc({0.5, 0}, {0, 0.5}, {0, 0}, true), arc({11, 0}, {6, 5}, {6, 0}, true), p),
-        0);
+    QCOMPARE(comp::intersect(arc({0.5, 0}, {0, 0.5}, {0, 0}, true),
+                             arc({11, 0}, {6, 5}, {6, 0}, true), p),
+             0);
 }
 
 void TestGcodeCutterComp::picksTheInsideCorner()
