@@ -290,7 +290,29 @@ bool Interpreter::compAllows(const Block &b, const Decoded &d)
     if (length.code >= 0)
         return refuse(length,
                       cat("change the tool length offset (", gName(length.code), ")").c_str());
-    return true;
+    return compAllowsMotion(b, d);
+}
+
+bool Interpreter::compAllowsMotion(const Block &b, const Decoded &d)
+{
+    // LinuxCNC refuses canned cycles, splines and probing with compensation on. (They are
+    // named by their codes, whichever Action runs them; the modal motion counts for a line of
+    // axis words only.)
+    const Slot &slot = d.g(Group::Motion);
+    const bool axesOnly = slot.code < 0 && (b.words & kAxisWords) && !d.axesOwned();
+    const int motion = slot.code >= 0 ? slot.code : axesOnly ? m_motion : -1;
+    const char *what = motion >= 730 && motion <= 890 && motion != 800 ? "run a canned cycle"
+                       : motion >= 50 && motion <= 53                  ? "run a spline"
+                       : motion >= 382 && motion <= 385                ? "probe"
+                                                                       : nullptr;
+    if (!what)
+        return true;
+    m_sink.error(code::kCutterComp, b.line,
+                 slot.code >= 0 ? b.column(slot.offset) : b.column(firstAxisOffset(b)),
+                 cat("Cannot ", what, " (", gName(motion),
+                     ") while cutter radius compensation is on (", gName(m_comp.code),
+                     "); turn it off with G40 first."));
+    return false;
 }
 
 void Interpreter::compOff()

@@ -126,6 +126,7 @@ private:
 
     // cutter_comp.cpp: cutter radius compensation (G40 G41 G42 G41.1 G42.1)
     bool compAllows(const Block &b, const Decoded &d);
+    bool compAllowsMotion(const Block &b, const Decoded &d);
     void compCodes(const Block &b, const Decoded &d);
     void compOff();
     void compLose();
