@@ -39,6 +39,7 @@ inline constexpr std::string_view kToolTable = "gcode.tool-table"; ///< G10 L1 o
 /// G38.n: a warning that the probe never trips here; errors of the probe move itself.
 inline constexpr std::string_view kProbe = "gcode.probe";
 inline constexpr std::string_view kModalState = "gcode.modal-state"; ///< M72 with nothing saved
+inline constexpr std::string_view kCutterComp = "gcode.cutter-comp"; ///< G41/G42: gouge, entry ...
 // The language: parameters, expressions, O-words (ngc_*.cpp)
 inline constexpr std::string_view kExpression = "gcode.expression"; ///< a line that cannot be read
 inline constexpr std::string_view kEvaluation = "gcode.evaluation"; ///< division by zero, SQRT[-1]

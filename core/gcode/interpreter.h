@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gcode/code_table.h"
+#include "gcode/cutter_comp.h"
 #include "gcode/diagnostic_sink.h"
 #include "gcode/lexer.h"
 #include "gcode/splines.h"
@@ -161,6 +162,8 @@ private:
     void dropNurbs(std::uint32_t line, std::uint32_t column, const std::string &why);
 
     Command &emit(CommandKind kind, std::uint32_t line, std::uint32_t column);
+    Command &emitMotion(std::uint32_t line, std::uint32_t column, int motion, const Position &end,
+                        double value, std::uint8_t flags, const ArcData *arc);
     void recordFrame();
 
     // interpreter_cycles.cpp: canned cycles as rapids, feeds, dwells and spindle commands
@@ -181,6 +184,22 @@ private:
     void cycleSpindle(const CycleSetup &s, int how);
     void recordModal();
     const char *unitName() const { return m_inch ? "in" : "mm"; }
+
+    // cutter_comp.cpp: cutter radius compensation (G40 G41 G42 G41.1 G42.1)
+    bool compAllows(const Block &b, const Decoded &d);
+    bool compAllowsMotion(const Block &b, const Decoded &d);
+    void compCodes(const Block &b, const Decoded &d);
+    void compOff();
+    void compLose();
+    void compMove(const Block &b, int motion, const Position &end, std::uint32_t column,
+                  double value, std::uint8_t flags, const ArcData &arc);
+    void compEntry(const Block &b, int motion, const Position &end, std::uint32_t column,
+                   double value, std::uint8_t flags, const ArcData &arc,
+                   const comp::Element &programmed, const comp::Element &offset);
+    void compCorner(const Block &b, int motion, const Position &end, std::uint32_t column,
+                    double value, std::uint8_t flags, const ArcData &arc,
+                    const comp::Element &programmed, const comp::Element &offset);
+    Command &placeMessage();
 
     const ParseOptions &m_options;
     Program &m_program;
@@ -206,7 +225,7 @@ private:
     double m_cycleR = 0.0, m_cycleZ = 0.0, m_cycleP = 0.0, m_cycleQ = 0.0, m_cycleLevel = 0.0;
     std::array<double, 3> m_cycleIJK{}; ///< G87's I J K
     bool m_retractToR = true;
-    bool m_compensation = false; ///< G41/G42 (unsupported) until G40: the path is not known
+    CompState m_comp; ///< cutter radius compensation
     int m_coordSystem = 0;
     double m_feedMmPerMin = 0.0;     ///< [mm/min] (0: no feed set)
     double m_feedWord = 0.0;         ///< F as written (deg/min for rotary-only moves)

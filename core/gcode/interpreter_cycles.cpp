@@ -101,7 +101,7 @@ bool Interpreter::cycleChecks(const Block &b, const Decoded &d, int motion, std:
                      cat(name, " cannot run in inverse time mode (G93); select G94 first."));
         return false;
     }
-    if (m_compensation) {
+    if (m_comp.active()) {
         m_sink.error(code::kModalConflict, b.line, column,
                      cat(name, " cannot run with cutter radius compensation on; cancel it with "
                                "G40 first."));

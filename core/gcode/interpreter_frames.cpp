@@ -43,7 +43,7 @@ void Interpreter::setToolEntry(const Block &b, int l, std::uint32_t column)
                              std::to_string(m_currentTool), " is loaded (unload it with T0 M6)."));
         return;
     }
-    if (m_compensation) {
+    if (m_comp.active()) {
         m_sink.error(code::kModalConflict, b.line, column,
                      name
                          + " cannot change the tool table while cutter radius compensation is "

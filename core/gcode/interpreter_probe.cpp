@@ -20,7 +20,7 @@ void Interpreter::probe(const Block &b, int motion, std::uint32_t column)
                      name + " needs at least one axis word: the point the probe moves to.");
         return;
     }
-    if (m_compensation) {
+    if (m_comp.active()) {
         m_sink.error(code::kModalConflict, b.line, column,
                      name
                          + " cannot probe while cutter radius compensation is on (G41/G42); "

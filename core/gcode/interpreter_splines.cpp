@@ -110,7 +110,7 @@ bool Interpreter::Splines::checkLine(const char *name)
               cat(name, " splines lie in the XY plane only; select it with G17 first."));
         return false;
     }
-    if (in.m_compensation) {
+    if (in.m_comp.active()) {
         error(code::kSpline, column,
               cat(name, " cannot be used with cutter radius compensation; turn it off with G40 "
                         "first."));
@@ -248,7 +248,7 @@ void Interpreter::Splines::nurbsPoint(bool codeOnLine)
         s.order = 3;
         if (in.m_unknownAxes & 0x3)
             s.failed = true; // the start is not known (reported where it got lost)
-        if (in.m_compensation) {
+        if (in.m_comp.active()) {
             error(code::kSpline, column,
                   "G5.2 cannot be used with cutter radius compensation; turn it off with G40 "
                   "first.");

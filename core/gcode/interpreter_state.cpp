@@ -23,7 +23,7 @@ Interpreter::SavedModal Interpreter::captureModal() const
     s.arcAbsolute = m_arcAbsolute;
     s.inverseTime = m_inverseTime;
     s.otherPlane = m_otherPlane;
-    s.compensation = m_compensation;
+    s.compensation = m_comp.active();
     s.plane = m_plane;
     s.coordSystem = m_coordSystem;
     s.spindle = m_spindle;
@@ -100,7 +100,8 @@ void Interpreter::restoreModal(const SavedModal &s, std::uint32_t line, std::uin
     m_spindleRpm = s.spindleRpm;
     m_plane = s.plane;
     m_otherPlane = s.otherPlane;
-    m_compensation = s.compensation;
+    // Cutter compensation is not switched by M72 here (its side, radius and held move are not
+    // saved): M72 leaves it as it is.
     if (s.toolLengthMm != m_toolLengthMm)
         emitToolOffset(m_currentTool, s.toolLengthMm, line, column);
     m_coordSystem = s.coordSystem;

@@ -32,6 +32,7 @@ BENCHMARKS = [
     ("bench_validate", "BM_Workspace"),
     # Canned cycles against plain G1 moves: one process, so that the ratio compares like with like.
     ("bench_validate", "BM_Validate(DrillCycles|DrillExplicit|PlainG1)/"),
+    ("bench_validate", "BM_ValidateProfile/"),
     ("bench_simulate", None),
     ("bench_pathgeometry", None),
 ]
@@ -179,6 +180,12 @@ def summarise(results, gui):
         per_motion(explicit) / per_motion(g1))
     b = find(results, "bench_validate", "BM_Workspace")
     s["workspace_points_per_s"] = b and b.get("pointsPerS")
+    # Cutter compensation: 10^5 compensated G1 moves against the same moves plain, in one run
+    # (a ratio, which means something on a loaded machine too).
+    plain = find(results, "bench_validate", "BM_ValidateProfile/100000/0")
+    comp = find(results, "bench_validate", "BM_ValidateProfile/100000/1")
+    s["validate_compensated_over_plain_per_move"] = (
+        plain and comp and to_seconds(comp) / to_seconds(plain))
     for case in ("square", "fiveAxis"):
         b = find(results, "bench_simulate", f"BM_Simulate/{case}")
         s[f"simulate_{case}_real_time_factor"] = b and b.get("realTimeFactor")
@@ -215,6 +222,8 @@ def summarise(results, gui):
            s["drill_per_motion_over_g1"], 2.0)
     target("10^5 G81 holes: validation CPU per hole / plain G1 move",
            s["drill_per_hole_over_g1_move"], 2.0)
+    target("validate 10^5 compensated moves / plain G1 moves",
+           s["validate_compensated_over_plain_per_move"], 2.0)
     target("simulation real-time factor (five-axis)",
            s["simulate_fiveAxis_real_time_factor"], 2000, "higher")
     target("simulation real-time factor, realistic (five-axis)",

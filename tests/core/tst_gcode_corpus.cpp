@@ -34,7 +34,7 @@ struct Expectation
 
 // What LinuxCNC's rs274 does with each file is checked by tests/oracle/compare_rs274.py; the
 // refusals below are LinuxCNC's too (stray '%', G1 without F, M-codes above M199), or what
-// HexaMill does not run yet (cutter compensation, polar coordinates: gcode.unsupported).
+// HexaMill does not run yet (gcode.unsupported).
 // clang-format off
 const std::vector<Expectation> kExpected = {
     {"camotics/bear_bear.nc", 0, 1, {}},
@@ -77,9 +77,10 @@ const std::vector<Expectation> kExpected = {
     {"linuxcnc/daisy.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/hole-circle.ngc", 0, 0, {}, {}, true},
-    // Its G83 peck cycles run; G41 and G33.1 do not.
-    {"linuxcnc/mmount.ngc", 11, 6,
-     {"cutter radius compensation (G41)", "spindle-synchronized motion (G33.1)"}, {}, true},
+    // Its G83 peck cycles run; G33.1 does not. G41 D15: tool 15 is not in the (empty) tool
+    // table, so its diameter is not known.
+    {"linuxcnc/mmount.ngc", 11, 6, {"spindle-synchronized motion (G33.1)"}, {"gcode.cutter-comp"},
+     true},
     {"linuxcnc/skeleton.ngc", 0, 1, {}, {}, true},
     {"linuxcnc/tort.ngc", 0, 0, {}},
 };

@@ -297,10 +297,10 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
                          << "unsupported: lathe threading cycle, which needs a "
                             "spindle-synchronised lathe (G76)"
                          << 1;
-    QTest::newRow("G41") << QByteArray("G41 D1\n")
-                         << "unsupported: cutter radius compensation (G41)" << 1;
-    QTest::newRow("G42.1") << QByteArray("G42.1 D0.5\n")
-                           << "unsupported: cutter radius compensation (G42.1)" << 1;
+    QTest::newRow("G41 in G18") << QByteArray("G18 G41 D1\n")
+                                << "unsupported: cutter radius compensation in the XZ plane (G18, "
+                                   "G41), a lathe feature; use it in the XY plane (G17)."
+                                << 5;
     QTest::newRow("G16") << QByteArray("G16\n") << "unsupported: polar coordinates (G16)" << 1;
     QTest::newRow("G33") << QByteArray("G33 Z-1 K0.1\n")
                          << "unsupported: spindle-synchronized motion (G33)" << 1;
@@ -802,8 +802,6 @@ void TestGcodeParser::refusedCodesNameWhatTheyAre_data()
                             "machine has no operator to retract the tool by hand (G88)";
     QTest::newRow("G84.2") << "G84.2 X1"
                            << "unsupported: canned cycle, tapping (G84.2)";
-    QTest::newRow("G41.1") << "G41.1 D1"
-                           << "unsupported: cutter radius compensation (G41.1)";
     QTest::newRow("G95") << "G95"
                          << "unsupported: feed per revolution (G95)";
     QTest::newRow("M98") << "M98 P100"
