@@ -9,6 +9,7 @@
 #include "ui/modal_state_bar.h"
 #include "ui/program_session.h"
 #include "ui/run_controls.h"
+#include "ui/screen_fit.h"
 #include "ui/simulation_controller.h"
 
 #include <QAction>
@@ -47,6 +48,8 @@ void MainWindow::createManualPanels()
     auto *manualDock = new QDockWidget(this);
     manualDock->setObjectName(QStringLiteral("ManualDock"));
     manualDock->setWidget(manual);
+    // It scrolls on a small screen rather than set the window's minimum height (ui/screen_fit).
+    screen_fit::scrollDockContent(manualDock);
     // A tab beside the validation: the read-out on the right stays in sight while jogging.
     if (auto *validation = findChild<QDockWidget *>(QStringLiteral("ValidationDock"))) {
         addDockWidget(Qt::LeftDockWidgetArea, manualDock);

@@ -63,8 +63,17 @@ void arrangeDocks(QMainWindow *window, const WindowDocks &d, const QRect &availa
         window->tabifyDockWidget(d.program, d.validation);
     window->tabifyDockWidget(first, d.charts);
     window->tabifyDockWidget(first, d.budget);
+    // MDI and jog (ui/main_window_manual.cpp) joins the same tabs, not a tab group of its own.
+    if (auto *manual = window->findChild<QDockWidget *>(QStringLiteral("ManualDock")))
+        window->tabifyDockWidget(first, manual);
     d.validation->raise();
     d.program->raise();
+    if (available.height() < 400) {
+        // The smallest screens (1024×600 at 200 %: 512×300 logical): the active-codes line
+        // would push the read-out off the bottom; it stays in View ▸ Docks.
+        if (auto *modal = window->findChild<QDockWidget *>(QStringLiteral("ModalDock")))
+            modal->hide();
+    }
     if (available.width() < 800) {
         // The smallest (1024×600 at 200 %: 512×300): the run buttons narrower, so that the 3D
         // view (a native window, which would overlap a dock squeezed under its minimum), the

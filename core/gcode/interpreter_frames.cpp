@@ -230,6 +230,7 @@ void Interpreter::polarToXY(Block &b)
     bool incremental = m_incremental;
     double unit = m_unit;
     int system = m_coordSystem;
+    bool repeatedCycle = false;
     for (std::size_t i = 0; i < b.gCount; ++i) {
         const CodeInfo *info = findCode('G', b.g[i]);
         if (!info)
@@ -240,6 +241,20 @@ void Interpreter::polarToXY(Block &b)
             unit = info->param ? kMmPerInch : 1.0;
         else if (info->action == Action::CoordSystem)
             system = info->param;
+        else if (info->action == Action::CannedCycle)
+            repeatedCycle = true;
+    }
+    const CodeInfo *modalMotion = m_motion > 0 ? findCode('G', m_motion) : nullptr;
+    if (modalMotion && modalMotion->action == Action::CannedCycle)
+        repeatedCycle = true;
+    if (incremental && b.has('L') && repeatedCycle) {
+        // LinuxCNC turns every repeat by the increment (a bolt circle); repeating the first
+        // step instead would drill the holes in the wrong places, so the line is refused.
+        m_sink.error(code::kUnsupported, b.line, b.column(offset),
+                     "unsupported: incremental polar coordinates (G91 @, ^) on a canned cycle "
+                     "with L repeats");
+        b.error = true;
+        return;
     }
     Position here = framePoint(m_position, system);
     for (std::size_t k = 0; k < 2; ++k)

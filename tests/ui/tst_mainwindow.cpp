@@ -487,7 +487,8 @@ void TestMainWindow::placementAndRunFromLine()
     QTRY_COMPARE_WITH_TIMEOUT(tw.fake->count(QStringLiteral("Place program")), 1, 60000);
     QCOMPARE(tw.fake->prompts.back().kind, QStringLiteral("question"));
     QVERIFY(w.workOffset() == direct->offset);
-    QVERIFY(shown.wait(60000)); // validated again with the offset
+    // validated again with the offset (it may have been shown already: wait() would miss it)
+    QTRY_VERIFY_WITH_TIMEOUT(shown.count() > 0, 60000);
 
     // Run from line 5 (the second side of the square): resumed in the background, then run.
     QTRY_VERIFY(w.programReady());

@@ -575,7 +575,7 @@ void TestNgc::subroutinePathReachesEveryParse()
     QSignalSpy shown(&w, &MainWindow::analysisShown);
     prefs->trigger();
     QVERIFY(added);
-    QVERIFY(shown.wait(60000));
+    QTRY_VERIFY_WITH_TIMEOUT(shown.count() > 0, 60000);
     const std::shared_ptr<const AnalysisResult> result = w.analysisResult();
     const validate::Report &r = result->report;
     QVERIFY2(r.valid(), r.diagnostics.empty() ? "" : r.diagnostics.front().message.c_str());

@@ -14,6 +14,7 @@
 #include "ui/format.h"
 #include "ui/machine_readout.h"
 #include "ui/main_window.h"
+#include "ui/manual_control.h"
 #include "ui/program_session.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
@@ -189,10 +190,14 @@ void TestOperatorScreen::resetShowsOneMachineState()
     QVERIFY(std::abs(stopped.position.z() - start.position.z()) > 50.0);
     verifyShownEverywhere(w, stopped, w.readout()->lengths());
 
+    // Reset: the machine stays where it stopped (it keeps its position between runs), and
+    // every display shows that same place.
     w.runControls()->reset()->trigger();
     QTRY_COMPARE(stateOf(w), control::MachineState::Idle);
-    QTRY_VERIFY(w.view3d()->pose().position.z() == start.position.z());
-    verifyShownEverywhere(w, start, startLegs);
+    const Pose stands = w.manual()->pose();
+    QVERIFY(std::abs(stands.position.z() - stopped.position.z()) < 0.05);
+    QTRY_VERIFY(w.view3d()->pose().position.z() == stands.position.z());
+    verifyShownEverywhere(w, stands, inverseKinematics(w.machine(), stands));
     QCOMPARE(w.charts()->sampleCount(), std::size_t(0));
     QCOMPARE(w.dro()->lineText(), QStringLiteral("–"));
 }
@@ -421,7 +426,7 @@ void TestOperatorScreen::countsSayHowManyAreShown()
     rw.window.show();
     QVERIFY(rw.window.openFile(path));
     QSignalSpy shown(&rw.window, &MainWindow::analysisShown);
-    QVERIFY(shown.wait(60000));
+    QTRY_VERIFY_WITH_TIMEOUT(shown.count() > 0, 60000);
     const auto result = rw.window.analysisResult();
     const validate::Summary &summary = result->report.summary;
     const auto listed = std::size_t(
@@ -456,7 +461,9 @@ void TestOperatorScreen::newFileClearsTheLastRunAtOnce()
     QCOMPARE(statusText(w, "StatusLine"), QString());
     QTRY_COMPARE(statusText(w, "StatusTime"), QString());
     QCOMPARE(w.charts()->sampleCount(), std::size_t(0));
-    verifyShownEverywhere(w, w.machine().home, inverseKinematics(w.machine(), w.machine().home));
+    // The machine keeps its position: every display shows where it stopped.
+    const Pose stands = w.manual()->pose();
+    verifyShownEverywhere(w, stands, inverseKinematics(w.machine(), stands));
 }
 
 void TestOperatorScreen::noMinusZeroInTheReadout()
