@@ -32,6 +32,7 @@ Exit status: 0 when every program agrees, 1 when some differ, 2 for a usage erro
 """
 
 import argparse
+import atexit
 import json
 import os
 import random
@@ -144,13 +145,30 @@ def same_event(a, b, tolerance):
     return True
 
 
-def run(cmd, cwd):
+def run(cmd, cwd, env=None):
     try:
-        p = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=TIMEOUT_S)
+        p = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=TIMEOUT_S, env=env)
     except subprocess.TimeoutExpired:
         return None, "", f"timed out after {TIMEOUT_S} s"
     return (p.returncode, p.stdout.decode("utf-8", "replace"),
             p.stderr.decode("utf-8", "replace"))
+
+
+_RS274_HOME = None
+
+
+def rs274_env():
+    """rs274 keeps its tool table in $HOME/.tool.mmap, shared by every LinuxCNC process of that
+    HOME: two oracle runs at once (ctest -j) or a running LinuxCNC would swap tables under each
+    other (a program with tools then "refused" at random). Each run of this script gets a HOME
+    of its own."""
+    global _RS274_HOME
+    if _RS274_HOME is None:
+        _RS274_HOME = tempfile.mkdtemp(prefix="hexamill-rs274-home-")
+        atexit.register(shutil.rmtree, _RS274_HOME, True)
+    env = dict(os.environ)
+    env["HOME"] = _RS274_HOME
+    return env
 
 
 def tool_table(path):
@@ -180,7 +198,7 @@ def compare(path, hexamill, rs274, extra_path, tolerance, tools):
         # says nothing about the program, and is repeated.
         for _attempt in range(3):
             rrc, rout, rerr = run([rs274, "-i", ini_name, "-t", tools, "-g",
-                                   os.path.abspath(path)], folder)
+                                   os.path.abspath(path)], folder, rs274_env())
             if rrc == 0 or rrc is None or rerr.strip() not in ("", "executing"):
                 break
         t1 = time.monotonic()
