@@ -8,11 +8,11 @@
 #include "hexamill/gcode/tool_table.h"
 
 #include <QDir>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 
 using namespace hexamill;
 using namespace hexamill::gcode;
@@ -447,13 +447,15 @@ void TestGcodeCutterComp::errorProgramsFailAtRs274sLine()
         const std::string path = folder + "/" + name.toStdString();
         options.fileName = path;
         const Program p = parseFile(path, options);
-        std::smatch m;
+        // (QRegularExpression: GCC 12's std::regex trips -Wmaybe-uninitialized at -O1.)
         std::ifstream in(path);
         std::string first;
         std::getline(in, first);
-        QVERIFY2(std::regex_search(first, m, std::regex("rs274 refuses line ([0-9]+)")),
-                 qPrintable(name));
-        const auto expected = static_cast<std::uint32_t>(std::stoul(m[1].str()));
+        const QRegularExpressionMatch m
+            = QRegularExpression(QStringLiteral("rs274 refuses line ([0-9]+)"))
+                  .match(QString::fromStdString(first));
+        QVERIFY2(m.hasMatch(), qPrintable(name));
+        const auto expected = static_cast<std::uint32_t>(m.captured(1).toUInt());
         const Diagnostic *error = nullptr;
         for (const Diagnostic &d : p.diagnostics)
             if (d.severity == Severity::Error && !error)
