@@ -214,7 +214,10 @@ void TestCli::binaryExitCodes()
     QVERIFY(p.waitForFinished(30000));
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);
     QCOMPARE(p.exitCode(), 2);
-    QVERIFY(p.readAllStandardError().contains("there is no display"));
+    const QByteArray err = p.readAllStandardError();
+    // (A build without the GUI, as the sanitizer builds, says that instead.)
+    QVERIFY2(err.contains("there is no display") || err.contains("this build has no GUI"),
+             err.constData());
 }
 
 void TestCli::subroutinePath()
