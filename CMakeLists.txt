@@ -51,6 +51,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(linuxcnc)
 if(HEXAMILL_BUILD_UI)
     add_subdirectory(ui)
 endif()

@@ -1,6 +1,10 @@
 # hexamill: the one binary - GUI, and the headless subcommands (which never need a display).
 add_executable(hexamill main.cpp)
 target_link_libraries(hexamill PRIVATE hexamill::cli hexamill::core hexamill::warnings hexamill::sanitizers)
+if(TARGET hexamill_linuxcnc)
+    target_link_libraries(hexamill PRIVATE hexamill::linuxcnc)
+    target_compile_definitions(hexamill PRIVATE HEXAMILL_WITH_LINUXCNC)
+endif()
 if(HEXAMILL_BUILD_UI)
     target_link_libraries(hexamill PRIVATE hexamill::ui)
     target_compile_definitions(hexamill PRIVATE HEXAMILL_WITH_GUI)

@@ -1,5 +1,6 @@
 // HexaMill entry point: headless subcommands (ik, fk, validate, simulate, workspace) run
-// without Qt and without a display; anything else starts the GUI.
+// without a display (`run`, from linuxcnc/, uses Qt Core's event loop, still no display);
+// anything else starts the GUI.
 
 #include "cli/cli.h"
 
@@ -10,6 +11,9 @@
 
 #ifdef HEXAMILL_WITH_GUI
 #include "ui/application.h"
+#endif
+#ifdef HEXAMILL_WITH_LINUXCNC
+#include "linuxcnc/run_command.h"
 #endif
 
 namespace {
@@ -38,6 +42,11 @@ bool hasDisplay()
 int main(int argc, char *argv[])
 {
     const std::vector<std::string> args(argv + 1, argv + argc);
+#ifdef HEXAMILL_WITH_LINUXCNC
+    // `run` needs Qt's event loop, which cli/ does not link: it lives in linuxcnc/.
+    hexamill::cli::registerCommand("run", &hexamill::linuxcnc::runOnLinuxcnc,
+                                   hexamill::linuxcnc::kRunHelp);
+#endif
     if (hexamill::cli::isHeadlessInvocation(args))
         return hexamill::cli::run(args, std::cout, std::cerr);
 #ifdef HEXAMILL_WITH_GUI

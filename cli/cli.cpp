@@ -5,6 +5,7 @@
 #include "hexamill/version.h"
 
 #include <ostream>
+#include <vector>
 
 namespace hexamill::cli {
 
@@ -26,10 +27,42 @@ constexpr Command kCommands[] = {
     {"export-linuxcnc", &runExportLinuxcnc},
 };
 
+struct ExternalCommand
+{
+    const char *name;
+    CommandFunction run;
+    const char *help;
+};
+
+std::vector<ExternalCommand> &externalCommands()
+{
+    static std::vector<ExternalCommand> commands;
+    return commands;
+}
+
+CommandFunction findCommand(const std::string &name)
+{
+    for (const Command &c : kCommands)
+        if (name == c.name)
+            return c.run;
+    for (const ExternalCommand &c : externalCommands())
+        if (name == c.name)
+            return c.run;
+    return nullptr;
+}
+
 } // namespace
+
+void registerCommand(const char *name, CommandFunction function, const char *help)
+{
+    externalCommands().push_back({name, function, help});
+}
 
 std::string helpText()
 {
+    std::string external;
+    for (const ExternalCommand &c : externalCommands())
+        external += c.help;
     return std::string("HexaMill ") + kVersion
            + R"( - CNC HMI and simulator for a five-axis Stewart-platform mill
 
@@ -69,7 +102,8 @@ Usage:
         DISPLAY = linuxcncrsh on port N (default 5007). DIR may be new, empty or a previous
         export (its files are rewritten, others kept); any other folder needs --force
         exit 0; 1 the folder cannot be written or needs --force; 2 usage or bad machine file
-  hexamill --version | --help
+)" + external
+           + R"(  hexamill --version | --help
 
 --machine defaults to the built-in machine of the paper (resources/machines/paper.json).
 )";
@@ -82,10 +116,7 @@ bool isHeadlessInvocation(const std::vector<std::string> &args)
     const std::string &first = args.front();
     if (first == "--help" || first == "-h" || first == "--version")
         return true;
-    for (const Command &c : kCommands)
-        if (first == c.name)
-            return true;
-    return false;
+    return findCommand(first) != nullptr;
 }
 
 int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
@@ -103,11 +134,9 @@ int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &e
         out << "hexamill " << kVersion << '\n';
         return exitStatus(ExitCode::Ok);
     }
-    for (const Command &c : kCommands) {
-        if (first == c.name) {
-            const std::vector<std::string> rest(args.begin() + 1, args.end());
-            return exitStatus(c.run(rest, out, err));
-        }
+    if (const CommandFunction command = findCommand(first)) {
+        const std::vector<std::string> rest(args.begin() + 1, args.end());
+        return exitStatus(command(rest, out, err));
     }
     err << "hexamill: unknown command '" << first << "' (see hexamill --help)\n";
     return exitStatus(ExitCode::Usage);

@@ -28,6 +28,13 @@ bool isHeadlessInvocation(const std::vector<std::string> &args);
 /// the process exit status (exitStatus() of an ExitCode).
 int run(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
+/// A command implemented outside this library, e.g. `run` in linuxcnc/, which needs Qt's
+/// event loop (cli/ stays Qt-free). The app registers it before isHeadlessInvocation() and
+/// run(); `help` (its usage lines, each ending in '\n') is added to --help.
+using CommandFunction
+    = ExitCode (*)(const std::vector<std::string> &tokens, std::ostream &out, std::ostream &err);
+void registerCommand(const char *name, CommandFunction function, const char *help);
+
 /// The text of --help.
 std::string helpText();
 
