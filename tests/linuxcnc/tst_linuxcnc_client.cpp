@@ -1,0 +1,511 @@
+// The linuxcncrsh client against a fake linuxcncrsh that misbehaves on purpose (issue 18
+// item 5): a dropped or hung link is reported within 1 s, nothing is re-sent, over-long and
+// garbage lines end the link, slow replies time out; the consistency check and `hexamill run`.
+
+#include "fake_rsh_server.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/validator.h"
+#include "linuxcnc/consistency.h"
+#include "linuxcnc/following.h"
+#include "linuxcnc/linuxcnc_machine.h"
+#include "linuxcnc/rsh_client.h"
+#include "linuxcnc/run_command.h"
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <fstream>
+#include <sstream>
+
+using namespace hexamill;
+using namespace hexamill::linuxcnc;
+
+namespace {
+
+std::array<double, 6> homeJoints()
+{
+    const MachineModel &m = defaultMachine();
+    const LegVector l = inverseKinematics(m, m.home);
+    std::array<double, 6> out{};
+    for (int i = 0; i < 6; ++i)
+        out[std::size_t(i)] = l[i];
+    return out;
+}
+
+std::array<double, 6> homePose()
+{
+    const Pose &h = defaultMachine().home;
+    return {h.position.x(),         h.position.y(),         h.position.z(),
+            radToDeg(h.angles.x()), radToDeg(h.angles.y()), radToDeg(h.angles.z())};
+}
+
+RshSettings settingsFor(const FakeRshServer &server, int timeoutMs = 900)
+{
+    RshSettings s;
+    s.host = QStringLiteral("127.0.0.1");
+    s.port = server.port();
+    s.replyTimeoutMs = timeoutMs;
+    return s;
+}
+
+struct CliRun
+{
+    cli::ExitCode code;
+    std::string out, err;
+};
+
+} // namespace
+
+class TestLinuxcncClient : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void init();
+    void loginAndGet();
+    void wrongPasswords();
+    void socketClosedReportedFast();
+    void hangReportedWithinOneSecond();
+    void slowRepliesWithinTimeout();
+    void overlongLineRejected();
+    void garbageAndUnaskedLines();
+    void noResendAfterDrop();
+    void pollingRate();
+    void consistencyCheck();
+    void followingMatchesThePlan();
+    void runHappyPath();
+    void runRefusesMismatchedConfiguration();
+    void runRefusesInvalidProgram();
+    void runStopsOnLinuxcncError();
+    void runReportsHang();
+    void hostPort();
+    void remoteHostWarning();
+
+private:
+    CliRun runCli(FakeRshServer &server, const QByteArray &program,
+                  const std::vector<std::string> &extra = {});
+    QTemporaryDir m_dir;
+};
+
+void TestLinuxcncClient::init()
+{
+    QVERIFY(m_dir.isValid());
+}
+
+CliRun TestLinuxcncClient::runCli(FakeRshServer &server, const QByteArray &program,
+                                  const std::vector<std::string> &extra)
+{
+    const std::string file = (m_dir.path() + QStringLiteral("/prog.nc")).toStdString();
+    std::ofstream(file, std::ios::binary) << program.toStdString();
+    std::vector<std::string> args{file, "--linuxcnc", "127.0.0.1:" + std::to_string(server.port())};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::ostringstream out, err;
+    const cli::ExitCode code = runOnLinuxcnc(args, out, err);
+    return {code, out.str(), err.str()};
+}
+
+void TestLinuxcncClient::loginAndGet()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    RshClient client;
+    QSignalSpy ready(&client, &RshClient::ready);
+    QSignalSpy down(&client, &RshClient::linkDown);
+    client.connectToServer(settingsFor(server));
+    QVERIFY2(ready.wait(2000), down.isEmpty() ? "" : qPrintable(down[0][0].toString()));
+    QCOMPARE(client.state(), RshClient::State::Ready);
+    // The login: hello, echo off, verbose on, enable, in that order.
+    QCOMPARE(server.received.size(), 4);
+    QVERIFY(server.received[0].startsWith(QLatin1String("hello EMC ")));
+    QCOMPARE(server.received[1], QStringLiteral("set echo off"));
+    QCOMPARE(server.received[2], QStringLiteral("set verbose on"));
+    QCOMPARE(server.received[3], QStringLiteral("set enable EMCTOO"));
+
+    RshReply joints, nak, ack;
+    client.get(QStringLiteral("joint_pos"), [&](const RshReply &r) { joints = r; });
+    client.get(QStringLiteral("bogus"), [&](const RshReply &r) { nak = r; });
+    client.set(QStringLiteral("mode auto"), [&](const RshReply &r) { ack = r; });
+    QTRY_VERIFY_WITH_TIMEOUT(!ack.reply.isEmpty(), 2000);
+    double v[6];
+    QVERIFY(parseNumbers(joints, v, 6));
+    QCOMPARE(v[0], std::round(homeJoints()[0] * 1e6) / 1e6);
+    QVERIFY(!nak.ok);
+    QCOMPARE(nak.reply, QStringLiteral("GET BOGUS NAK"));
+    QVERIFY(ack.ok);
+    QCOMPARE(client.state(), RshClient::State::Ready);
+}
+
+void TestLinuxcncClient::wrongPasswords()
+{
+    FakeRshServer server;
+    RshClient client;
+    QSignalSpy down(&client, &RshClient::linkDown);
+    QStringList log;
+    connect(&client, &RshClient::traffic, this, [&](bool, const QString &l) { log << l; });
+    RshSettings s = settingsFor(server);
+    s.enablePassword = QStringLiteral("secret-enable");
+    client.connectToServer(s);
+    QVERIFY(down.wait(2000));
+    QVERIFY(down.front().front().toString().contains(QLatin1String("enable password")));
+    s.enablePassword = QStringLiteral("EMCTOO");
+    s.connectPassword = QStringLiteral("secret-connect");
+    client.connectToServer(s);
+    QVERIFY(down.wait(2000));
+    QVERIFY(down.back().front().toString().contains(QLatin1String("connect password")));
+    // Passwords never reach the log (nor the reasons).
+    for (const QString &l : log + QStringList{down[0][0].toString(), down[1][0].toString()})
+        QVERIFY2(!l.contains(QLatin1String("secret")), qPrintable(l));
+
+    // A machine whose login failed is destroyed cleanly, polling or not.
+    for (int polling = 0; polling < 2; ++polling) {
+        auto machine = std::make_unique<LinuxcncMachine>();
+        QSignalSpy machineDown(machine.get(), &LinuxcncMachine::linkDown);
+        machine->connectToServer(s);
+        if (polling)
+            machine->startPolling(10);
+        QVERIFY(machineDown.wait(2000));
+        machine.reset();
+        QTest::qWait(50);
+    }
+}
+
+void TestLinuxcncClient::socketClosedReportedFast()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    LinuxcncMachine machine;
+    QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+    QSignalSpy down(&machine, &LinuxcncMachine::linkDown);
+    machine.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(2000));
+    server.setFault(FakeRshServer::Fault::Close, "get program_status");
+    machine.startPolling(40);
+    QVERIFY(down.wait(2000));
+    QVERIFY(server.faultFired);
+    QVERIFY2(server.faultClock.elapsed() < 1000, QByteArray::number(server.faultClock.elapsed()));
+    QVERIFY(down.front().front().toString().contains(QLatin1String("closed")));
+    QCOMPARE(machine.client().state(), RshClient::State::Disconnected);
+}
+
+void TestLinuxcncClient::hangReportedWithinOneSecond()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    LinuxcncMachine machine;
+    QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+    QSignalSpy down(&machine, &LinuxcncMachine::linkDown);
+    machine.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(2000));
+    machine.startPolling(40);
+    QTRY_VERIFY_WITH_TIMEOUT(machine.polls() >= 3, 2000);
+    // The peer stops answering from the next request on (its socket stays open).
+    server.setFault(FakeRshServer::Fault::Hang, "get");
+    QVERIFY(down.wait(3000));
+    QVERIFY(server.faultFired);
+    const qint64 ms = server.faultClock.elapsed();
+    QVERIFY2(ms < 1000 && ms >= 850, QByteArray::number(ms));
+    QVERIFY(down.front().front().toString().contains(QLatin1String("no reply")));
+}
+
+void TestLinuxcncClient::slowRepliesWithinTimeout()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.setFault(FakeRshServer::Fault::Slow);
+    server.delayMs = 300;
+    RshClient client;
+    QSignalSpy ready(&client, &RshClient::ready);
+    QSignalSpy down(&client, &RshClient::linkDown);
+    client.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(3000)); // four requests of 300 ms each
+    RshReply reply;
+    client.get(QStringLiteral("joint_pos"), [&](const RshReply &r) { reply = r; });
+    QTRY_VERIFY_WITH_TIMEOUT(reply.ok, 2000);
+    QCOMPARE(down.size(), 0);
+
+    // Slower than the timeout: a fault.
+    server.delayMs = 700;
+    RshClient strict;
+    QSignalSpy strictDown(&strict, &RshClient::linkDown);
+    QElapsedTimer clock;
+    clock.start();
+    strict.connectToServer(settingsFor(server, 500));
+    QVERIFY(strictDown.wait(3000));
+    QVERIFY2(clock.elapsed() < 1000, QByteArray::number(clock.elapsed()));
+    QVERIFY(strictDown.front().front().toString().contains(QLatin1String("within 500 ms")));
+}
+
+void TestLinuxcncClient::overlongLineRejected()
+{
+    FakeRshServer server;
+    RshClient client;
+    QSignalSpy ready(&client, &RshClient::ready);
+    QSignalSpy down(&client, &RshClient::linkDown);
+    RshSettings s = settingsFor(server);
+    s.maxLineBytes = 4096;
+    client.connectToServer(s);
+    QVERIFY(ready.wait(2000));
+    server.longLineBytes = 64 << 20; // 64 MiB without a line end
+    server.setFault(FakeRshServer::Fault::LongLine, "get joint_pos");
+    bool answered = false, ok = true;
+    client.get(QStringLiteral("joint_pos"), [&](const RshReply &r) {
+        answered = true;
+        ok = r.ok;
+    });
+    QVERIFY(down.wait(5000));
+    QVERIFY(down.front().front().toString().contains(QLatin1String("longer than 4096")));
+    QVERIFY(answered);
+    QVERIFY(!ok);
+    QCOMPARE(client.state(), RshClient::State::Disconnected);
+    QCOMPARE(client.pendingRequests(), 0);
+}
+
+void TestLinuxcncClient::garbageAndUnaskedLines()
+{
+    for (const auto fault : {FakeRshServer::Fault::Garbage, FakeRshServer::Fault::Unasked}) {
+        FakeRshServer server;
+        RshClient client;
+        QSignalSpy ready(&client, &RshClient::ready);
+        QSignalSpy down(&client, &RshClient::linkDown);
+        client.connectToServer(settingsFor(server));
+        QVERIFY(ready.wait(2000));
+        server.setFault(fault, "get joint_pos");
+        client.get(QStringLiteral("joint_pos"));
+        QVERIFY(down.wait(2000));
+        const QString reason = down.front().front().toString();
+        QVERIFY2(reason.contains(fault == FakeRshServer::Fault::Garbage
+                                     ? QLatin1String("garbage")
+                                     : QLatin1String("does not answer")),
+                 qPrintable(reason));
+    }
+}
+
+void TestLinuxcncClient::noResendAfterDrop()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    server.setFault(FakeRshServer::Fault::Close, "set run");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("disconnected") != std::string::npos, r.err.c_str());
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+    QCOMPARE(server.count(QStringLiteral("set open")), 1);
+
+    // A reconnect (on request) logs in and sends nothing else by itself.
+    const int before = int(server.received.size());
+    LinuxcncMachine machine;
+    QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+    machine.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(2000));
+    QTest::qWait(1200);
+    QCOMPARE(int(server.received.size()), before + 4);
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+    QCOMPARE(server.count(QStringLiteral("set open")), 1);
+    QCOMPARE(server.connections, 2);
+}
+
+void TestLinuxcncClient::pollingRate()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    LinuxcncMachine machine;
+    QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+    machine.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(2000));
+    QSignalSpy updates(&machine, &LinuxcncMachine::statusUpdated);
+    machine.startPolling(40);
+    QTest::qWait(1000);
+    machine.stopPolling();
+    QVERIFY2(updates.size() >= 20, QByteArray::number(updates.size()));
+    QVERIFY(std::abs(machine.status().joints[2] - homeJoints()[2]) < 1e-6);
+    QVERIFY(machine.status().allHomed());
+}
+
+void TestLinuxcncClient::consistencyCheck()
+{
+    const MachineModel &m = defaultMachine();
+    std::array<double, 6> joints = homeJoints();
+    const std::array<double, 6> pose = homePose();
+    QVERIFY(checkConsistency(m, joints, pose, "paper.json", "localhost:5007").ok);
+    joints[3] += 0.005;
+    QVERIFY(checkConsistency(m, joints, pose, "paper.json", "localhost:5007").ok);
+    joints[3] += 0.015;
+    const ConsistencyCheck c = checkConsistency(m, joints, pose, "paper.json", "localhost:5007");
+    QVERIFY(!c.ok);
+    QCOMPARE(c.worstJoint, 3);
+    QVERIFY(std::abs(c.worstDiffMm - 0.02) < 1e-9);
+    QVERIFY(c.message.find("does not match the machine file paper.json") != std::string::npos);
+    QVERIFY(c.message.find("localhost:5007") != std::string::npos);
+    QVERIFY(c.message.find("joint 3") != std::string::npos);
+    QVERIFY(c.message.find("0.0200 mm") != std::string::npos);
+    // Another pose than LinuxCNC's joints: refused too.
+    std::array<double, 6> moved = pose;
+    moved[0] += 1.0;
+    QVERIFY(!checkConsistency(m, homeJoints(), moved, "paper.json", "x").ok);
+}
+
+void TestLinuxcncClient::followingMatchesThePlan()
+{
+    const MachineModel &machine = defaultMachine();
+    const std::string file = HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc";
+    gcode::ParseOptions po = validate::parseOptionsFor(machine, gcode::Position{});
+    po.fileName = file;
+    const validate::Validation v = validate::validateFile(file, machine, po, {});
+    QVERIFY(v.trajectory);
+    const PlannedLegPath plan(*v.trajectory);
+    // "LinuxCNC" on the planned path but at its own times (every 37.3 ms, off the 1 ms grid),
+    // reporting the planned line: the deviation is the chord error only.
+    std::vector<RunSample> run;
+    motion::TrajectoryCursor cursor;
+    for (double t = 0.0; t < v.trajectory->duration(); t += 0.0373) {
+        motion::TrajectorySample s;
+        v.trajectory->sample(t, s, cursor);
+        RunSample r{t, int(s.line), {}, {}};
+        for (int k = 0; k < 6; ++k)
+            r.joints[std::size_t(k)] = s.length[k];
+        r.pose = {s.pose.position.x(),         s.pose.position.y(),
+                  s.pose.position.z(),         radToDeg(s.pose.angles.x()),
+                  radToDeg(s.pose.angles.y()), radToDeg(s.pose.angles.z())};
+        run.push_back(r);
+    }
+    control::Metrics m = linuxcncMetrics(machine, plan, run, v.trajectory->duration());
+    QVERIFY2(m.overall.maxAbsErrorMm < 1e-4, QByteArray::number(m.overall.maxAbsErrorMm));
+    QVERIFY2(m.maxTipErrorMm < 1e-3, QByteArray::number(m.maxTipErrorMm));
+    QCOMPARE(m.samples, std::uint64_t(run.size()));
+    // Leg 3 off by 0.05 mm on one sample in the middle of the square: found, on that leg.
+    // (Off the path the nearest planned point moves too, so the figure is a little smaller.)
+    run[run.size() / 2].joints[2] += 0.05;
+    m = linuxcncMetrics(machine, plan, run, v.trajectory->duration());
+    QVERIFY2(m.legs[2].maxAbsErrorMm > 0.03 && m.legs[2].maxAbsErrorMm <= 0.0501,
+             QByteArray::number(m.legs[2].maxAbsErrorMm));
+    // A sample reporting a wrong line is matched on that line's neighbourhood only: far off.
+    run[run.size() / 2].joints[2] -= 0.05;
+    run[run.size() / 2].line = 4; // the rapid down, while the sample is on the square
+    m = linuxcncMetrics(machine, plan, run, v.trajectory->duration());
+    QVERIFY2(m.overall.maxAbsErrorMm > 1.0, QByteArray::number(m.overall.maxAbsErrorMm));
+}
+
+void TestLinuxcncClient::runHappyPath()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    server.homed = false;
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    QVERIFY2(r.code == cli::ExitCode::Ok, r.err.c_str());
+    QVERIFY2(r.out.find("cycle time:") != std::string::npos, r.out.c_str());
+    QVERIFY(r.out.find("tool tip error:") != std::string::npos);
+    QVERIFY(r.out.find("LinuxCNC polls") != std::string::npos);
+    QVERIFY(r.err.find("matches") != std::string::npos);
+    // The bring-up and one program, each command once, in order.
+    const QStringList &log = server.received;
+    const auto at = [&](const char *what) {
+        for (qsizetype i = 0; i < log.size(); ++i)
+            if (log[i].startsWith(QLatin1String(what)))
+                return i;
+        return qsizetype(-1);
+    };
+    QVERIFY(at("set estop off") > 0);
+    QVERIFY(at("set machine on") > at("set estop off"));
+    QVERIFY(at("set home -1") > at("set machine on"));
+    QVERIFY(at("set mode auto") > at("set home -1"));
+    QCOMPARE(server.count(QStringLiteral("set open ")), 1);
+    QVERIFY(at("set open /") > at("set mode auto"));
+    QVERIFY(log[at("set open /")].endsWith(QLatin1String("/prog.nc")));
+    QVERIFY(at("set run") > at("set open /"));
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+    QCOMPARE(server.count(QStringLiteral("set abort")), 0);
+}
+
+void TestLinuxcncClient::runRefusesMismatchedConfiguration()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.joints[4] += 0.5; // a LinuxCNC configured from another machine file
+    server.pose = homePose();
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("does not match the machine file") != std::string::npos, r.err.c_str());
+    QVERIFY(r.err.find("joint 4") != std::string::npos);
+    QCOMPARE(server.count(QStringLiteral("set open")), 0);
+    QCOMPARE(server.count(QStringLiteral("set run")), 0);
+}
+
+void TestLinuxcncClient::runRefusesInvalidProgram()
+{
+    FakeRshServer server;
+    // Far out of the workspace: HexaMill's validation refuses it before connecting.
+    const CliRun r = runCli(server, "G21 G90\nG01 X900 F600\nM30\n");
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("nothing was sent to LinuxCNC") != std::string::npos, r.err.c_str());
+    QCOMPARE(server.connections, 0);
+}
+
+void TestLinuxcncClient::runStopsOnLinuxcncError()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    server.runPolls = 1000;
+    server.setFault(FakeRshServer::Fault::Error, "set run");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("LinuxCNC error: fake joint 2 following error") != std::string::npos,
+             r.err.c_str());
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+    QTRY_COMPARE_WITH_TIMEOUT(server.count(QStringLiteral("set abort")), 1, 1000);
+}
+
+void TestLinuxcncClient::runReportsHang()
+{
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    server.runPolls = 1000;
+    server.setFault(FakeRshServer::Fault::Hang, "set run");
+    QElapsedTimer clock;
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n", {"--timeout", "0.5"});
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("no reply to 'set run' within 500 ms") != std::string::npos, r.err.c_str());
+    QVERIFY(server.faultClock.elapsed() < 2000);
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+}
+
+void TestLinuxcncClient::hostPort()
+{
+    std::string host;
+    unsigned port = 0;
+    QVERIFY(parseHostPort("5007", host, port));
+    QCOMPARE(host, std::string("localhost"));
+    QCOMPARE(port, 5007u);
+    QVERIFY(parseHostPort("cnc.local:6000", host, port));
+    QCOMPARE(host, std::string("cnc.local"));
+    QCOMPARE(port, 6000u);
+    QVERIFY(parseHostPort("[::1]:5007", host, port));
+    QCOMPARE(host, std::string("::1"));
+    QVERIFY(!parseHostPort("cnc:", host, port));
+    QVERIFY(!parseHostPort("cnc:70000", host, port));
+    QVERIFY(!parseHostPort("::1:5007", host, port));
+    QVERIFY(isLocalHost("127.0.0.1"));
+    QVERIFY(isLocalHost("localhost"));
+    QVERIFY(!isLocalHost("192.168.1.5"));
+}
+
+void TestLinuxcncClient::remoteHostWarning()
+{
+    const std::string file = (m_dir.path() + QStringLiteral("/prog.nc")).toStdString();
+    std::ofstream(file, std::ios::binary) << "G21 G90\nG01 Z490 F600\nM30\n";
+    std::ostringstream out, err;
+    // 192.0.2.1 (TEST-NET-1) is never routed: the connect times out.
+    const cli::ExitCode code = runOnLinuxcnc({file, "--linuxcnc", "192.0.2.1:5007"}, out, err);
+    QCOMPARE(int(code), int(cli::ExitCode::Failure));
+    QVERIFY2(err.str().find("clear text") != std::string::npos, err.str().c_str());
+    QVERIFY(err.str().find("disconnected") != std::string::npos);
+}
+
+QTEST_GUILESS_MAIN(TestLinuxcncClient)
+#include "tst_linuxcnc_client.moc"
