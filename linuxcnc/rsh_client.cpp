@@ -48,9 +48,9 @@ RshClient::RshClient(QObject *parent)
                      .arg(m_replyTimer.interval()));
         else if (!m_queue.empty())
             fail(tr("no reply to '%1' within %2 ms")
-                     .arg(m_queue.front().secret ? QStringLiteral("set enable *****")
-                                                 : QString::fromUtf8(m_queue.front().text))
-                     .arg(m_settings.replyTimeoutMs));
+                     .arg(QString::fromUtf8(m_queue.front().secret ? m_queue.front().shown
+                                                                   : m_queue.front().text))
+                     .arg(m_replyTimer.interval()));
     });
     connect(m_socket, &QTcpSocket::connected, this, &RshClient::login);
     connect(m_socket, &QTcpSocket::readyRead, this, &RshClient::onReadyRead);
@@ -73,6 +73,7 @@ void RshClient::connectToServer(const RshSettings &settings)
     m_settings = settings;
     m_settings.maxLineBytes = std::max(64, m_settings.maxLineBytes);
     m_settings.replyTimeoutMs = std::max(1, m_settings.replyTimeoutMs);
+    m_settings.loginTimeoutMs = std::max(m_settings.replyTimeoutMs, m_settings.loginTimeoutMs);
     m_partial.clear();
     m_sentEchoes.clear();
     m_secretLines.clear();
@@ -101,8 +102,10 @@ void RshClient::login()
     Request hello;
     hello.text = "hello " + m_settings.connectPassword.toUtf8() + ' '
                  + m_settings.clientName.toUtf8() + " 1.0";
+    hello.login = true;
     hello.keyword = "HELLO";
     hello.secret = true;
+    hello.shown = "hello ***** " + m_settings.clientName.toUtf8() + " 1.0";
     hello.skipEcho = true;
     hello.done = [this](const RshReply &r) {
         if (!r.ok || !r.reply.startsWith(QLatin1String("HELLO ACK"))) {
@@ -117,18 +120,22 @@ void RshClient::login()
     Request echoOff;
     echoOff.text = "set echo off";
     echoOff.expectsReply = false;
+    echoOff.login = true;
     enqueue(std::move(echoOff));
     Request verbose;
     verbose.text = "set verbose on";
+    verbose.login = true;
     verbose.keyword = "SET VERBOSE";
     verbose.isSet = true;
     verbose.skipEcho = true;
     enqueue(std::move(verbose));
     Request enable;
     enable.text = "set enable " + m_settings.enablePassword.toUtf8();
+    enable.login = true;
     enable.keyword = "SET ENABLE";
     enable.isSet = true;
     enable.secret = true;
+    enable.shown = "set enable *****";
     enable.done = [this](const RshReply &r) {
         if (!r.ok) {
             fail(tr("linuxcncrsh refused the enable password"));
@@ -178,16 +185,14 @@ void RshClient::sendNext()
         Request &r = m_queue.front();
         r.sent = true;
         m_socket->write(r.text + "\r\n");
-        emit traffic(true, r.secret
-                               ? QString::fromUtf8(firstWord(r.text)) + QStringLiteral(" *****")
-                               : QString::fromUtf8(r.text));
+        emit traffic(true, QString::fromUtf8(r.secret ? r.shown : r.text));
         m_sentEchoes.append(r.text.toUpper());
         if (m_sentEchoes.size() > 8)
             m_sentEchoes.removeFirst();
         if (r.secret)
             m_secretLines.append(r.text.toUpper());
         if (r.expectsReply) {
-            m_replyTimer.start(m_settings.replyTimeoutMs);
+            m_replyTimer.start(r.login ? m_settings.loginTimeoutMs : m_settings.replyTimeoutMs);
             return;
         }
         Request done = std::move(r);
@@ -257,8 +262,7 @@ void RshClient::onLine(const QByteArray &raw)
     bool ok = false;
     if (!matches(r, upper, ok)) {
         fail(tr("reply '%1' does not answer '%2'")
-                 .arg(shown(line),
-                      r.secret ? QString::fromUtf8(firstWord(r.text)) : QString::fromUtf8(r.text)));
+                 .arg(shown(line), QString::fromUtf8(r.secret ? r.shown : r.text)));
         return;
     }
     m_replyTimer.stop();

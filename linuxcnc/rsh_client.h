@@ -22,8 +22,11 @@ struct RshSettings
     QString connectPassword = QStringLiteral("EMC");   ///< never logged
     QString enablePassword = QStringLiteral("EMCTOO"); ///< never logged
     QString clientName = QStringLiteral("hexamill");
-    int replyTimeoutMs = 900; ///< one reply; over it the link counts as hung (see timedOut)
-    int maxLineBytes = 4096;  ///< a longer reply line is a protocol error
+    int replyTimeoutMs = 900; ///< one reply; over it the link counts as hung
+    /// One reply during the login: a LinuxCNC that has just started answers its first
+    /// requests only once its task is up (seen: over 1 s for `set enable`).
+    int loginTimeoutMs = 10000;
+    int maxLineBytes = 4096; ///< a longer reply line is a protocol error
 };
 
 /// The outcome of one request: `ok` false for a NAK (`reply` holds it) or when the link went
@@ -98,7 +101,9 @@ private:
         bool isSet = false;
         bool expectsReply = true; ///< `set echo off` before verbose: no reply
         bool skipEcho = false;    ///< during the login: drop the echo of earlier lines
-        bool secret = false;      ///< log as "*****"
+        bool secret = false;      ///< holds a password: logged as `shown`
+        QByteArray shown;         ///< the text with the password as "*****"
+        bool login = false;       ///< times out after loginTimeoutMs
         Callback done;
         bool sent = false;
     };

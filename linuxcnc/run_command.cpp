@@ -271,8 +271,10 @@ private:
         if (!message.empty())
             m_err << "hexamill run: " << message << '\n';
         m_lcnc.stopPolling();
-        // Let the abort (if any) go out before the loop ends and the link closes.
-        QTimer::singleShot(code == cli::ExitCode::Ok ? 0 : 100, &m_loop, &QEventLoop::quit);
+        // Let an abort go out before the loop ends and the link closes.
+        const bool flush = m_lcnc.client().state() == RshClient::State::Ready
+                           && m_lcnc.client().pendingRequests() > 0;
+        QTimer::singleShot(flush ? 100 : 0, &m_loop, &QEventLoop::quit);
     }
 
     const MachineModel &m_machine;

@@ -29,14 +29,16 @@ set_tests_properties(linuxcnc_genhexkins PROPERTIES
                      LABELS "linuxcnc;slow" TIMEOUT 180 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK linuxcnc)
 # `hexamill run --linuxcnc` of the reachable paper square on the real LinuxCNC: exit 0, the
-# final pose, no LinuxCNC error, and the max deviation of its joints from the planned legs.
-# The square takes ~55 s; start-up, homing and the run stay under --timeout 100 s.
+# final pose, no LinuxCNC error, and the max deviation of its joints from the planned legs;
+# then a mismatched machine file and a frozen linuxcncrsh. The square takes ~55 s; all of it
+# ~75 s, under --timeout 100 s.
 if(TARGET hexamill_linuxcnc)
     add_test(NAME linuxcnc_run
              COMMAND ${CMAKE_COMMAND} -E env "HEXAMILL_ORACLE_REQUIRE=$ENV{CI}"
                      ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_run.py"
                      --hexamill $<TARGET_FILE:hexamill> --timeout 100
                      --program "${PROJECT_SOURCE_DIR}/resources/examples/paper-square-reachable.nc"
+                     --default-machine "${PROJECT_SOURCE_DIR}/resources/machines/paper.json"
                      --report "${CMAKE_CURRENT_BINARY_DIR}/linuxcnc_run.json")
     set_tests_properties(linuxcnc_run PROPERTIES
                          LABELS "linuxcnc;slow" TIMEOUT 180 SKIP_RETURN_CODE 77

@@ -4,9 +4,12 @@ exports the machine, starts LinuxCNC headless (as check_linuxcnc.py does: linuxc
 free port, uspace, RTAPI_UID as root, a HOME of its own), lets `hexamill run` bring it up
 (estop off, machine on, home, consistency check) and run the program to its end, then checks
 the exit status, LinuxCNC's final pose and that it reported no error, and prints the max
-deviation of LinuxCNC's joints from HexaMill's planned legs.
+deviation of LinuxCNC's joints from HexaMill's planned legs. Then two faults on the same
+LinuxCNC: a machine file 0.05 mm off (refused by the consistency check) and linuxcncrsh
+frozen mid-run (reported as a disconnect within 2 s).
 
-  check_run.py --hexamill BIN --program FILE [--machine F] [--timeout S] [--report FILE.json]
+  check_run.py --hexamill BIN --program FILE --default-machine paper.json [--machine F]
+               [--timeout S] [--report FILE.json]
 
 Skipped (77) without LinuxCNC unless CI=true or HEXAMILL_ORACLE_REQUIRE=true. Exit status:
 0 pass, 1 fail. LinuxCNC is shut down whatever happens (check_linuxcnc.shut_down), and the
@@ -15,6 +18,7 @@ script fails if any of its processes is left.
 
 import argparse
 import json
+import signal
 import socket
 import os
 import shutil
@@ -55,6 +59,71 @@ def run_program(a, port, deadline, report):
     return metrics
 
 
+def run_args(a, port, machine=None, program=None):
+    args = [a.hexamill, "run", program or a.program, "--linuxcnc", f"127.0.0.1:{port}"]
+    if machine or a.machine:
+        args += ["--machine", machine or a.machine]
+    return args
+
+
+def check_mismatch(a, port, work, report):
+    """A machine file that differs from the exported one by 0.05 mm of tool length: hexamill
+    run must refuse before opening anything (LinuxCNC then still has no program)."""
+    with open(a.machine or a.default_machine) as f:
+        machine = json.load(f)
+    machine["toolOffsetMm"][2] += 0.05
+    other = os.path.join(work, "other-tool.json")
+    with open(other, "w") as f:
+        json.dump(machine, f)
+    r = subprocess.run(run_args(a, port, machine=other), capture_output=True, text=True,
+                       timeout=60)
+    report["mismatch"] = {"exit": r.returncode, "stderr": r.stderr.strip()}
+    print(f"mismatched machine file: exit {r.returncode}: {r.stderr.strip()}")
+    if r.returncode != 1 or "does not match the machine file" not in r.stderr:
+        raise RuntimeError("hexamill run did not refuse a machine file LinuxCNC does not match")
+
+
+def check_hang(a, proc, port, report):
+    """linuxcncrsh frozen (SIGSTOP) 3 s into a run: hexamill run must stop with a timeout
+    within about a second, and not re-send anything (it cannot: it exits)."""
+    run = subprocess.Popen(run_args(a, port), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True)
+    time.sleep(6)  # bring-up (already homed: ~1 s), then into the run
+    out = subprocess.run(["pgrep", "-P", str(proc.pid), "-x", "linuxcncrsh"],
+                         capture_output=True, text=True).stdout.split()
+    if not out:
+        run.kill()
+        raise RuntimeError("linuxcncrsh not found to freeze")
+    pid = int(out[0])
+    os.kill(pid, signal.SIGSTOP)
+    frozen = time.monotonic()
+    try:
+        _, err = run.communicate(timeout=10)
+        took = time.monotonic() - frozen
+    finally:
+        os.kill(pid, signal.SIGCONT)
+        if run.poll() is None:
+            run.kill()
+    report["hang"] = {"exit": run.returncode, "seconds_to_exit": round(took, 2),
+                      "stderr": err.strip()}
+    print(f"linuxcncrsh frozen mid-run: hexamill run exited {run.returncode} after "
+          f"{took:.2f} s: {err.strip().splitlines()[-1] if err.strip() else ''}")
+    if run.returncode != 1 or "disconnected" not in err or took > 2.0:
+        raise RuntimeError("a hung linuxcncrsh was not reported as a disconnect in time")
+
+
+def login(port, deadline):
+    """A second client beside hexamill's (linuxcncrsh takes several), logged in and enabled."""
+    rsh = lc.Rsh(port, deadline)
+    rsh.sock.sendall(b"hello EMC hexamill-test 1.0\r\n")
+    while not rsh.line().startswith("HELLO"):
+        pass
+    rsh.sock.sendall(b"set echo off\r\nset verbose on\r\n")
+    rsh.drain(1.0)
+    rsh.set("enable EMCTOO")
+    return rsh
+
+
 def check_after(rsh):
     errors = lc.pending_errors(rsh)
     if errors:
@@ -92,13 +161,7 @@ def run(a, work, report):
     ok = False
     try:
         m = run_program(a, port, deadline, report)
-        rsh = lc.Rsh(port, deadline)
-        rsh.sock.sendall(b"hello EMC hexamill-test 1.0\r\n")
-        while not rsh.line().startswith("HELLO"):
-            pass
-        rsh.sock.sendall(b"set echo off\r\nset verbose on\r\n")
-        rsh.drain(1.0)
-        rsh.set("enable EMCTOO")
+        rsh = login(port, deadline)
         report["final_pose"] = check_after(rsh)
         dev = m["overall"]["maxAbsErrorMm"]
         report["max_joint_deviation_mm"] = dev
@@ -113,6 +176,11 @@ def run(a, work, report):
         # gone wrong gives millimetres.
         if dev > a.max_deviation:
             raise RuntimeError(f"joint deviation {dev} mm over {a.max_deviation} mm")
+        rsh.sock.close()
+        rsh = None
+        check_mismatch(a, port, work, report)
+        check_hang(a, proc, port, report)
+        rsh = login(port, deadline + 30)  # for shut_down's `set estop on`
         ok = True
     except (RuntimeError, OSError, ValueError, KeyError, subprocess.TimeoutExpired) as e:
         print(f"FAIL: {e}")
@@ -136,7 +204,12 @@ def main():
     ap.add_argument("--hexamill", required=True)
     ap.add_argument("--program", required=True)
     ap.add_argument("--machine", default="")
-    ap.add_argument("--max-deviation", type=float, default=0.5,
+    ap.add_argument("--default-machine", required=True,
+                    help="the built-in machine's file (for the mismatch case without --machine)")
+    # LinuxCNC blends corners its own way (G64 without P), HexaMill within the machine's
+    # blendToleranceMm (0.05 mm for the paper machine): a poll inside a corner may see them
+    # differ by up to about that; elsewhere the paths are the same line.
+    ap.add_argument("--max-deviation", type=float, default=0.05,
                     help="max |planned leg - LinuxCNC joint| [mm]")
     ap.add_argument("--timeout", type=float, default=100,
                     help="seconds for start-up and the run; a forced shutdown takes at most ~75 s more")

@@ -42,12 +42,13 @@ std::array<double, 6> homePose()
             radToDeg(h.angles.x()), radToDeg(h.angles.y()), radToDeg(h.angles.z())};
 }
 
-RshSettings settingsFor(const FakeRshServer &server, int timeoutMs = 900)
+RshSettings settingsFor(const FakeRshServer &server, int timeoutMs = 900, int loginMs = 10000)
 {
     RshSettings s;
     s.host = QStringLiteral("127.0.0.1");
     s.port = server.port();
     s.replyTimeoutMs = timeoutMs;
+    s.loginTimeoutMs = loginMs;
     return s;
 }
 
@@ -67,6 +68,7 @@ private slots:
     void init();
     void loginAndGet();
     void wrongPasswords();
+    void commandsSendTheirLines();
     void socketClosedReportedFast();
     void hangReportedWithinOneSecond();
     void slowRepliesWithinTimeout();
@@ -172,6 +174,43 @@ void TestLinuxcncClient::wrongPasswords()
     }
 }
 
+void TestLinuxcncClient::commandsSendTheirLines()
+{
+    FakeRshServer server;
+    LinuxcncMachine machine;
+    QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+    machine.connectToServer(settingsFor(server));
+    QVERIFY(ready.wait(2000));
+    QStringList acks;
+    const auto record = [&](bool ok, const QString &reply) {
+        acks << (ok ? QStringLiteral("ok ") : QStringLiteral("refused ")) + reply;
+    };
+    machine.estopOff(record);
+    machine.machineOn(record);
+    machine.setMode(QStringLiteral("mdi"), record);
+    machine.mdi(QStringLiteral("G0 X1"), record);
+    machine.setMode(QStringLiteral("auto"), record);
+    machine.run(record); // nothing open yet: LinuxCNC says NAK
+    machine.openProgram(QStringLiteral("/tmp/x.nc"), record);
+    machine.run(record);
+    machine.pause(record);
+    machine.resume(record);
+    machine.setFeedOverride(80.4, record);
+    machine.abort(record);
+    QTRY_COMPARE_WITH_TIMEOUT(acks.size(), 12, 2000);
+    const QStringList sent = server.received.mid(4);
+    QCOMPARE(sent,
+             (QStringList{QStringLiteral("set estop off"), QStringLiteral("set machine on"),
+                          QStringLiteral("set mode mdi"), QStringLiteral("set mdi G0 X1"),
+                          QStringLiteral("set mode auto"), QStringLiteral("set run"),
+                          QStringLiteral("set open /tmp/x.nc"), QStringLiteral("set run"),
+                          QStringLiteral("set pause"), QStringLiteral("set resume"),
+                          QStringLiteral("set feed_override 80"), QStringLiteral("set abort")}));
+    QCOMPARE(acks[5], QStringLiteral("refused SET RUN NAK"));
+    QCOMPARE(acks[7], QStringLiteral("ok SET RUN ACK"));
+    QCOMPARE(acks.filter(QStringLiteral("refused")).size(), 1);
+}
+
 void TestLinuxcncClient::socketClosedReportedFast()
 {
     FakeRshServer server;
@@ -226,16 +265,31 @@ void TestLinuxcncClient::slowRepliesWithinTimeout()
     QTRY_VERIFY_WITH_TIMEOUT(reply.ok, 2000);
     QCOMPARE(down.size(), 0);
 
-    // Slower than the timeout: a fault.
+    // Slower than the timeout: a fault. The login has a timeout of its own (a LinuxCNC that
+    // has just started is slow to answer it), the requests after it the short one.
     server.delayMs = 700;
     RshClient strict;
+    QSignalSpy strictReady(&strict, &RshClient::ready);
     QSignalSpy strictDown(&strict, &RshClient::linkDown);
+    strict.connectToServer(settingsFor(server, 500, 1000));
+    QVERIFY(strictReady.wait(5000));
     QElapsedTimer clock;
     clock.start();
-    strict.connectToServer(settingsFor(server, 500));
+    strict.get(QStringLiteral("joint_pos"));
     QVERIFY(strictDown.wait(3000));
     QVERIFY2(clock.elapsed() < 1000, QByteArray::number(clock.elapsed()));
     QVERIFY(strictDown.front().front().toString().contains(QLatin1String("within 500 ms")));
+
+    server.delayMs = 1200;
+    RshClient slowLogin;
+    QSignalSpy slowDown(&slowLogin, &RshClient::linkDown);
+    clock.restart();
+    slowLogin.connectToServer(settingsFor(server, 500, 1000));
+    QVERIFY(slowDown.wait(3000));
+    QVERIFY2(clock.elapsed() >= 950 && clock.elapsed() < 1500, QByteArray::number(clock.elapsed()));
+    QVERIFY2(slowDown.front().front().toString().contains(
+                 QLatin1String("no reply to 'hello ***** hexamill 1.0' within 1000 ms")),
+             qPrintable(slowDown.front().front().toString()));
 }
 
 void TestLinuxcncClient::overlongLineRejected()
