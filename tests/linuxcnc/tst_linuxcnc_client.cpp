@@ -13,6 +13,7 @@
 #include "linuxcnc/run_command.h"
 
 #include <QElapsedTimer>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -85,6 +86,7 @@ private slots:
     void runReportsHang();
     void hostPort();
     void remoteHostWarning();
+    void binaryRunsIt();
 
 private:
     CliRun runCli(FakeRshServer &server, const QByteArray &program,
@@ -559,6 +561,44 @@ void TestLinuxcncClient::remoteHostWarning()
     QCOMPARE(int(code), int(cli::ExitCode::Failure));
     QVERIFY2(err.str().find("clear text") != std::string::npos, err.str().c_str());
     QVERIFY(err.str().find("disconnected") != std::string::npos);
+}
+
+void TestLinuxcncClient::binaryRunsIt()
+{
+    // app/main.cpp registers `run` with the CLI: listed in --help, headless, no display.
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    QProcess help;
+    help.setProcessEnvironment(env);
+    help.start(QStringLiteral(HEXAMILL_BINARY), {QStringLiteral("--help")});
+    QVERIFY(help.waitForFinished(30000));
+    QVERIFY(help.readAllStandardOutput().contains("hexamill run FILE --linuxcnc [HOST:]PORT"));
+
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    const QString file = m_dir.path() + QStringLiteral("/bin.nc");
+    std::ofstream(file.toStdString(), std::ios::binary) << "G21 G90\nG01 Z490 F600\nM30\n";
+    QProcess run;
+    run.setProcessEnvironment(env);
+    QSignalSpy finished(&run, &QProcess::finished);
+    run.start(QStringLiteral(HEXAMILL_BINARY),
+              {QStringLiteral("run"), file, QStringLiteral("--linuxcnc"),
+               QStringLiteral("127.0.0.1:%1").arg(server.port()), QStringLiteral("--json")});
+    QVERIFY(finished.wait(30000)); // the fake is served by this event loop meanwhile
+    const QByteArray err = run.readAllStandardError();
+    QVERIFY2(run.exitCode() == 0, err.constData());
+    const QByteArray out = run.readAllStandardOutput();
+    QVERIFY2(out.contains("\"machine\": \"linuxcnc\""), out.constData());
+    QVERIFY(out.contains("\"pollRateHz\""));
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+
+    QProcess usage;
+    usage.setProcessEnvironment(env);
+    usage.start(QStringLiteral(HEXAMILL_BINARY), {QStringLiteral("run"), file});
+    QVERIFY(usage.waitForFinished(30000));
+    QCOMPARE(usage.exitCode(), 2);
 }
 
 QTEST_GUILESS_MAIN(TestLinuxcncClient)
