@@ -133,18 +133,28 @@ void LinuxcncMachine::poll()
     });
     m_client.get(QStringLiteral("program_status"),
                  [next](const RshReply &r) { next->program = parseProgramStatus(r); });
-    m_client.get(QStringLiteral("error"), [this, next](const RshReply &r) {
+    m_client.get(QStringLiteral("error"), [this](const RshReply &r) { message(r, true); });
+    m_client.get(QStringLiteral("operator_text"), [this](const RshReply &r) { message(r, false); });
+    m_client.get(QStringLiteral("operator_display"), [this, next](const RshReply &r) {
         m_pollInFlight = false;
         if (r.reply.isEmpty())
             return; // the link dropped during this poll: no snapshot
-        const QString text = r.reply.mid(6).trimmed(); // after "ERROR "
-        if (text.compare(QLatin1String("OK"), Qt::CaseInsensitive) != 0)
-            emit linuxcncMessage(true, text);
+        message(r, false);
         next->pollTimeS = double(m_clock.nsecsElapsed()) * 1e-9;
         m_status = *next;
         ++m_polls;
         emit statusUpdated(m_status);
     });
+}
+
+void LinuxcncMachine::message(const RshReply &r, bool error)
+{
+    // "ERROR OK", "OPERATOR_TEXT OK": nothing queued.
+    const QStringList v = r.values();
+    if (!r.ok
+        || (v.size() == 1 && v.front().compare(QLatin1String("OK"), Qt::CaseInsensitive) == 0))
+        return;
+    emit linuxcncMessage(error, v.join(QLatin1Char(' ')));
 }
 
 void LinuxcncMachine::drainMessages(std::function<void()> done)

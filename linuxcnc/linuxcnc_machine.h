@@ -63,7 +63,9 @@ public:
     void connectToServer(const RshSettings &settings) { m_client.connectToServer(settings); }
     void disconnectFromServer();
 
-    /// Polls every `intervalMs` (≥ 20 Hz at the default 40 ms) until stopPolling() or a drop.
+    /// Polls every `intervalMs` (≥ 20 Hz at the default 40 ms) until stopPolling() or a drop:
+    /// estop, machine, mode, joint_homed, joint_pos, abs_act_pos, program_line,
+    /// program_status, and one of each queued error, operator text and operator display.
     void startPolling(int intervalMs = 40);
     void stopPolling();
     /// Polls performed since startPolling().
@@ -110,6 +112,7 @@ private:
     void command(const QString &what, Done done);
     void poll();
     void drainOne(const QString &what, int left, std::function<void()> done);
+    void message(const RshReply &reply, bool error);
 
     RshClient m_client;
     LinuxcncStatus m_status;

@@ -12,6 +12,8 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -238,7 +240,7 @@ private:
             m_cycleTimeS = t;
             m_lcnc.stopPolling();
             // The end can come with an error (LinuxCNC aborts the program on one): read them.
-            m_lcnc.drainMessages([this] { finish(cli::ExitCode::Ok, {}); });
+            m_lcnc.drainMessages([this] { checkEnd(); });
             m_phase = Phase::Opening; // no more samples
             return;
         }
@@ -248,6 +250,28 @@ private:
                                                + std::to_string(m_options.maxTimeS)
                                                + " s; sent LinuxCNC abort");
         }
+    }
+
+    /// Idle is also where an abort from elsewhere (another GUI, a limit) leaves LinuxCNC:
+    /// the run counts as complete only at the planned end.
+    void checkEnd()
+    {
+        motion::TrajectorySample end;
+        motion::TrajectoryCursor cursor;
+        m_plan.sample(m_plan.duration(), end, cursor);
+        const LinuxcncStatus &s = m_lcnc.status();
+        double worst = 0.0;
+        for (int i = 0; i < kLegCount; ++i)
+            worst = std::max(worst, std::abs(s.joints[std::size_t(i)] - end.length[i]));
+        if (worst > kConsistencyToleranceMm) {
+            finish(cli::ExitCode::Failure,
+                   "LinuxCNC stopped before the end of the program (last line "
+                       + std::to_string(m_samples.empty() ? 0 : m_samples.back().line)
+                       + "): its joints are up to " + std::to_string(worst)
+                       + " mm from the planned end");
+            return;
+        }
+        finish(cli::ExitCode::Ok, {});
     }
 
     void onMessage(bool error, const QString &text)

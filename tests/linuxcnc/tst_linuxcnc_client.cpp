@@ -81,6 +81,7 @@ private slots:
     void followingMatchesThePlan();
     void runHappyPath();
     void runRefusesMismatchedConfiguration();
+    void runStoppedBeforeTheEnd();
     void runRefusesInvalidProgram();
     void runStopsOnLinuxcncError();
     void runReportsHang();
@@ -345,7 +346,7 @@ void TestLinuxcncClient::noResendAfterDrop()
     server.joints = homeJoints();
     server.pose = homePose();
     server.setFault(FakeRshServer::Fault::Close, "set run");
-    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n");
     QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
     QVERIFY2(r.err.find("disconnected") != std::string::npos, r.err.c_str());
     QCOMPARE(server.count(QStringLiteral("set run")), 1);
@@ -451,7 +452,7 @@ void TestLinuxcncClient::runHappyPath()
     server.joints = homeJoints();
     server.pose = homePose();
     server.homed = false;
-    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n");
     QVERIFY2(r.code == cli::ExitCode::Ok, r.err.c_str());
     QVERIFY2(r.out.find("cycle time:") != std::string::npos, r.out.c_str());
     QVERIFY(r.out.find("tool tip error:") != std::string::npos);
@@ -477,13 +478,26 @@ void TestLinuxcncClient::runHappyPath()
     QCOMPARE(server.count(QStringLiteral("set abort")), 0);
 }
 
+void TestLinuxcncClient::runStoppedBeforeTheEnd()
+{
+    // The fake's joints stay at home: a program that ends 10 mm lower did not get there.
+    FakeRshServer server;
+    server.joints = homeJoints();
+    server.pose = homePose();
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
+    QVERIFY2(r.err.find("stopped before the end of the program") != std::string::npos,
+             r.err.c_str());
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+}
+
 void TestLinuxcncClient::runRefusesMismatchedConfiguration()
 {
     FakeRshServer server;
     server.joints = homeJoints();
     server.joints[4] += 0.5; // a LinuxCNC configured from another machine file
     server.pose = homePose();
-    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n");
     QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
     QVERIFY2(r.err.find("does not match the machine file") != std::string::npos, r.err.c_str());
     QVERIFY(r.err.find("joint 4") != std::string::npos);
@@ -508,7 +522,7 @@ void TestLinuxcncClient::runStopsOnLinuxcncError()
     server.pose = homePose();
     server.runPolls = 1000;
     server.setFault(FakeRshServer::Fault::Error, "set run");
-    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n");
+    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n");
     QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
     QVERIFY2(r.err.find("LinuxCNC error: fake joint 2 following error") != std::string::npos,
              r.err.c_str());
@@ -524,7 +538,8 @@ void TestLinuxcncClient::runReportsHang()
     server.runPolls = 1000;
     server.setFault(FakeRshServer::Fault::Hang, "set run");
     QElapsedTimer clock;
-    const CliRun r = runCli(server, "G21 G90\nG01 Z490 F600\nM30\n", {"--timeout", "0.5"});
+    const CliRun r
+        = runCli(server, "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n", {"--timeout", "0.5"});
     QCOMPARE(int(r.code), int(cli::ExitCode::Failure));
     QVERIFY2(r.err.find("no reply to 'set run' within 500 ms") != std::string::npos, r.err.c_str());
     QVERIFY(server.faultClock.elapsed() < 2000);
@@ -554,7 +569,7 @@ void TestLinuxcncClient::hostPort()
 void TestLinuxcncClient::remoteHostWarning()
 {
     const std::string file = (m_dir.path() + QStringLiteral("/prog.nc")).toStdString();
-    std::ofstream(file, std::ios::binary) << "G21 G90\nG01 Z490 F600\nM30\n";
+    std::ofstream(file, std::ios::binary) << "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n";
     std::ostringstream out, err;
     // 192.0.2.1 (TEST-NET-1) is never routed: the connect times out.
     const cli::ExitCode code = runOnLinuxcnc({file, "--linuxcnc", "192.0.2.1:5007"}, out, err);
@@ -579,7 +594,8 @@ void TestLinuxcncClient::binaryRunsIt()
     server.joints = homeJoints();
     server.pose = homePose();
     const QString file = m_dir.path() + QStringLiteral("/bin.nc");
-    std::ofstream(file.toStdString(), std::ios::binary) << "G21 G90\nG01 Z490 F600\nM30\n";
+    std::ofstream(file.toStdString(), std::ios::binary)
+        << "G21 G90\nG01 Z490 F600\nG01 Z500\nM30\n";
     QProcess run;
     run.setProcessEnvironment(env);
     QSignalSpy finished(&run, &QProcess::finished);
