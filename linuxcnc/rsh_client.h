@@ -49,6 +49,8 @@ struct RshReply
 /// bytes, or the socket closing. Then every queued request is answered with ok = false and
 /// dropped, and linkDown() is emitted once. Nothing is ever sent again until the caller calls
 /// connectToServer() and sends anew; a program open or run is never repeated on its own.
+/// A hang shows only while a request is out: keep polling (LinuxcncMachine does) to have a
+/// silent LinuxCNC reported within replyTimeoutMs plus the poll interval.
 class RshClient : public QObject
 {
     Q_OBJECT
