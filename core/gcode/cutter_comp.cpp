@@ -221,9 +221,32 @@ constexpr const char *kGougeMessage
       "corner cannot be reached by the tool without gouging\"). Use a smaller tool or a "
       "longer move.";
 
-Vec2 planeOf(const Position &p)
+// The plane's coordinates: (X, Y) in G17; (Z, X) in G18, the order LinuxCNC's canon gives the
+// XZ plane, in which its normal is +Y and G2 is clockwise, as in G17 seen from +Z.
+Vec2 planeOf(const Position &p, Plane plane)
 {
-    return {p[0], p[1]};
+    return plane == Plane::ZX ? Vec2{p[2], p[0]} : Vec2{p[0], p[1]};
+}
+
+void setPlane(Position &p, Vec2 v, Plane plane)
+{
+    if (plane == Plane::ZX)
+        p[2] = v.x, p[0] = v.y;
+    else
+        p[0] = v.x, p[1] = v.y;
+}
+
+Vec2 centreInPlane(const ArcData &arc, Plane plane)
+{
+    return plane == Plane::ZX ? Vec2{arc.centre.z(), arc.centre.x()}
+                              : Vec2{arc.centre.x(), arc.centre.y()};
+}
+
+/// An arc centre at `c` in the plane, at `normal` along the plane's normal (Z or Y).
+Eigen::Vector3d centreAt(Vec2 c, double normal, Plane plane)
+{
+    return plane == Plane::ZX ? Eigen::Vector3d{c.y, normal, c.x}
+                              : Eigen::Vector3d{c.x, c.y, normal};
 }
 
 /// Keeps the move as programmed (Program::programmedPath).
@@ -262,8 +285,12 @@ bool Interpreter::compAllows(const Block &b, const Decoded &d)
     const Slot &plane = d.g(Group::Plane);
     if (plane.code >= 0
         && (plane.action() != Action::Plane || m_otherPlane
-            || static_cast<Plane>(plane.info->param) != m_plane))
+            || static_cast<Plane>(plane.info->param) != m_plane)) {
+        // The refused line still selects its plane (what the program meant), where the
+        // offsets of the plane before mean nothing: no path until G40.
+        compLose();
         return refuse(plane, cat("change the plane (", gName(plane.code), ")").c_str());
+    }
     const Slot &nonModal = d.g(Group::NonModal);
     switch (nonModal.action()) {
     case Action::Home:
@@ -330,9 +357,15 @@ void Interpreter::compCodes(const Block &b, const Decoded &d)
     const Slot &slot = d.g(Group::CutterComp);
     if (slot.action() != Action::CompensationOn)
         return; // G40 ran with the modal codes
-    const std::uint32_t column = b.column(slot.offset);
-    const bool dynamic = slot.code % 10 != 0;
-    const std::string name = gName(slot.code);
+    compTurnOn(b, slot.code, b.column(slot.offset), true);
+}
+
+void Interpreter::compTurnOn(const Block &b, int code, std::uint32_t column, bool lineWords)
+{
+    // lineWords false: M72 restoring G41/G42, which LinuxCNC runs as a bare "G41" ("G42"):
+    // the radius of the tool in the spindle, whatever D the line has.
+    const bool dynamic = code % 10 != 0;
+    const std::string name = gName(code);
     if (m_comp.active()) {
         m_sink.error(code::kCutterComp, b.line, column,
                      cat("Cannot turn cutter radius compensation on (", name, ") while it is on (",
@@ -343,36 +376,48 @@ void Interpreter::compCodes(const Block &b, const Decoded &d)
     if (m_otherPlane || m_plane == Plane::YZ) {
         m_sink.error(code::kCutterComp, b.line, column,
                      cat("Cutter radius compensation (", name,
-                         ") works only in the XY plane (G17) (LinuxCNC: XY or XZ)."));
+                         ") works only in the XY plane (G17) or the XZ plane (G18), as in "
+                         "LinuxCNC."));
         compLose();
         return;
     }
-    if (m_plane == Plane::ZX) {
+    if (m_plane == Plane::ZX && rotated()) {
+        // HexaMill offsets in machine coordinates: a rotation about Z keeps the XY plane but
+        // tilts the program's XZ plane against the machine's.
         m_sink.error(code::kUnsupported, b.line, column,
                      cat("unsupported: cutter radius compensation in the XZ plane (G18, ", name,
-                         "), a lathe feature; use it in the XY plane (G17)."));
+                         ") in a coordinate system rotated with G10 L2 R"));
         compLose();
         return;
     }
     double diameter = 0.0;
+    const bool hasD = lineWords && b.has('D');
     if (dynamic) {
-        if (!b.has('D')) {
+        if (!hasD) {
             m_sink.error(code::kMissingWord, b.line, column,
                          cat(name, " needs a D word with the tool diameter."));
             compLose();
             return;
         }
-        if (b.has('L')) {
+        if (lineWords && b.has('L') && m_plane != Plane::ZX) {
             m_sink.error(code::kCutterComp, b.line, b.columnOf('L'),
                          cat(name, " takes an L word (lathe tool orientation) only in the XZ "
                                    "plane (G18)."));
             compLose();
             return;
         }
+        if (lineWords && b.has('L') && b.get('L') != 0 && b.get('L') != 9) {
+            // rs274 -g: orientations 1 ... 8 move the controlled point of a lathe tool.
+            m_sink.error(code::kUnsupported, b.line, b.columnOf('L'),
+                         cat("unsupported: lathe tool orientation L", formatNumber(b.get('L'), 0),
+                             " (", name, "); HexaMill's tools are end mills (L0 or L9)"));
+            compLose();
+            return;
+        }
         diameter = b.get('D') * m_unit;
     } else {
         int tool = m_currentTool;
-        if (b.has('D')) {
+        if (hasD) {
             const double v = b.get('D');
             if (v < 0 || !isWhole(v)) {
                 m_sink.error(code::kNumberRange, b.line, b.columnOf('D'),
@@ -387,7 +432,7 @@ void Interpreter::compCodes(const Block &b, const Decoded &d)
         if (tool != 0) {
             const auto it = m_options.tools.find(tool);
             if (it == m_options.tools.end()) {
-                m_sink.error(code::kCutterComp, b.line, b.has('D') ? b.columnOf('D') : column,
+                m_sink.error(code::kCutterComp, b.line, hasD ? b.columnOf('D') : column,
                              cat("Tool ", std::to_string(tool), " is not in the tool table, so ")
                                  + "its diameter for cutter radius compensation is not known.");
                 compLose();
@@ -397,10 +442,10 @@ void Interpreter::compCodes(const Block &b, const Decoded &d)
         }
     }
     // LinuxCNC: a negative diameter puts the tool on the other side.
-    const int side = slot.code / 10 == 41 ? comp::kLeft : comp::kRight;
+    const int side = code / 10 == 41 ? comp::kLeft : comp::kRight;
     m_comp.side = diameter < 0 ? -side : side;
     m_comp.radius = std::abs(diameter) / 2.0;
-    m_comp.code = slot.code;
+    m_comp.code = code;
     m_comp.entered = false;
     m_comp.exiting = false;
     m_comp.lost = false;
@@ -419,7 +464,7 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
                            double value, std::uint8_t flags, const ArcData &arc)
 {
     const bool isArc = motion == 20 || motion == 30;
-    const Vec2 p0 = planeOf(m_position), p1 = planeOf(end);
+    const Vec2 p0 = planeOf(m_position, m_plane), p1 = planeOf(end, m_plane);
     const bool inPlane = isArc || p0.x != p1.x || p0.y != p1.y;
     if (!m_comp.active()) { // the move after G40 (any move: a Z move also goes to the
                             // programmed point)
@@ -439,9 +484,11 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
     if (!inPlane && !m_comp.entered) {
         // LinuxCNC takes it for the entry move, of length 0 in the plane.
         m_sink.error(code::kCutterComp, b.line, column,
-                     "The first move after turning cutter radius compensation on must move in "
-                     "the XY plane, further than the tool radius (the entry move); this one "
-                     "moves only along other axes.");
+                     cat("The first move after turning cutter radius compensation on must move "
+                         "in the ",
+                         m_plane == Plane::ZX ? "XZ" : "XY",
+                         " plane, further than the tool radius (the entry move); this one moves "
+                         "only along other axes."));
         compLose();
         return;
     }
@@ -449,7 +496,7 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
         // Z (or A B C) only: at the offset point so far; moved with it by an inside corner.
         Position out = end;
         if (m_comp.pending)
-            out[0] = m_comp.end.x, out[1] = m_comp.end.y;
+            setPlane(out, m_comp.end, m_plane);
         emitMotion(b.line, column, motion, out, value, flags, &arc);
         recordProgrammed(m_program, b.line, motion, m_position, end, arc);
         return;
@@ -459,7 +506,7 @@ void Interpreter::compMove(const Block &b, int motion, const Position &end, std:
     programmed.start = p0;
     programmed.end = p1;
     if (isArc) {
-        programmed.centre = {arc.centre.x(), arc.centre.y()};
+        programmed.centre = centreInPlane(arc, m_plane);
         programmed.radius = comp::norm(p0 - programmed.centre);
         programmed.ccw = motion == 30;
     }
@@ -511,12 +558,12 @@ void Interpreter::compEntry(const Block &b, int motion, const Position &end, std
             compLose();
             return;
         }
-        entryArc.centre.x() = centre.x;
-        entryArc.centre.y() = centre.y;
+        entryArc.centre
+            = centreAt(centre, m_plane == Plane::ZX ? arc.centre.y() : arc.centre.z(), m_plane);
         carrier.centre = centre;
         carrier.radius = radius;
     }
-    out[0] = offset.end.x, out[1] = offset.end.y;
+    setPlane(out, offset.end, m_plane);
     m_comp.pendingIndex = m_program.commands.size();
     emitMotion(b.line, column, motion, out, value, flags, &entryArc);
     m_comp.entered = true;
@@ -571,10 +618,8 @@ void Interpreter::compCorner(const Block &b, int motion, const Position &end, st
     // The held-back move (and the Z moves after it) end where the corner says.
     auto &commands = m_program.commands;
     for (std::size_t i = m_comp.pendingIndex; i < commands.size(); ++i) {
-        if (commands[i].isMotion()) {
-            commands[i].end[0] = m_comp.end.x;
-            commands[i].end[1] = m_comp.end.y;
-        }
+        if (commands[i].isMotion())
+            setPlane(commands[i].end, m_comp.end, m_plane);
     }
     Position here = commands.empty() ? m_program.start : commands.back().end;
     for (std::size_t i = commands.size(); i-- > m_comp.pendingIndex;) {
@@ -586,14 +631,14 @@ void Interpreter::compCorner(const Block &b, int motion, const Position &end, st
     if (corner == comp::Corner::Outside) {
         // Around the programmed corner at the tool radius (a rapid goes straight).
         Position to = here;
-        to[0] = start.x, to[1] = start.y;
+        setPlane(to, start, m_plane);
         ArcData around;
-        around.centre = {programmed.start.x, programmed.start.y, here[2]};
+        around.centre = centreAt(programmed.start, here[m_plane == Plane::ZX ? 1 : 2], m_plane);
         const int kind = motion == 0 ? 0 : m_comp.side == comp::kLeft ? 20 : 30;
         emitMotion(b.line, column, kind, to, value, flags, &around);
     }
     Position out = end;
-    out[0] = offset.end.x, out[1] = offset.end.y;
+    setPlane(out, offset.end, m_plane);
     m_comp.pendingIndex = commands.size();
     emitMotion(b.line, column, motion, out, value, flags, &arc);
     m_comp.start = start;

@@ -143,6 +143,7 @@ void Interpreter::execute(const Block &b)
         polarToXY(resolved); // interpreter_frames.cpp
         resolved.polar = 0;
         execute(resolved);
+        m_polarStep = PolarStep{};
         return;
     }
     m_oWordDepth = std::max(0, m_oWordDepth + b.nesting);
@@ -261,8 +262,9 @@ bool Interpreter::checkRanges(const Block &b, double unit)
                 fail(letter, "tool numbers are whole numbers from 0 to 1000000.");
             break;
         case 'L':
-            if (v < 0 || v > 1000 || !isWhole(v))
-                fail(letter, "L must be a whole number from 0 to 1000.");
+            // LinuxCNC reads L as an int: up to 2147483647 (a cycle bounds its own repeats).
+            if (v < 0 || v > 2147483647.0 || !isWhole(v))
+                fail(letter, "L must be a whole number from 0 to 2147483647.");
             break;
         case 'N':
             if (v < 0 || v > 1e10)

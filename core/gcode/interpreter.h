@@ -123,6 +123,7 @@ private:
     SavedModal captureModal() const;
     void modalStateCodes(const Block &b, const Decoded &d, const SavedModal &before);
     void restoreModal(const SavedModal &s, std::uint32_t line, std::uint32_t column);
+    void restoreCompensation(int code, std::uint32_t line, std::uint32_t column);
     /// A subroutine call opens a new level of saved modal state; leaving it restores the state
     /// saved by M73 there (at the endsub or return line).
     void enterCallLevel();
@@ -140,6 +141,10 @@ private:
     void setOriginRotated(const Block &b, std::size_t system);
     /// "@distance ^angle" as the X and Y words they mean (an error marks the block).
     void polarToXY(Block &b);
+    struct PolarStep;
+    /// The X and Y step [program units] of a G91 polar move from (x0, y0), the program's XY;
+    /// false at the XY zero, where the current angle is not defined.
+    static bool polarStep(double x0, double y0, const PolarStep &p, double &dx, double &dy);
 
     // interpreter_motion.cpp: moves and arcs
     void move(const Block &b, int motion, bool machineCoords, std::uint32_t column);
@@ -177,6 +182,8 @@ private:
     bool cycleBackBore(const Block &b, std::uint32_t column, bool repeat);
     void cycleGeometry(const Block &b, CycleSetup &s);
     void cycleRun(int motion, CycleSetup &s);
+    /// Where the tool is along axis k, in program units of the cycle's frame.
+    double cycleAt(const CycleSetup &s, std::size_t k) const;
     void cycleHole(int motion, const CycleSetup &s, double clear);
     void cycleBackBoreHole(const CycleSetup &s, double clear);
     void cycleMove(const CycleSetup &s, bool rapid, double a0, double a1, double level);
@@ -189,6 +196,8 @@ private:
     bool compAllows(const Block &b, const Decoded &d);
     bool compAllowsMotion(const Block &b, const Decoded &d);
     void compCodes(const Block &b, const Decoded &d);
+    /// G41/G42 (code 410, 420, 411, 421) at `column`; `lineWords`: D and L come from the line.
+    void compTurnOn(const Block &b, int code, std::uint32_t column, bool lineWords);
     void compOff();
     void compLose();
     void compMove(const Block &b, int motion, const Position &end, std::uint32_t column,
@@ -224,6 +233,16 @@ private:
     // level its series started from, and the retract mode (G99 R plane, as rs274 starts).
     double m_cycleR = 0.0, m_cycleZ = 0.0, m_cycleP = 0.0, m_cycleQ = 0.0, m_cycleLevel = 0.0;
     std::array<double, 3> m_cycleIJK{}; ///< G87's I J K
+    /// G91 "@ ^" on a canned cycle with L repeats: LinuxCNC applies the polar step anew from
+    /// where each repeat starts (the first step is already in the line's X and Y words).
+    struct PolarStep
+    {
+        bool on = false;
+        std::uint8_t words = 0;           ///< bit 0: @ given, bit 1: ^ given
+        double radius = 0.0, angle = 0.0; ///< [program units, deg]
+        std::uint32_t column = 0;         ///< of the first polar word, for errors
+    };
+    PolarStep m_polarStep;
     bool m_retractToR = true;
     CompState m_comp; ///< cutter radius compensation
     int m_coordSystem = 0;
@@ -271,7 +290,7 @@ struct Interpreter::SavedModal
     bool arcAbsolute = false;
     bool inverseTime = false;
     bool otherPlane = false;
-    bool compensation = false;
+    int compensation = 400; ///< G40, G41 or G42 (410, 420): the side, not the radius
     Plane plane = Plane::XY;
     int coordSystem = 0;
     int spindle = 5;

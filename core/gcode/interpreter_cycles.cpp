@@ -21,6 +21,10 @@ constexpr double kPeckClearanceInch = 0.010;
 /// More pecks than this on one line (all its L repeats) is a Q that cannot be meant: the line
 /// would make millions of moves (and could exhaust the memory).
 constexpr std::uint64_t kMaxPecks = 100000;
+/// More holes than this on one line: LinuxCNC takes any int, but each hole is three or more
+/// commands here (72 bytes each), so the bound keeps one line under ~30 MB. The benchmark's
+/// 10^5 holes take 100 lines of L1000; 10^5 on one line also runs.
+constexpr int kMaxRepeats = 100000;
 
 bool cycleNeedsDwell(int motion)
 {
@@ -53,6 +57,7 @@ struct Interpreter::CycleSetup
     double peck = 0;           ///< Q
     int repeats = 1;           ///< L
     bool emit = true;          ///< false: where the machine is is unknown, nothing is emitted
+    bool rotated = false;      ///< the coordinate system is rotated (G10 L2 R)
     std::uint32_t line = 0, column = 0;
 };
 
@@ -164,6 +169,14 @@ bool Interpreter::cycleWords(const Block &b, int motion, std::uint32_t column, C
                      "L0 repeats the cycle zero times; leave L out or give at least L1.");
         return false;
     }
+    if (b.has('L') && b.get('L') > kMaxRepeats) {
+        m_sink.error(code::kNumberRange, b.line, b.columnOf('L'),
+                     cat("L", formatNumber(b.get('L'), 0), " repeats the cycle more than ",
+                         std::to_string(kMaxRepeats),
+                         " times on one line (HexaMill's bound, not LinuxCNC's); split it into "
+                         "several lines."));
+        return false;
+    }
     if (!cycleDwellAndPeck(b, motion, column, repeat, s))
         return false;
     if (motion == 870 && !cycleBackBore(b, column, repeat))
@@ -247,7 +260,8 @@ void Interpreter::cycleGeometry(const Block &b, CycleSetup &s)
     const Position &work = m_workOffsets[static_cast<std::size_t>(m_coordSystem)];
     for (std::size_t k = 0; k < 6; ++k)
         s.offset[k] = work[k] + m_g92[k];
-    const auto program = [&](std::size_t k) { return (m_position[k] - s.offset[k]) / m_unit; };
+    s.rotated = rotated();
+    const auto program = [&](std::size_t k) { return cycleAt(s, k); };
     const char l0 = kAxisLetters[s.k0], l1 = kAxisLetters[s.k1];
     const double r = b.has('R') ? b.get('R') : m_cycleR;
     const double depth = b.has(s.drillLetter) ? b.get(s.drillLetter) : m_cycleZ;
@@ -284,9 +298,9 @@ void Interpreter::cycleGeometry(const Block &b, CycleSetup &s)
 void Interpreter::cycleRun(int motion, CycleSetup &s)
 {
     // Below the R plane: first straight up to it where the tool is.
-    const double here0 = (m_position[s.k0] - s.offset[s.k0]) / m_unit;
-    const double here1 = (m_position[s.k1] - s.offset[s.k1]) / m_unit;
-    double here = (m_position[s.kn] - s.offset[s.kn]) / m_unit;
+    const double here0 = cycleAt(s, s.k0);
+    const double here1 = cycleAt(s, s.k1);
+    double here = cycleAt(s, s.kn);
     double old = s.oldLevel;
     if (old < s.r) {
         cycleMove(s, true, here0, here1, s.r);
@@ -297,6 +311,14 @@ void Interpreter::cycleRun(int motion, CycleSetup &s)
     // level (a diagonal rapid when G98 raises it), over the others at the retract level.
     double level = std::max(here, clear);
     for (int repeat = 0; repeat < s.repeats; ++repeat) {
+        if (repeat > 0 && m_polarStep.on && !polarStep(s.a0, s.a1, m_polarStep, s.inc0, s.inc1)) {
+            // rs274 drills the repeats before and stops here.
+            m_sink.error(code::kModalConflict, s.line, m_polarStep.column,
+                         cat("Repeat ", std::to_string(repeat + 1),
+                             " of this cycle starts at the XY zero, where incremental polar "
+                             "coordinates (G91 @, ^) have no angle to add to."));
+            return;
+        }
         s.a0 += s.inc0;
         s.a1 += s.inc1;
         cycleMove(s, true, s.a0, s.a1, level);
@@ -367,7 +389,7 @@ void Interpreter::cycleBackBoreHole(const CycleSetup &s, double clear)
     // The stopped (oriented) bar goes down through the hole beside its axis, centres, and bores
     // upwards from the bottom to K; then out the same way.
     const double x = s.a0, y = s.a1, ox = s.a0 + s.i, oy = s.a1 + s.j;
-    const double here = (m_position[s.kn] - s.offset[s.kn]) / m_unit;
+    const double here = cycleAt(s, s.kn);
     cycleMove(s, true, ox, oy, here);
     cycleSpindle(s, 5);
     cycleMove(s, true, ox, oy, s.bottom);
@@ -382,11 +404,27 @@ void Interpreter::cycleBackBoreHole(const CycleSetup &s, double clear)
     cycleSpindle(s, m_spindle);
 }
 
+double Interpreter::cycleAt(const CycleSetup &s, std::size_t k) const
+{
+    // In a rotated system the program's X and Y are turned back from the machine's.
+    if (s.rotated) [[unlikely]]
+        return programOf(m_position)[k] / m_unit;
+    return (m_position[k] - s.offset[k]) / m_unit;
+}
+
 void Interpreter::cycleMove(const CycleSetup &s, bool rapid, double a0, double a1, double level)
 {
-    m_position[s.k0] = a0 * m_unit + s.offset[s.k0];
-    m_position[s.k1] = a1 * m_unit + s.offset[s.k1];
-    m_position[s.kn] = level * m_unit + s.offset[s.kn];
+    if (s.rotated) [[unlikely]] {
+        Position p = programOf(m_position);
+        p[s.k0] = a0 * m_unit;
+        p[s.k1] = a1 * m_unit;
+        p[s.kn] = level * m_unit;
+        m_position = machineOf(p);
+    } else {
+        m_position[s.k0] = a0 * m_unit + s.offset[s.k0];
+        m_position[s.k1] = a1 * m_unit + s.offset[s.k1];
+        m_position[s.kn] = level * m_unit + s.offset[s.kn];
+    }
     if (!s.emit)
         return;
     Command &c = emit(CommandKind::Motion, s.line, s.column);

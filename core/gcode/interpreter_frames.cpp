@@ -122,7 +122,9 @@ void Interpreter::addToolLength(const Block &b, std::uint32_t column)
                      "G43.2 needs an H word with the tool whose length is added.");
         return;
     }
-    const int tool = static_cast<int>(b.get('H'));
+    // H0 adds the length of the tool in the spindle (rs274 -g), as for G43.
+    const int h = static_cast<int>(b.get('H'));
+    const int tool = h != 0 ? h : m_currentTool;
     emitToolOffset(m_currentTool, m_toolLengthMm + toolLength(tool, b.line, b.columnOf('H')),
                    b.line, column);
 }
@@ -224,6 +226,12 @@ void Interpreter::polarToXY(Block &b)
         refuse("Polar coordinates (@, ^) and X or Y words cannot be on the same line.");
         return;
     }
+    if (m_plane != Plane::XY || m_otherPlane) {
+        // (The plane in force before the line counts: LinuxCNC checks it first.)
+        refuse("Polar coordinates (@, ^) work only in the XY plane (G17), and it must be "
+               "selected before this line.");
+        return;
+    }
     if (m_unknownAxes & 0x03)
         return; // where the tool is, and so the current distance and angle, is not known
     // This runs before the line's modal codes: its own G90/G91, G20/G21 and G54 ... count.
@@ -247,46 +255,52 @@ void Interpreter::polarToXY(Block &b)
     const CodeInfo *modalMotion = m_motion > 0 ? findCode('G', m_motion) : nullptr;
     if (modalMotion && modalMotion->action == Action::CannedCycle)
         repeatedCycle = true;
-    if (incremental && b.has('L') && repeatedCycle) {
-        // LinuxCNC turns every repeat by the increment (a bolt circle); repeating the first
-        // step instead would drill the holes in the wrong places, so the line is refused.
-        m_sink.error(code::kUnsupported, b.line, b.column(offset),
-                     "unsupported: incremental polar coordinates (G91 @, ^) on a canned cycle "
-                     "with L repeats");
-        b.error = true;
-        return;
-    }
     Position here = framePoint(m_position, system);
     for (std::size_t k = 0; k < 2; ++k)
         here[k] -= m_g92[k];
     const double x0 = here[0] / unit, y0 = here[1] / unit;
-    const double r0 = std::hypot(x0, y0);
-    const double a0 = std::atan2(y0, x0) * 180.0 / kPi;
-    double r = hasR ? b.polarValue[0] : r0;
-    double a = hasA ? b.polarValue[1] : a0;
+    double x = 0.0, y = 0.0;
     if (incremental) {
-        if (r0 == 0.0) {
+        const PolarStep step{repeatedCycle && b.has('L'), static_cast<std::uint8_t>(b.polar),
+                             b.polarValue[0], b.polarValue[1], b.column(offset)};
+        if (!polarStep(x0, y0, step, x, y)) {
             refuse("Incremental polar coordinates (G91 @, ^) need a start away from the XY zero: "
                    "at the zero the current angle is not defined.");
             return;
         }
-        r = r0 + (hasR ? b.polarValue[0] : 0.0);
-        a = a0 + (hasA ? b.polarValue[1] : 0.0);
-    } else if (!hasA && r0 == 0.0) {
-        refuse("At the XY zero a polar move needs an angle (^): the current one is not defined.");
-        return;
-    }
-    const double rad = a * kPi / 180.0;
-    double x = r * std::cos(rad), y = r * std::sin(rad);
-    if (incremental) {
-        x -= x0;
-        y -= y0;
+        // LinuxCNC turns every further repeat of the cycle by the step too (a bolt circle):
+        // cycleRun applies it again from where each repeat starts.
+        m_polarStep = step;
+    } else {
+        if (!hasA && x0 == 0.0 && y0 == 0.0) {
+            refuse("At the XY zero a polar move needs an angle (^): the current one is not "
+                   "defined.");
+            return;
+        }
+        const double r = hasR ? b.polarValue[0] : std::hypot(x0, y0);
+        const double rad
+            = (hasA ? b.polarValue[1] : std::atan2(y0, x0) * 180.0 / kPi) * kPi / 180.0;
+        x = r * std::cos(rad);
+        y = r * std::sin(rad);
     }
     b.words |= Block::bit('X') | Block::bit('Y');
     b.value['X' - 'A'] = x;
     b.value['Y' - 'A'] = y;
     b.offset['X' - 'A'] = offset;
     b.offset['Y' - 'A'] = offset;
+}
+
+bool Interpreter::polarStep(double x0, double y0, const PolarStep &p, double &dx, double &dy)
+{
+    // In G91 "@" adds to the current distance from the XY zero and "^" to the current angle.
+    if (x0 == 0.0 && y0 == 0.0)
+        return false;
+    const double r = std::hypot(x0, y0) + ((p.words & 1u) ? p.radius : 0.0);
+    const double a = std::atan2(y0, x0) * 180.0 / kPi + ((p.words & 2u) ? p.angle : 0.0);
+    const double rad = a * kPi / 180.0;
+    dx = r * std::cos(rad) - x0;
+    dy = r * std::sin(rad) - y0;
+    return true;
 }
 
 } // namespace hexamill::gcode

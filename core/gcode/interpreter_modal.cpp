@@ -141,7 +141,9 @@ void Interpreter::toolLengthCodes(const Block &b, const Decoded &d)
     const Slot &slot = d.g(Group::ToolLength);
     const std::uint32_t column = b.column(slot.offset);
     if (slot.action() == Action::ToolLength) {
-        const int tool = b.has('H') ? static_cast<int>(b.get('H')) : m_currentTool;
+        // H0 is the tool in the spindle, as no H (LinuxCNC's manual, non-random changer).
+        const int h = b.has('H') ? static_cast<int>(b.get('H')) : 0;
+        const int tool = h != 0 ? h : m_currentTool;
         m_toolLengthCode = slot.code;
         emitToolOffset(tool, toolLength(tool, b.line, b.has('H') ? b.columnOf('H') : column),
                        b.line, column);

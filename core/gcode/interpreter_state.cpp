@@ -5,7 +5,9 @@
 //   F and S as that line set them, but the modal G-codes as they were before the line; M72's
 //   restore is followed by the line's own modal G-codes;
 // - the motion mode is not saved; the saved feed comes back even when G94 replaces G93;
-// - M72 with nothing saved at its level is an error; M2 does not restore M73's state.
+// - M72 with nothing saved at its level is an error; M2 does not restore M73's state;
+// - cutter compensation is saved as its side (G40, G41, G42): M72 turns it off, or on with
+//   the radius of the tool in the spindle, or refuses to change sides while it is on.
 
 #include "gcode/interpreter.h"
 #include "gcode/interpreter_internal.h"
@@ -23,7 +25,7 @@ Interpreter::SavedModal Interpreter::captureModal() const
     s.arcAbsolute = m_arcAbsolute;
     s.inverseTime = m_inverseTime;
     s.otherPlane = m_otherPlane;
-    s.compensation = m_comp.active();
+    s.compensation = m_comp.code / 10 * 10;
     s.plane = m_plane;
     s.coordSystem = m_coordSystem;
     s.spindle = m_spindle;
@@ -100,8 +102,7 @@ void Interpreter::restoreModal(const SavedModal &s, std::uint32_t line, std::uin
     m_spindleRpm = s.spindleRpm;
     m_plane = s.plane;
     m_otherPlane = s.otherPlane;
-    // Cutter compensation is not switched by M72 here (its side, radius and held move are not
-    // saved): M72 leaves it as it is.
+    restoreCompensation(s.compensation, line, column);
     if (s.toolLengthMm != m_toolLengthMm)
         emitToolOffset(m_currentTool, s.toolLengthMm, line, column);
     m_coordSystem = s.coordSystem;
@@ -114,6 +115,23 @@ void Interpreter::restoreModal(const SavedModal &s, std::uint32_t line, std::uin
     }
     m_incremental = s.incremental;
     m_arcAbsolute = s.arcAbsolute;
+}
+
+void Interpreter::restoreCompensation(int code, std::uint32_t line, std::uint32_t column)
+{
+    // rs274 -g: M72 runs G40, or a bare G41/G42 (the radius of the tool in the spindle, not
+    // the saved D), when the saved side differs; from one side to the other it is refused as
+    // G41 while G42 is on.
+    const int now = m_comp.code / 10 * 10;
+    if (code == now)
+        return;
+    if (code == 400) {
+        compOff();
+        return;
+    }
+    Block none;
+    none.line = line;
+    compTurnOn(none, code, column, false);
 }
 
 void Interpreter::enterCallLevel()

@@ -124,6 +124,10 @@ gcode::Program emptyCopy(const gcode::Program &program, std::uint32_t line)
     p.texts = program.texts;
     p.lineCount = program.lineCount;
     p.byteCount = program.byteCount;
+    // The programmed path of compensated moves (the overlay) from the resumed line on.
+    for (const gcode::ProgrammedMove &m : program.programmedPath)
+        if (m.line >= line)
+            p.programmedPath.push_back(m);
     for (const Diagnostic &d : program.diagnostics)
         if (d.line == 0 || d.line >= line || d.file != program.fileName)
             p.diagnostics.push_back(d);

@@ -76,8 +76,8 @@ const std::vector<Expectation> kExpected = {
     {"linuxcnc/cone.ngc", 2, 0, {"U, V and W axes"}, {}, true},
     {"linuxcnc/daisy.ngc", 0, 0, {}, {}, true},
     {"linuxcnc/flowsnake.ngc", 0, 0, {}, {}, true},
-    {"linuxcnc/hole-circle.ngc", 1, 0,
-     {"incremental polar coordinates (G91 @, ^) on a canned cycle with L repeats"}, {}, true},
+    // G91 G81 ^60 L6: each repeat turns by 60 degrees, as in LinuxCNC.
+    {"linuxcnc/hole-circle.ngc", 0, 0, {}, {}, true},
     // Its G83 peck cycles run; G33.1 does not. G41 D15: tool 15 is not in the (empty) tool
     // table, so its diameter is not known.
     {"linuxcnc/mmount.ngc", 11, 6, {"spindle-synchronized motion (G33.1)"}, {"gcode.cutter-comp"},

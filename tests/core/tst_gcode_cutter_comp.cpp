@@ -6,6 +6,7 @@
 #include "gcode/diagnostic_codes.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/gcode/tool_table.h"
+#include "hexamill/motion/run_from_line.h"
 
 #include <QDir>
 #include <QRegularExpression>
@@ -130,6 +131,9 @@ private slots:
     void toolFromTableOrSpindle();
     void dynamicDiameter();
     void languagePathCompensates();
+    void m72RestoresCompensation();
+    void runFromLineInsideCompensation();
+    void xzPlaneCompensates();
     void errors_data();
     void errors();
     void errorProgramsFailAtRs274sLine();
@@ -373,6 +377,91 @@ void TestGcodeCutterComp::languagePathCompensates()
     QVERIFY(found);
 }
 
+void TestGcodeCutterComp::m72RestoresCompensation()
+{
+    // rs274 -g: M72 restores the side of compensation as part of the modal state. Saved off and
+    // restored while G41 is on, it is a G40: the next move goes to the programmed point.
+    const Program off = run("T1 M6\nM70\nG41\nG1 X1 Y0\nG1 X1 Y1\nM72\nG1 X0 Y1\nG1 X0 Y0\nM2\n");
+    QCOMPARE(::errors(off), QString());
+    QCOMPARE(describeMotions(off),
+             QStringLiteral("R 0.0000 0.0000; L 0.7500 0.2500; L 0.7500 1.0000; L 0.0000 1.0000; "
+                            "L 0.0000 0.0000; "));
+    // Saved as G42.1 D0.4 and restored after G40: a bare G42, with the radius of the tool in
+    // the spindle now (T3, 0.0625 in), not the saved D; the next move is an entry move.
+    const Program on = run("T1 M6\nG42.1 D0.4\nG1 X1 Y0\nM70\nG40\nG1 X1 Y1\nT3 M6\nM72\n"
+                           "G1 X0 Y1\nG1 X0 Y0\nM2\n");
+    QCOMPARE(::errors(on), QString());
+    QCOMPARE(describeMotions(on),
+             QStringLiteral("R 0.0000 0.0000; L 1.0000 -0.2000; L 1.0000 1.0000; "
+                            "L 0.0000 1.0625; C -0.0625 1.0000 @0.0000 1.0000; "
+                            "L -0.0625 0.0000; "));
+    // From one side to the other it is refused, at the M72 ("Cannot turn cutter radius comp on
+    // when on").
+    const Program side
+        = run("T1 M6\nG41\nG1 X1 Y0\nM70\nG40\nG1 X1 Y1\nG42\nG1 X2 Y1\nM72\nG1 X2 Y2\nM2\n");
+    QCOMPARE(::errors(side), QStringLiteral("gcode.cutter-comp@11:1; "));
+}
+
+void TestGcodeCutterComp::runFromLineInsideCompensation()
+{
+    // The commands are already compensated: resumed at a line inside G41 ... G40, the approach
+    // ends where the offset path is before that line, and the rest is the same offset path
+    // (LinuxCNC's GUIs refuse such a start: their interpreter cannot rebuild the held move).
+    const Program p = run("T1 M6\nG41\nG1 X1 Y0\nG1 X1 Y1\nG1 X0 Y1\nG1 X0 Y0\nG40\nG1 X-1\nM2\n");
+    QCOMPARE(::errors(p), QString());
+    const motion::RunFromLine r = motion::programFromLine(p, 7);
+    QVERIFY2(r.program, r.error.c_str());
+    std::size_t first = 0; // the first command of line 7 in the original
+    while (!(p.commands[first].isMotion() && p.commands[first].line >= 7))
+        ++first;
+    const Position before = p.commands[first - 1].end; // the inside corner (0.75, 0.75)
+    QVERIFY(std::abs(before[0] / kIn - 0.75) < 1e-9 && std::abs(before[1] / kIn - 0.75) < 1e-9);
+    const auto &c = r.program->commands;
+    std::size_t k = 0;
+    while (k < c.size() && !(c[k].isMotion() && c[k].end == p.commands[first].end))
+        ++k;
+    QVERIFY(k < c.size());
+    QCOMPARE(c[k - 1].end, before); // the approach's last move
+    QCOMPARE(c.size() - k, p.commands.size() - first);
+    // The programmed-path overlay keeps the compensated moves from that line on.
+    QVERIFY(!r.program->programmedPath.empty());
+    for (const ProgrammedMove &m : r.program->programmedPath)
+        QVERIFY(m.line >= 7);
+}
+
+void TestGcodeCutterComp::xzPlaneCompensates()
+{
+    // G18: the plane's coordinates are (Z, X) as in LinuxCNC's canon, G41 left of the
+    // direction seen from +Y (rs274 -g with tool 1, D0.5 in: the entry ends at X0.25 Z0.75,
+    // the inside corner is cut back there, the G2 arc grows to R0.75 around Z1.5 X1).
+    const Program p = parseProgram("G20 G18 G90 F10\nT1 M6\nG41\nG1 Z1 X0\nG1 Z1 X1\n"
+                                   "G2 Z2 X1 R0.5\nG40\nG1 Z3 X0\nM2\n",
+                                   inchTools());
+    QCOMPARE(::errors(p), QString());
+    QStringList got;
+    for (const Command &c : p.commands) {
+        if (!c.isMotion())
+            continue;
+        QString s = QStringLiteral("%1 %2 %3")
+                        .arg(c.isArc() ? (c.motion == MotionKind::ArcCW ? "W" : "C") : "L")
+                        .arg(c.end[0] / kIn, 0, 'f', 4)
+                        .arg(c.end[2] / kIn, 0, 'f', 4);
+        if (c.isArc())
+            s += QStringLiteral(" @%1 %2")
+                     .arg(p.arcs[c.aux].centre.x() / kIn, 0, 'f', 4)
+                     .arg(p.arcs[c.aux].centre.z() / kIn, 0, 'f', 4);
+        got << s.replace(QStringLiteral("-0.0000"), QStringLiteral("0.0000"));
+    }
+    QCOMPARE(got, (QStringList{"L 0.2500 0.7500", "L 1.0000 0.7500",
+                               "W 1.0000 2.2500 @1.0000 1.5000", "L 0.0000 3.0000"}));
+    // Lathe tool orientations move the controlled point: refused at the L word.
+    QCOMPARE(::errors(parseProgram("G18 F10\nG41.1 D0.5 L3\nG1 Z1\nM2\n", inchTools())),
+             QStringLiteral("gcode.unsupported@2:12; "));
+    // The XZ plane in a rotated system would be tilted against the machine's.
+    QCOMPARE(::errors(parseProgram("G18 F10\nG10 L2 P1 R30\nT1 M6\nG41\nG1 Z1\nM2\n", inchTools())),
+             QStringLiteral("gcode.unsupported@4:1; "));
+}
+
 void TestGcodeCutterComp::errors_data()
 {
     QTest::addColumn<QByteArray>("body");
@@ -396,8 +485,8 @@ void TestGcodeCutterComp::errors_data()
                               << "gcode.cutter-comp@5:1; ";
     QTest::newRow("YZ plane") << QByteArray("G19\nG41 D2\nG1 Y2\nM2\n")
                               << "gcode.cutter-comp@4:1; ";
-    QTest::newRow("XZ plane") << QByteArray("G18\nG41 D2\nG1 Z2\nM2\n")
-                              << "gcode.unsupported@4:1; ";
+    QTest::newRow("XZ entry along Y")
+        << QByteArray("G18\nG41 D2\nG1 Y2\nM2\n") << "gcode.cutter-comp@5:1; ";
     QTest::newRow("tool change") << QByteArray("G41 D2\nG1 X2 Y0\nT1 M6\nG1 X4\nM2\n")
                                  << "gcode.cutter-comp@5:4; ";
     QTest::newRow("plane change") << QByteArray("G41 D2\nG1 X2 Y0\nG18\nG1 X4\nM2\n")

@@ -79,6 +79,7 @@ private slots:
     void m73RestoresWhenTheSubroutineReturns();
     void savedStateBelongsToItsCallLevel();
     void polarCoordinates();
+    void polarStepOnRepeatedCycles();
 };
 
 void TestGcodeLanguage::expressions_data()
@@ -384,6 +385,70 @@ void TestGcodeLanguage::polarCoordinates()
     QCOMPARE(errors(parse("G0 @10\nM2\n", o)), std::string("gcode.modal-conflict@1:4"));
     QCOMPARE(errors(parse("G91 G0 @1 ^0\nM2\n", o)), std::string("gcode.modal-conflict@1:8"));
     QCOMPARE(errors(parse("G0 X1 ^45\nM2\n", o)), std::string("gcode.modal-conflict@1:7"));
+}
+
+namespace {
+
+/// The (x, y) of every feed move (the bottom of each hole of a cycle) [mm].
+std::vector<std::pair<double, double>> holes(const Program &p)
+{
+    std::vector<std::pair<double, double>> out;
+    for (const Command &c : p.commands)
+        if (c.isMotion() && c.motion == MotionKind::Linear)
+            out.emplace_back(c.end[0], c.end[1]);
+    return out;
+}
+
+bool nearHole(const std::pair<double, double> &h, double x, double y)
+{
+    return std::abs(h.first - x) < 1e-4 && std::abs(h.second - y) < 1e-4;
+}
+
+} // namespace
+
+void TestGcodeLanguage::polarStepOnRepeatedCycles()
+{
+    // LinuxCNC's hole-circle.ngc: G91 "^60 L6" turns every repeat by 60 degrees around the
+    // program's XY zero (rs274 -g: six holes on the circle, the last back at the start).
+    ParseOptions o;
+    o.start = {0, 0, 0, 0, 0, 0};
+    const Program circle = parse("G21 F100\nG0 X30 Y0 Z5\nG91 G81 R-3 Z-4 ^60 L6\nM2\n", o);
+    QCOMPARE(errors(circle), std::string());
+    const auto c = holes(circle);
+    QCOMPARE(c.size(), 6u);
+    for (std::size_t k = 0; k < 6; ++k) {
+        const double a = double(k + 1) * std::acos(-1.0) / 3.0;
+        QVERIFY2(nearHole(c[k], 30 * std::cos(a), 30 * std::sin(a)), std::to_string(k).c_str());
+    }
+    // The step is applied again from where each repeat starts (not accumulated): past the
+    // zero the radius is negative, and the next repeat measures from the point it reached
+    // (rs274 -g from (1, 0), "@-2 ^10 L3": (-0.9848, -0.1736) (0.9397, 0.3420) (-0.8660, -0.5)).
+    const Program back = parse("G21 F100\nG0 X1 Y0 Z5\nG91 G81 R-1 Z-3 @-2 ^10 L3\nM2\n", o);
+    QCOMPARE(errors(back), std::string());
+    const auto b = holes(back);
+    QCOMPARE(b.size(), 3u);
+    QVERIFY(nearHole(b[0], -0.984808, -0.173648));
+    QVERIFY(nearHole(b[1], 0.939693, 0.342020));
+    QVERIFY(nearHole(b[2], -0.866025, -0.5));
+    // A modal cycle line with only polar words and L, in a work offset: from the program zero.
+    o.workOffsets[0] = {100, 50, 0, 0, 0, 0};
+    const Program row = parse("G21 F100\nG0 X10 Y0 Z5\nG99 G91 G81 R-1 Z-3 @0\n@5 ^90 L2\nM2\n", o);
+    QCOMPARE(errors(row), std::string());
+    const auto r = holes(row);
+    QCOMPARE(r.size(), 3u);
+    QVERIFY(nearHole(r[1], 100, 50 + 15));
+    QVERIFY(nearHole(r[2], 100 - 20, 50));
+    // A repeat that starts at the XY zero: the holes before it are drilled, then the error at
+    // the polar word (rs274: "indeterminate when at the origin").
+    o.workOffsets[0] = {};
+    const Program zero = parse("G21 F100\nG0 X10 Y0 Z5\nG91 G81 R-3 Z-4 @-5 L3\nM2\n", o);
+    QCOMPARE(errors(zero), std::string("gcode.modal-conflict@3:17"));
+    QCOMPARE(holes(zero).size(), 2u);
+    QVERIFY(nearHole(holes(zero)[1], 0, 0));
+    // Polar words only in the XY plane selected before the line (rs274 refuses both).
+    QCOMPARE(errors(parse("G21 G18 F100\nG91 G81 R-1 Y-3 @2 ^30 L3\nM2\n", o)),
+             std::string("gcode.modal-conflict@2:17"));
+    QCOMPARE(errors(parse("G18\nG17 G0 @1 ^90\nM2\n", o)), std::string("gcode.modal-conflict@2:8"));
 }
 
 QTEST_GUILESS_MAIN(TestGcodeLanguage)

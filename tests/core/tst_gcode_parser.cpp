@@ -297,10 +297,10 @@ void TestGcodeParser::unsupportedNamesTheConstruct_data()
                          << "unsupported: lathe threading cycle, which needs a "
                             "spindle-synchronised lathe (G76)"
                          << 1;
-    QTest::newRow("G41 in G18") << QByteArray("G18 G41 D1\n")
-                                << "unsupported: cutter radius compensation in the XZ plane (G18, "
-                                   "G41), a lathe feature; use it in the XY plane (G17)."
-                                << 5;
+    QTest::newRow("G41.1 L3 in G18") << QByteArray("G18 G41.1 D1 L3\n")
+                                     << "unsupported: lathe tool orientation L3 (G41.1); "
+                                        "HexaMill's tools are end mills (L0 or L9)"
+                                     << 14;
     QTest::newRow("G16") << QByteArray("G16\n") << "unsupported: polar coordinates (G16)" << 1;
     QTest::newRow("G33") << QByteArray("G33 Z-1 K0.1\n")
                          << "unsupported: spindle-synchronized motion (G33)" << 1;
@@ -888,6 +888,12 @@ void TestGcodeParser::cycleRepeatsIncremental()
     // Absolute L2 drills the same hole twice.
     const Program same = parse("F100\nG0 Z5\nG81 X3 Y4 Z-1 R1 L2\n", atOrigin());
     QCOMPARE(cycleMoves(same, 1).count(QStringLiteral("F 3 4 -1")), 2);
+    // LinuxCNC takes any int L (rs274: L5000 drills 5000 holes); HexaMill up to 10^5 a line.
+    const Program many = parse("F100\nG0 Z5\nG91 G81 X0.01 Z-4 R-3 L5000\n", atOrigin());
+    QCOMPARE(describe(many), QString());
+    const QStringList manyMoves = cycleMoves(many, 1);
+    QCOMPARE(manyMoves.size(), 1 + 5000 * 3);
+    QCOMPARE(manyMoves.back(), QStringLiteral("R 50 0 2"));
 }
 
 void TestGcodeParser::cyclePeckCount()
@@ -964,6 +970,10 @@ void TestGcodeParser::cycleErrors_data()
                             << "error gcode.modal-conflict@3:15";
     QTest::newRow("L0") << head + "G81 X1 Z-3 R2 L0\n"
                         << "error gcode.number-range@3:15";
+    QTest::newRow("L over the bound") << head + "G91 G81 X1 Z-3 R2 L100001\n"
+                                      << "error gcode.number-range@3:19";
+    QTest::newRow("L over an int") << head + "G91 G81 X1 Z-3 R2 L2147483648\n"
+                                   << "error gcode.number-range@3:19";
     QTest::newRow("L2.5") << head + "G81 X1 Z-3 R2 L2.5\n"
                           << "error gcode.number-range@3:15";
     QTest::newRow("G53") << head + "G53 G81 X1 Z-3 R2\n"
@@ -1092,6 +1102,10 @@ void TestGcodeParser::additionalToolLength()
         = parse("T1 M6\nG43\nG43.2 H2\nG43.2 H2\nG43.1 Z1\nG43.2 H1\nG49\nM2\n", withTools());
     QCOMPARE(describe(p), QString());
     QCOMPARE(toolLengths(p), (std::vector<double>{10.0, 10.0, 13.0, 16.0, 1.0, 11.0, 0.0}));
+    // H0 is the tool in the spindle (rs274 -g), for G43 and G43.2; T2 alone changes nothing.
+    const Program h0 = parse("T1 M6\nG43 H0\nG43.2 H0\nT2\nG43.2 H0\nM2\n", withTools());
+    QCOMPARE(describe(h0), QString());
+    QCOMPARE(toolLengths(h0), (std::vector<double>{10.0, 10.0, 20.0, 30.0}));
     QCOMPARE(describe(parse("G43.2 H1 Z1\n", withTools())),
              QStringLiteral("error gcode.modal-conflict@1:7"));
     QCOMPARE(describe(parse("G43.2\n", withTools())),
