@@ -100,6 +100,15 @@ void Interpreter::restoreModal(const SavedModal &s, std::uint32_t line, std::uin
     }
     m_spindle = s.spindle;
     m_spindleRpm = s.spindleRpm;
+    if (m_comp.active() && (s.plane != m_plane || s.otherPlane != m_otherPlane)) {
+        // rs274 restores the plane before G40 and refuses it ("Cannot change planes with
+        // cutter radius compensation on"); the offsets of this plane mean nothing in the other.
+        m_sink.error(code::kCutterComp, line, column,
+                     cat("M72 cannot restore another plane while cutter radius compensation is "
+                         "on (",
+                         gName(m_comp.code), "); turn it off with G40 first."));
+        compLose();
+    }
     m_plane = s.plane;
     m_otherPlane = s.otherPlane;
     restoreCompensation(s.compensation, line, column);

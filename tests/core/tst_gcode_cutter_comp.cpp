@@ -400,6 +400,10 @@ void TestGcodeCutterComp::m72RestoresCompensation()
     const Program side
         = run("T1 M6\nG41\nG1 X1 Y0\nM70\nG40\nG1 X1 Y1\nG42\nG1 X2 Y1\nM72\nG1 X2 Y2\nM2\n");
     QCOMPARE(::errors(side), QStringLiteral("gcode.cutter-comp@11:1; "));
+    // Nor restore another plane while it is on (rs274: "Cannot change planes with cutter
+    // radius compensation on", even though the same restore turns it off).
+    const Program plane = run("T1 M6\nM70\nG18\nG41\nG1 Z1 X0\nG1 Z1 X1\nM72\nG1 X0 Y1\nM2\n");
+    QCOMPARE(::errors(plane), QStringLiteral("gcode.cutter-comp@9:1; "));
 }
 
 void TestGcodeCutterComp::runFromLineInsideCompensation()
