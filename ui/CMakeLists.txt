@@ -6,7 +6,7 @@ include(charts/sources.cmake)
 
 add_library(hexamill_ui STATIC
     analysis.cpp analysis.h background_task.h
-    application.cpp application.h
+    application.cpp application.h autosave.cpp autosave.h
     budget/budget_controller.cpp budget/budget_controller.h
     budget/budget_panel.cpp budget/budget_panel.h
     dro_panel.cpp dro_panel.h
@@ -14,7 +14,7 @@ add_library(hexamill_ui STATIC
     large_file_reader.cpp large_file_reader.h
     machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
-    main_window_manual.cpp manual_control.cpp manual_control.h
+    main_window_manual.cpp main_window_session.cpp manual_control.cpp manual_control.h
     mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
@@ -31,6 +31,7 @@ add_library(hexamill_ui STATIC
     editor/large_program_view.cpp editor/large_program_view.h editor/line_diagnostics.h
     editor/program_editor.cpp editor/program_editor.h
     editor/source_viewer.cpp editor/source_viewer.h
+    help/help_dialog.cpp help/help_dialog.h help/welcome_page.cpp help/welcome_page.h help/help.qrc
     settings/machine_dialog.cpp settings/machine_dialog.h
     settings/preferences_dialog.cpp settings/preferences_dialog.h
     settings/tool_table.cpp settings/tool_table.h
@@ -45,7 +46,11 @@ target_link_libraries(hexamill_ui
     PUBLIC hexamill::core Qt6::Widgets Qt6::Gui Qt6::Core Qt6::Concurrent Qt6::PrintSupport
            Qt6::Svg Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic
            QCustomPlotQt6::QCustomPlotQt6
-    PRIVATE hexamill::warnings hexamill::sanitizers hexamill_qt_strict)
+    PRIVATE hexamill::warnings hexamill::sanitizers hexamill_qt_strict
+            hexamill::core_internal) # the Help menu lists the interpreter's code table
+# The welcome page of a development build finds the examples in the source tree.
+target_compile_definitions(hexamill_ui PRIVATE
+    HEXAMILL_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 set_target_properties(hexamill_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 
 # Translations: .ts sources in translations/, compiled and embedded under :/i18n.

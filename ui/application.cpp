@@ -14,6 +14,7 @@
 void hexamillInitUiResources()
 {
     Q_INIT_RESOURCE(ui);
+    Q_INIT_RESOURCE(help);
 }
 
 namespace hexamill::ui {
@@ -98,8 +99,7 @@ int runApplication(int &argc, char **argv)
 
     MainWindow window;
     window.show();
-    if (!parser.positionalArguments().isEmpty())
-        window.openFile(parser.positionalArguments().constFirst());
+    window.startSession(parser.positionalArguments());
     return app.exec();
 }
 

@@ -155,6 +155,7 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     connect(&m_revalidate, &QTimer::timeout, this, &MainWindow::startAnalysis);
 
     createPanels();
+    createSessionParts();
     createManualPanels();
     createActions();
     m_readout = new MachineReadout(m_dro, m_view, m_charts, this);

@@ -3,6 +3,7 @@
 #include "hexamill/control/runner.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"
+#include "ui/help/help_dialog.h"
 #include "ui/prompter.h"
 
 #include <QMainWindow>
@@ -29,6 +30,9 @@ struct Report;
 namespace hexamill::ui {
 
 class AnalysisController;
+class Autosave;
+struct RecoveryData;
+class WelcomePage;
 struct AnalysisResult;
 class BudgetController;
 class BudgetPanel;
@@ -131,6 +135,18 @@ public:
     gcode::Position workOffset() const;
     void setWorkOffset(const gcode::Position &offset);
 
+    // Session and help (main_window_session.cpp).
+    /// At start: offers to recover autosaved edits, else opens `files` or the last program.
+    void startSession(const QStringList &files);
+    /// Offers the edits a HexaMill that died autosaved; true if some were restored.
+    bool offerRecovery();
+    Autosave *autosave() const { return m_autosave; }
+    /// The program panel of an empty window (examples, recent files).
+    WelcomePage *welcomePage() const { return m_welcome; }
+    HelpDialog *showHelp(HelpDialog::Page page);
+    /// Where the Open dialog starts: the last program's folder, else the examples.
+    static QString openDialogFolder();
+
 signals:
     /// An analysis finished and its result is shown (tests wait for it).
     void analysisShown();
@@ -159,6 +175,9 @@ private:
     void createViewMenu();
     void createToolbar(QAction *open, QAction *save, QAction *validate);
     void onMachineSelected(int index);
+    void createSessionParts();
+    QMenu *createHelpMenu();
+    void restoreRecovered(const RecoveryData &data);
     void restoreSettings();
     void saveSettings();
 
@@ -254,6 +273,9 @@ private:
     BudgetPanel *m_budget = nullptr;
     RunFromLineController *m_fromLine = nullptr;
     SourceViewer *m_viewer = nullptr;
+    Autosave *m_autosave = nullptr;
+    WelcomePage *m_welcome = nullptr;
+    HelpDialog *m_help = nullptr;
 
     bool m_loading = false;       ///< the document is being replaced (not an edit)
     bool m_alarmShown = false;    ///< the alarm of this run was shown

@@ -200,7 +200,7 @@ int MainWindow::currentProgramLine() const
 void MainWindow::openDialog()
 {
     const QString path = m_prompter->openFileName(
-        this, tr("Open G-code program"), QString(),
+        this, tr("Open G-code program"), openDialogFolder(),
         tr("G-code programs (*.nc *.ngc *.gcode *.tap *.cnc);;All files (*)"));
     if (!path.isEmpty())
         openFile(path);

@@ -335,7 +335,7 @@ void MainWindow::createViewMenu()
     view->addSeparator();
     QAction *prefsAct = view->addAction(QString(), this, &MainWindow::editPreferences);
 
-    QMenu *help = menuBar()->addMenu(QString());
+    QMenu *help = createHelpMenu();
     QAction *aboutAct = help->addAction(QString(), this, &MainWindow::showAbout);
     addTranslated([=] {
         view->setTitle(tr("&View"));

@@ -138,6 +138,18 @@ bool ProgramDocument::save(const QString &path, QString *error)
     return true;
 }
 
+void ProgramDocument::restoreRecovered(const QString &path, const QString &text)
+{
+    m_large.reset();
+    m_largePending = false;
+    m_text->setUndoRedoEnabled(false);
+    m_text->setPlainText(text);
+    m_text->setUndoRedoEnabled(true);
+    m_text->setModified(true);
+    m_path = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+    emit changed(Change::File);
+}
+
 void ProgramDocument::clear()
 {
     m_large.reset();

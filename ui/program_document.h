@@ -56,6 +56,9 @@ public:
     bool load(const QString &path, QString *error);
     /// Writes the document atomically; on success it belongs to `path` and is unmodified.
     bool save(const QString &path, QString *error);
+    /// Recovered text (from an autosave): the document belongs to `path` (empty: untitled) and
+    /// has unsaved changes; the file on disk is not touched until it is saved.
+    void restoreRecovered(const QString &path, const QString &text);
     /// Empty, untitled document.
     void clear();
     /// The text as UTF-8 (what the analysis parses).

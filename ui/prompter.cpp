@@ -1,9 +1,30 @@
 #include "ui/prompter.h"
 
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QInputDialog>
+#include <QPushButton>
 
 namespace hexamill::ui {
+
+Prompter::Recovery Prompter::recovery(QWidget *parent, const QString &title, const QString &text)
+{
+    QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::NoButton, parent);
+    box.setObjectName(QStringLiteral("RecoveryDialog"));
+    QPushButton *recover = box.addButton(
+        QCoreApplication::translate("hexamill::ui::Prompter", "&Recover"), QMessageBox::AcceptRole);
+    QPushButton *discard
+        = box.addButton(QCoreApplication::translate("hexamill::ui::Prompter", "&Discard"),
+                        QMessageBox::DestructiveRole);
+    box.setDefaultButton(recover);
+    box.setEscapeButton(QMessageBox::NoButton); // Esc or the close button: ask again next time
+    box.exec();
+    if (box.clickedButton() == recover)
+        return Recovery::Recover;
+    if (box.clickedButton() == discard)
+        return Recovery::Discard;
+    return Recovery::Later;
+}
 
 QMessageBox::StandardButton DialogPrompter::question(QWidget *parent, const QString &title,
                                                      const QString &text,

@@ -53,6 +53,16 @@ public:
     virtual std::optional<int> integer(QWidget *parent, const QString &title, const QString &label,
                                        int value, int min, int max)
         = 0;
+
+    /// The answer to "recover the unsaved edits of a HexaMill that did not close?".
+    enum class Recovery {
+        Recover, ///< restore the text into the editor (unsaved)
+        Discard, ///< delete the recovery file
+        Later,   ///< keep the file and ask at the next start (the dialog was closed)
+    };
+    /// Asks whether to recover autosaved edits (`text` names the file and the time). Not pure:
+    /// the default is the dialog (Recover / Discard), which a test's prompter replaces.
+    virtual Recovery recovery(QWidget *parent, const QString &title, const QString &text);
 };
 
 /// The operator's prompter: Qt's standard dialogs.

@@ -250,6 +250,11 @@ bool CodeInfo::ownsAxes() const
            && (takes & kAxes) != 0;
 }
 
+std::span<const CodeInfo> allCodes()
+{
+    return kCodes;
+}
+
 const CodeInfo *findCode(char letter, int tenths)
 {
     if (tenths < 0 || static_cast<std::size_t>(tenths) >= kIndexSize)

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace hexamill::gcode {
 
@@ -131,5 +132,8 @@ const CodeInfo *findCode(char letter, int tenths);
 
 /// The G-code's entry; `tenths` must be one that decoded (a known code).
 const CodeInfo &gCode(int tenths);
+
+/// Every code of the table, in its order (the Help menu lists them from here).
+std::span<const CodeInfo> allCodes();
 
 } // namespace hexamill::gcode

@@ -9,3 +9,7 @@ hexamill_add_test(tst_ngc SOURCES tst_ngc.cpp LIBS hexamill::ui LABELS ui)
 hexamill_add_test(tst_manual SOURCES tst_manual.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)
 hexamill_add_test(tst_operator_screen SOURCES tst_operator_screen.cpp LIBS hexamill::ui
                   LABELS ui TIMEOUT 600)
+# Autosave and crash recovery (issue 16, item 11); the Help menu and the welcome page (item 9).
+hexamill_add_test(tst_autosave SOURCES tst_autosave.cpp session_prompter.h LIBS hexamill::ui
+                  LABELS ui)
+hexamill_add_test(tst_help SOURCES tst_help.cpp session_prompter.h LIBS hexamill::ui LABELS ui)
