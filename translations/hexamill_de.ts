@@ -2,6 +2,39 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
+    <name>hexamill::ui::Autosave</name>
+    <message>
+        <location filename="../ui/autosave.cpp" line="+100"/>
+        <source>Cannot lock %1 for the recovery file.</source>
+        <translation>%1 kann für die Wiederherstellungsdatei nicht gesperrt werden.</translation>
+    </message>
+    <message>
+        <location line="+80"/>
+        <source>Cannot open the recovery file %1: %2</source>
+        <translation>Die Wiederherstellungsdatei %1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The recovery file %1 is too large to be one (%2 MB).</source>
+        <translation>Die Wiederherstellungsdatei %1 ist zu groß, um eine zu sein (%2 MB).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The recovery file %1 is damaged (%2 at byte %3); its text cannot be recovered.</source>
+        <translation>Die Wiederherstellungsdatei %1 ist beschädigt (%2 bei Byte %3); ihr Text kann nicht wiederhergestellt werden.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 is not a HexaMill recovery file of this version.</source>
+        <translation>%1 ist keine HexaMill-Wiederherstellungsdatei dieser Version.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Cannot write the recovery file %1: %2</source>
+        <translation>Die Wiederherstellungsdatei %1 kann nicht geschrieben werden: %2</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
         <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
@@ -653,6 +686,452 @@ Doppelklick: alles einpassen.</translation>
         <source>Idle</source>
         <comment>machine state before the first status</comment>
         <translation>Bereit</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::HelpDialog</name>
+    <message>
+        <location filename="../ui/help/help_dialog.cpp" line="+71"/>
+        <source>Drilling cycle with chip breaking</source>
+        <translation>Bohrzyklus mit Spanbruch</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Left-hand tapping cycle with dwell</source>
+        <translation>Linksgewindebohrzyklus mit Verweilzeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drilling cycle</source>
+        <translation>Bohrzyklus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drilling cycle with dwell</source>
+        <translation>Bohrzyklus mit Verweilzeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Peck drilling cycle</source>
+        <translation>Tieflochbohrzyklus mit Entspanen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Right-hand tapping cycle with dwell</source>
+        <translation>Rechtsgewindebohrzyklus mit Verweilzeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle, feed out</source>
+        <translation>Ausdrehzyklus, Rückzug im Vorschub</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle, spindle stop, rapid out</source>
+        <translation>Ausdrehzyklus, Spindelhalt, Rückzug im Eilgang</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Back boring cycle</source>
+        <translation>Rückwärts-Ausdrehzyklus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle with dwell, feed out</source>
+        <translation>Ausdrehzyklus mit Verweilzeit, Rückzug im Vorschub</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle</source>
+        <translation>Festzyklus</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Rapid move</source>
+        <translation>Eilgangbewegung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear move at feed</source>
+        <translation>Linearbewegung im Vorschub</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc or helix, clockwise</source>
+        <translation>Kreisbogen oder Helix im Uhrzeigersinn</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc or helix, counter-clockwise</source>
+        <translation>Kreisbogen oder Helix gegen den Uhrzeigersinn</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel the canned cycle (no motion mode)</source>
+        <translation>Festzyklus aufheben (keine Bewegungsart)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Spline (cubic, quadratic or NURBS)</source>
+        <translation>Spline (kubisch, quadratisch oder NURBS)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Other motion</source>
+        <translation>Andere Bewegung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Straight probe (the simulated probe never trips)</source>
+        <translation>Gerade Antastbewegung (der simulierte Taster löst nie aus)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Select the arc plane (XY, ZX, YZ)</source>
+        <translation>Kreisebene wählen (XY, ZX, YZ)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select a UV, UW or VW plane (no arcs)</source>
+        <translation>UV-, UW- oder VW-Ebene wählen (keine Kreisbögen)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inch units</source>
+        <translation>Einheit Zoll</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Millimetre units</source>
+        <translation>Einheit Millimeter</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Incremental distance mode</source>
+        <translation>Kettenmaß (inkrementell)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Absolute distance mode</source>
+        <translation>Absolutmaß</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Absolute arc centres (I J K)</source>
+        <translation>Kreismittelpunkte absolut (I J K)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Incremental arc centres (I J K)</source>
+        <translation>Kreismittelpunkte inkrementell (I J K)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inverse-time feed mode</source>
+        <translation>Vorschub als inverse Zeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Units-per-minute feed mode</source>
+        <translation>Vorschub in Einheiten pro Minute</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Feed per revolution</source>
+        <translation>Vorschub pro Umdrehung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter compensation off</source>
+        <translation>Werkzeugradiuskorrektur aus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter radius compensation (left or right)</source>
+        <translation>Werkzeugradiuskorrektur (links oder rechts)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset from the tool table</source>
+        <translation>Werkzeuglängenkorrektur aus der Werkzeugtabelle</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset as written</source>
+        <translation>Werkzeuglängenkorrektur wie angegeben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add another tool&apos;s length offset</source>
+        <translation>Längenkorrektur eines anderen Werkzeugs addieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel the tool length offset</source>
+        <translation>Werkzeuglängenkorrektur aufheben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select work coordinate system %1</source>
+        <translation>Werkstückkoordinatensystem %1 wählen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Path control mode (exact path, exact stop, blending)</source>
+        <translation>Bahnsteuerung (genaue Bahn, Genauhalt, Überschleifen)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle return to the R plane</source>
+        <translation>Festzyklus: Rückzug auf die R-Ebene</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Canned cycle return to the start level</source>
+        <translation>Festzyklus: Rückzug auf die Ausgangshöhe</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Dwell for P seconds</source>
+        <translation>P Sekunden verweilen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set a work offset or tool table entry (L2, L20, …)</source>
+        <translation>Nullpunktverschiebung oder Werkzeugtabelleneintrag setzen (L2, L20, …)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Go to a stored position (%1)</source>
+        <translation>Gespeicherte Position anfahren (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Store the current position</source>
+        <translation>Aktuelle Position speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move in machine coordinates (this line)</source>
+        <translation>In Maschinenkoordinaten verfahren (diese Zeile)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Local coordinate offset</source>
+        <translation>Lokale Koordinatenverschiebung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coordinate system offset (the current point gets the values)</source>
+        <translation>Koordinatenverschiebung (der aktuelle Punkt erhält die Werte)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset the G92 offset</source>
+        <translation>G92-Verschiebung zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Suspend the G92 offset</source>
+        <translation>G92-Verschiebung aussetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore the G92 offset</source>
+        <translation>G92-Verschiebung wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Optional program stop</source>
+        <translation>Wahlweiser Programmhalt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Program pause</source>
+        <translation>Programmhalt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Program end</source>
+        <translation>Programmende</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle clockwise, counter-clockwise or stop</source>
+        <translation>Spindel im Uhrzeigersinn, gegen den Uhrzeigersinn oder Halt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool change</source>
+        <translation>Werkzeugwechsel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set the tool in the spindle (no change)</source>
+        <translation>Werkzeug in der Spindel setzen (ohne Wechsel)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the modal state</source>
+        <translation>Modalen Zustand speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalidate the saved modal state</source>
+        <translation>Gespeicherten modalen Zustand ungültig machen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore the saved modal state</source>
+        <translation>Gespeicherten modalen Zustand wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Coolant (no effect on the path)</source>
+        <translation>Kühlmittel (ohne Einfluss auf die Bahn)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Override switches (no effect on the path)</source>
+        <translation>Override-Schalter (ohne Einfluss auf die Bahn)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle speed in RPM</source>
+        <translation>Spindeldrehzahl in 1/min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted</source>
+        <translation>Angenommen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not supported (an error at the code)</source>
+        <translation>Nicht unterstützt (ein Fehler am Code)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>M-codes</source>
+        <translation>M-Codes</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Non-modal (group 0)</source>
+        <translation>Nicht modal (Gruppe 0)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Motion and canned cycles (group 1)</source>
+        <translation>Bewegung und Festzyklen (Gruppe 1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plane (group 2)</source>
+        <translation>Ebene (Gruppe 2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance mode (group 3)</source>
+        <translation>Maßangabe (Gruppe 3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc distance mode (group 4)</source>
+        <translation>Maßangabe der Kreismittelpunkte (Gruppe 4)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Feed mode (group 5)</source>
+        <translation>Vorschubart (Gruppe 5)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Units (group 6)</source>
+        <translation>Einheiten (Gruppe 6)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter compensation (group 7)</source>
+        <translation>Werkzeugradiuskorrektur (Gruppe 7)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset (group 8)</source>
+        <translation>Werkzeuglängenkorrektur (Gruppe 8)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle return (group 10)</source>
+        <translation>Rückzug der Festzyklen (Gruppe 10)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coordinate system (group 12)</source>
+        <translation>Koordinatensystem (Gruppe 12)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Path control (group 13)</source>
+        <translation>Bahnsteuerung (Gruppe 13)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle speed mode (group 14)</source>
+        <translation>Spindeldrehzahlart (Gruppe 14)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+81"/>
+        <source>Other</source>
+        <translation>Sonstige</translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <source>HexaMill Help</source>
+        <translation>HexaMill-Hilfe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>User Guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+33"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="-32"/>
+        <location line="+48"/>
+        <source>Supported G-codes</source>
+        <translation>Unterstützte G-Codes</translation>
+    </message>
+    <message>
+        <location line="-38"/>
+        <source>The user guide is missing from this build.</source>
+        <translation>Das Benutzerhandbuch fehlt in diesem Build.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Menu</source>
+        <translation>Menü</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Command</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>Tasten</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The codes HexaMill&apos;s interpreter knows, read from its code table. The dialect is LinuxCNC&apos;s.</source>
+        <translation>Die Codes, die der Interpreter von HexaMill kennt, aus seiner Codetabelle gelesen. Der Dialekt ist der von LinuxCNC.</translation>
     </message>
 </context>
 <context>
@@ -1440,7 +1919,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+669"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -1698,7 +2177,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-198"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1713,7 +2192,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-382"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1735,8 +2214,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+147"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1902,12 +2381,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+55"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
@@ -2077,7 +2556,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI und Tippbetrieb</translation>
@@ -2123,6 +2602,55 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+3"/>
         <source>Homing</source>
         <translation>Referenzfahrt</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
+        <translation>Das Programm ist zu groß für die automatische Sicherung: Bitte speichern Sie es selbst (Strg+S).</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <location line="+8"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Ungespeicherte Änderungen wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>%1
+
+The file was kept as %2.</source>
+        <translation>%1
+
+Die Datei wurde als %2 aufbewahrt.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>HexaMill did not close properly. Unsaved changes to %1 were autosaved at %2.
+
+Recover them? They open as unsaved changes; the file on disk stays as it is until you save.</source>
+        <translation>HexaMill wurde nicht ordnungsgemäß beendet. Ungespeicherte Änderungen an %1 wurden um %2 automatisch gesichert.
+
+Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen geöffnet; die Datei auf der Festplatte bleibt unverändert, bis Sie speichern.</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Recovered unsaved changes to %1</source>
+        <translation>Ungespeicherte Änderungen an %1 wiederhergestellt</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Supported &amp;G-codes</source>
+        <translation>Unterstützte &amp;G-Codes</translation>
     </message>
 </context>
 <context>
@@ -2439,6 +2967,19 @@ Für diese Maschine verwenden?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::Prompter</name>
+    <message>
+        <location filename="../ui/prompter.cpp" line="+15"/>
+        <source>&amp;Recover</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Discard</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::RunControls</name>
     <message>
         <location filename="../ui/run_controls.cpp" line="+58"/>
@@ -2752,6 +3293,40 @@ Für diese Maschine verwenden?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::WelcomePage</name>
+    <message>
+        <location filename="../ui/help/welcome_page.cpp" line="+138"/>
+        <source>Welcome to HexaMill</source>
+        <translation>Willkommen bei HexaMill</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>New Program</source>
+        <translation>Neues Programm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open a Program…</source>
+        <translation>Programm öffnen…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Examples</source>
+        <comment>example programs shipped with HexaMill</comment>
+        <translation>Beispiele</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recent Files</source>
+        <translation>Zuletzt geöffnete Dateien</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None yet: the programs you open are listed here.</source>
+        <translation>Noch keine: Hier erscheinen die Programme, die Sie öffnen.</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::WorkOffset</name>
     <message>
         <location filename="../ui/format.cpp" line="-42"/>
@@ -2782,7 +3357,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/application.cpp" line="+92"/>
+        <location filename="../ui/application.cpp" line="+93"/>
         <source>CNC HMI and simulator for a five-axis hexapod mill</source>
         <translation>CNC-Bedienoberfläche und Simulator für eine Fünfachs-Hexapod-Fräsmaschine</translation>
     </message>

@@ -2,6 +2,39 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="id_ID" sourcelanguage="en">
 <context>
+    <name>hexamill::ui::Autosave</name>
+    <message>
+        <location filename="../ui/autosave.cpp" line="+100"/>
+        <source>Cannot lock %1 for the recovery file.</source>
+        <translation>%1 tidak dapat dikunci untuk berkas pemulihan.</translation>
+    </message>
+    <message>
+        <location line="+80"/>
+        <source>Cannot open the recovery file %1: %2</source>
+        <translation>Berkas pemulihan %1 tidak dapat dibuka: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The recovery file %1 is too large to be one (%2 MB).</source>
+        <translation>Berkas pemulihan %1 terlalu besar untuk berkas pemulihan (%2 MB).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The recovery file %1 is damaged (%2 at byte %3); its text cannot be recovered.</source>
+        <translation>Berkas pemulihan %1 rusak (%2 pada bita %3); teksnya tidak dapat dipulihkan.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 is not a HexaMill recovery file of this version.</source>
+        <translation>%1 bukan berkas pemulihan HexaMill versi ini.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Cannot write the recovery file %1: %2</source>
+        <translation>Berkas pemulihan %1 tidak dapat ditulis: %2</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
         <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
@@ -645,6 +678,452 @@ Klik ganda: tampilkan semua.</translation>
         <source>Idle</source>
         <comment>machine state before the first status</comment>
         <translation>Siaga</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::HelpDialog</name>
+    <message>
+        <location filename="../ui/help/help_dialog.cpp" line="+71"/>
+        <source>Drilling cycle with chip breaking</source>
+        <translation>Siklus pengeboran dengan pemutus tatal</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Left-hand tapping cycle with dwell</source>
+        <translation>Siklus penguliran kiri dengan jeda</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drilling cycle</source>
+        <translation>Siklus pengeboran</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drilling cycle with dwell</source>
+        <translation>Siklus pengeboran dengan jeda</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Peck drilling cycle</source>
+        <translation>Siklus pengeboran bertahap (peck)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Right-hand tapping cycle with dwell</source>
+        <translation>Siklus penguliran kanan dengan jeda</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle, feed out</source>
+        <translation>Siklus pengeboran dalam (boring), keluar dengan laju makan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle, spindle stop, rapid out</source>
+        <translation>Siklus boring, spindel berhenti, keluar cepat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Back boring cycle</source>
+        <translation>Siklus boring balik</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boring cycle with dwell, feed out</source>
+        <translation>Siklus boring dengan jeda, keluar dengan laju makan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle</source>
+        <translation>Siklus baku</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Rapid move</source>
+        <translation>Gerak cepat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear move at feed</source>
+        <translation>Gerak lurus dengan laju makan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc or helix, clockwise</source>
+        <translation>Busur atau heliks, searah jarum jam</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc or helix, counter-clockwise</source>
+        <translation>Busur atau heliks, berlawanan arah jarum jam</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel the canned cycle (no motion mode)</source>
+        <translation>Batalkan siklus baku (tanpa mode gerak)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Spline (cubic, quadratic or NURBS)</source>
+        <translation>Spline (kubik, kuadratik, atau NURBS)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Other motion</source>
+        <translation>Gerak lain</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Straight probe (the simulated probe never trips)</source>
+        <translation>Probe lurus (probe simulasi tidak pernah terpicu)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Select the arc plane (XY, ZX, YZ)</source>
+        <translation>Pilih bidang busur (XY, ZX, YZ)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select a UV, UW or VW plane (no arcs)</source>
+        <translation>Pilih bidang UV, UW, atau VW (tanpa busur)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inch units</source>
+        <translation>Satuan inci</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Millimetre units</source>
+        <translation>Satuan milimeter</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Incremental distance mode</source>
+        <translation>Mode jarak inkremental</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Absolute distance mode</source>
+        <translation>Mode jarak absolut</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Absolute arc centres (I J K)</source>
+        <translation>Pusat busur absolut (I J K)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Incremental arc centres (I J K)</source>
+        <translation>Pusat busur inkremental (I J K)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inverse-time feed mode</source>
+        <translation>Mode laju makan waktu-terbalik</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Units-per-minute feed mode</source>
+        <translation>Mode laju makan satuan per menit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Feed per revolution</source>
+        <translation>Laju makan per putaran</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter compensation off</source>
+        <translation>Kompensasi pahat mati</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter radius compensation (left or right)</source>
+        <translation>Kompensasi radius pahat (kiri atau kanan)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset from the tool table</source>
+        <translation>Offset panjang pahat dari tabel pahat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset as written</source>
+        <translation>Offset panjang pahat sesuai yang ditulis</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add another tool&apos;s length offset</source>
+        <translation>Tambahkan offset panjang pahat lain</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel the tool length offset</source>
+        <translation>Batalkan offset panjang pahat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Select work coordinate system %1</source>
+        <translation>Pilih sistem koordinat benda kerja %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Path control mode (exact path, exact stop, blending)</source>
+        <translation>Mode kendali lintasan (lintasan tepat, berhenti tepat, penghalusan)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle return to the R plane</source>
+        <translation>Siklus baku kembali ke bidang R</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Canned cycle return to the start level</source>
+        <translation>Siklus baku kembali ke ketinggian awal</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Dwell for P seconds</source>
+        <translation>Jeda selama P detik</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set a work offset or tool table entry (L2, L20, …)</source>
+        <translation>Atur offset benda kerja atau entri tabel pahat (L2, L20, …)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Go to a stored position (%1)</source>
+        <translation>Ke posisi tersimpan (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Store the current position</source>
+        <translation>Simpan posisi saat ini</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move in machine coordinates (this line)</source>
+        <translation>Gerak dalam koordinat mesin (baris ini)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Local coordinate offset</source>
+        <translation>Offset koordinat lokal</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coordinate system offset (the current point gets the values)</source>
+        <translation>Offset sistem koordinat (titik saat ini mendapat nilainya)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset the G92 offset</source>
+        <translation>Setel ulang offset G92</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Suspend the G92 offset</source>
+        <translation>Tangguhkan offset G92</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore the G92 offset</source>
+        <translation>Pulihkan offset G92</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Optional program stop</source>
+        <translation>Berhenti program opsional</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Program pause</source>
+        <translation>Jeda program</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Program end</source>
+        <translation>Akhir program</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle clockwise, counter-clockwise or stop</source>
+        <translation>Spindel searah jarum jam, berlawanan, atau berhenti</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool change</source>
+        <translation>Ganti pahat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set the tool in the spindle (no change)</source>
+        <translation>Atur pahat di spindel (tanpa penggantian)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the modal state</source>
+        <translation>Simpan keadaan modal</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalidate the saved modal state</source>
+        <translation>Batalkan keadaan modal yang tersimpan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore the saved modal state</source>
+        <translation>Pulihkan keadaan modal yang tersimpan</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Coolant (no effect on the path)</source>
+        <translation>Cairan pendingin (tidak memengaruhi lintasan)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Override switches (no effect on the path)</source>
+        <translation>Sakelar override (tidak memengaruhi lintasan)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle speed in RPM</source>
+        <translation>Kecepatan spindel dalam RPM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted</source>
+        <translation>Diterima</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not supported (an error at the code)</source>
+        <translation>Tidak didukung (galat pada kode)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>M-codes</source>
+        <translation>Kode M</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Non-modal (group 0)</source>
+        <translation>Non-modal (grup 0)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Motion and canned cycles (group 1)</source>
+        <translation>Gerak dan siklus baku (grup 1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plane (group 2)</source>
+        <translation>Bidang (grup 2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Distance mode (group 3)</source>
+        <translation>Mode jarak (grup 3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arc distance mode (group 4)</source>
+        <translation>Mode jarak busur (grup 4)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Feed mode (group 5)</source>
+        <translation>Mode laju makan (grup 5)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Units (group 6)</source>
+        <translation>Satuan (grup 6)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cutter compensation (group 7)</source>
+        <translation>Kompensasi pahat (grup 7)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Tool length offset (group 8)</source>
+        <translation>Offset panjang pahat (grup 8)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Canned cycle return (group 10)</source>
+        <translation>Titik kembali siklus baku (grup 10)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coordinate system (group 12)</source>
+        <translation>Sistem koordinat (grup 12)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Path control (group 13)</source>
+        <translation>Kendali lintasan (grup 13)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spindle speed mode (group 14)</source>
+        <translation>Mode kecepatan spindel (grup 14)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+81"/>
+        <source>Other</source>
+        <translation>Lainnya</translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <source>HexaMill Help</source>
+        <translation>Bantuan HexaMill</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>User Guide</source>
+        <translation>Panduan Pengguna</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+33"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Pintasan Papan Ketik</translation>
+    </message>
+    <message>
+        <location line="-32"/>
+        <location line="+48"/>
+        <source>Supported G-codes</source>
+        <translation>Kode G yang Didukung</translation>
+    </message>
+    <message>
+        <location line="-38"/>
+        <source>The user guide is missing from this build.</source>
+        <translation>Panduan pengguna tidak ada dalam build ini.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Menu</source>
+        <translation>Menu</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Command</source>
+        <translation>Perintah</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>Tombol</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The codes HexaMill&apos;s interpreter knows, read from its code table. The dialect is LinuxCNC&apos;s.</source>
+        <translation>Kode yang dikenal interpreter HexaMill, dibaca dari tabel kodenya. Dialeknya adalah dialek LinuxCNC.</translation>
     </message>
 </context>
 <context>
@@ -1432,7 +1911,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+669"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -1690,7 +2169,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-198"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1705,7 +2184,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-382"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1727,8 +2206,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+147"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1892,12 +2371,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+55"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
@@ -2063,7 +2542,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI dan jog</translation>
@@ -2109,6 +2588,55 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+3"/>
         <source>Homing</source>
         <translation>Menuju posisi awal (home)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
+        <translation>Program terlalu besar untuk disimpan otomatis: simpan sendiri (Ctrl+S).</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <location line="+8"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Pulihkan Perubahan yang Belum Disimpan</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>%1
+
+The file was kept as %2.</source>
+        <translation>%1
+
+Berkas itu disimpan sebagai %2.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>HexaMill did not close properly. Unsaved changes to %1 were autosaved at %2.
+
+Recover them? They open as unsaved changes; the file on disk stays as it is until you save.</source>
+        <translation>HexaMill tidak ditutup dengan benar. Perubahan yang belum disimpan pada %1 disimpan otomatis pada %2.
+
+Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di disk tetap seperti semula sampai Anda menyimpannya.</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Recovered unsaved changes to %1</source>
+        <translation>Perubahan yang belum disimpan pada %1 telah dipulihkan</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Panduan Pengguna</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>Pintasan Papan &amp;Ketik</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Supported &amp;G-codes</source>
+        <translation>Kode &amp;G yang Didukung</translation>
     </message>
 </context>
 <context>
@@ -2425,6 +2953,19 @@ Gunakan untuk mesin ini?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::Prompter</name>
+    <message>
+        <location filename="../ui/prompter.cpp" line="+15"/>
+        <source>&amp;Recover</source>
+        <translation>&amp;Pulihkan</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Discard</source>
+        <translation>&amp;Buang</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::RunControls</name>
     <message>
         <location filename="../ui/run_controls.cpp" line="+58"/>
@@ -2734,6 +3275,40 @@ Gunakan untuk mesin ini?</numerusform>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::WelcomePage</name>
+    <message>
+        <location filename="../ui/help/welcome_page.cpp" line="+138"/>
+        <source>Welcome to HexaMill</source>
+        <translation>Selamat datang di HexaMill</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>New Program</source>
+        <translation>Program Baru</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open a Program…</source>
+        <translation>Buka Program…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Examples</source>
+        <comment>example programs shipped with HexaMill</comment>
+        <translation>Contoh</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recent Files</source>
+        <translation>Berkas Terakhir</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None yet: the programs you open are listed here.</source>
+        <translation>Belum ada: program yang Anda buka tercantum di sini.</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::WorkOffset</name>
     <message>
         <location filename="../ui/format.cpp" line="-42"/>
@@ -2764,7 +3339,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/application.cpp" line="+92"/>
+        <location filename="../ui/application.cpp" line="+93"/>
         <source>CNC HMI and simulator for a five-axis hexapod mill</source>
         <translation>HMI CNC dan simulator untuk mesin frais heksapod lima sumbu</translation>
     </message>

@@ -238,10 +238,10 @@ void TestHelp::screenshots()
     tw.window->showMaximized();
     QTest::qWait(1500);
     QGuiApplication::primaryScreen()->grabWindow(0).save(dir + QStringLiteral("/empty.png"));
-    const std::pair<HelpDialog::Page, const char *> pages[] = {
-        {HelpDialog::Page::Guide, "guide"},
-        {HelpDialog::Page::Shortcuts, "shortcuts"},
-        {HelpDialog::Page::Codes, "codes"}};
+    const std::pair<HelpDialog::Page, const char *> pages[]
+        = {{HelpDialog::Page::Guide, "guide"},
+           {HelpDialog::Page::Shortcuts, "shortcuts"},
+           {HelpDialog::Page::Codes, "codes"}};
     for (const auto &[page, name] : pages) {
         tw.window->showHelp(page);
         QTest::qWait(1200);

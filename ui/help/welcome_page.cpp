@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QEvent>
 #include <QFileInfo>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
@@ -42,7 +43,7 @@ WelcomePage::WelcomePage(QWidget *parent)
     setObjectName(QStringLiteral("WelcomePage"));
     auto *content = new QWidget;
     auto *layout = new QVBoxLayout(content);
-    m_title = welcomeHeading(content, 4);
+    m_title = welcomeHeading(content, 3);
     m_new = new QPushButton(content);
     m_open = new QPushButton(content);
     m_new->setObjectName(QStringLiteral("WelcomeNew"));
@@ -52,13 +53,18 @@ WelcomePage::WelcomePage(QWidget *parent)
     m_noRecent = new QLabel(content);
     m_examples = new QVBoxLayout;
     m_recent = new QVBoxLayout;
+    m_examples->setSpacing(0);
+    m_recent->setSpacing(0);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_new);
+    buttons->addWidget(m_open);
+    buttons->addStretch(1);
     layout->addWidget(m_title);
-    layout->addWidget(m_new);
-    layout->addWidget(m_open);
-    layout->addSpacing(12);
+    layout->addLayout(buttons);
+    layout->addSpacing(6);
     layout->addWidget(m_examplesTitle);
     layout->addLayout(m_examples);
-    layout->addSpacing(12);
+    layout->addSpacing(6);
     layout->addWidget(m_recentTitle);
     layout->addWidget(m_noRecent);
     layout->addLayout(m_recent);
@@ -67,6 +73,7 @@ WelcomePage::WelcomePage(QWidget *parent)
     auto *scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // names elide, not scroll
     scroll->setWidget(content);
     auto *outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -123,7 +130,8 @@ void WelcomePage::fillList(QVBoxLayout *layout, const QStringList &paths, const 
     for (const QString &path : paths) {
         auto *b = new QPushButton(QFileInfo(path).fileName(), this);
         b->setFlat(true);
-        b->setStyleSheet(QStringLiteral("text-align: left; padding: 2px 8px;"));
+        b->setStyleSheet(QStringLiteral("text-align: left; padding: 1px 8px;"));
+        b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
         b->setCursor(Qt::PointingHandCursor);
         b->setToolTip(QDir::toNativeSeparators(path));
         b->setProperty("path", path);
