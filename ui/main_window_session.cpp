@@ -34,6 +34,9 @@ void MainWindow::createSessionParts()
     m_welcome = new WelcomePage(this);
     m_programStack->addWidget(m_welcome);
     m_programStack->setCurrentWidget(m_welcome);
+    // The keyboard starts here, as it started in the editor this page covers (inside the
+    // program panel, where the jog keys stay off).
+    m_welcome->setFocus();
     connect(m_welcome, &WelcomePage::openRequested, this,
             [this](const QString &path) { openFile(path); });
     connect(m_welcome, &WelcomePage::openDialogRequested, this, &MainWindow::openDialog);
