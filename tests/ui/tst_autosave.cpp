@@ -117,6 +117,7 @@ private slots:
     void damagedRecoveryFileIsReported();
     void liveInstanceIsNotOffered();
     void lastProgramReopensAtStart();
+    void largeProgramIsNeverAutosaved();
 };
 
 void TestAutosave::initTestCase()
@@ -340,6 +341,30 @@ void TestAutosave::lastProgramReopensAtStart()
     tw.window->startSession({});
     QCOMPARE(tw.window->document()->filePath(), QFileInfo(path).absoluteFilePath());
     QVERIFY(!tw.window->document()->isModified());
+}
+
+void TestAutosave::largeProgramIsNeverAutosaved()
+{
+    // A program over the editable size opens read-only: it has no unsaved changes, so the
+    // autosave never copies its text (the GUI thread never touches megabytes for it).
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("big.nc"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    const QByteArray line("G1 X1.000 Y2.000 Z3.000 F300\n");
+    const qint64 lines = ProgramDocument::kEditableBytes / line.size() + 1000;
+    for (qint64 i = 0; i < lines; ++i)
+        f.write(line);
+    f.close();
+    Window tw;
+    MainWindow &w = *tw.window;
+    w.autosave()->setInterval(20);
+    QVERIFY(w.openFile(path));
+    QVERIFY(w.document()->isLarge());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.document()->isLoading(), 30000);
+    QTest::qWait(200);
+    QVERIFY(!w.document()->isModified());
+    QVERIFY(recoveryFiles().isEmpty());
 }
 
 int main(int argc, char **argv)
