@@ -44,6 +44,8 @@ Interpreter::Interpreter(const ParseOptions &options, Program &program, Diagnost
     m_spindle = m.spindle;
     m_currentTool = m.tool;
     m_selectedTool = m.selectedTool;
+    m_g92 = m.localOffset;
+    m_g92Saved = m.localOffset;
     m_feedMmPerMin = options.feedMmPerMin;
     m_feedWord = m_inverseTime ? m_feedMmPerMin : m_feedMmPerMin / m_unit;
 }
@@ -66,6 +68,10 @@ ModalState Interpreter::modalState() const
     m.spindle = static_cast<std::uint8_t>(m_spindle);
     m.tool = m_currentTool;
     m.selectedTool = m_selectedTool;
+    const auto system = static_cast<std::size_t>(m_coordSystem);
+    m.workOrigin = m_workOffsets[system];
+    m.localOffset = m_g92;
+    m.rotationDeg = m_rotationDeg[system];
     return m;
 }
 

@@ -144,6 +144,15 @@ struct ModalState
     std::uint8_t spindle = 5;      ///< M3, M4 or M5
     std::int32_t tool = 0;         ///< the tool in the spindle (M6); 0: none
     std::int32_t selectedTool = 0; ///< the tool T selected for the next M6
+    /// Where program zero is (for the operator's work coordinates): the origin of the active
+    /// coordinate system as the program has it (G10 L2/L20 included) and the G92/G52 offset
+    /// on top, in machine coordinates [mm, deg], and the system's XY rotation (G10 L2 R)
+    /// [deg]. The next parse starts with `localOffset` as its G92 offset: like LinuxCNC, G92
+    /// stays in force from one MDI command (or program) to the next until G92.1; the origin
+    /// is only reported (the next parse takes the origins from ParseOptions::workOffsets).
+    Position workOrigin{};
+    Position localOffset{};
+    double rotationDeg = 0.0;
 
     bool operator==(const ModalState &other) const = default;
 };
