@@ -14,7 +14,7 @@ add_library(hexamill_ui STATIC
     large_file_reader.cpp large_file_reader.h
     machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
-    main_window_manual.cpp manual_control.cpp manual_control.h
+    main_window_manual.cpp main_window_offsets.cpp manual_control.cpp manual_control.h
     mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
@@ -34,7 +34,7 @@ add_library(hexamill_ui STATIC
     settings/machine_dialog.cpp settings/machine_dialog.h
     settings/preferences_dialog.cpp settings/preferences_dialog.h
     settings/tool_table.cpp settings/tool_table.h
-    settings/work_offset_dialog.cpp settings/work_offset_dialog.h
+    settings/work_offsets_dialog.cpp settings/work_offsets_dialog.h
     ui.qrc
     ${HEXAMILL_UI_VIEW3D_SOURCES}
     ${HEXAMILL_UI_CHARTS_SOURCES}

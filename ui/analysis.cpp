@@ -4,6 +4,8 @@
 
 #include <QElapsedTimer>
 
+#include <algorithm>
+
 #ifdef __linux__
 #include <cerrno>
 #include <sys/resource.h>
@@ -51,14 +53,35 @@ void lowerBackgroundThreadPriority()
 #endif
 }
 
+namespace {
+
+/// The work offset of the program's first move (else of its end state) into the result.
+void noteWorkOffset(const gcode::Program &program, AnalysisResult &result)
+{
+    const gcode::ModalState *modal = &program.endModal;
+    for (std::size_t i = 0; i < program.commands.size(); ++i)
+        if (program.commands[i].isMotion()) {
+            modal = &program.modalAt(i);
+            break;
+        }
+    for (std::size_t k = 0; k < 6; ++k)
+        result.workOffset[k] = modal->workOrigin[k] + modal->localOffset[k];
+    result.coordSystem = modal->coordSystem;
+    result.g92 = std::any_of(modal->localOffset.begin(), modal->localOffset.end(),
+                             [](double v) { return v != 0.0; });
+}
+
+} // namespace
+
 std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
                                                         const std::function<bool(double)> &progress)
 {
     QElapsedTimer timer;
     timer.start();
     auto result = std::make_shared<AnalysisResult>();
-    result->workOffset = in.workOffset;
-    gcode::ParseOptions po = validate::parseOptionsFor(in.machine, in.workOffset);
+    gcode::ParseOptions po = validate::parseOptionsFor(in.machine, in.workOffsets[0]);
+    po.workOffsets = in.workOffsets;
+    po.modal.localOffset = in.g92;
     po.tools = in.tools;
     po.fileName = in.fileName.toStdString();
     po.subroutinePath = in.subroutinePath;
@@ -74,6 +97,7 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
             std::string_view(in.text.constData(), std::size_t(in.text.size())), po));
     if (program->cancelled || !progress(0.25))
         return nullptr;
+    noteWorkOffset(*program, *result);
     validate::ValidateOptions vo;
     vo.strict = in.strict;
     vo.progress = [&](double f) { return progress(0.25 + 0.7 * f); };

@@ -24,7 +24,9 @@ struct AnalysisInput
     /// Further folders searched for the files of `o<name> call` (gcode::ParseOptions).
     std::vector<std::string> subroutinePath;
     MachineModel machine;
-    gcode::Position workOffset{};
+    /// The origins of G54 ... G59.3 and the G92 offset the program starts with.
+    std::array<gcode::Position, 9> workOffsets{};
+    gcode::Position g92{};
     gcode::ToolTable tools;
     bool strict = false;
     /// Where the machine stands (machine coordinates, mm and deg): the program starts there.
@@ -42,7 +44,12 @@ struct AnalysisResult
     validate::Workspace workspace;
     double seconds = 0.0;
     quint64 id = 0;
-    gcode::Position workOffset{}; ///< the work offset it was validated with
+    /// The work offset it was validated with: the one in effect at its first move (the origin
+    /// of its coordinate system plus G92), that system (0 = G54 ... 8 = G59.3) and whether a
+    /// G92/G52 offset is part of it.
+    gcode::Position workOffset{};
+    int coordSystem = 0;
+    bool g92 = false;
 };
 
 /// Parses and validates programs in the background (QtConcurrent on the pure core functions,

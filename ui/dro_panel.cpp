@@ -1,19 +1,25 @@
 #include "ui/dro_panel.h"
 
 #include "hexamill/common/units.h"
+#include "hexamill/motion/segment.h"
 #include "ui/format.h"
 
+#include <QButtonGroup>
 #include <QDir>
 #include <QEvent>
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
+#include <QSettings>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hexamill::ui {
 
@@ -77,6 +83,40 @@ QLabel *valueLabel(QWidget *parent)
 
 } // namespace
 
+WorkFrame WorkFrame::of(const gcode::ModalState &modal)
+{
+    WorkFrame f;
+    f.origin = modal.workOrigin;
+    f.local = modal.localOffset;
+    f.rotationDeg = modal.rotationDeg;
+    f.system = modal.coordSystem;
+    return f;
+}
+
+bool WorkFrame::g92() const
+{
+    return std::any_of(local.begin(), local.end(), [](double v) { return v != 0.0; });
+}
+
+gcode::Position WorkFrame::toWork(const gcode::Position &machine) const
+{
+    gcode::Position w{};
+    for (std::size_t k = 0; k < 6; ++k)
+        w[k] = machine[k] - origin[k] - local[k];
+    if (rotationDeg != 0.0) {
+        const double dx = machine[0] - origin[0], dy = machine[1] - origin[1];
+        const double a = -degToRad(rotationDeg);
+        w[0] = std::cos(a) * dx - std::sin(a) * dy - local[0];
+        w[1] = std::sin(a) * dx + std::cos(a) * dy - local[1];
+    }
+    return w;
+}
+
+QString WorkFrame::name() const
+{
+    return coordSystemName(system) + (g92() ? QStringLiteral(" + G92") : QString());
+}
+
 DroPanel::DroPanel(QWidget *parent)
     : QWidget(parent)
 {
@@ -103,21 +143,51 @@ QGroupBox *DroPanel::buildAxesBox()
 {
     m_axesBox = new QGroupBox(this);
     auto *g = new QGridLayout(m_axesBox);
+    // The toggle and the coordinate system in effect, above the columns.
+    auto *bar = new QHBoxLayout;
+    m_workButton = new QToolButton(m_axesBox);
+    m_machineButton = new QToolButton(m_axesBox);
+    auto *group = new QButtonGroup(m_axesBox);
+    for (QToolButton *b : {m_workButton, m_machineButton}) {
+        b->setCheckable(true);
+        b->setAutoRaise(false);
+        group->addButton(b);
+        bar->addWidget(b);
+    }
+    m_workButton->setObjectName(QStringLiteral("DroWork"));
+    m_machineButton->setObjectName(QStringLiteral("DroMachine"));
+    m_system = new QLabel(m_axesBox);
+    m_system->setObjectName(QStringLiteral("DroSystem"));
+    QFont sf = m_system->font();
+    sf.setBold(true);
+    m_system->setFont(sf);
+    m_system->setText(m_frame.name());
+    bar->addStretch(1);
+    bar->addWidget(m_system);
+    g->addLayout(bar, 0, 0, 1, 4);
+    m_work = QSettings().value(QStringLiteral("dro/workCoordinates"), true).toBool();
+    (m_work ? m_workButton : m_machineButton)->setChecked(true);
+    connect(m_workButton, &QToolButton::toggled, this, [this](bool on) { setWorkCoordinates(on); });
+
     m_commandedHeader = new QLabel(m_axesBox);
     m_actualHeader = new QLabel(m_axesBox);
-    g->addWidget(m_commandedHeader, 0, 1, Qt::AlignRight);
-    g->addWidget(m_actualHeader, 0, 2, Qt::AlignRight);
+    m_toGoHeader = new QLabel(m_axesBox);
+    g->addWidget(m_commandedHeader, 1, 1, Qt::AlignRight);
+    g->addWidget(m_actualHeader, 1, 2, Qt::AlignRight);
+    g->addWidget(m_toGoHeader, 1, 3, Qt::AlignRight);
     const char *names[6] = {"X", "Y", "Z", "A", "B", "C"}; // G-code axis words: not translated
     for (int i = 0; i < 6; ++i) {
         auto *n = new QLabel(QString::fromLatin1(names[i]), m_axesBox);
         QFont bf = n->font();
         bf.setBold(true);
         n->setFont(bf);
-        g->addWidget(n, i + 1, 0);
+        g->addWidget(n, i + 2, 0);
         m_commanded[i] = valueLabel(m_axesBox);
         m_actual[i] = valueLabel(m_axesBox);
-        g->addWidget(m_commanded[i], i + 1, 1);
-        g->addWidget(m_actual[i], i + 1, 2);
+        m_toGo[i] = valueLabel(m_axesBox);
+        g->addWidget(m_commanded[i], i + 2, 1);
+        g->addWidget(m_actual[i], i + 2, 2);
+        g->addWidget(m_toGo[i], i + 2, 3);
     }
 
     return m_axesBox;
@@ -172,7 +242,15 @@ QGroupBox *DroPanel::buildRunBox()
 
 void DroPanel::retranslate()
 {
-    m_axesBox->setTitle(tr("Tool (machine coordinates)"));
+    m_axesBox->setTitle(m_work ? tr("Tool (work coordinates)") : tr("Tool (machine coordinates)"));
+    m_workButton->setText(tr("Work", "read-out toggle: work (program) coordinates"));
+    m_workButton->setToolTip(tr("Show the position in work coordinates: from program zero of "
+                                "the active coordinate system (G54 ... G59.3, G92)"));
+    m_machineButton->setText(tr("Machine", "read-out toggle: machine coordinates"));
+    m_machineButton->setToolTip(tr("Show the position in machine coordinates"));
+    m_system->setToolTip(tr("The coordinate system in effect (Machine ▸ Work Offsets…)"));
+    m_toGoHeader->setText(tr("To go", "read-out column: distance to go of the current move"));
+    m_toGoHeader->setToolTip(tr("Distance to go: what is left of the move executing, per axis"));
     m_commandedHeader->setText(tr("Commanded", "read-out column: commanded position"));
     m_actualHeader->setText(tr("Actual", "read-out column: actual (measured) position"));
     m_legsBox->setTitle(tr("Actuators"));
@@ -231,12 +309,10 @@ QString DroPanel::legText(int leg) const
 
 void DroPanel::setPose(const Pose &commanded, const LegVector &lengths)
 {
-    for (int i = 0; i < 3; ++i) {
-        m_commanded[i]->setText(axisValue(i, commanded.position[i], m_inches));
-        m_actual[i]->setText(axisValue(i, commanded.position[i], m_inches));
-        m_commanded[i + 3]->setText(axisValue(i + 3, radToDeg(commanded.angles[i]), m_inches));
-        m_actual[i + 3]->setText(axisValue(i + 3, radToDeg(commanded.angles[i]), m_inches));
-    }
+    m_shownCommanded = commanded;
+    m_shownActual = commanded;
+    m_toGoValue.reset();
+    showAxes();
     for (int i = 0; i < 6; ++i) {
         m_legBars[i]->setLength(lengths[i]);
         m_legLength[i]->setText(formatFixed(lengths[i], 3));
@@ -246,12 +322,9 @@ void DroPanel::setPose(const Pose &commanded, const LegVector &lengths)
 
 void DroPanel::setSample(const control::ControlSample &s)
 {
-    for (int i = 0; i < 3; ++i) {
-        m_commanded[i]->setText(axisValue(i, s.poseDesired.position[i], m_inches));
-        m_actual[i]->setText(axisValue(i, s.poseActual.position[i], m_inches));
-        m_commanded[i + 3]->setText(axisValue(i + 3, radToDeg(s.poseDesired.angles[i]), m_inches));
-        m_actual[i + 3]->setText(axisValue(i + 3, radToDeg(s.poseActual.angles[i]), m_inches));
-    }
+    m_shownCommanded = s.poseDesired;
+    m_shownActual = s.poseActual;
+    showAxes();
     for (int i = 0; i < 6; ++i) {
         m_legBars[i]->setLength(s.lengthActual[i]);
         m_legLength[i]->setText(formatFixed(s.lengthActual[i], 3));
@@ -259,6 +332,58 @@ void DroPanel::setSample(const control::ControlSample &s)
     }
     m_line->setText(QString::number(s.line));
     m_feed->setText(QStringLiteral("%1 %").arg(100.0 * s.feedScale, 0, 'f', 0));
+}
+
+void DroPanel::setWorkFrame(const WorkFrame &frame)
+{
+    m_frame = frame;
+    m_system->setText(frame.name());
+    showAxes();
+}
+
+void DroPanel::setDistanceToGo(const std::optional<gcode::Position> &toGo)
+{
+    m_toGoValue = toGo;
+    showAxes();
+}
+
+void DroPanel::setWorkCoordinates(bool work)
+{
+    if (work != m_workButton->isChecked())
+        (work ? m_workButton : m_machineButton)->setChecked(true); // (comes back here)
+    if (work == m_work)
+        return;
+    m_work = work;
+    QSettings().setValue(QStringLiteral("dro/workCoordinates"), work);
+    retranslate();
+    showAxes();
+}
+
+void DroPanel::showAxes()
+{
+    const auto frame = [this](const Pose &p) {
+        const gcode::Position machine = motion::toPosition(p);
+        return m_work ? m_frame.toWork(machine) : machine;
+    };
+    const gcode::Position commanded = frame(m_shownCommanded);
+    const gcode::Position actual = frame(m_shownActual);
+    for (std::size_t i = 0; i < 6; ++i) {
+        m_commanded[i]->setText(axisValue(int(i), commanded[i], m_inches));
+        m_actual[i]->setText(axisValue(int(i), actual[i], m_inches));
+        m_toGo[i]->setText(axisValue(int(i), m_toGoValue ? (*m_toGoValue)[i] : 0.0, m_inches));
+    }
+    // The system is named in work coordinates only: machine coordinates have none.
+    m_system->setVisible(m_work);
+}
+
+QString DroPanel::toGoText(int axis) const
+{
+    return m_toGo[std::size_t(axis)]->text();
+}
+
+QString DroPanel::systemText() const
+{
+    return m_system->text();
 }
 
 void DroPanel::setLine(std::uint32_t line, const QString &file, std::uint32_t fileLine)

@@ -6,6 +6,7 @@
 #include <QRegularExpression>
 #include <QStringList>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexamill::ui {
@@ -26,21 +27,40 @@ QString formatFixed(double value, int decimals)
     return QString::number(value, 'f', decimals);
 }
 
-QString workOffsetText(const std::array<double, 6> &offset)
+QString coordSystemName(int system)
+{
+    if (system >= 6 && system < 9)
+        return QStringLiteral("G59.%1").arg(system - 5);
+    return QStringLiteral("G%1").arg(54 + std::clamp(system, 0, 5));
+}
+
+QString workOffsetText(const std::array<double, 6> &offset, int system, bool g92)
 {
     static const char *const axes[6] = {"X", "Y", "Z", "A", "B", "C"};
     QStringList parts;
+    if (system != 0 || g92)
+        parts << coordSystemName(system) + (g92 ? QStringLiteral(" + G92") : QString());
+    const qsizetype named = parts.size();
     for (std::size_t i = 0; i < offset.size(); ++i)
         if (formatFixed(offset[i], 3) != QLatin1String("0.000"))
             parts << QLatin1String(axes[i])
                          + QString::number(offset[i], 'f', 3)
                                .remove(QRegularExpression(QStringLiteral("\\.?0+$")));
-    return parts.isEmpty()
-               ? QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset none",
-                                             "status bar: no work offset applies")
-               : QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset %1",
-                                             "status bar: %1 = the offset's axes, X10 Z-5")
-                     .arg(parts.join(QLatin1Char(' ')));
+    if (parts.isEmpty())
+        return QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset none",
+                                           "status bar: no work offset applies");
+    if (parts.size() == named)
+        return QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset %1 none",
+                                           "status bar: %1 = G55, its offset is zero")
+            .arg(parts.join(QLatin1Char(' ')));
+    return QCoreApplication::translate("hexamill::ui::WorkOffset", "Work offset %1",
+                                       "status bar: %1 = the offset's axes, X10 Z-5")
+        .arg(parts.join(QLatin1Char(' ')));
+}
+
+QString workOffsetText(const std::array<double, 6> &offset)
+{
+    return workOffsetText(offset, 0, false);
 }
 
 QString runStateText(control::MachineState state, bool aborted, bool frozen)

@@ -1,6 +1,7 @@
 #include "ui/machine_readout.h"
 
 #include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/motion/segment.h"
 #include "hexamill/motion/trajectory.h"
 #include "ui/charts/charts_panel.h"
 #include "ui/dro_panel.h"
@@ -16,10 +17,22 @@ MachineReadout::MachineReadout(DroPanel *dro, MachineView3D *view, ChartsPanel *
     , m_charts(charts)
 {}
 
-void MachineReadout::showSample(const control::ControlSample &sample)
+void MachineReadout::showSample(const control::ControlSample &sample, const gcode::Program *program)
 {
     m_pose = sample.poseActual;
     m_lengths = sample.lengthActual;
+    if (program && sample.command < program->commands.size()) {
+        const gcode::Command &c = program->commands[sample.command];
+        m_dro->setWorkFrame(WorkFrame::of(program->modalAt(sample.command)));
+        std::optional<gcode::Position> toGo;
+        if (c.isMotion()) {
+            const gcode::Position here = motion::toPosition(sample.poseDesired);
+            toGo.emplace();
+            for (std::size_t k = 0; k < 6; ++k)
+                (*toGo)[k] = c.end[k] - here[k];
+        }
+        m_dro->setDistanceToGo(toGo);
+    }
     m_dro->setSample(sample);
     m_view->setSample(sample);
 }
@@ -46,10 +59,17 @@ void MachineReadout::showAtRest(const MachineModel &machine, const Pose &pose)
     showRest();
 }
 
+void MachineReadout::setRestFrame(const WorkFrame &frame)
+{
+    m_restFrame = frame;
+    m_dro->setWorkFrame(frame);
+}
+
 void MachineReadout::showRest()
 {
     m_charts->clear();
     m_dro->setLine(0);
+    m_dro->setWorkFrame(m_restFrame);
     m_dro->setPose(m_pose, m_lengths);
     m_view->resetToPose(m_pose);
 }

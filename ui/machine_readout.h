@@ -2,6 +2,7 @@
 
 #include "hexamill/control/simulation.h"
 #include "hexamill/machine/machine_model.h"
+#include "ui/dro_panel.h"
 
 #include <QObject>
 
@@ -29,8 +30,13 @@ class MachineReadout : public QObject
 public:
     MachineReadout(DroPanel *dro, MachineView3D *view, ChartsPanel *charts, QObject *parent);
 
-    /// A sample of the running machine: the read-out and the 3D machine follow it.
-    void showSample(const control::ControlSample &sample);
+    /// A sample of the running machine: the read-out and the 3D machine follow it. With the
+    /// `program` it runs, the read-out's work coordinates are in the frame of the executing
+    /// command and its distance to go is that command's.
+    void showSample(const control::ControlSample &sample, const gcode::Program *program = nullptr);
+    /// The work frame shown at rest (where MDI would move: the machine's offsets and the MDI
+    /// coordinate system); the read-out shows it at once.
+    void setRestFrame(const WorkFrame &frame);
     /// A new run (load, unload, Reset): the charts forget the old one, the program line is
     /// none, and every display shows the machine at rest where the simulation starts: the
     /// start of `trajectory`, or the machine's home when there is none.
@@ -52,6 +58,7 @@ private:
     ChartsPanel *m_charts;
     Pose m_pose;
     LegVector m_lengths{};
+    WorkFrame m_restFrame;
 };
 
 } // namespace hexamill::ui

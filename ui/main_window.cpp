@@ -30,7 +30,6 @@
 #include "ui/settings/machine_dialog.h"
 #include "ui/settings/preferences_dialog.h"
 #include "ui/settings/tool_table.h"
-#include "ui/settings/work_offset_dialog.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
 
@@ -169,6 +168,7 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     const MachineModel &machine = m_session->machine();
     m_dro->setMachine(machine);
     m_view->setMachine(machine);
+    showRestFrame();
     m_readout->showAtRest(machine, m_manual->pose());
     updateTitle();
     updateRunState();
@@ -209,6 +209,7 @@ void MainWindow::connectWorkers()
     connect(m_sim, &SimulationController::runReset, this, [this] {
         // Every display shows where the machine stands: it keeps its position (it does not
         // jump to the program's start or home).
+        showRestFrame();
         m_readout->showAtRest(m_session->machine(), m_manual->pose());
         setExecutingLine(0);
         m_shownLine = 0;
@@ -335,7 +336,7 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
     m_session->setResult(result);
     const validate::Report &r = result->report;
     const std::shared_ptr<const motion::Trajectory> trajectory = m_session->trajectory();
-    m_diagnostics->setReport(r, result->workOffset);
+    m_diagnostics->setReport(r, result->workOffset, result->coordSystem, result->g92);
     if (m_document->isLarge())
         m_largeView->setDiagnostics(ownDiagnostics(r)); // (again when the text arrives)
     else
@@ -423,7 +424,11 @@ void MainWindow::updateRunState()
 {
     const control::RunnerStatus st = m_sim->status();
     const bool ready = programReady();
-    m_run->update(st, ready, notReadyReason());
+    // A valid program on a machine not homed: Cycle Start disabled, and the tip says why.
+    const bool homed = m_manual->homed();
+    m_run->update(st, ready && homed,
+                  ready && !homed ? tr("the machine is not homed: press Home all first")
+                                  : notReadyReason());
     const bool busy = st.loaded
                       && (st.state == control::MachineState::Running
                           || st.state == control::MachineState::Stepping
@@ -448,20 +453,28 @@ void MainWindow::updateRunState()
 
 void MainWindow::showWorkOffset()
 {
-    const gcode::Position &offset = m_session->workOffset();
+    // The offset of the coordinate system the program runs in (G54 until it is analysed).
+    const auto &result = m_session->result();
+    const int system = result ? result->coordSystem : 0;
+    gcode::Position offset = m_session->workOffsets()[std::size_t(system)];
+    for (std::size_t k = 0; k < 6; ++k)
+        offset[k] += m_session->g92()[k];
+    const bool g92 = std::any_of(m_session->g92().begin(), m_session->g92().end(),
+                                 [](double v) { return v != 0.0; });
+    const QString text = workOffsetText(offset, system, g92);
     const bool none
         = std::all_of(offset.begin(), offset.end(), [](double v) { return std::abs(v) < 0.0005; });
-    m_offsetLabel->setText(none ? workOffsetText(offset)
-                                : QStringLiteral("<b style='color:#b06000'>%1</b>")
-                                      .arg(workOffsetText(offset).toHtmlEscaped()));
+    m_offsetLabel->setText(
+        none ? text : QStringLiteral("<b style='color:#b06000'>%1</b>").arg(text.toHtmlEscaped()));
     m_offsetLabel->setToolTip(
-        tr("The work offset the program is validated and run with (Program ▸ Work Offset…)"));
+        tr("The work offset the program is validated and run with (Machine ▸ Work Offsets…)"));
 }
 
 void MainWindow::setWorkOffset(const gcode::Position &offset)
 {
-    m_session->setWorkOffset(offset);
-    startAnalysis();
+    std::array<gcode::Position, 9> table = m_session->workOffsets();
+    table[0] = offset;
+    setWorkOffsets(table, m_session->g92());
 }
 
 bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
@@ -495,6 +508,8 @@ void MainWindow::cycleStart()
         statusBar()->showMessage(tr("Cycle Start is disabled: %1").arg(notReadyReason()), 6000);
         return;
     }
+    if (refuseUnhomed())
+        return;
     // After M30 or Stop, Cycle Start runs the program again from its start (as LinuxCNC):
     // the rewind Reset did before, in the same queue, so it happens first.
     if (st.state == control::MachineState::Finished)
@@ -513,7 +528,8 @@ void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)
 {
     m_charts->appendSamples(samples);
     const control::ControlSample &last = samples.back();
-    m_readout->showSample(last);
+    const auto &running = m_sim->trajectory();
+    m_readout->showSample(last, running ? &running->program() : nullptr);
     m_manual->observe(last);
     showLiveValues(samples);
     if (m_manual->running() != ManualControl::Kind::None)
@@ -590,7 +606,7 @@ void MainWindow::showAlarm(const control::RunnerStatus &st)
 void MainWindow::runFromLine()
 {
     const auto &result = m_session->result();
-    if (!result || !result->report.program || m_sim->busy())
+    if (!result || !result->report.program || m_sim->busy() || refuseUnhomed())
         return;
     const std::optional<int> line
         = m_prompter->integer(this, tr("Run from line"), tr("Start at line:"), currentProgramLine(),
@@ -690,26 +706,10 @@ void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Place
                                                   .arg(obstacle, lines.join(QStringLiteral(", "))));
         return;
     }
-    const QString g10 = QString::fromStdString(validate::placementGcode(p.offset));
-    const QMessageBox::StandardButton answer
-        = m_prompter->question(this, tr("Place program"),
-                               tr("Work offset found: %1\nWorst stroke margin %2 mm over "
-                                  "%n point(s).\n\nUse it for this machine?",
-                                  "%1 = the G10 line", int(p.samples))
-                                   .arg(g10)
-                                   .arg(p.marginMm, 0, 'f', 2));
-    if (answer == QMessageBox::Yes)
-        setWorkOffset(p.offset);
+    proposePlacement(p);
 }
 
 // ---- Dialogs ----------------------------------------------------------------------------
-
-void MainWindow::editWorkOffset()
-{
-    WorkOffsetDialog d(m_session->workOffset(), this);
-    if (d.exec() == QDialog::Accepted)
-        setWorkOffset(d.offset());
-}
 
 void MainWindow::editMachine()
 {

@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QTimer>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -54,6 +55,8 @@ struct RunFromLineResult;
 class RunFromLineController;
 class SimulationController;
 class SourceViewer;
+class WorkOffsetsDialog;
+struct WorkFrame;
 
 /// The operator's main window. It wires the panels - program editor and diagnostics (left),
 /// 3D view (centre), read-out (right), charts (bottom) - to the program document, the session
@@ -129,7 +132,16 @@ public:
     /// The status bar's text for the line executing.
     QString lineLabelText() const;
     gcode::Position workOffset() const;
+    /// Sets G54 (the Work Offsets page's first row).
     void setWorkOffset(const gcode::Position &offset);
+
+    // Work offsets, the work frame of the read-out, Place's proposal and homing
+    // (main_window_offsets.cpp).
+    /// Uses G54 ... G59.3 and G92 (stored, shown on the page and the read-out, and the
+    /// program validated again with them).
+    void setWorkOffsets(const std::array<gcode::Position, 9> &table, const gcode::Position &g92);
+    /// The Work Offsets page (Machine ▸ Work Offsets…), made on first use, filled.
+    WorkOffsetsDialog *workOffsetsPage();
 
 signals:
     /// An analysis finished and its result is shown (tests wait for it).
@@ -217,7 +229,19 @@ private:
     /// The accuracy budget of the analysed program on the machine in use.
     void onBudgetRequested();
     void connectBudget();
-    void editWorkOffset();
+    void showWorkOffsetsPage();
+    void fillWorkOffsetsPage();
+    /// The work frame of the read-out at rest: the MDI coordinate system with its offsets.
+    WorkFrame restFrame() const;
+    void showRestFrame();
+    /// The program just opened (or none): its stored placement becomes G54, and says so.
+    void useProgramOffsets();
+    /// Place found `offset`: asks, and on Yes stores it with the program and uses it.
+    void proposePlacement(const validate::Placement &placement);
+    void showHomed(bool homed);
+    /// Cycle Start, Step and Run from Line on a machine that is not homed: refused, with the
+    /// reason in the status bar. True when refused.
+    bool refuseUnhomed();
     void editMachine();
     void editTools();
     void loadMachineFileDialog();
@@ -254,6 +278,7 @@ private:
     BudgetPanel *m_budget = nullptr;
     RunFromLineController *m_fromLine = nullptr;
     SourceViewer *m_viewer = nullptr;
+    WorkOffsetsDialog *m_offsetsPage = nullptr;
 
     bool m_loading = false;       ///< the document is being replaced (not an edit)
     bool m_alarmShown = false;    ///< the alarm of this run was shown
@@ -262,7 +287,7 @@ private:
 
     QMenu *m_recentMenu = nullptr;
     QLabel *m_stateLabel = nullptr, *m_lineLabel = nullptr, *m_timeLabel = nullptr,
-           *m_validLabel = nullptr, *m_offsetLabel = nullptr;
+           *m_validLabel = nullptr, *m_offsetLabel = nullptr, *m_homedLabel = nullptr;
     QProgressBar *m_progress = nullptr;
     QToolButton *m_cancel = nullptr;
     QComboBox *m_machineBox = nullptr;

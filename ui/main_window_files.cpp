@@ -80,6 +80,7 @@ void MainWindow::forgetLastRun()
     m_view->setTrajectory(nullptr, {});
     m_sim->unload();
     m_session->setRunLoaded(false);
+    useProgramOffsets();
 }
 
 bool MainWindow::openFile(const QString &path)

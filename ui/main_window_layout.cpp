@@ -150,6 +150,9 @@ void MainWindow::createStatusBar()
     // found for another program applied unseen).
     m_offsetLabel = new QLabel(this);
     m_offsetLabel->setObjectName(QStringLiteral("StatusWorkOffset"));
+    // NOT HOMED while programs and MDI moves are refused for it (jogging is not).
+    m_homedLabel = new QLabel(this);
+    m_homedLabel->setObjectName(QStringLiteral("StatusHomed"));
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 100);
     m_progress->setMaximumWidth(160);
@@ -161,6 +164,7 @@ void MainWindow::createStatusBar()
     statusBar()->addWidget(m_lineLabel);
     statusBar()->addWidget(m_timeLabel);
     statusBar()->addWidget(m_validLabel, 1);
+    statusBar()->addPermanentWidget(m_homedLabel);
     statusBar()->addPermanentWidget(m_offsetLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
@@ -252,7 +256,6 @@ QAction *MainWindow::createProgramMenu()
     prog->addSeparator();
     QAction *placeAct
         = prog->addAction(menuIcon("place"), QString(), this, &MainWindow::placeProgram);
-    QAction *offsetAct = prog->addAction(QString(), this, &MainWindow::editWorkOffset);
     QAction *fromLineAct = prog->addAction(
         QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), this, &MainWindow::runFromLine);
     addTranslated([=, this] {
@@ -264,7 +267,6 @@ QAction *MainWindow::createProgramMenu()
         placeAct->setText(tr("&Place on the Machine…"));
         placeAct->setStatusTip(tr("Find the work offset that puts every point in reach with the "
                                   "largest margin"));
-        offsetAct->setText(tr("&Work Offset…"));
         fromLineAct->setText(tr("Run from &Line…"));
     });
     return validateAct;
@@ -280,11 +282,14 @@ void MainWindow::createMachineMenu()
     QAction *settingsAct
         = machine->addAction(menuIcon("settings"), QString(), this, &MainWindow::editMachine);
     QAction *toolsAct = machine->addAction(QString(), this, &MainWindow::editTools);
+    QAction *offsetsAct = machine->addAction(QString(), this, &MainWindow::showWorkOffsetsPage);
     QAction *loadAct = machine->addAction(QString(), this, &MainWindow::loadMachineFileDialog);
     addTranslated([=] {
         machine->setTitle(tr("&Machine"));
         settingsAct->setText(tr("Machine Setti&ngs…"));
         toolsAct->setText(tr("Tool T&able…"));
+        offsetsAct->setText(tr("Work O&ffsets…"));
+        offsetsAct->setStatusTip(tr("G54 ... G59.3 and G92: edit, touch off"));
         loadAct->setText(tr("&Load Machine File…"));
     });
     connect(m_run->cycleStart(), &QAction::triggered, this, &MainWindow::cycleStart);
@@ -292,6 +297,8 @@ void MainWindow::createMachineMenu()
     connect(m_run->resume(), &QAction::triggered, m_sim, &SimulationController::resume);
     connect(m_run->singleBlock(), &QAction::toggled, m_sim, &SimulationController::setSingleBlock);
     connect(m_run->step(), &QAction::triggered, this, [this] {
+        if (m_sim->status().state == control::MachineState::Idle && refuseUnhomed())
+            return;
         if (m_sim->status().state == control::MachineState::Idle)
             m_charts->clear();
         m_sim->stepBlock();

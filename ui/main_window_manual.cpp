@@ -88,6 +88,14 @@ void MainWindow::connectManual()
     connect(m_jog, &JogPanel::speedChanged, this,
             [this] { m_manual->setJogSpeed(m_jog->linearSpeed(), m_jog->angularSpeed()); });
     connect(m_manual, &ManualControl::homedChanged, m_jog, &JogPanel::setHomed);
+    connect(m_manual, &ManualControl::homedChanged, this, &MainWindow::showHomed);
+    showHomed(m_manual->homed());
+    // An MDI G92 is kept as the session's G92: the page, the status bar and the read-out.
+    connect(m_manual, &ManualControl::offsetsChanged, this, [this] {
+        fillWorkOffsetsPage();
+        showWorkOffset();
+        startAnalysis();
+    });
     connect(m_manual, &ManualControl::manualFinished, this, &MainWindow::onManualFinished);
     // The machine stands somewhere else: the program is validated again from there.
     connect(m_manual, &ManualControl::positionChanged, this, [this] {
@@ -138,6 +146,7 @@ void MainWindow::homeAll()
 
 void MainWindow::onManualFinished(const QString &message)
 {
+    showRestFrame();
     if (!message.isEmpty())
         statusBar()->showMessage(message, 6000);
     m_modalBar->setModal(m_manual->modal(), -1.0, false);

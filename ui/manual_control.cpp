@@ -40,6 +40,11 @@ std::string machineMove(const gcode::Position &p, const char *motion, double fee
 
 } // namespace
 
+QString ManualControl::notHomedText()
+{
+    return tr("The machine is not homed: press Home all first.");
+}
+
 QString ManualControl::limitText(const validate::PoseCheck &check)
 {
     using validate::PoseLimit;
@@ -89,10 +94,12 @@ ManualMove ManualControl::validateWith(const std::string &text, const QString &n
                                        const gcode::ModalState &modal, double feed) const
 {
     const MachineModel &machine = m_session->machine();
-    gcode::ParseOptions po = validate::parseOptionsFor(machine, m_session->workOffset());
+    gcode::ParseOptions po = validate::parseOptionsFor(machine);
+    po.workOffsets = m_session->workOffsets();
     po.tools = m_session->tools();
     po.start = position();
     po.modal = modal;
+    po.modal.localOffset = m_session->g92(); // the Work Offsets page's G92 (MDI G92 too)
     po.feedMmPerMin = feed;
     po.fileName = name.toStdString();
     po.recordModal = true;
@@ -157,6 +164,7 @@ ManualMove ManualControl::buildJog(int axis, double distance, QString *limitNote
     modal.selectedTool = m_modal.selectedTool;
     modal.spindle = m_modal.spindle;
     modal.spindleRpm = m_modal.spindleRpm;
+    modal.coordSystem = m_modal.coordSystem; // (G53 moves: only for the read-out's frame)
     // The rigorous check of the whole move may still find a limit the stepped search passed
     // over: then shorter.
     for (int attempt = 0; attempt < 8; ++attempt) {
@@ -180,6 +188,7 @@ ManualMove ManualControl::buildHome() const
     modal.toolLengthMm = m_modal.toolLengthMm;
     modal.tool = m_modal.tool;
     modal.selectedTool = m_modal.selectedTool;
+    modal.coordSystem = m_modal.coordSystem;
     ManualMove move
         = validateWith(machineMove(motion::toPosition(m_session->machine().home), "G0", 0.0),
                        tr("Home"), modal, 0.0);
@@ -201,12 +210,17 @@ bool ManualControl::start(ManualMove move, Kind kind, QString *error)
         return refuse(tr("The machine is in alarm: press Reset first."));
     if (!move.trajectory)
         return refuse(move.error);
+    // As LinuxCNC: jogging works unhomed (joint mode, to reach the home switches); a
+    // commanded move (MDI) only on a homed machine, whose coordinates mean something.
+    if (kind == Kind::Mdi && !m_homed && !move.trajectory->pieces().empty())
+        return refuse(notHomedText());
     m_pendingModal = move.endModal;
     m_pendingFeed = move.endFeedMmPerMin;
     if (move.trajectory->pieces().empty()) {
         // Only modal codes (G20, G55, F, ...): nothing moves.
         m_modal = m_pendingModal;
         m_feed = m_pendingFeed;
+        keepG92();
         if (kind == Kind::Home && !m_homed) {
             m_homed = true;
             emit homedChanged(true);
@@ -296,6 +310,7 @@ void ManualControl::onStatus(const control::RunnerStatus &status)
     m_pose = restPose(status);
     m_modal = m_pendingModal;
     m_feed = m_pendingFeed;
+    keepG92();
     QString message;
     if (status.state == control::MachineState::Alarm)
         message = tr("Alarm: %1").arg(QString::fromStdString(status.alarm.message));
@@ -328,6 +343,16 @@ void ManualControl::programEnded(const gcode::Program &program, std::uint32_t la
             m_feed = program.commands[i].value;
             break;
         }
+}
+
+void ManualControl::keepG92()
+{
+    // An MDI G92 (G92.1, G52) stays in force for what follows, as in LinuxCNC: the session
+    // (the Work Offsets page) keeps it.
+    if (m_modal.localOffset != m_session->g92()) {
+        m_session->setWorkOffsets(m_session->workOffsets(), m_modal.localOffset);
+        emit offsetsChanged();
+    }
 }
 
 void ManualControl::reset()

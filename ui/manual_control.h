@@ -71,6 +71,8 @@ public:
     void jogStop();
     bool homeAll(QString *error = nullptr);
 
+    /// Why an MDI move (or a program) is refused on a machine not homed.
+    static QString notHomedText();
     /// The limit a jog stops at, in words ("the stroke minimum of leg 3").
     static QString limitText(const validate::PoseCheck &check);
 
@@ -92,6 +94,8 @@ signals:
     /// A manual move ended (or was refused); `message` for the status bar.
     void manualFinished(const QString &message);
     void homedChanged(bool homed);
+    /// An MDI command changed the G92 offset (kept in the session).
+    void offsetsChanged();
 
 private:
     ManualMove parseAndValidate(const std::string &text, const QString &name) const;
@@ -101,6 +105,7 @@ private:
     void programEnded(const gcode::Program &program, std::uint32_t lastCommand, bool aborted);
     bool start(ManualMove move, Kind kind, QString *error);
     Pose restPose(const control::RunnerStatus &status) const;
+    void keepG92();
 
     ProgramSession *m_session;
     SimulationController *m_sim;

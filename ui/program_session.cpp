@@ -2,8 +2,11 @@
 
 #include "hexamill/kinematics/machine_check.h"
 #include "ui/analysis.h"
+#include "ui/format.h"
 #include "ui/settings/tool_table.h"
 
+#include <QCryptographicHash>
+#include <QFileInfo>
 #include <QSettings>
 #include <QVariantList>
 
@@ -20,9 +23,33 @@ QString machineKey(const QString &file)
                           : QString::fromLatin1(file.toUtf8().toHex().left(60));
 }
 
-QString workOffsetKey(const QString &machineFile)
+/// Before the Work Offsets page the settings held G54 alone under this key.
+QString oldWorkOffsetKey(const QString &machineFile)
 {
     return QStringLiteral("machine/%1/workOffset").arg(machineKey(machineFile));
+}
+
+/// The offset table: G54 ... G59.3 then G92, six numbers each.
+QString workOffsetsKey(const QString &machineFile)
+{
+    return QStringLiteral("machine/%1/workOffsets").arg(machineKey(machineFile));
+}
+
+QVariantList positionToList(const gcode::Position &p)
+{
+    QVariantList v;
+    for (double x : p)
+        v << x;
+    return v;
+}
+
+/// The axes `v` does not hold stay zero.
+gcode::Position positionFromList(const QVariantList &v)
+{
+    gcode::Position p{};
+    for (int i = 0; i < 6 && i < v.size(); ++i)
+        p[std::size_t(i)] = v[i].toDouble();
+    return p;
 }
 
 } // namespace
@@ -51,11 +78,20 @@ void ProgramSession::restore()
 
 void ProgramSession::loadMachineSettings(const QString &file)
 {
-    // The offset's axes the settings do not hold stay as they are (zero).
-    const QVariantList wo = QSettings().value(workOffsetKey(file)).toList();
-    for (int i = 0; i < 6 && i < wo.size(); ++i)
-        m_workOffset[std::size_t(i)] = wo[i].toDouble();
+    QSettings s;
+    m_table = {};
+    m_g92 = {};
+    const QVariantList table = s.value(workOffsetsKey(file)).toList();
+    if (table.isEmpty()) {
+        m_table[0] = positionFromList(s.value(oldWorkOffsetKey(file)).toList());
+    } else {
+        for (int i = 0; i < 9 && i < table.size(); ++i)
+            m_table[std::size_t(i)] = positionFromList(table[i].toList());
+        if (table.size() > 9)
+            m_g92 = positionFromList(table[9].toList());
+    }
     m_tools = loadToolTable(toolTablePath(file));
+    setProgram(m_programPath);
 }
 
 void ProgramSession::setMachine(const MachineModel &machine, const QString &file)
@@ -72,7 +108,6 @@ void ProgramSession::setMachine(const MachineModel &machine, const QString &file
         s.setValue(QStringLiteral("machine/recent"), machines);
     }
     QSettings().setValue(QStringLiteral("machine/file"), file);
-    m_workOffset = {};
     loadMachineSettings(file);
     m_runLoaded = false;
 }
@@ -82,13 +117,80 @@ QStringList ProgramSession::recentMachineFiles()
     return QSettings().value(QStringLiteral("machine/recent")).toStringList();
 }
 
+ProgramSession::WorkOffsets ProgramSession::workOffsets() const
+{
+    WorkOffsets offsets = m_table;
+    if (m_placement)
+        offsets[0] = *m_placement;
+    return offsets;
+}
+
 void ProgramSession::setWorkOffset(const gcode::Position &offset)
 {
-    m_workOffset = offset;
+    WorkOffsets offsets = workOffsets();
+    offsets[0] = offset;
+    setWorkOffsets(offsets, m_g92);
+}
+
+void ProgramSession::setWorkOffsets(const WorkOffsets &offsets, const gcode::Position &g92)
+{
+    if (m_placement) {
+        // G54 is the open program's placement: an edit of it changes what is stored with the
+        // program, the machine's own G54 stays for the other programs.
+        const gcode::Position own = m_table[0];
+        setProgramPlacement(offsets[0]);
+        m_table = offsets;
+        m_table[0] = own;
+    } else {
+        m_table = offsets;
+    }
+    m_g92 = g92;
     QVariantList v;
-    for (double x : offset)
-        v << x;
-    QSettings().setValue(workOffsetKey(m_machineFile), v);
+    for (const gcode::Position &p : m_table)
+        v << QVariant(positionToList(p));
+    v << QVariant(positionToList(m_g92));
+    QSettings().setValue(workOffsetsKey(m_machineFile), v);
+}
+
+QString ProgramSession::systemName(int index)
+{
+    return coordSystemName(index);
+}
+
+QString ProgramSession::placementKey(const QString &machineFile, const QString &programPath)
+{
+    // Keyed by the program's canonical path (hashed: any length, any characters) under the
+    // machine: a placement is where the part sits on this machine.
+    const QByteArray hash
+        = QCryptographicHash::hash(programPath.toUtf8(), QCryptographicHash::Sha1).toHex();
+    return QStringLiteral("machine/%1/placement/%2")
+        .arg(machineKey(machineFile), QString::fromLatin1(hash));
+}
+
+bool ProgramSession::setProgram(const QString &path)
+{
+    // Why QSettings and not a sidecar file beside the program: the program's folder may be
+    // read-only (a CAM output share, a USB stick, the examples), a sidecar would be copied
+    // with the program to another machine where the placement is wrong, and CAM tools
+    // overwrite their output folder. The cost: a program moved or renamed loses its
+    // placement (the operator places it again).
+    const QString canonical = path.isEmpty() ? QString() : QFileInfo(path).canonicalFilePath();
+    m_programPath = canonical.isEmpty() ? path : canonical;
+    m_placement.reset();
+    if (m_programPath.isEmpty())
+        return false;
+    const QVariant stored = QSettings().value(placementKey(m_machineFile, m_programPath));
+    if (!stored.isValid())
+        return false;
+    m_placement = positionFromList(stored.toList());
+    return true;
+}
+
+void ProgramSession::setProgramPlacement(const gcode::Position &offset)
+{
+    m_placement = offset;
+    if (!m_programPath.isEmpty())
+        QSettings().setValue(placementKey(m_machineFile, m_programPath), positionToList(offset));
 }
 
 bool ProgramSession::setTools(const gcode::ToolTable &tools, QString *error)
@@ -107,7 +209,8 @@ void ProgramSession::setStrict(bool on)
 void ProgramSession::fillInput(AnalysisInput &input) const
 {
     input.machine = m_machine;
-    input.workOffset = m_workOffset;
+    input.workOffsets = workOffsets();
+    input.g92 = m_g92;
     input.tools = m_tools;
     input.strict = m_strict;
 }

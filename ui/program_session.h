@@ -9,7 +9,9 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
 #include <memory>
+#include <optional>
 
 namespace hexamill::ui {
 
@@ -54,9 +56,35 @@ public:
     /// Machine files used before (most recent first), as remembered in the settings.
     static QStringList recentMachineFiles();
 
-    const gcode::Position &workOffset() const { return m_workOffset; }
-    /// Uses and remembers (for the machine in use) a work offset: X Y Z [mm], A B C [deg].
+    /// The work offsets: the origins of G54 ... G59.3 (index 0 ... 8) in machine coordinates,
+    /// X Y Z [mm], A B C [deg], as the Work Offsets page edits them, and the G92 offset a
+    /// program starts with (LinuxCNC keeps G92 from one program to the next). G54 is the
+    /// program's stored placement when the open program has one (programPlacement()).
+    using WorkOffsets = std::array<gcode::Position, 9>;
+    WorkOffsets workOffsets() const;
+    const gcode::Position &g92() const { return m_g92; }
+    /// G54 as it applies (the program's placement, else the machine's own).
+    gcode::Position workOffset() const { return workOffsets()[0]; }
+    /// Sets G54 (through setWorkOffsets).
     void setWorkOffset(const gcode::Position &offset);
+    /// Uses and remembers offsets: G54 goes to the program's placement when it has one, the
+    /// rest (and G54 otherwise) to the machine's table in the settings.
+    void setWorkOffsets(const WorkOffsets &offsets, const gcode::Position &g92);
+    /// "G54" ... "G59", "G59.1" ... "G59.3" for index 0 ... 8.
+    static QString systemName(int index);
+
+    // ---- The placement stored with a program (Place on the Machine) ---------------------
+    /// The program in the editor is `path` (empty: unsaved): its stored placement on this
+    /// machine, if any, becomes G54; else G54 is the machine's own. True when it has one.
+    bool setProgram(const QString &path);
+    /// Stores `offset` as the open program's placement on this machine and uses it as G54
+    /// (an unsaved program: used, not stored).
+    void setProgramPlacement(const gcode::Position &offset);
+    /// The open program's placement (G54 while it is open), if it has one.
+    const std::optional<gcode::Position> &programPlacement() const { return m_placement; }
+    /// The settings key of a program's placement on a machine (for tests).
+    static QString placementKey(const QString &machineFile, const QString &programPath);
+
     const gcode::ToolTable &tools() const { return m_tools; }
     /// Saves the tool table beside the machine and uses it; false with `error` set when it
     /// could not be saved (it is used all the same).
@@ -100,7 +128,10 @@ private:
 
     MachineModel m_machine;
     QString m_machineFile;
-    gcode::Position m_workOffset{};
+    WorkOffsets m_table{}; ///< the machine's own offsets (the settings)
+    gcode::Position m_g92{};
+    QString m_programPath; ///< canonical path of the open program (empty: none or unsaved)
+    std::optional<gcode::Position> m_placement;
     gcode::ToolTable m_tools;
     bool m_strict = false;
 

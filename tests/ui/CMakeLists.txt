@@ -9,3 +9,4 @@ hexamill_add_test(tst_ngc SOURCES tst_ngc.cpp LIBS hexamill::ui LABELS ui)
 hexamill_add_test(tst_manual SOURCES tst_manual.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)
 hexamill_add_test(tst_operator_screen SOURCES tst_operator_screen.cpp LIBS hexamill::ui
                   LABELS ui TIMEOUT 600)
+hexamill_add_test(tst_coords SOURCES tst_coords.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)

@@ -18,6 +18,7 @@
 #include "ui/editor/large_program_view.h"
 #include "ui/editor/program_editor.h"
 #include "ui/main_window.h"
+#include "ui/manual_control.h"
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
@@ -129,6 +130,8 @@ struct TestWindow
     {
         fake->choice = choice;
         window = new MainWindow(nullptr, std::unique_ptr<Prompter>(fake));
+        // Homed (at home already: at once): programs are refused on a machine not homed.
+        window->manual()->homeAll();
     }
     ~TestWindow() { delete window; }
     TestWindow(const TestWindow &) = delete;
@@ -441,6 +444,7 @@ void TestMainWindow::closeMidRun()
 {
     auto *fake = new FakePrompter;
     auto *w = new MainWindow(nullptr, std::unique_ptr<Prompter>(fake));
+    w->manual()->homeAll();
     QVERIFY(w->openFile(kExamples + QStringLiteral("paper-square-reachable.nc")));
     QVERIFY(waitForAnalysis(*w));
     QTRY_VERIFY(w->programReady());

@@ -72,11 +72,19 @@ public:
     }
 };
 
-std::unique_ptr<MainWindow> makeWindow()
+/// A shown window, homed (MDI moves and programs are refused on a machine not homed) unless
+/// `homed` is false.
+std::unique_ptr<MainWindow> makeWindow(bool homed = true)
 {
     auto w = std::make_unique<MainWindow>(nullptr, std::make_unique<SilentPrompter>());
     w->runControls()->setSpeed(0.0); // as fast as possible
     w->show();
+    if (homed) {
+        w->manual()->homeAll();
+        if (!QTest::qWaitFor([&] { return w->manual()->homed() && !w->simulation()->busy(); },
+                             30000))
+            qWarning("the window is not homed");
+    }
     return w;
 }
 
@@ -393,7 +401,7 @@ void TestManual::resetDoesNotJumpHome()
 
 void TestManual::homeAll()
 {
-    auto w = makeWindow();
+    auto w = makeWindow(false);
     QVERIFY(!w->manual()->homed());
     QVERIFY(w->jog()->homedText().contains(QStringLiteral("NOT HOMED")));
     w->jog()->setLinearIncrement(10.0);

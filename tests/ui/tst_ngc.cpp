@@ -15,6 +15,7 @@
 #include "ui/editor/program_editor.h"
 #include "ui/editor/source_viewer.h"
 #include "ui/main_window.h"
+#include "ui/manual_control.h"
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/prompter.h"
@@ -190,7 +191,8 @@ struct TestWindow
     FakePrompter *fake = new FakePrompter;
     MainWindow *window = new MainWindow(nullptr, std::unique_ptr<Prompter>(fake));
 
-    TestWindow() = default;
+    // Homed (at home already: at once): programs are refused on a machine not homed.
+    TestWindow() { window->manual()->homeAll(); }
     ~TestWindow() { delete window; }
     TestWindow(const TestWindow &) = delete;
     TestWindow &operator=(const TestWindow &) = delete;

@@ -100,6 +100,7 @@ struct ReadyWindow
 
     bool open(const QString &path = kSquare)
     {
+        window.manual()->homeAll(); // (at home already: at once) programs need a homed machine
         window.show();
         window.activateWindow();
         if (!QTest::qWaitForWindowActive(&window) || !window.openFile(path))

@@ -6,6 +6,7 @@
 #include "ui/application.h"
 #include "ui/dro_panel.h"
 #include "ui/main_window.h"
+#include "ui/manual_control.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
 #include "ui/run_panel.h"
@@ -165,6 +166,9 @@ void TestScreenFit::windowAndRunControlsOnScreen()
 
     // For the documentation: the screen during the run as well (name-running.png).
     if (const QByteArray shot = qgetenv("HEXAMILL_SCREENSHOT"); !shot.isEmpty()) {
+        w.manual()->homeAll(); // (at home: at once) a program runs on a homed machine only
+        if (!QTest::qWaitFor([&] { return w.runControls()->cycleStart()->isEnabled(); }, 30000))
+            qWarning("Cycle Start stays disabled: %s", qPrintable(w.notReadyReason()));
         w.runControls()->cycleStart()->trigger();
         QTest::qWait(5000);
         QString running = QString::fromLocal8Bit(shot);

@@ -128,10 +128,11 @@ void DiagnosticsPanel::updateCounts()
 void DiagnosticsPanel::showSummary()
 {
     // The work offset it was validated with is part of the verdict: valid at this offset.
-    m_summary->setText(m_shown ? QStringLiteral("%1<br>%2")
-                                     .arg(summaryHtml(*m_shown, m_planned),
-                                          workOffsetText(m_workOffset).toHtmlEscaped())
-                               : tr("No program loaded."));
+    m_summary->setText(
+        m_shown ? QStringLiteral("%1<br>%2")
+                      .arg(summaryHtml(*m_shown, m_planned),
+                           workOffsetText(m_workOffset, m_workSystem, m_workG92).toHtmlEscaped())
+                : tr("No program loaded."));
 }
 
 QString DiagnosticsPanel::summaryHtml(const validate::Report &r)
@@ -245,9 +246,12 @@ QString DiagnosticsPanel::limitText(const motion::LimitKey &key)
     return QString::fromStdString(motion::limitName(key));
 }
 
-void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Position &workOffset)
+void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Position &workOffset,
+                                 int system, bool g92)
 {
     m_workOffset = workOffset;
+    m_workSystem = system;
+    m_workG92 = g92;
     m_model->setDiagnostics(report.diagnostics,
                             report.program ? report.program->fileName : std::string());
     // "file.ngc:12" for the lines of subroutine files: wider than a line number.

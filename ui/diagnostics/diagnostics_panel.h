@@ -27,7 +27,9 @@ public:
     explicit DiagnosticsPanel(QWidget *parent = nullptr);
 
     /// `workOffset`: the offset the program was validated with, named in the summary.
-    void setReport(const validate::Report &report, const gcode::Position &workOffset = {});
+    /// `system` (0 = G54 ... 8 = G59.3) and `g92` name where it comes from.
+    void setReport(const validate::Report &report, const gcode::Position &workOffset = {},
+                   int system = 0, bool g92 = false);
     void setBusy(const QString &what); ///< shown instead of the summary while analysing
     void clear();
 
@@ -62,7 +64,9 @@ private:
     std::optional<validate::Summary> m_shown;
     bool m_planned = false;         ///< the shown report's program was planned
     gcode::Position m_workOffset{}; ///< the shown report's work offset
-    bool m_busy = false;            ///< the summary line shows setBusy()'s text
+    int m_workSystem = 0;
+    bool m_workG92 = false;
+    bool m_busy = false; ///< the summary line shows setBusy()'s text
 
     DiagnosticsModel *m_model;
     DiagnosticsFilter *m_filter;
