@@ -461,12 +461,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Filter (Code, Meldung)</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>No program loaded.</source>
         <translation>Kein Programm geladen.</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-24"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n Hinweis</numerusform>
@@ -484,7 +484,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n Warnung</numerusform>
@@ -492,7 +492,7 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-21"/>
+        <location line="-22"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -502,7 +502,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n Fehler</numerusform>
@@ -580,9 +580,52 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+175"/>
+        <location filename="../ui/dro_panel.cpp" line="+245"/>
         <source>Tool (machine coordinates)</source>
         <translation>Werkzeug (Maschinenkoordinaten)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tool (work coordinates)</source>
+        <translation>Werkzeug (Werkstückkoordinaten)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Work</source>
+        <comment>read-out toggle: work (program) coordinates</comment>
+        <translation>Werkstück</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the position in work coordinates: from program zero of the active coordinate system (G54 ... G59.3, G92)</source>
+        <translation>Position in Werkstückkoordinaten zeigen: vom Programmnullpunkt des aktiven Koordinatensystems aus (G54 ... G59.3, G92)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Machine</source>
+        <comment>read-out toggle: machine coordinates</comment>
+        <translation>Maschine</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the position in machine coordinates</source>
+        <translation>Position in Maschinenkoordinaten zeigen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The coordinate system in effect (Machine ▸ Work Offsets…)</source>
+        <translation>Das aktive Koordinatensystem (Maschine ▸ Nullpunktverschiebungen…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To go</source>
+        <comment>read-out column: distance to go of the current move</comment>
+        <translation>Restweg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance to go: what is left of the move executing, per axis</source>
+        <translation>Restweg: was von der laufenden Bewegung je Achse noch bleibt</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1353,7 +1396,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+49"/>
+        <location filename="../ui/format.cpp" line="+69"/>
         <source>STOPPED</source>
         <comment>the program was ended by Stop</comment>
         <translation>GESTOPPT</translation>
@@ -1440,7 +1483,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+684"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -1480,7 +1523,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+101"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1561,7 +1604,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Gehe zu Zeile…</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Programm</translation>
@@ -1593,16 +1636,11 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>&amp;Work Offset…</source>
-        <translation>&amp;Nullpunktverschiebung…</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>Run from &amp;Line…</source>
         <translation>Satz&amp;vorlauf…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>&amp;Machine</source>
         <translation>&amp;Maschine</translation>
     </message>
@@ -1618,11 +1656,21 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Work O&amp;ffsets…</source>
+        <translation>&amp;Nullpunktverschiebungen…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G54 ... G59.3 and G92: edit, touch off</source>
+        <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>&amp;Load Machine File…</source>
         <translation>Maschinendatei &amp;laden…</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+55"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1698,7 +1746,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-201"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1713,7 +1761,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-395"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1735,8 +1783,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+148"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1751,7 +1799,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <location line="+15"/>
         <location line="+46"/>
         <location line="+172"/>
@@ -1879,7 +1927,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>die Simulation führt noch das vorige Programm aus</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+12"/>
+        <source>the machine is not homed: press Home all first</source>
+        <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;gültig&lt;/span&gt; · Zykluszeit %1</translation>
     </message>
@@ -1892,22 +1945,22 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message>
-        <location line="+19"/>
-        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
-        <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Programm ▸ Nullpunktverschiebung…)</translation>
+        <location line="+26"/>
+        <source>The work offset the program is validated and run with (Machine ▸ Work Offsets…)</source>
+        <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+58"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
@@ -1970,12 +2023,12 @@ Zum Quittieren Reset drücken.</translation>
     </message>
     <message>
         <location line="+47"/>
-        <location line="+8"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+114"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="+2"/>
         <source>%1
 
 Lines out of reach: %2</source>
@@ -1983,26 +2036,8 @@ Lines out of reach: %2</source>
 
 Nicht erreichbare Zeilen: %2</translation>
     </message>
-    <message numerus="yes">
-        <location line="+7"/>
-        <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
-
-Use it for this machine?</source>
-        <comment>%1 = the G10 line</comment>
-        <translation>
-            <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm über %n Punkt.
-
-Für diese Maschine verwenden?</numerusform>
-            <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm über %n Punkte.
-
-Für diese Maschine verwenden?</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+28"/>
+        <location line="+19"/>
         <location line="+8"/>
         <source>Load machine file</source>
         <translation>Maschinendatei laden</translation>
@@ -2077,7 +2112,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI und Tippbetrieb</translation>
@@ -2089,7 +2124,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Aktive Codes</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+58"/>
         <source>Jog: %1</source>
         <translation>Tippen: %1</translation>
     </message>
@@ -2099,7 +2134,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>Referenzieren: %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
     </message>
@@ -2124,11 +2159,74 @@ Für diese Maschine verwenden?</numerusform>
         <source>Homing</source>
         <translation>Referenzfahrt</translation>
     </message>
+    <message>
+        <location filename="../ui/main_window_offsets.cpp" line="-47"/>
+        <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
+        <translation>G54 ist die mit %1 gespeicherte Platzierung (Auf der Maschine platzieren); sie gilt, solange dieses Programm geöffnet ist, und eine Änderung von G54 wird mit ihm gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>G54 is the placement stored with %1: %2</source>
+        <translation>G54 ist die mit %1 gespeicherte Platzierung: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The program is not saved: the offset is used, not stored.</source>
+        <translation>Das Programm ist nicht gespeichert: die Nullpunktverschiebung wird verwendet, aber nicht gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>It is stored with %1 and comes back when you open it again; other programs keep the machine&apos;s G54.</source>
+        <translation>Sie wird mit %1 gespeichert und ist beim erneuten Öffnen wieder da; andere Programme behalten das G54 der Maschine.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Work offset found: %1
+Worst stroke margin %2 mm over %n point(s).
+
+Use it as G54 for this program? %3</source>
+        <comment>%1 = the G10 line, %3 = where it is stored</comment>
+        <translation>
+            <numerusform>Nullpunktverschiebung gefunden: %1
+Kleinste Hubreserve %2 mm, an %n Punkt geprüft.
+
+Als G54 für dieses Programm verwenden? %3</numerusform>
+            <numerusform>Nullpunktverschiebung gefunden: %1
+Kleinste Hubreserve %2 mm, an %n Punkten geprüft.
+
+Als G54 für dieses Programm verwenden? %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Placement not used: the work offsets are unchanged.</source>
+        <translation>Platzierung nicht verwendet: die Nullpunktverschiebungen bleiben unverändert.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&lt;b style=&apos;color:#c03030&apos;&gt;NOT HOMED&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c03030&apos;&gt;NICHT REFERENZIERT&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Programs and MDI moves are refused until the machine is homed (Home all); jogging works.</source>
+        <translation>Programme und MDI-Bewegungen werden abgelehnt, bis die Maschine referenziert ist (Alle referenzieren); Tippen ist möglich.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Refused: the machine is not homed. Press Home all first.</source>
+        <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
+    </message>
 </context>
 <context>
     <name>hexamill::ui::ManualControl</name>
     <message>
-        <location filename="../ui/manual_control.cpp" line="+50"/>
+        <location filename="../ui/manual_control.cpp" line="+45"/>
+        <source>The machine is not homed: press Home all first.</source>
+        <translation>Die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>the stroke maximum of leg %1</source>
         <translation>dem oberen Hubende von Bein %1</translation>
     </message>
@@ -2163,7 +2261,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>keiner Grenze</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+66"/>
         <source>MDI</source>
         <translation>MDI</translation>
     </message>
@@ -2183,28 +2281,28 @@ Für diese Maschine verwenden?</numerusform>
         <translation>vor %1 angehalten</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Jog</source>
         <translation>Tippen</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Home</source>
         <translation>Grundstellung</translation>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>The machine is busy.</source>
         <translation>Die Maschine ist beschäftigt.</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-22"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+106"/>
         <source>Alarm: %1</source>
         <translation>Alarm: %1</translation>
     </message>
@@ -2754,29 +2852,78 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>hexamill::ui::WorkOffset</name>
     <message>
-        <location filename="../ui/format.cpp" line="-42"/>
+        <location filename="../ui/format.cpp" line="-51"/>
         <source>Work offset none</source>
         <comment>status bar: no work offset applies</comment>
         <translation>Nullpunktverschiebung: keine</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Work offset %1 none</source>
+        <comment>status bar: %1 = G55, its offset is zero</comment>
+        <translation>Nullpunktverschiebung %1: keine</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Work offset %1</source>
         <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
         <translation>Nullpunktverschiebung %1</translation>
     </message>
 </context>
 <context>
-    <name>hexamill::ui::WorkOffsetDialog</name>
+    <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offset_dialog.cpp" line="+14"/>
-        <source>Work offset (G54)</source>
-        <translation>Nullpunktverschiebung (G54)</translation>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <source>Work Offsets</source>
+        <translation>Nullpunktverschiebungen</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>Where the program&apos;s zero is on this machine (machine coordinates). A G10 L2 P1 in the program replaces it.</source>
-        <translation>Wo der Programmnullpunkt auf dieser Maschine liegt (Maschinenkoordinaten). Ein G10 L2 P1 im Programm ersetzt ihn.</translation>
+        <location line="+1"/>
+        <source>Where program zero is for each coordinate system, in machine coordinates; G92 is added to the system in use. A program that runs in G55 is validated and run with the G55 row.</source>
+        <translation>Wo der Programmnullpunkt jedes Koordinatensystems liegt, in Maschinenkoordinaten; G92 kommt zum aktiven System hinzu. Ein Programm in G55 wird mit der Zeile G55 geprüft und ausgeführt.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Touch off: the current point is</source>
+        <comment>followed by: X = 0 in G55</comment>
+        <translation>Werkstück antasten: der aktuelle Punkt ist</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>in</source>
+        <comment>touch off: ... X = 0 in G55</comment>
+        <translation>in</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Touch Off</source>
+        <translation>Antasten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sets the offset so that the machine&apos;s current position reads this value</source>
+        <translation>Setzt die Nullpunktverschiebung so, dass die aktuelle Maschinenposition diesen Wert zeigt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Use these offsets: the program is validated again with them</source>
+        <translation>Diese Nullpunktverschiebungen verwenden: das Programm wird damit erneut geprüft</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Revert</source>
+        <comment>work offsets: back to the offsets in use</comment>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the offsets in use</source>
+        <translation>Zurück zu den verwendeten Nullpunktverschiebungen</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>Machine position: %1</source>
+        <translation>Maschinenposition: %1</translation>
     </message>
 </context>
 <context>

@@ -34,7 +34,7 @@
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n warning</numerusform>
@@ -42,7 +42,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-17"/>
+        <location line="-22"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -52,7 +52,7 @@
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+15"/>
+        <location line="+20"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n error</numerusform>
@@ -81,7 +81,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/main_window_files.cpp" line="+162"/>
+        <location filename="../ui/main_window_files.cpp" line="+163"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>
@@ -89,7 +89,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+431"/>
+        <location filename="../ui/main_window.cpp" line="+444"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -97,21 +97,21 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+244"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+115"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 
-Use it for this machine?</source>
-        <comment>%1 = the G10 line</comment>
+Use it as G54 for this program? %3</source>
+        <comment>%1 = the G10 line, %3 = where it is stored</comment>
         <translation>
             <numerusform>Work offset found: %1
 Worst stroke margin %2 mm over %n point.
 
-Use it for this machine?</numerusform>
+Use it as G54 for this program? %3</numerusform>
             <numerusform>Work offset found: %1
 Worst stroke margin %2 mm over %n points.
 
-Use it for this machine?</numerusform>
+Use it as G54 for this program? %3</numerusform>
         </translation>
     </message>
 </context>

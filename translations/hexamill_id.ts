@@ -460,12 +460,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Saring kode/pesan</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>No program loaded.</source>
         <translation>Belum ada program yang dimuat.</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-24"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n catatan</numerusform>
@@ -481,14 +481,14 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n peringatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-21"/>
+        <location line="-22"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -497,7 +497,7 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n kesalahan</numerusform>
@@ -572,9 +572,52 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
-        <location filename="../ui/dro_panel.cpp" line="+175"/>
+        <location filename="../ui/dro_panel.cpp" line="+245"/>
         <source>Tool (machine coordinates)</source>
         <translation>Pahat (koordinat mesin)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tool (work coordinates)</source>
+        <translation>Pahat (koordinat benda kerja)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Work</source>
+        <comment>read-out toggle: work (program) coordinates</comment>
+        <translation>Benda kerja</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the position in work coordinates: from program zero of the active coordinate system (G54 ... G59.3, G92)</source>
+        <translation>Tampilkan posisi dalam koordinat benda kerja: dari titik nol program pada sistem koordinat yang aktif (G54 ... G59.3, G92)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Machine</source>
+        <comment>read-out toggle: machine coordinates</comment>
+        <translation>Mesin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the position in machine coordinates</source>
+        <translation>Tampilkan posisi dalam koordinat mesin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The coordinate system in effect (Machine ▸ Work Offsets…)</source>
+        <translation>Sistem koordinat yang berlaku (Mesin ▸ Offset Benda Kerja…)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To go</source>
+        <comment>read-out column: distance to go of the current move</comment>
+        <translation>Sisa jarak</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance to go: what is left of the move executing, per axis</source>
+        <translation>Sisa jarak: sisa gerakan yang sedang berjalan, per sumbu</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1345,7 +1388,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MachineState</name>
     <message>
-        <location filename="../ui/format.cpp" line="+49"/>
+        <location filename="../ui/format.cpp" line="+69"/>
         <source>STOPPED</source>
         <comment>the program was ended by Stop</comment>
         <translation>DIHENTIKAN</translation>
@@ -1432,7 +1475,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+684"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -1472,7 +1515,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Batal</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+101"/>
         <source>&amp;File</source>
         <translation>&amp;Berkas</translation>
     </message>
@@ -1553,7 +1596,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Pergi ke &amp;Baris…</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Program</translation>
@@ -1585,16 +1628,11 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>&amp;Work Offset…</source>
-        <translation>&amp;Offset Benda Kerja…</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>Run from &amp;Line…</source>
         <translation>Jalankan dari &amp;Baris…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>&amp;Machine</source>
         <translation>&amp;Mesin</translation>
     </message>
@@ -1610,11 +1648,21 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Work O&amp;ffsets…</source>
+        <translation>O&amp;ffset Benda Kerja…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G54 ... G59.3 and G92: edit, touch off</source>
+        <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>&amp;Load Machine File…</source>
         <translation>&amp;Muat Berkas Mesin…</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+55"/>
         <source>&amp;View</source>
         <translation>&amp;Tampilan</translation>
     </message>
@@ -1690,7 +1738,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-201"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1705,7 +1753,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-395"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1727,8 +1775,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+148"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1743,7 +1791,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1 memiliki perubahan yang belum disimpan. Simpan?</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <location line="+15"/>
         <location line="+46"/>
         <location line="+172"/>
@@ -1870,7 +1918,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>simulasi masih menjalankan program sebelumnya</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+12"/>
+        <source>the machine is not homed: press Home all first</source>
+        <translation>mesin belum ke posisi awal (home): tekan Semua ke posisi awal (home) dulu</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · waktu siklus %1</translation>
     </message>
@@ -1882,22 +1935,22 @@ Klik ganda: tampilkan semua.</translation>
         </translation>
     </message>
     <message>
-        <location line="+19"/>
-        <source>The work offset the program is validated and run with (Program ▸ Work Offset…)</source>
-        <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Program ▸ Offset Benda Kerja…)</translation>
+        <location line="+26"/>
+        <source>The work offset the program is validated and run with (Machine ▸ Work Offsets…)</source>
+        <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>The machine cannot change while a program runs.</source>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+58"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
@@ -1960,12 +2013,12 @@ Tekan Reset untuk menghapusnya.</translation>
     </message>
     <message>
         <location line="+47"/>
-        <location line="+8"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+114"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="+2"/>
         <source>%1
 
 Lines out of reach: %2</source>
@@ -1973,22 +2026,8 @@ Lines out of reach: %2</source>
 
 Baris di luar jangkauan: %2</translation>
     </message>
-    <message numerus="yes">
-        <location line="+7"/>
-        <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
-
-Use it for this machine?</source>
-        <comment>%1 = the G10 line</comment>
-        <translation>
-            <numerusform>Offset benda kerja ditemukan: %1
-Margin langkah terkecil %2 mm pada %n titik.
-
-Gunakan untuk mesin ini?</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+28"/>
+        <location line="+19"/>
         <location line="+8"/>
         <source>Load machine file</source>
         <translation>Muat berkas mesin</translation>
@@ -2063,7 +2102,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI dan jog</translation>
@@ -2075,7 +2114,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Kode aktif</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+58"/>
         <source>Jog: %1</source>
         <translation>Jog: %1</translation>
     </message>
@@ -2085,7 +2124,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>Semua ke posisi awal (home): %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Mesin dalam alarm: tekan Reset dulu.</translation>
     </message>
@@ -2110,11 +2149,70 @@ Gunakan untuk mesin ini?</numerusform>
         <source>Homing</source>
         <translation>Menuju posisi awal (home)</translation>
     </message>
+    <message>
+        <location filename="../ui/main_window_offsets.cpp" line="-47"/>
+        <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
+        <translation>G54 adalah penempatan yang disimpan bersama %1 (Tempatkan di Mesin); berlaku selama program itu terbuka, dan perubahan G54 disimpan bersamanya.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>G54 is the placement stored with %1: %2</source>
+        <translation>G54 adalah penempatan yang disimpan bersama %1: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The program is not saved: the offset is used, not stored.</source>
+        <translation>Program belum disimpan: offset dipakai, tetapi tidak disimpan.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>It is stored with %1 and comes back when you open it again; other programs keep the machine&apos;s G54.</source>
+        <translation>Offset disimpan bersama %1 dan kembali saat program dibuka lagi; program lain tetap memakai G54 mesin.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Work offset found: %1
+Worst stroke margin %2 mm over %n point(s).
+
+Use it as G54 for this program? %3</source>
+        <comment>%1 = the G10 line, %3 = where it is stored</comment>
+        <translation>
+            <numerusform>Offset benda kerja ditemukan: %1
+Margin langkah terkecil %2 mm pada %n titik.
+
+Gunakan sebagai G54 untuk program ini? %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Placement not used: the work offsets are unchanged.</source>
+        <translation>Penempatan tidak dipakai: offset benda kerja tidak berubah.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&lt;b style=&apos;color:#c03030&apos;&gt;NOT HOMED&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c03030&apos;&gt;BELUM KE POSISI AWAL (HOME)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Programs and MDI moves are refused until the machine is homed (Home all); jogging works.</source>
+        <translation>Program dan gerakan MDI ditolak sampai mesin ke posisi awal (home) (Semua ke posisi awal (home)); jog tetap bisa.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Refused: the machine is not homed. Press Home all first.</source>
+        <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
+    </message>
 </context>
 <context>
     <name>hexamill::ui::ManualControl</name>
     <message>
-        <location filename="../ui/manual_control.cpp" line="+50"/>
+        <location filename="../ui/manual_control.cpp" line="+45"/>
+        <source>The machine is not homed: press Home all first.</source>
+        <translation>Mesin belum ke posisi awal (home): tekan Semua ke posisi awal (home) dulu.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>the stroke maximum of leg %1</source>
         <translation>batas panjang maksimum aktuator %1</translation>
     </message>
@@ -2149,7 +2247,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>tanpa batas</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+66"/>
         <source>MDI</source>
         <translation>MDI</translation>
     </message>
@@ -2169,28 +2267,28 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>berhenti sebelum %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Jog</source>
         <translation>Jog</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Home</source>
         <translation>Posisi awal (home)</translation>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>The machine is busy.</source>
         <translation>Mesin sedang sibuk.</translation>
     </message>
     <message>
-        <location line="-17"/>
+        <location line="-22"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Mesin dalam alarm: tekan Reset dulu.</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+106"/>
         <source>Alarm: %1</source>
         <translation>Alarm: %1</translation>
     </message>
@@ -2736,29 +2834,78 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>hexamill::ui::WorkOffset</name>
     <message>
-        <location filename="../ui/format.cpp" line="-42"/>
+        <location filename="../ui/format.cpp" line="-51"/>
         <source>Work offset none</source>
         <comment>status bar: no work offset applies</comment>
         <translation>Offset benda kerja: tidak ada</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Work offset %1 none</source>
+        <comment>status bar: %1 = G55, its offset is zero</comment>
+        <translation>Offset benda kerja %1: tidak ada</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Work offset %1</source>
         <comment>status bar: %1 = the offset&apos;s axes, X10 Z-5</comment>
         <translation>Offset benda kerja %1</translation>
     </message>
 </context>
 <context>
-    <name>hexamill::ui::WorkOffsetDialog</name>
+    <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offset_dialog.cpp" line="+14"/>
-        <source>Work offset (G54)</source>
-        <translation>Offset benda kerja (G54)</translation>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <source>Work Offsets</source>
+        <translation>Offset Benda Kerja</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>Where the program&apos;s zero is on this machine (machine coordinates). A G10 L2 P1 in the program replaces it.</source>
-        <translation>Letak titik nol program pada mesin ini (koordinat mesin). G10 L2 P1 di dalam program menggantikannya.</translation>
+        <location line="+1"/>
+        <source>Where program zero is for each coordinate system, in machine coordinates; G92 is added to the system in use. A program that runs in G55 is validated and run with the G55 row.</source>
+        <translation>Letak titik nol program untuk setiap sistem koordinat, dalam koordinat mesin; G92 ditambahkan ke sistem yang aktif. Program yang berjalan di G55 divalidasi dan dijalankan dengan baris G55.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Touch off: the current point is</source>
+        <comment>followed by: X = 0 in G55</comment>
+        <translation>Sentuh benda kerja (touch off): titik saat ini adalah</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>in</source>
+        <comment>touch off: ... X = 0 in G55</comment>
+        <translation>di</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Touch Off</source>
+        <translation>Sentuh (Touch Off)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sets the offset so that the machine&apos;s current position reads this value</source>
+        <translation>Mengatur offset agar posisi mesin saat ini terbaca sebagai nilai ini</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Use these offsets: the program is validated again with them</source>
+        <translation>Gunakan offset ini: program divalidasi ulang dengannya</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Revert</source>
+        <comment>work offsets: back to the offsets in use</comment>
+        <translation>Batalkan perubahan</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the offsets in use</source>
+        <translation>Kembali ke offset yang sedang dipakai</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>Machine position: %1</source>
+        <translation>Posisi mesin: %1</translation>
     </message>
 </context>
 <context>

@@ -89,7 +89,7 @@ void MainWindow::connectManual()
             [this] { m_manual->setJogSpeed(m_jog->linearSpeed(), m_jog->angularSpeed()); });
     connect(m_manual, &ManualControl::homedChanged, m_jog, &JogPanel::setHomed);
     connect(m_manual, &ManualControl::homedChanged, this, &MainWindow::showHomed);
-    showHomed(m_manual->homed());
+    addTranslated([this] { showHomed(m_manual->homed()); });
     // An MDI G92 is kept as the session's G92: the page, the status bar and the read-out.
     connect(m_manual, &ManualControl::offsetsChanged, this, [this] {
         fillWorkOffsetsPage();

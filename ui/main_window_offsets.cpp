@@ -51,7 +51,8 @@ void MainWindow::showWorkOffsetsPage()
         // At the window's left: the read-out on the right stays in sight while touching off.
         page->adjustSize();
         const QRect frame = geometry();
-        page->move(frame.left() + 8, frame.top() + std::max(0, (frame.height() - page->height()) / 3));
+        page->move(frame.left() + 8,
+                   frame.top() + std::max(0, (frame.height() - page->height()) / 3));
     }
     page->show();
     page->raise();

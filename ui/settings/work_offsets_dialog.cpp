@@ -107,6 +107,10 @@ WorkOffsetsDialog::WorkOffsetsDialog(QWidget *parent)
     m_apply = buttons->addButton(QDialogButtonBox::Apply);
     m_revert = buttons->addButton(QDialogButtonBox::Reset);
     m_close = buttons->addButton(QDialogButtonBox::Close);
+    // Enter in a field applies (a value typed and confirmed), never closes the page.
+    for (QPushButton *b : {m_apply, m_revert, m_close, m_touchButton})
+        b->setAutoDefault(false);
+    m_apply->setDefault(true);
     connect(m_apply, &QPushButton::clicked, this, [this] {
         setEdited(false);
         emit applied();
