@@ -49,6 +49,7 @@ private slots:
     void modalStatePerCommand();
     void modalStateNotRecordedByDefault();
     void modalStateCarriesOver();
+    void workFrameInTheStateAndG92CarriesOver();
     void toolAndSpindleInTheState();
     void programStartsWhereTheMachineStands();
     void reachStopsBeforeTheStroke();
@@ -108,6 +109,38 @@ void TestManualCore::modalStateCarriesOver()
     QCOMPARE(m.end[0], 25.4); // incremental inches from X0
     QCOMPARE(m.value, 254.0); // F10 in/min
     QVERIFY(b.endModal.inch && b.endModal.incremental);
+}
+
+void TestManualCore::workFrameInTheStateAndG92CarriesOver()
+{
+    // The state names where program zero is at each command: the active system's origin
+    // (as G10 L2 changed it) and the G92 offset, for the read-out's work coordinates.
+    gcode::ParseOptions o = machineOptions();
+    o.workOffsets[1] = {5.0, 0.0, -10.0, 0.0, 0.0, 0.0};
+    const gcode::Program p = parseWith("G55 G1 X1 F300\nG92 X0\nG1 Y1\nG10 L2 P2 X7\nG1 Y2\n", o);
+    QVERIFY2(!p.hasErrors(), p.diagnostics.empty() ? "" : p.diagnostics[0].message.c_str());
+    QCOMPARE(p.commands.size(), std::size_t(3));
+    const gcode::ModalState &first = p.modalAt(0);
+    QCOMPARE(int(first.coordSystem), 1);
+    QCOMPARE(first.workOrigin[0], 5.0);
+    QCOMPARE(first.workOrigin[2], -10.0);
+    QCOMPARE(first.localOffset[0], 0.0);
+    // G92 X0 at machine X6: the G92 offset is 1 (6 - 5 - 0).
+    const gcode::ModalState &second = p.modalAt(1);
+    QCOMPARE(second.localOffset[0], 1.0);
+    QCOMPARE(p.modalAt(2).workOrigin[0], 7.0);
+    // The next parse (the next MDI command) keeps G92: X0 is where G92 put it, plus the
+    // new G55 origin from the options (5: G10 in a program changes only its own parse).
+    o.modal = p.endModal;
+    o.feedMmPerMin = p.endFeedMmPerMin;
+    const gcode::Program next = parseWith("G1 X0", o);
+    QVERIFY2(!next.hasErrors(),
+             next.diagnostics.empty() ? "" : next.diagnostics[0].message.c_str());
+    QCOMPARE(lastMotion(next).end[0], 6.0);
+    // G92.1 ends it.
+    const gcode::Program cleared = parseWith("G92.1\nG1 X0", o);
+    QCOMPARE(lastMotion(cleared).end[0], 5.0);
+    QCOMPARE(cleared.endModal.localOffset[0], 0.0);
 }
 
 void TestManualCore::toolAndSpindleInTheState()
