@@ -13,3 +13,4 @@ hexamill_add_test(tst_operator_screen SOURCES tst_operator_screen.cpp LIBS hexam
 hexamill_add_test(tst_autosave SOURCES tst_autosave.cpp session_prompter.h LIBS hexamill::ui
                   LABELS ui)
 hexamill_add_test(tst_help SOURCES tst_help.cpp session_prompter.h LIBS hexamill::ui LABELS ui)
+hexamill_add_test(tst_coords SOURCES tst_coords.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)
