@@ -11,6 +11,21 @@
 // step()'s phases are functions for the reader only: inlined into it (calls cost ~7 % of speed).
 #define HEXAMILL_PHASE [[gnu::always_inline]] inline
 
+// The plant's period also in an AVX2 version, chosen at load time: the six legs in one and a
+// half registers instead of three. AVX2 without FMA, so that every operation rounds as in the
+// default version (bit-identical results). ThreadSanitizer crashes on the ifunc resolver
+// (see rotation.cpp): one generic version there.
+#if defined(__SANITIZE_THREAD__)
+#define HEXAMILL_PLANT_CLONES
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define HEXAMILL_PLANT_CLONES
+#endif
+#endif
+#ifndef HEXAMILL_PLANT_CLONES
+#define HEXAMILL_PLANT_CLONES [[gnu::target_clones("avx2", "default")]]
+#endif
+
 namespace hexamill::control {
 
 const char *machineStateName(MachineState state)
@@ -507,25 +522,50 @@ HEXAMILL_PHASE void MachineSimulation::accumulateMetrics(const SetPoint &sp,
 
 namespace {
 
+/// The six legs' plant state as plain arrays, local to one period: nothing can alias them, so
+/// the compiler keeps them in registers across the sub-steps and vectorises the leg loops (with
+/// the members behind Eigen pointers every step stored and reloaded them).
+struct LegState
+{
+    double cur[kLegCount], spd[kLegCount], nut[kLegCount], len[kLegCount];
+};
+
 /// The exact ZOH step of the six legs' (current, speed, length) with the voltage held over the
 /// control period. The length does not act back on current and speed (Φ's third column is
 /// (0, 0, 1) exactly), and the input terms are constant over the period unless the drive train
 /// is non-linear (friction, current limit, backlash): then they are recomputed every step.
+/// Everything a step reads is copied in here once per period, for the same reason as LegState.
 class LegPlant
 {
 public:
-    LegPlant(const DiscreteDrive &d, const LegVector &voltage, const LegVector &loadTorque)
-        : m_d(d)
-        , m_voltage(voltage)
-        , m_load(loadTorque)
+    template<typename Train>
+    LegPlant(const DiscreteDrive &d, const Train &t, const LegVector &voltage,
+             const LegVector &loadTorque)
+        : m_invRegularisation(t.invRegularisation)
+        , m_coulombNm(t.coulombNm)
+        , m_stribeckNm(t.stribeckNm)
+        , m_invStribeckSq(t.invStribeckSq)
+        , m_currentMaxA(t.currentMaxA)
+        , m_invGammaU0(t.invGammaU0)
+        , m_supplyV(t.supplyV)
         , m_p00(d.phi(0, 0))
         , m_p01(d.phi(0, 1))
         , m_p10(d.phi(1, 0))
         , m_p11(d.phi(1, 1))
         , m_p20(d.phi(2, 0))
         , m_p21(d.phi(2, 1))
+        , m_gu0(d.gammaU[0])
+        , m_gu1(d.gammaU[1])
+        , m_gu2(d.gammaU[2])
+        , m_gd0(d.gammaD[0])
+        , m_gd1(d.gammaD[1])
+        , m_gd2(d.gammaD[2])
     {
         for (int i = 0; i < kLegCount; ++i) {
+            m_voltage[i] = voltage[i];
+            m_load[i] = loadTorque[i];
+            m_gapLo[i] = t.gapLo[i];
+            m_gapHi[i] = t.gapHi[i];
             m_u0[i] = d.gammaU[0] * voltage[i] + d.gammaD[0] * loadTorque[i];
             m_u1[i] = d.gammaU[1] * voltage[i] + d.gammaD[1] * loadTorque[i];
             m_u2[i] = d.gammaU[2] * voltage[i] + d.gammaD[2] * loadTorque[i];
@@ -534,137 +574,168 @@ public:
 
     /// One plant step of (cur, spd, len) [A, rad/s, mm] in place: 12 multiply-adds per leg in
     /// loops over the six legs that vectorise.
-    void substep(double *cur, double *spd, double *len)
+    [[gnu::always_inline]] void substep(LegState &s) const
     {
         for (int i = 0; i < kLegCount; ++i) {
-            const double x0 = cur[i], x1 = spd[i];
-            cur[i] = m_p00 * x0 + m_p01 * x1 + m_u0[i];
-            spd[i] = m_p10 * x0 + m_p11 * x1 + m_u1[i];
-            len[i] = len[i] + (m_p20 * x0 + m_p21 * x1 + m_u2[i]);
+            const double x0 = s.cur[i], x1 = s.spd[i];
+            s.cur[i] = m_p00 * x0 + m_p01 * x1 + m_u0[i];
+            s.spd[i] = m_p10 * x0 + m_p11 * x1 + m_u1[i];
+            s.len[i] = s.len[i] + (m_p20 * x0 + m_p21 * x1 + m_u2[i]);
         }
     }
 
     /// The same step through the non-linear drive train: friction (Hess and Soom's Stribeck
     /// curve with a regularised sign), the amplifier's current limit (it lowers the voltage so
     /// that the step ends at the limit) and the nut's dead band between `nut` and `len`.
-    template<bool Friction, bool CurrentLimit, bool Backlash, typename Train>
-    void substep(const Train &t, double *cur, double *spd, double *nut, double *len)
+    template<bool Friction, bool CurrentLimit, bool Backlash>
+    [[gnu::always_inline]] void substep(LegState &s) const
     {
-        const DiscreteDrive &d = m_d;
         for (int i = 0; i < kLegCount; ++i) {
-            const double x0 = cur[i], x1 = spd[i];
+            const double x0 = s.cur[i], x1 = s.spd[i];
             double torque = m_load[i];
             if constexpr (Friction) {
-                const double sign = std::clamp(x1 * t.invRegularisation, -1.0, 1.0);
-                torque += (t.coulombNm + t.stribeckNm / (1.0 + x1 * x1 * t.invStribeckSq)) * sign;
+                const double sign = std::clamp(x1 * m_invRegularisation, -1.0, 1.0);
+                torque += (m_coulombNm + m_stribeckNm / (1.0 + x1 * x1 * m_invStribeckSq)) * sign;
             }
             double v = m_voltage[i];
             if constexpr (CurrentLimit) {
-                const double free = m_p00 * x0 + m_p01 * x1 + d.gammaD[0] * torque;
-                v = std::clamp(v, (-t.currentMaxA - free) * t.invGammaU0,
-                               (t.currentMaxA - free) * t.invGammaU0);
-                v = std::clamp(v, -t.supplyV, t.supplyV);
+                const double free = m_p00 * x0 + m_p01 * x1 + m_gd0 * torque;
+                v = std::clamp(v, (-m_currentMaxA - free) * m_invGammaU0,
+                               (m_currentMaxA - free) * m_invGammaU0);
+                v = std::clamp(v, -m_supplyV, m_supplyV);
             }
-            cur[i] = m_p00 * x0 + m_p01 * x1 + d.gammaU[0] * v + d.gammaD[0] * torque;
-            spd[i] = m_p10 * x0 + m_p11 * x1 + d.gammaU[1] * v + d.gammaD[1] * torque;
+            s.cur[i] = m_p00 * x0 + m_p01 * x1 + m_gu0 * v + m_gd0 * torque;
+            s.spd[i] = m_p10 * x0 + m_p11 * x1 + m_gu1 * v + m_gd1 * torque;
             if constexpr (Backlash) {
-                nut[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
-                len[i] = std::clamp(len[i], nut[i] + t.gapLo[i], nut[i] + t.gapHi[i]);
+                s.nut[i] += m_p20 * x0 + m_p21 * x1 + m_gu2 * v + m_gd2 * torque;
+                s.len[i] = std::clamp(s.len[i], s.nut[i] + m_gapLo[i], s.nut[i] + m_gapHi[i]);
             } else {
-                len[i] += m_p20 * x0 + m_p21 * x1 + d.gammaU[2] * v + d.gammaD[2] * torque;
+                s.len[i] += m_p20 * x0 + m_p21 * x1 + m_gu2 * v + m_gd2 * torque;
             }
         }
     }
 
 private:
-    const DiscreteDrive &m_d;
-    const LegVector &m_voltage;
-    const LegVector &m_load;
+    // The drive train's constants (MachineSimulation::DriveTrain), copied: read every step.
+    const double m_invRegularisation, m_coulombNm, m_stribeckNm, m_invStribeckSq;
+    const double m_currentMaxA, m_invGammaU0, m_supplyV;
     const double m_p00, m_p01, m_p10, m_p11, m_p20, m_p21;
+    const double m_gu0, m_gu1, m_gu2, m_gd0, m_gd1, m_gd2;
+    double m_voltage[kLegCount], m_load[kLegCount], m_gapLo[kLegCount], m_gapHi[kLegCount];
     double m_u0[kLegCount], m_u1[kLegCount], m_u2[kLegCount];
 };
 
-} // namespace
-
-namespace {
-
 /// The plant steps of one period with the drive train's effects fixed at compile time (effects
-/// that are off cost nothing); with `lo`/`hi` it tracks each leg's extremes, without them it
-/// stops after the first step that leaves a stroke.
-template<bool Linear, bool Friction, bool CurrentLimit, bool Backlash, typename Train>
-void runPeriod(LegPlant &legs, const Train &train, int substeps, double *cur, double *spd,
-               double *nut, double *len, const double *strokeMin, const double *strokeMax,
-               double *lo, double *hi)
+/// that are off cost nothing); with Track it keeps each leg's extremes in `lo`/`hi`, without it
+/// it stops after the first step that leaves a stroke.
+template<bool Track, bool Linear, bool Friction, bool CurrentLimit, bool Backlash, typename Plant>
+[[gnu::always_inline]] inline void runPeriod(const Plant &legs, int substeps, LegState &state,
+                                             const double *strokeMin, const double *strokeMax,
+                                             double *lo, double *hi)
 {
+    // Locals, so that no store through one pointer can change what another reads.
+    LegState s = state;
+    double low[kLegCount], high[kLegCount];
+    for (int i = 0; i < kLegCount; ++i)
+        low[i] = high[i] = s.len[i];
     bool hit = false;
     for (int sub = 0; sub < substeps && !hit; ++sub) {
         if constexpr (Linear)
-            legs.substep(cur, spd, len);
+            legs.substep(s);
         else
-            legs.substep<Friction, CurrentLimit, Backlash>(train, cur, spd, nut, len);
-        if (lo) {
+            legs.template substep<Friction, CurrentLimit, Backlash>(s);
+        if constexpr (Track) {
             for (int i = 0; i < kLegCount; ++i) {
-                lo[i] = std::min(lo[i], len[i]);
-                hi[i] = std::max(hi[i], len[i]);
+                low[i] = std::min(low[i], s.len[i]);
+                high[i] = std::max(high[i], s.len[i]);
             }
         } else {
             for (int i = 0; i < kLegCount; ++i)
-                hit |= (len[i] < strokeMin[i]) | (len[i] > strokeMax[i]);
+                hit |= (s.len[i] < strokeMin[i]) | (s.len[i] > strokeMax[i]);
+        }
+    }
+    state = s;
+    if constexpr (Track) {
+        for (int i = 0; i < kLegCount; ++i) {
+            lo[i] = low[i];
+            hi[i] = high[i];
         }
     }
 }
 
-} // namespace
-
-HEXAMILL_PHASE void MachineSimulation::plantPeriod(const LegVector &voltage, double *lo, double *hi)
+template<bool Track>
+[[gnu::always_inline]] inline void runPlantPeriod(int effects, const LegPlant &legs, int n,
+                                                  LegState &s, const double *a, const double *b,
+                                                  double *lo, double *hi)
 {
-    LegPlant legs(m_drive, voltage, m_loadTorque);
-    double *cur = m_current.data(), *spd = m_speed.data(), *len = m_length.data();
-    double *nut = m_nut.data();
-    const DriveTrain &t = m_train;
-    const int n = m_substeps;
-    const double *a = m_strokeMin, *b = m_strokeMax;
-    const int effects = (t.friction ? 1 : 0) | (t.currentLimit ? 2 : 0) | (t.backlash ? 4 : 0);
     switch (effects) {
     case 0:
-        return runPeriod<true, false, false, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, true, false, false, false>(legs, n, s, a, b, lo, hi);
     case 1:
-        return runPeriod<false, true, false, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, true, false, false>(legs, n, s, a, b, lo, hi);
     case 2:
-        return runPeriod<false, false, true, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, false, true, false>(legs, n, s, a, b, lo, hi);
     case 3:
-        return runPeriod<false, true, true, false>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, true, true, false>(legs, n, s, a, b, lo, hi);
     case 4:
-        return runPeriod<false, false, false, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, false, false, true>(legs, n, s, a, b, lo, hi);
     case 5:
-        return runPeriod<false, true, false, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, true, false, true>(legs, n, s, a, b, lo, hi);
     case 6:
-        return runPeriod<false, false, true, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, false, true, true>(legs, n, s, a, b, lo, hi);
     default:
-        return runPeriod<false, true, true, true>(legs, t, n, cur, spd, nut, len, a, b, lo, hi);
+        return runPeriod<Track, false, true, true, true>(legs, n, s, a, b, lo, hi);
     }
 }
+
+/// runPlantPeriod as two functions (templates cannot be cloned): tracking the legs' extremes...
+HEXAMILL_PLANT_CLONES void plantPeriodTracked(int effects, const LegPlant &legs, int n, LegState &s,
+                                              const double *a, const double *b, double *lo,
+                                              double *hi)
+{
+    runPlantPeriod<true>(effects, legs, n, s, a, b, lo, hi);
+}
+
+/// ... and stopping at the first step out of a stroke.
+HEXAMILL_PLANT_CLONES void plantPeriodStopping(int effects, const LegPlant &legs, int n,
+                                               LegState &s, const double *a, const double *b)
+{
+    runPlantPeriod<false>(effects, legs, n, s, a, b, nullptr, nullptr);
+}
+
+} // namespace
 
 HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
 {
     // Run the period without branching per step, keeping each leg's extremes; only when a leg
     // left its stroke somewhere in it, redo the period step by step to stop at that step.
-    const LegVector saved[4] = {m_current, m_speed, m_length, m_nut};
+    const LegPlant legs(m_drive, m_train, voltage, m_loadTorque);
+    const DriveTrain &t = m_train;
+    const int effects = (t.friction ? 1 : 0) | (t.currentLimit ? 2 : 0) | (t.backlash ? 4 : 0);
+    LegState s;
     double lo[kLegCount], hi[kLegCount];
-    for (int i = 0; i < kLegCount; ++i)
-        lo[i] = hi[i] = m_length[i];
-    plantPeriod(voltage, lo, hi);
+    for (int i = 0; i < kLegCount; ++i) {
+        s.cur[i] = m_current[i];
+        s.spd[i] = m_speed[i];
+        s.nut[i] = m_nut[i];
+        s.len[i] = m_length[i];
+    }
+    const LegState saved = s;
+    plantPeriodTracked(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax, lo, hi);
     bool outside = false;
     for (int i = 0; i < kLegCount; ++i)
         outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
-    if (!outside)
-        return -1;
-    m_current = saved[0];
-    m_speed = saved[1];
-    m_length = saved[2];
-    m_nut = saved[3];
-    plantPeriod(voltage, nullptr, nullptr);
-    return stopAtEndStops();
+    if (outside) {
+        s = saved;
+        plantPeriodStopping(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax);
+    }
+    for (int i = 0; i < kLegCount; ++i) {
+        m_current[i] = s.cur[i];
+        m_speed[i] = s.spd[i];
+        m_nut[i] = s.nut[i];
+        m_length[i] = s.len[i];
+    }
+    return outside ? stopAtEndStops() : -1;
 }
 
 HEXAMILL_PHASE int MachineSimulation::stopAtEndStops()

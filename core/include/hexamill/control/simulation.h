@@ -170,7 +170,6 @@ private:
     int plant(const LegVector &voltage);
     /// The plant steps of one period; with `lo`/`hi` it tracks each leg's extremes, without
     /// them it stops after the first step that leaves a stroke.
-    void plantPeriod(const LegVector &voltage, double *lo, double *hi);
     void initialiseDriveTrain();
     void initialiseLoad(const Pose &start);
     int stopAtEndStops();
