@@ -98,6 +98,13 @@ void rotationAndEulerRate(const Eigen::Vector3d &angles, Eigen::Matrix3d &rotati
     eulerRate = eulerRateFrom(s, c);
 }
 
+void rotationAndEulerRate(const double s[3], const double c[3], Eigen::Matrix3d &rotation,
+                          Eigen::Matrix3d &eulerRate)
+{
+    rotation = rotationFrom(s, c);
+    eulerRate = eulerRateFrom(s, c);
+}
+
 Eigen::Vector3d anglesFromRotation(const Eigen::Matrix3d &r)
 {
     const double sb = -r(2, 0);

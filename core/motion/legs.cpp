@@ -14,7 +14,7 @@ LegJet legJet(const LegGeometry &g, const PoseJet &jet)
     sinCos3(jet.th, sn, cs);
     const double sb = sn[1], cb = cs[1], sc = sn[2], cc = cs[2];
     Eigen::Matrix3d r, e;
-    rotationAndEulerRate(jet.th, r, e);
+    rotationAndEulerRate(sn, cs, r, e);
     // dE/du = ∂E/∂b · b' + ∂E/∂c · c'
     Eigen::Matrix3d dEdb, dEdc;
     dEdb << -cc * sb, 0.0, 0.0, -sc * sb, 0.0, 0.0, -cb, 0.0, 0.0;

@@ -18,6 +18,10 @@ void rotationAndEulerRate(const Eigen::Vector3d &angles, Eigen::Matrix3d &rotati
 
 /// sin and cos of the three angles (a, b, c), four lanes at once.
 void sinCos3(const Eigen::Vector3d &angles, double s[3], double c[3]);
+/// rotationAndEulerRate() from the angles' sines and cosines (sinCos3()), for callers that
+/// need those too: the same matrices, bit for bit, without evaluating them twice.
+void rotationAndEulerRate(const double s[3], const double c[3], Eigen::Matrix3d &rotation,
+                          Eigen::Matrix3d &eulerRate);
 
 /// Angles (a, b, c) [rad] of a rotation matrix, with b in [-π/2, π/2]. At gimbal lock
 /// (|b| = π/2) a is set to 0.
