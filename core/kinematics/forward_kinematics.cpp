@@ -92,12 +92,43 @@ FkResult forwardKinematics(const LegGeometry &geometry, const LegVector &lengths
     return result;
 }
 
+namespace {
+/// Leg-length changes that differ from the predicted ones by less are not corrected for [mm].
+constexpr double kJitterMm = 1e-6;
+} // namespace
+
 void FkTracker::reset(const Pose &pose)
 {
     m_pose = pose;
     m_velocity.setZero();
+    m_legDelta.setZero();
+    m_curvature.setZero();
+    m_nextCurvature.setZero();
     m_haveLu = false;
+    m_haveLengths = false;
     m_geometry = nullptr;
+}
+
+void FkTracker::accept(const Vector6d &q, const LegVector &lengths, bool tracking)
+{
+    m_velocity = q - m_pose.toVector();
+    m_legDelta = lengths - m_lengths;
+    m_curvature = m_nextCurvature;
+    if (!tracking) {
+        m_velocity.setZero();
+        m_legDelta.setZero();
+        m_curvature.setZero();
+    } else if (m_haveLu && m_legDelta.squaredNorm() > 1e-14) {
+        // Broyden's update of H (the "bad" one, on the inverse): from two solutions the step
+        // (Δq, Δl) is an exact secant, so after it H Δl = Δq. The chord steps go mostly along
+        // the motion, and there H stays as good as a fresh Jacobian's inverse, where without
+        // it the chord converged more slowly the further the pose had moved since the last
+        // refactorisation. (Elsewhere H ages as before; slow convergence still refactorises.)
+        const Vector6d r = m_velocity - m_inverse * m_legDelta;
+        m_inverse += r * (m_legDelta.transpose() / m_legDelta.squaredNorm());
+    }
+    m_pose = Pose::fromVector(q);
+    m_lengths = lengths;
 }
 
 FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
@@ -114,17 +145,30 @@ FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
         return result;
     }
     if (m_haveLu) {
-        // Chord iterations: q ← q − J₀⁻¹ f(q) with the cached factorisation of J₀, from the
-        // last pose moved on by the last change (a pose tracked at a fixed rate moves
-        // smoothly: the prediction is off by the acceleration only).
+        // Chord iterations q ← q − H f(q) with H ≈ J⁻¹ (a matrix-vector product: cheaper than
+        // the two triangular solves of an LU), from a prediction: the last pose moved on by the
+        // last change q̇, where the legs would have changed by about the last change of the
+        // lengths plus the curvature c along q̇. The difference of the lengths asked for from
+        // that is mapped through H: a noisy drive's legs jitter from period to period, which
+        // the pose alone mispredicts (by far more than the curvature), while c is smooth: it is
+        // estimated from the residual of the first evaluation, c ← c + f₀ (with the true c,
+        // f₀ is only second order in the step).
+        // A smooth motion's lengths need no correction, and its pose prediction is better
+        // without (third-order terms): correct only what clearly is jitter.
         Vector6d q = m_pose.toVector() + m_velocity;
+        LegVector jitter = (lengths - m_lengths) - m_legDelta - m_curvature;
+        if (jitter.cwiseAbs().maxCoeff() > kJitterMm)
+            q += m_inverse * jitter;
+        else
+            jitter.setZero();
         double previous = std::numeric_limits<double>::infinity();
         for (int it = 0; it < 4; ++it) {
             const Vector6d f = inverseKinematics(geometry, Pose::fromVector(q)) - lengths;
             const double residual = f.cwiseAbs().maxCoeff();
+            if (it == 0) // c = l(q + q̇) − l − Δl = f₀ + Δl_now − Δl − (what q was corrected for)
+                m_nextCurvature = f + (lengths - m_lengths) - m_legDelta - jitter;
             if (residual <= options.toleranceMm) {
-                m_velocity = q - m_pose.toVector();
-                m_pose = Pose::fromVector(q);
+                accept(q, lengths, true);
                 result.pose = m_pose;
                 result.iterations = it;
                 result.residualMm = residual;
@@ -135,17 +179,20 @@ FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
             if (!(residual < 0.25 * previous) && it > 0)
                 break;
             previous = residual;
-            q -= m_lu.solve(f);
+            q -= m_inverse * f;
         }
     }
-    // Full Newton from the last pose, then keep its Jacobian for the next calls.
+    // Full Newton from the last pose, then keep its Jacobian's inverse for the next calls.
     result = forwardKinematics(geometry, lengths, m_pose, options);
     if (result.ok()) {
-        m_velocity = result.pose.toVector() - m_pose.toVector();
-        if (!(m_velocity.cwiseAbs().maxCoeff() < 1.0)) // a jump, not tracking
-            m_velocity.setZero();
-        m_pose = result.pose;
-        m_lu.compute(parameterJacobian(geometry, m_pose));
+        const Vector6d q = result.pose.toVector();
+        // A jump, not tracking: predict nothing from it.
+        m_haveLu = false;          // no secant update: the inverse is recomputed here
+        m_nextCurvature.setZero(); // and the curvature estimated anew
+        accept(q, lengths, m_haveLengths && (q - m_pose.toVector()).cwiseAbs().maxCoeff() < 1.0);
+        m_haveLengths = true;
+        const Eigen::PartialPivLU<Matrix6d> lu(parameterJacobian(geometry, m_pose));
+        m_inverse = lu.inverse();
         m_haveLu = true;
         result.iterations += 1; // the refactorisation costs about one Newton step
     }

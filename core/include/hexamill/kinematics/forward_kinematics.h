@@ -46,7 +46,7 @@ FkResult forwardKinematics(const MachineModel &machine, const LegVector &lengths
                            const FkOptions &options = {});
 
 /// Forward kinematics for tracking a pose that moves a little between calls (a control loop):
-/// Newton's chord method, reusing the factorised Jacobian of an earlier solve for as long as it
+/// Newton's chord method, reusing the inverted Jacobian of an earlier solve for as long as it
 /// converges fast, and falling back to forwardKinematics() when it does not. Same answer and
 /// tolerance as forwardKinematics(), at a fraction of the cost per sample.
 class FkTracker
@@ -63,11 +63,20 @@ public:
     const Pose &pose() const { return m_pose; }
 
 private:
+    /// Takes q as the solution for `lengths`; with `tracking` its change from the last one
+    /// predicts the next.
+    void accept(const Vector6d &q, const LegVector &lengths, bool tracking);
+
     Pose m_pose;
-    Vector6d m_velocity = Vector6d::Zero(); ///< change of the pose at the last solve
-    Eigen::PartialPivLU<Matrix6d> m_lu;
+    LegVector m_lengths = LegVector::Zero();   ///< the lengths m_pose was solved for
+    Vector6d m_velocity = Vector6d::Zero();    ///< change of the pose at the last solve
+    LegVector m_legDelta = LegVector::Zero();  ///< change of the lengths at the last solve
+    LegVector m_curvature = LegVector::Zero(); ///< l(q + q̇) − l − Δl, estimated [mm]
+    LegVector m_nextCurvature = LegVector::Zero();
+    Matrix6d m_inverse; ///< J⁻¹ at the last refactorisation
     const LegGeometry *m_geometry = nullptr;
     bool m_haveLu = false;
+    bool m_haveLengths = false;
 };
 
 } // namespace hexamill
