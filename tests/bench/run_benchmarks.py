@@ -224,9 +224,11 @@ def summarise(results, gui):
            s["drill_per_hole_over_g1_move"], 2.0)
     target("validate 10^5 compensated moves / plain G1 moves",
            s["validate_compensated_over_plain_per_move"], 2.0)
-    target("simulation real-time factor (five-axis)",
-           s["simulate_fiveAxis_real_time_factor"], 2000, "higher")
-    target("simulation real-time factor, realistic (five-axis)",
+    # Both with forward kinematics on every 1 ms control sample: issue 17 (ideal drive) and
+    # issue 19 (the realistic profile: noise, ADC, friction, backlash, current limit, load).
+    target("simulation real-time factor, ideal, FK every sample (five-axis)",
+           s["simulate_fiveAxis_real_time_factor"], 3000, "higher")
+    target("simulation real-time factor, realistic, FK every sample (five-axis)",
            s["simulate_fiveAxis_realistic_real_time_factor"], 2000, "higher")
     for mode, g in (gui or {}).items():
         if not g.get("runs"):
