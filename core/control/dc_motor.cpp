@@ -60,19 +60,4 @@ double steadySpeedRadPerS(const DriveParameters &drive, double voltage)
               + m.viscousFrictionNmsPerRad * m.resistanceOhm);
 }
 
-double feedForwardVoltage(const DriveParameters &drive, double rate, double acceleration,
-                          double jerk)
-{
-    const MotorParameters &m = drive.motor;
-    const double r = drive.screwLeadMmPerRad;
-    const double w = rate / r, dw = acceleration / r, ddw = jerk / r;
-    // Current that makes the torque for this speed and acceleration, and the voltage that
-    // drives that current against back-EMF and the winding.
-    const double torque = m.inertiaKgM2 * dw + m.viscousFrictionNmsPerRad * w + drive.loadTorqueNm;
-    const double i = torque / m.torqueConstantNmPerA;
-    const double di
-        = (m.inertiaKgM2 * ddw + m.viscousFrictionNmsPerRad * dw) / m.torqueConstantNmPerA;
-    return m.resistanceOhm * i + m.inductanceH * di + m.backEmfConstantVsPerRad * w;
-}
-
 } // namespace hexamill::control

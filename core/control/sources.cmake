@@ -1,6 +1,5 @@
 set(HEXAMILL_CONTROL_SOURCES
     control/budget.cpp
-    control/cascade_pi.cpp
     control/dc_motor.cpp
     control/leg_sensor.cpp
     control/metrics_json.cpp

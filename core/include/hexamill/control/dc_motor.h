@@ -39,7 +39,20 @@ double steadySpeedRadPerS(const DriveParameters &drive, double voltage);
 /// Voltage that holds a leg rate [mm/s] and acceleration [mm/s²] (and its derivative, jerk
 /// [mm/s³]) on the model: the inverse of the drive, used as feed-forward. The model is what the
 /// controller knows: the motor of Eq. 17 and the constant load torque, not the screw's friction.
-double feedForwardVoltage(const DriveParameters &drive, double rateMmPerS,
-                          double accelerationMmPerS2, double jerkMmPerS3);
+/// Inline: the control law calls it up to three times per leg and period.
+inline double feedForwardVoltage(const DriveParameters &drive, double rate, double acceleration,
+                                 double jerk)
+{
+    const MotorParameters &m = drive.motor;
+    const double r = drive.screwLeadMmPerRad;
+    const double w = rate / r, dw = acceleration / r, ddw = jerk / r;
+    // Current that makes the torque for this speed and acceleration, and the voltage that
+    // drives that current against back-EMF and the winding.
+    const double torque = m.inertiaKgM2 * dw + m.viscousFrictionNmsPerRad * w + drive.loadTorqueNm;
+    const double i = torque / m.torqueConstantNmPerA;
+    const double di
+        = (m.inertiaKgM2 * ddw + m.viscousFrictionNmsPerRad * dw) / m.torqueConstantNmPerA;
+    return m.resistanceOhm * i + m.inductanceH * di + m.backEmfConstantVsPerRad * w;
+}
 
 } // namespace hexamill::control
