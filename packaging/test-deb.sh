@@ -46,7 +46,6 @@ outside=$(grep -v -E '^/usr(/|$)|^/$' <<<"$files" || true)
 ok "dpkg-deb -c lists all ${#expected[@]} expected files, nothing outside /usr"
 
 # ---- control fields
-info=$(dpkg-deb -I "$deb")
 field() { dpkg-deb -f "$deb" "$1"; }
 [[ $(field Package) == hexamill ]] || fail "Package: $(field Package)"
 [[ $(field Version) == "$version" ]] || fail "Version: $(field Version)"
@@ -66,7 +65,11 @@ description=$(field Description)
     || fail "Description needs a synopsis and a long description: $description"
 ok "dpkg-deb -I: Package hexamill, Version $version, Section science, Architecture $arch"
 ok "Depends: $depends"
-grep -q 'Recommends:' <<<"$info" && ok "Recommends: $(field Recommends)"
+recommends=$(field Recommends)
+# Qt's own strings (standard buttons, file dialogs) come from Debian's package, not from ours.
+grep -qE '(^|, )qt6-translations-l10n(,|$| )' <<<"$recommends" \
+    || fail "Recommends lacks qt6-translations-l10n: $recommends"
+ok "Recommends: $recommends"
 
 # ---- the files themselves
 root=$out/root
@@ -79,6 +82,23 @@ if command -v man >/dev/null; then
     man -l "$root/usr/share/man/man1/hexamill.1.gz" 2>&1 >/dev/null | grep . && fail "man warns"
 fi
 [[ $("$root/usr/bin/hexamill" --version) == "hexamill $version"* ]] || fail "hexamill --version"
+# The packaged binary finds Debian's qtbase_de.qm (this machine has the recommended
+# qt6-translations-l10n) and its own Indonesian catalogue of Qt's strings.
+qm_de=/usr/share/qt6/translations/qtbase_de.qm
+if [[ -f $qm_de ]]; then
+    shown=$(env -i PATH=/usr/bin:/bin "HOME=$out" QT_QPA_PLATFORM=offscreen LANG=de_DE.UTF-8 \
+        "$root/usr/bin/hexamill" --show-translations 2>/dev/null)
+    grep -qxF "translation: $qm_de" <<<"$shown" || fail "German: $qm_de not loaded: $shown"
+    grep -qxF 'standard buttons: Speichern | Verwerfen | Abbrechen' <<<"$shown" \
+        || fail "German standard buttons: $shown"
+    shown=$(env -i PATH=/usr/bin:/bin "HOME=$out" QT_QPA_PLATFORM=offscreen LANG=id_ID.UTF-8 \
+        "$root/usr/bin/hexamill" --show-translations 2>/dev/null)
+    grep -qxF 'standard buttons: Simpan | Buang | Batal' <<<"$shown" \
+        || fail "Indonesian standard buttons: $shown"
+    ok "hexamill --show-translations: German from $qm_de, Indonesian from its own catalogue"
+else
+    fail "$qm_de is missing: install qt6-translations-l10n (scripts/install-deps test)"
+fi
 if command -v desktop-file-validate >/dev/null; then
     desktop-file-validate "$root/usr/share/applications/hexamill.desktop" || fail "desktop file"
 fi

@@ -58,6 +58,31 @@ qt_add_resources(hexamill_ui hexamill_ui_plurals
     BASE "${CMAKE_CURRENT_BINARY_DIR}"
     FILES ${_hexamill_plurals_qm})
 
+# Qt's own strings (standard buttons, file dialogs) for the languages Qt has no qtbase_<lang>.qm
+# for: hand-written in Qt's contexts (QPlatformTheme, QFileDialog, ...), so lupdate never touches
+# them; compiled here and embedded as :/i18n/hexamill_qt_<lang>.qm, which installTranslations()
+# puts in front of qtbase (ui/application.cpp).
+set(HEXAMILL_QT_SUPPLEMENT_TS_FILES "${PROJECT_SOURCE_DIR}/translations/hexamill_qt_id.ts")
+add_custom_target(hexamill_ui_qt_strings)
+qt_add_lrelease(hexamill_ui_qt_strings
+    TS_FILES ${HEXAMILL_QT_SUPPLEMENT_TS_FILES}
+    QM_FILES_OUTPUT_VARIABLE _hexamill_qt_strings_qm
+    NO_TARGET_DEPENDENCY)
+qt_add_resources(hexamill_ui hexamill_ui_qt_strings
+    PREFIX /i18n
+    BASE "${CMAKE_CURRENT_BINARY_DIR}"
+    FILES ${_hexamill_qt_strings_qm})
+
+# The interface languages besides English, for packaging/ (the AppImage bundles Qt's
+# qtbase_<lang>.qm for each of them where Qt has one).
+set(HEXAMILL_UI_LANGUAGES "")
+foreach(_ts IN LISTS HEXAMILL_TS_FILES)
+    cmake_path(GET _ts STEM _stem)
+    string(REGEX REPLACE "^hexamill_" "" _language "${_stem}")
+    list(APPEND HEXAMILL_UI_LANGUAGES "${_language}")
+endforeach()
+set(HEXAMILL_UI_LANGUAGES "${HEXAMILL_UI_LANGUAGES}" CACHE INTERNAL "Interface languages (not en)")
+
 # What tests/ui/translations.cmake's completeness check needs: lupdate, the sources, the files.
 set(_hexamill_i18n_json_sources "")
 foreach(_source IN LISTS HEXAMILL_I18N_SOURCES)

@@ -89,6 +89,21 @@ else()
         OUTPUT_VARIABLE _qt_plugins OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
+# Qt's translations folder (qtbase_<lang>.qm, bundled for HexaMill's languages).
+find_program(HEXAMILL_QTPATHS NAMES qtpaths6 qtpaths)
+set(_qt_translations "")
+if(HEXAMILL_QTPATHS)
+    execute_process(COMMAND ${HEXAMILL_QTPATHS} --query QT_INSTALL_TRANSLATIONS
+        OUTPUT_VARIABLE _qt_translations OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(_qt_translation_files "")
+foreach(_language IN LISTS HEXAMILL_UI_LANGUAGES)
+    if(EXISTS "${_qt_translations}/qtbase_${_language}.qm")
+        list(APPEND _qt_translation_files "${_qt_translations}/qtbase_${_language}.qm")
+    endif()
+endforeach()
+list(JOIN HEXAMILL_UI_LANGUAGES " " _languages)
+
 file(GLOB_RECURSE _appimage_data CONFIGURE_DEPENDS
     "${HEXAMILL_RESOURCES_DIR}/machines/*" "${HEXAMILL_RESOURCES_DIR}/examples/*")
 add_custom_command(OUTPUT "${HEXAMILL_APPIMAGE}"
@@ -101,12 +116,14 @@ add_custom_command(OUTPUT "${HEXAMILL_APPIMAGE}"
         --appdir "${CMAKE_CURRENT_BINARY_DIR}/AppDir"
         --output "${HEXAMILL_APPIMAGE}"
         --version "${PROJECT_VERSION}"
+        --qt-translations-dir "${_qt_translations}"
+        --languages "${_languages}"
     DEPENDS hexamill hexamill_appimage_runtime hexamill_icons
         "${CMAKE_CURRENT_SOURCE_DIR}/build-appimage.sh"
         "${HEXAMILL_RESOURCES_DIR}/hexamill.desktop"
         "${HEXAMILL_RESOURCES_DIR}/io.github.hexamill.HexaMill.metainfo.xml"
         "${HEXAMILL_RESOURCES_DIR}/mime/hexamill-gcode.xml"
-        "${HEXAMILL_ICON_SVG}" ${_icon_pngs} ${_appimage_data}
+        "${HEXAMILL_ICON_SVG}" ${_icon_pngs} ${_appimage_data} ${_qt_translation_files}
     COMMENT "Building ${HEXAMILL_APPIMAGE}"
     USES_TERMINAL
     VERBATIM)

@@ -9,6 +9,7 @@ usage() {
     cat <<'EOF'
 Usage: build-appimage.sh --binary FILE --runtime FILE --source-dir DIR --icons-dir DIR
                          --qt-plugins-dir DIR --appdir DIR --output FILE [--version V]
+                         [--qt-translations-dir DIR --languages "de id"]
 
   --binary          the built hexamill executable
   --runtime         the AppImage runtime (ELF with "AI\x02" at offset 8)
@@ -18,10 +19,15 @@ Usage: build-appimage.sh --binary FILE --runtime FILE --source-dir DIR --icons-d
   --appdir          where to assemble the AppDir (emptied first)
   --output          the AppImage to write
   --version         version recorded in the desktop entry (X-AppImage-Version)
+  --qt-translations-dir  Qt's translations folder (qtbase_<lang>.qm)
+  --languages       HexaMill's interface languages besides English: their qtbase_<lang>.qm
+                    are bundled where Qt has one (Qt has none for Indonesian; HexaMill
+                    embeds its own, see translations/hexamill_qt_id.ts)
 EOF
 }
 
 binary='' runtime='' source_dir='' icons_dir='' plugins_dir='' appdir='' output='' version=''
+translations_dir='' languages=''
 while (($#)); do
     case $1 in
     --binary) binary=$2 ;;
@@ -32,6 +38,8 @@ while (($#)); do
     --appdir) appdir=$2 ;;
     --output) output=$2 ;;
     --version) version=$2 ;;
+    --qt-translations-dir) translations_dir=$2 ;;
+    --languages) languages=$2 ;;
     -h | --help) usage; exit 0 ;;
     *) echo "build-appimage: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
     esac
@@ -173,10 +181,23 @@ while IFS= read -r -d '' f; do
     patchelf --set-rpath "$rpath" "$f"
 done < <(find "$appdir/usr/bin" "$appdir/usr/lib" "$appdir/usr/plugins" -type f -print0)
 
+# Qt's own translations (standard buttons, file dialogs), where QLibraryInfo finds them through
+# qt.conf below; ui/application.cpp also looks there itself, should Qt's path be wrong.
+mkdir -p "$appdir/usr/share/qt6/translations"
+for lang in $languages; do
+    qm=$translations_dir/qtbase_$lang.qm
+    if [[ -n $translations_dir && -f $qm ]]; then
+        cp "$qm" "$appdir/usr/share/qt6/translations/"
+    else
+        log "no qtbase_$lang.qm in '$translations_dir' (Debian: qt6-translations-l10n)"
+    fi
+done
+
 cat >"$appdir/usr/bin/qt.conf" <<'EOF'
 [Paths]
 Prefix = ../
 Plugins = plugins
+Translations = share/qt6/translations
 EOF
 
 # ---- desktop integration and data

@@ -87,6 +87,7 @@ expected=(
     usr/share/icons/hicolor/16x16/apps/hexamill.png
     usr/share/icons/hicolor/256x256/apps/hexamill.png
     usr/share/hexamill/machines/paper.json
+    usr/share/qt6/translations/qtbase_de.qm
 )
 for f in "${expected[@]}"; do
     grep -qxF "$f" <<<"$listing" || fail "missing in the image: $f"
@@ -169,6 +170,8 @@ done < <(find "$root/usr" -type f \( -name '*.so*' -o -path '*/usr/bin/hexamill'
 ok "all bundled ELF files resolve; Qt comes from usr/lib; RUNPATHs are \$ORIGIN-relative"
 grep -q '^Prefix *= *\.\./' "$root/usr/bin/qt.conf" || fail "usr/bin/qt.conf: Prefix"
 grep -q '^Plugins *= *plugins' "$root/usr/bin/qt.conf" || fail "usr/bin/qt.conf: Plugins"
+grep -q '^Translations *= *share/qt6/translations' "$root/usr/bin/qt.conf" \
+    || fail "usr/bin/qt.conf: Translations"
 if command -v desktop-file-validate >/dev/null; then
     desktop-file-validate "$root/hexamill.desktop" || fail "desktop-file-validate hexamill.desktop"
     ok "desktop-file-validate accepts the AppDir's hexamill.desktop"
@@ -177,6 +180,32 @@ if command -v identify >/dev/null; then
     [[ $(identify -format '%m %wx%h' "$root/.DirIcon") == 'PNG 256x256' ]] || fail ".DirIcon"
     ok ".DirIcon is a 256x256 PNG"
 fi
+
+# ---------------------------------------------------------------------------------------------
+step "Qt's translations: a standard dialog in German and Indonesian (offscreen)"
+# --show-translations lists the translators installed and the buttons a QMessageBox shows.
+show_translations() { # show_translations LANG [APPRUN]
+    "${clean_env[@]}" QT_QPA_PLATFORM=offscreen "LANG=$1" "${2:-squashfs-root/AppRun}" \
+        --show-translations 2>/dev/null
+}
+qm_de=$root/usr/share/qt6/translations/qtbase_de.qm
+out=$(show_translations de_DE.UTF-8)
+grep -qxF "translation: $qm_de" <<<"$out" || fail "German: qtbase_de.qm not loaded from the bundle: $out"
+grep -qxF 'standard buttons: Speichern | Verwerfen | Abbrechen' <<<"$out" \
+    || fail "German: the standard buttons are not translated: $out"
+ok "German: $(grep '^standard buttons' <<<"$out"), from usr/share/qt6/translations/qtbase_de.qm"
+out=$(show_translations id_ID.UTF-8)
+grep -qxF 'standard buttons: Simpan | Buang | Batal' <<<"$out" \
+    || fail "Indonesian: the standard buttons are not translated: $out"
+ok "Indonesian: $(grep '^standard buttons' <<<"$out") (HexaMill's own catalogue)"
+# A relocated bundle whose qt.conf does not name the folder: HexaMill finds it itself.
+cp -a squashfs-root relocated
+sed -i '/^Translations/d' relocated/usr/bin/qt.conf
+out=$(show_translations de_DE.UTF-8 relocated/AppRun)
+grep -qxF "translation: $work/relocated/usr/share/qt6/translations/qtbase_de.qm" <<<"$out" \
+    || fail "without qt.conf's Translations, qtbase_de.qm was not found: $out"
+rm -rf relocated
+ok "without qt.conf's Translations line, qtbase_de.qm is still found beside the executable"
 
 # ---------------------------------------------------------------------------------------------
 step "validate (if this build has it)"

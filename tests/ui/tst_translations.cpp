@@ -18,8 +18,10 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileDialog>
 #include <QGroupBox>
 #include <QHash>
 #include <QHeaderView>
@@ -29,6 +31,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSet>
 #include <QStandardPaths>
@@ -204,7 +207,9 @@ private slots:
     void menuAcceleratorsAreUnique_data();
     void menuAcceleratorsAreUnique();
     void preferencesOffersTheLanguages();
-    void qtDialogsFollowWhenQtTranslationsAreInstalled();
+    void standardDialogsTranslated_data();
+    void standardDialogsTranslated();
+    void qtCatalogueFoldersIncludeTheBundle();
 };
 
 void TestTranslations::initTestCase()
@@ -431,17 +436,64 @@ void TestTranslations::preferencesOffersTheLanguages()
     QCOMPARE(PreferencesDialog::language(), QString());
 }
 
-void TestTranslations::qtDialogsFollowWhenQtTranslationsAreInstalled()
+void TestTranslations::standardDialogsTranslated_data()
 {
-    const QString dir = QLibraryInfo::path(QLibraryInfo::TranslationsPath);
-    if (!QFile::exists(dir + QStringLiteral("/qtbase_de.qm")))
-        QSKIP("Qt's own translations are not installed (Debian: qt6-translations-l10n)");
-    QDialogButtonBox english(QDialogButtonBox::Cancel);
-    const QString cancel = english.button(QDialogButtonBox::Cancel)->text();
-    installTranslations(QStringLiteral("de"));
-    QDialogButtonBox german(QDialogButtonBox::Cancel);
-    QVERIFY2(german.button(QDialogButtonBox::Cancel)->text() != cancel,
-             qPrintable(german.button(QDialogButtonBox::Cancel)->text()));
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QString>("catalogue");   // the file that must be installed for it
+    QTest::addColumn<QStringList>("buttons"); // Save, Discard, Cancel
+    QTest::addColumn<QString>("filesOfType");
+    // German: Qt's qtbase_de.qm (Debian: qt6-translations-l10n, a test dependency).
+    QTest::newRow("German") << QStringLiteral("de")
+                            << QLibraryInfo::path(QLibraryInfo::TranslationsPath)
+                                   + QStringLiteral("/qtbase_de.qm")
+                            << QStringList{QStringLiteral("Speichern"), QStringLiteral("Verwerfen"),
+                                           QStringLiteral("Abbrechen")}
+                            << QStringLiteral("Dateien des Typs:");
+    // Indonesian: Qt has no qtbase_id.qm; HexaMill's translations/hexamill_qt_id.ts.
+    QTest::newRow("Indonesian") << QStringLiteral("id")
+                                << QStringLiteral(":/i18n/hexamill_qt_id.qm")
+                                << QStringList{QStringLiteral("Simpan"), QStringLiteral("Buang"),
+                                               QStringLiteral("Batal")}
+                                << QStringLiteral("Jenis berkas:");
+}
+
+void TestTranslations::standardDialogsTranslated()
+{
+    QFETCH(QString, language);
+    QFETCH(QString, catalogue);
+    QFETCH(QStringList, buttons);
+    QFETCH(QString, filesOfType);
+    QVERIFY2(QFile::exists(catalogue), qPrintable(catalogue + QStringLiteral(" is missing")));
+    QCOMPARE(installTranslations(language), language);
+    QVERIFY2(installedTranslationFiles().contains(catalogue),
+             qPrintable(installedTranslationFiles().join(QLatin1String(", "))));
+
+    QMessageBox box(QMessageBox::Question, QString(), QString(),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    const QStringList shown{box.button(QMessageBox::Save)->text(),
+                            box.button(QMessageBox::Discard)->text(),
+                            box.button(QMessageBox::Cancel)->text()};
+    QCOMPARE(shown, buttons);
+    QVERIFY2(translationReport().contains(QStringLiteral("standard buttons: ")
+                                          + buttons.join(QLatin1String(" | "))),
+             qPrintable(translationReport()));
+
+    // Qt's own (non-native) file dialog.
+    QFileDialog dialog;
+    dialog.setOption(QFileDialog::DontUseNativeDialog);
+    dialog.show();
+    auto *typeLabel = dialog.findChild<QLabel *>(QStringLiteral("fileTypeLabel"));
+    QVERIFY(typeLabel);
+    QCOMPARE(typeLabel->text(), filesOfType);
+}
+
+void TestTranslations::qtCatalogueFoldersIncludeTheBundle()
+{
+    // Qt's own folder first, then the AppImage's layout beside the executable.
+    const QStringList folders = qtTranslationFolders();
+    QCOMPARE(folders.value(0), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+    QVERIFY(folders.contains(QDir::cleanPath(QCoreApplication::applicationDirPath()
+                                             + QStringLiteral("/../share/qt6/translations"))));
 }
 
 QTEST_MAIN(TestTranslations)
