@@ -387,12 +387,47 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+81"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+67"/>
+        <source>Line %1 is out of reach where the program sits now. Let Program ▸ Place on the Machine find a work offset where it fits, or set one with Program ▸ Work Offset.</source>
+        <translation>Zeile %1 liegt an der jetzigen Stelle des Programms außerhalb der Reichweite. Lassen Sie mit Programm ▸ Auf der Maschine platzieren eine Nullpunktverschiebung suchen, bei der es passt, oder legen Sie eine mit Programm ▸ Nullpunktverschiebung fest.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Line %1 is too fast for actuator %2. Lower the feed F on that line, or turn off Program ▸ Strict Rate Check so that the machine slows down there by itself.</source>
+        <translation>Zeile %1 ist für Aktor %2 zu schnell. Senken Sie den Vorschub F in dieser Zeile, oder schalten Sie Programm ▸ Strenge Geschwindigkeitsprüfung aus, damit die Maschine dort von selbst langsamer fährt.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Line %1 runs slower than programmed: actuator %2 cannot go faster. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Zeile %1 läuft langsamer als programmiert: Aktor %2 kann nicht schneller. Kein Fehler; senken Sie dort F, wenn die Zeitschätzung zum Programm passen soll.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Line %1 runs slower than programmed: the machine&apos;s speed limits cap it. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Zeile %1 läuft langsamer als programmiert: Die Geschwindigkeitsgrenzen der Maschine bremsen sie. Kein Fehler; senken Sie dort F, wenn die Zeitschätzung zum Programm passen soll.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>At line %1 the platform would come too close to a pose where it goes soft or the legs touch. Move the program (Program ▸ Place on the Machine, or a work offset) or tilt the tool less (A, B) there.</source>
+        <translation>In Zeile %1 käme die Plattform einer Stellung zu nahe, in der sie nachgiebig wird oder sich die Aktoren berühren. Verschieben Sie das Programm (Programm ▸ Auf der Maschine platzieren oder eine Nullpunktverschiebung) oder neigen Sie das Werkzeug dort weniger (A, B).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Correct the G-code at line %1 (double-click the row to go there).</source>
+        <translation>Korrigieren Sie den G-Code in Zeile %1 (ein Doppelklick auf den Eintrag springt dorthin).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correct the program file and open it again.</source>
+        <translation>Korrigieren Sie die Programmdatei und öffnen Sie sie erneut.</translation>
+    </message>
+    <message>
+        <location line="+57"/>
         <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
         <translation>Zeile %1 von %2 (eine Unterprogrammdatei des Programms; Doppelklick zeigt sie)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>Fehler</translation>
@@ -461,12 +496,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Filter (Code, Meldung)</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>No program loaded.</source>
         <translation>Kein Programm geladen.</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-24"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n Hinweis</numerusform>
@@ -484,7 +519,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n Warnung</numerusform>
@@ -492,7 +527,7 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-21"/>
+        <location line="-22"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -502,7 +537,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n Fehler</numerusform>
@@ -558,21 +593,51 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Envelope X %1…%2  Y %3…%4  Z %5…%6 mm</source>
-        <translation>Hüllquader X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
+        <source>The tool tip moves within X %1…%2  Y %3…%4  Z %5…%6 mm</source>
+        <translation>Die Werkzeugspitze bewegt sich in X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Legs [mm]:</source>
-        <translation>Aktorlängen [mm]:</translation>
+        <location line="+14"/>
+        <source>Actuator</source>
+        <translation>Aktor</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Worst margins: stroke %1 mm (actuator %2, line %3), joints %4°, condition %5, leg gap %6 mm</source>
-        <translation>Kleinste Reserven: Hub %1 mm (Aktor %2, Zeile %3), Gelenke %4°, Konditionszahl %5, Beinabstand %6 mm</translation>
+        <location line="+1"/>
+        <source>shortest [mm]</source>
+        <translation>kürzeste [mm]</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+1"/>
+        <source>longest [mm]</source>
+        <translation>längste [mm]</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
+        <translation>Hubreserve an der engsten Stelle: %1 mm (Aktor %2, Zeile %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Joint tilt left: %1°</source>
+        <translation>Reserve der Gelenkneigung: %1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
+        <translation>Steifigkeit: Konditionszahl bis %1 (1 ist ideal; je größer, desto näher kommt die Plattform einer Stellung, in der sie nachgiebig wird)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Closest two legs come to each other: %1 mm (surface to surface)</source>
+        <translation>Kleinster Abstand zweier Aktoren: %1 mm (Oberfläche zu Oberfläche)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>What to do:</source>
+        <translation>Was zu tun ist:</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Speed bound by: %1</source>
         <translation>Geschwindigkeit begrenzt durch: %1</translation>
     </message>
@@ -1440,7 +1505,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+668"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -1698,7 +1763,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-198"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -1713,7 +1778,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-381"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -1735,8 +1800,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+146"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
     </message>
@@ -1902,12 +1967,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+55"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
@@ -2077,7 +2142,7 @@ Für diese Maschine verwenden?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI und Tippbetrieb</translation>
@@ -2782,7 +2847,7 @@ Für diese Maschine verwenden?</numerusform>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/application.cpp" line="+92"/>
+        <location filename="../ui/application.cpp" line="+146"/>
         <source>CNC HMI and simulator for a five-axis hexapod mill</source>
         <translation>CNC-Bedienoberfläche und Simulator für eine Fünfachs-Hexapod-Fräsmaschine</translation>
     </message>
@@ -2790,6 +2855,11 @@ Für diese Maschine verwenden?</numerusform>
         <location line="+4"/>
         <source>G-code program to open</source>
         <translation>Zu öffnendes G-Code-Programm</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Print the translation files in use and the buttons of a standard dialog, then exit</source>
+        <translation>Gibt die verwendeten Übersetzungsdateien und die Schaltflächen eines Standarddialogs aus und beendet das Programm</translation>
     </message>
 </context>
 </TS>

@@ -386,12 +386,47 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+81"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+67"/>
+        <source>Line %1 is out of reach where the program sits now. Let Program ▸ Place on the Machine find a work offset where it fits, or set one with Program ▸ Work Offset.</source>
+        <translation>Baris %1 di luar jangkauan pada posisi program saat ini. Biarkan Program ▸ Tempatkan di Mesin mencari offset benda kerja yang pas, atau atur sendiri lewat Program ▸ Offset Benda Kerja.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Line %1 is too fast for actuator %2. Lower the feed F on that line, or turn off Program ▸ Strict Rate Check so that the machine slows down there by itself.</source>
+        <translation>Baris %1 terlalu cepat untuk aktuator %2. Turunkan laju pemakanan F pada baris itu, atau matikan Program ▸ Pemeriksaan Laju Ketat agar mesin melambat sendiri di sana.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Line %1 runs slower than programmed: actuator %2 cannot go faster. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Baris %1 berjalan lebih lambat dari yang diprogram: aktuator %2 tidak bisa lebih cepat. Tidak perlu diperbaiki; turunkan F di sana bila perkiraan waktu harus sesuai dengan program.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Line %1 runs slower than programmed: the machine&apos;s speed limits cap it. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Baris %1 berjalan lebih lambat dari yang diprogram: batas kecepatan mesin menahannya. Tidak perlu diperbaiki; turunkan F di sana bila perkiraan waktu harus sesuai dengan program.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>At line %1 the platform would come too close to a pose where it goes soft or the legs touch. Move the program (Program ▸ Place on the Machine, or a work offset) or tilt the tool less (A, B) there.</source>
+        <translation>Pada baris %1 platform akan terlalu dekat dengan pose di mana ia kehilangan kekakuan atau kaki-kakinya bersentuhan. Geser program (Program ▸ Tempatkan di Mesin, atau offset benda kerja) atau kurangi kemiringan pahat (A, B) di sana.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Correct the G-code at line %1 (double-click the row to go there).</source>
+        <translation>Perbaiki G-code pada baris %1 (klik ganda entri ini untuk menuju ke sana).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correct the program file and open it again.</source>
+        <translation>Perbaiki berkas program, lalu buka lagi.</translation>
+    </message>
+    <message>
+        <location line="+57"/>
         <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
         <translation>Baris %1 dari %2 (berkas subrutin program ini; klik ganda untuk melihatnya)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>error</source>
         <comment>diagnostic severity</comment>
         <translation>kesalahan</translation>
@@ -460,12 +495,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Saring kode/pesan</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+41"/>
         <source>No program loaded.</source>
         <translation>Belum ada program yang dimuat.</translation>
     </message>
     <message numerus="yes">
-        <location line="-23"/>
+        <location line="-24"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n catatan</numerusform>
@@ -481,14 +516,14 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n peringatan</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-21"/>
+        <location line="-22"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -497,7 +532,7 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n kesalahan</numerusform>
@@ -550,21 +585,51 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Envelope X %1…%2  Y %3…%4  Z %5…%6 mm</source>
-        <translation>Selubung X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
+        <source>The tool tip moves within X %1…%2  Y %3…%4  Z %5…%6 mm</source>
+        <translation>Ujung pahat bergerak dalam X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Legs [mm]:</source>
-        <translation>Panjang aktuator [mm]:</translation>
+        <location line="+14"/>
+        <source>Actuator</source>
+        <translation>Aktuator</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Worst margins: stroke %1 mm (actuator %2, line %3), joints %4°, condition %5, leg gap %6 mm</source>
-        <translation>Margin terkecil: langkah %1 mm (aktuator %2, baris %3), sendi %4°, bilangan kondisi %5, celah antarkaki %6 mm</translation>
+        <location line="+1"/>
+        <source>shortest [mm]</source>
+        <translation>terpendek [mm]</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+1"/>
+        <source>longest [mm]</source>
+        <translation>terpanjang [mm]</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
+        <translation>Sisa langkah di titik tersempit: %1 mm (aktuator %2, baris %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Joint tilt left: %1°</source>
+        <translation>Sisa kemiringan sendi: %1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
+        <translation>Kekakuan: bilangan kondisi hingga %1 (1 ideal; makin besar, makin dekat platform ke pose di mana ia kehilangan kekakuan)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Closest two legs come to each other: %1 mm (surface to surface)</source>
+        <translation>Jarak terdekat antara dua kaki: %1 mm (permukaan ke permukaan)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>What to do:</source>
+        <translation>Yang perlu dilakukan:</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Speed bound by: %1</source>
         <translation>Kecepatan dibatasi oleh: %1</translation>
     </message>
@@ -1432,7 +1497,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+647"/>
+        <location filename="../ui/main_window.cpp" line="+668"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -1690,7 +1755,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-185"/>
+        <location filename="../ui/main_window.cpp" line="-198"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -1705,7 +1770,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-381"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -1727,8 +1792,8 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+143"/>
-        <location line="+59"/>
+        <location line="+146"/>
+        <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -1892,12 +1957,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+55"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
@@ -2063,7 +2128,7 @@ Gunakan untuk mesin ini?</numerusform>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+67"/>
+        <location filename="../ui/main_window_manual.cpp" line="+70"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI dan jog</translation>
@@ -2764,7 +2829,7 @@ Gunakan untuk mesin ini?</numerusform>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/application.cpp" line="+92"/>
+        <location filename="../ui/application.cpp" line="+146"/>
         <source>CNC HMI and simulator for a five-axis hexapod mill</source>
         <translation>HMI CNC dan simulator untuk mesin frais heksapod lima sumbu</translation>
     </message>
@@ -2772,6 +2837,11 @@ Gunakan untuk mesin ini?</numerusform>
         <location line="+4"/>
         <source>G-code program to open</source>
         <translation>Program G-code yang akan dibuka</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Print the translation files in use and the buttons of a standard dialog, then exit</source>
+        <translation>Cetak berkas terjemahan yang dipakai dan tombol dialog standar, lalu keluar</translation>
     </message>
 </context>
 </TS>

@@ -9,3 +9,6 @@ hexamill_add_test(tst_ngc SOURCES tst_ngc.cpp LIBS hexamill::ui LABELS ui)
 hexamill_add_test(tst_manual SOURCES tst_manual.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)
 hexamill_add_test(tst_operator_screen SOURCES tst_operator_screen.cpp LIBS hexamill::ui
                   LABELS ui TIMEOUT 600)
+# The validation panel's plain words and "what to do" hints, on real validations.
+hexamill_add_test(tst_validation_panel SOURCES tst_validation_panel.cpp LIBS hexamill::ui
+                  LABELS ui)

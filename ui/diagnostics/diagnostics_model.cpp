@@ -3,8 +3,10 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QStyle>
 
+#include <string_view>
 #include <tuple>
 
 namespace hexamill::ui {
@@ -23,6 +25,80 @@ void DiagnosticsModel::setDiagnostics(std::vector<Diagnostic> diagnostics,
     for (const Diagnostic &d : m_items)
         ++m_counts[int(d.severity)];
     endResetModel();
+}
+
+namespace {
+
+/// The actuator a validation message names ("... actuator 3 ..."), 0 when none. The messages
+/// are core's, in English, and name the actuator this way (validate/validator.cpp).
+int actuatorNamedIn(const std::string &message)
+{
+    static const QRegularExpression actuator(QStringLiteral("\\bactuator (\\d+)"));
+    const QRegularExpressionMatch m = actuator.match(QString::fromStdString(message));
+    return m.hasMatch() ? m.captured(1).toInt() : 0;
+}
+
+bool hasCode(const Diagnostic &d, std::string_view code)
+{
+    return d.code == code;
+}
+
+/// Validation's stable codes (core/validate/codes.h, internal to the core; the CLI and the
+/// JSON reports print the same strings).
+namespace hintcode {
+constexpr std::string_view kStrokeMax = "stroke.max";
+constexpr std::string_view kStrokeMin = "stroke.min";
+constexpr std::string_view kJointBase = "joint.base";
+constexpr std::string_view kJointPlatform = "joint.platform";
+constexpr std::string_view kRateStrict = "rate.strict";
+constexpr std::string_view kFeedLimited = "feed.limited";
+constexpr std::string_view kSingularity = "singularity";
+constexpr std::string_view kClearance = "clearance";
+} // namespace hintcode
+
+} // namespace
+
+QString DiagnosticsModel::hint(const Diagnostic &d)
+{
+    namespace codes = hintcode;
+    const QString line = QString::number(d.line);
+    if (hasCode(d, codes::kStrokeMax) || hasCode(d, codes::kStrokeMin)
+        || hasCode(d, codes::kJointBase) || hasCode(d, codes::kJointPlatform))
+        return tr("Line %1 is out of reach where the program sits now. Let Program ▸ Place on "
+                  "the Machine find a work offset where it fits, or set one with Program ▸ Work "
+                  "Offset.")
+            .arg(line);
+    if (hasCode(d, codes::kRateStrict)) {
+        const int actuator = actuatorNamedIn(d.message);
+        return tr("Line %1 is too fast for actuator %2. Lower the feed F on that line, or turn "
+                  "off Program ▸ Strict Rate Check so that the machine slows down there by "
+                  "itself.")
+            .arg(line)
+            .arg(actuator);
+    }
+    if (hasCode(d, codes::kFeedLimited)) {
+        const int actuator = actuatorNamedIn(d.message);
+        if (actuator > 0)
+            return tr("Line %1 runs slower than programmed: actuator %2 cannot go faster. "
+                      "Nothing to fix; lower F there if the time estimate should match the "
+                      "program.")
+                .arg(line)
+                .arg(actuator);
+        return tr("Line %1 runs slower than programmed: the machine's speed limits cap it. "
+                  "Nothing to fix; lower F there if the time estimate should match the program.")
+            .arg(line);
+    }
+    if (hasCode(d, codes::kSingularity) || hasCode(d, codes::kClearance))
+        return tr("At line %1 the platform would come too close to a pose where it goes soft or "
+                  "the legs touch. Move the program (Program ▸ Place on the Machine, or a work "
+                  "offset) or tilt the tool less (A, B) there.")
+            .arg(line);
+    if (d.severity == Severity::Error)
+        return d.line > 0 ? tr("Correct the G-code at line %1 (double-click the row to go "
+                               "there).")
+                                .arg(line)
+                          : tr("Correct the program file and open it again.");
+    return {};
 }
 
 void DiagnosticsModel::retranslate()
@@ -82,6 +158,11 @@ QVariant DiagnosticsModel::data(const QModelIndex &index, int role) const
                       "it)")
                 .arg(d.line)
                 .arg(QDir::toNativeSeparators(QString::fromStdString(d.file)));
+        if (index.column() == MessageColumn) {
+            const QString what = hint(d);
+            const QString message = QString::fromStdString(d.message);
+            return what.isEmpty() ? message : message + QStringLiteral("\n\n") + what;
+        }
         [[fallthrough]];
     case Qt::DisplayRole:
         switch (index.column()) {

@@ -42,6 +42,10 @@ public:
     bool isOtherFile(const Diagnostic &d) const;
     const Diagnostic &diagnostic(int row) const { return m_items[std::size_t(row)]; }
     int count(Severity severity) const;
+    /// What to do about a diagnostic, in a machinist's words, keyed on its stable code: out of
+    /// reach -> Place on the Machine or a work offset; too fast -> the line and the actuator
+    /// that limits it. Empty for notes. Shown in the message's tooltip and the panel's summary.
+    static QString hint(const Diagnostic &d);
     /// Tells the views that the headers and severity names are in another language now.
     void retranslate();
 

@@ -128,9 +128,9 @@ void DiagnosticsPanel::updateCounts()
 void DiagnosticsPanel::showSummary()
 {
     // The work offset it was validated with is part of the verdict: valid at this offset.
-    m_summary->setText(m_shown ? QStringLiteral("%1<br>%2")
+    m_summary->setText(m_shown ? QStringLiteral("%1<br>%2%3")
                                      .arg(summaryHtml(*m_shown, m_planned),
-                                          workOffsetText(m_workOffset).toHtmlEscaped())
+                                          workOffsetText(m_workOffset).toHtmlEscaped(), hintsHtml())
                                : tr("No program loaded."));
 }
 
@@ -164,29 +164,60 @@ QString DiagnosticsPanel::summaryHtml(const validate::Summary &s, bool planned)
                 .arg(tr("%n line(s)", "program lines", int(s.lines)),
                      tr("%n move(s)", "motion blocks", int(s.motions)));
     html += QStringLiteral("<br>");
-    html += tr("Envelope X %1…%2  Y %3…%4  Z %5…%6 mm")
+    html += tr("The tool tip moves within X %1…%2  Y %3…%4  Z %5…%6 mm")
                 .arg(s.envelopeMin.x(), 0, 'f', 1)
                 .arg(s.envelopeMax.x(), 0, 'f', 1)
                 .arg(s.envelopeMin.y(), 0, 'f', 1)
                 .arg(s.envelopeMax.y(), 0, 'f', 1)
                 .arg(s.envelopeMin.z(), 0, 'f', 1)
                 .arg(s.envelopeMax.z(), 0, 'f', 1);
-    html += QStringLiteral("<br>") + tr("Legs [mm]:");
-    for (int i = 0; i < 6; ++i)
-        html += QStringLiteral(" %1:&nbsp;%2–%3")
-                    .arg(i + 1)
-                    .arg(s.legs[i].minMm, 0, 'f', 1)
-                    .arg(s.legs[i].maxMm, 0, 'f', 1);
-    html += QStringLiteral("<br>");
-    html += tr("Worst margins: stroke %1 mm (actuator %2, line %3), joints %4°, "
-               "condition %5, leg gap %6 mm")
-                .arg(s.worstStrokeMarginMm, 0, 'f', 2)
-                .arg(s.worstStrokeLeg + 1)
-                .arg(s.worstStrokeLine)
-                .arg(radToDeg(s.worstJointMarginRad), 0, 'f', 1)
-                .arg(s.maxConditionNumber, 0, 'f', 1)
-                .arg(s.minLegClearanceMm, 0, 'f', 1);
-    html += bindingLimitsHtml(s);
+    html += legTableHtml(s) + marginsHtml(s) + bindingLimitsHtml(s);
+    return html;
+}
+
+QString DiagnosticsPanel::legTableHtml(const validate::Summary &s)
+{
+    // One column per actuator: six short columns read at a glance, and never wrap mid-range.
+    QString header = QStringLiteral("<th align='left'>%1</th>").arg(tr("Actuator").toHtmlEscaped());
+    QString shortest = QStringLiteral("<td>%1</td>").arg(tr("shortest [mm]").toHtmlEscaped());
+    QString longest = QStringLiteral("<td>%1</td>").arg(tr("longest [mm]").toHtmlEscaped());
+    for (int i = 0; i < 6; ++i) {
+        header += QStringLiteral("<th align='right'>%1</th>").arg(i + 1);
+        shortest += QStringLiteral("<td align='right'>%1</td>").arg(s.legs[i].minMm, 0, 'f', 1);
+        longest += QStringLiteral("<td align='right'>%1</td>").arg(s.legs[i].maxMm, 0, 'f', 1);
+    }
+    return QStringLiteral("<table cellspacing='0' cellpadding='2'><tr>%1</tr><tr>%2</tr>"
+                          "<tr>%3</tr></table>")
+        .arg(header, shortest, longest);
+}
+
+QString DiagnosticsPanel::marginsHtml(const validate::Summary &s)
+{
+    // What each margin means, said in full: no "condition" or "leg gap".
+    QStringList lines;
+    lines << tr("Stroke left at the tightest point: %1 mm (actuator %2, line %3)")
+                 .arg(s.worstStrokeMarginMm, 0, 'f', 2)
+                 .arg(s.worstStrokeLeg + 1)
+                 .arg(s.worstStrokeLine);
+    lines << tr("Joint tilt left: %1°").arg(radToDeg(s.worstJointMarginRad), 0, 'f', 1);
+    lines << tr("Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the "
+                "platform comes to a pose where it goes soft)")
+                 .arg(s.maxConditionNumber, 0, 'f', 1);
+    lines << tr("Closest two legs come to each other: %1 mm (surface to surface)")
+                 .arg(s.minLegClearanceMm, 0, 'f', 1);
+    // No <br> first: it follows the leg table, a block of its own.
+    for (QString &line : lines)
+        line = line.toHtmlEscaped();
+    return lines.join(QStringLiteral("<br>"));
+}
+
+QString DiagnosticsPanel::hintsHtml() const
+{
+    if (m_firstOfKind.empty())
+        return {};
+    QString html = QStringLiteral("<br><b>%1</b>").arg(tr("What to do:").toHtmlEscaped());
+    for (const Diagnostic &d : m_firstOfKind)
+        html += QStringLiteral("<br>• ") + DiagnosticsModel::hint(d).toHtmlEscaped();
     return html;
 }
 
@@ -256,6 +287,9 @@ void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Po
                       [this](const Diagnostic &d) { return m_model->isOtherFile(d); });
     if (otherFiles)
         m_view->resizeColumnToContents(DiagnosticsModel::LineColumn);
+    m_firstOfKind = firstOfEachKind(report.diagnostics);
+    // The message column as wide as its longest message (scrolls sideways), never cut off.
+    m_view->resizeColumnToContents(DiagnosticsModel::MessageColumn);
     m_shown = report.summary;
     m_planned = report.planned;
     m_busy = false;
@@ -269,8 +303,26 @@ void DiagnosticsPanel::setBusy(const QString &what)
     m_summary->setText(what);
 }
 
+std::vector<Diagnostic> DiagnosticsPanel::firstOfEachKind(const std::vector<Diagnostic> &all)
+{
+    // Errors before warnings; within a severity, the order of the report (by line).
+    constexpr std::size_t kMaxHints = 6;
+    std::vector<Diagnostic> kinds;
+    for (const Severity severity : {Severity::Error, Severity::Warning})
+        for (const Diagnostic &d : all) {
+            if (d.severity != severity || kinds.size() == kMaxHints)
+                continue;
+            const bool seen = std::any_of(kinds.begin(), kinds.end(),
+                                          [&d](const Diagnostic &k) { return k.code == d.code; });
+            if (!seen && !DiagnosticsModel::hint(d).isEmpty())
+                kinds.push_back(d);
+        }
+    return kinds;
+}
+
 void DiagnosticsPanel::clear()
 {
+    m_firstOfKind.clear();
     m_model->setDiagnostics({});
     m_shown.reset();
     m_busy = false;

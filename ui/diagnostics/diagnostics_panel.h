@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 class QLabel;
 class QLineEdit;
@@ -57,12 +58,21 @@ private:
     void showSummary();
     /// "Speed bound by: F 60 %, actuator 2 speed 40 %" (empty when nothing moved).
     static QString bindingLimitsHtml(const validate::Summary &summary);
+    /// The shortest and longest length of each leg, as a small table.
+    static QString legTableHtml(const validate::Summary &summary);
+    /// The margins to the machine's limits, one per line, in plain words.
+    static QString marginsHtml(const validate::Summary &summary);
+    /// "What to do:" and one hint per kind of problem the shown report has.
+    QString hintsHtml() const;
+    /// The first diagnostic of each code that has a hint, errors first (at most six).
+    static std::vector<Diagnostic> firstOfEachKind(const std::vector<Diagnostic> &all);
 
     /// The summary shown, kept to show it again in another language (none: no program).
     std::optional<validate::Summary> m_shown;
-    bool m_planned = false;         ///< the shown report's program was planned
-    gcode::Position m_workOffset{}; ///< the shown report's work offset
-    bool m_busy = false;            ///< the summary line shows setBusy()'s text
+    bool m_planned = false;                ///< the shown report's program was planned
+    gcode::Position m_workOffset{};        ///< the shown report's work offset
+    std::vector<Diagnostic> m_firstOfKind; ///< of the shown report, for the hints
+    bool m_busy = false;                   ///< the summary line shows setBusy()'s text
 
     DiagnosticsModel *m_model;
     DiagnosticsFilter *m_filter;
