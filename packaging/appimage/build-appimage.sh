@@ -189,7 +189,8 @@ for lang in $languages; do
     if [[ -n $translations_dir && -f $qm ]]; then
         cp "$qm" "$appdir/usr/share/qt6/translations/"
     else
-        log "no qtbase_$lang.qm in '$translations_dir' (Debian: qt6-translations-l10n)"
+        log "no qtbase_$lang.qm in '$translations_dir' (Qt has none for some languages, such as" \
+            "Indonesian; for the others: Debian's qt6-translations-l10n)"
     fi
 done
 
