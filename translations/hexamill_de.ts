@@ -469,7 +469,42 @@ Doppelklick: alles einpassen.</translation>
         <source>Message</source>
         <translation>Meldung</translation>
     </message>
-</context>
+<message>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+67" />
+        <source>Line %1 is out of reach where the program sits now. Let Program ▸ Place on the Machine find a work offset where it fits, or set one with Machine ▸ Work Offsets.</source>
+        <translation>Zeile %1 liegt an der jetzigen Stelle des Programms außerhalb der Reichweite. Lassen Sie mit Programm ▸ Auf der Maschine platzieren eine Nullpunktverschiebung suchen, bei der es passt, oder legen Sie eine mit Maschine ▸ Nullpunktverschiebungen fest.</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>Line %1 is too fast for actuator %2. Lower the feed F on that line, or turn off Program ▸ Strict Rate Check so that the machine slows down there by itself.</source>
+        <translation>Zeile %1 ist für Aktor %2 zu schnell. Senken Sie den Vorschub F in dieser Zeile, oder schalten Sie Programm ▸ Strenge Geschwindigkeitsprüfung aus, damit die Maschine dort von selbst langsamer fährt.</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>Line %1 runs slower than programmed: actuator %2 cannot go faster. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Zeile %1 läuft langsamer als programmiert: Aktor %2 kann nicht schneller. Kein Fehler; senken Sie dort F, wenn die Zeitschätzung zum Programm passen soll.</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Line %1 runs slower than programmed: the machine's speed limits cap it. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Zeile %1 läuft langsamer als programmiert: Die Geschwindigkeitsgrenzen der Maschine bremsen sie. Kein Fehler; senken Sie dort F, wenn die Zeitschätzung zum Programm passen soll.</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>At line %1 the platform would come too close to a pose where it goes soft or the legs touch. Move the program (Program ▸ Place on the Machine, or a work offset) or tilt the tool less (A, B) there.</source>
+        <translation>In Zeile %1 käme die Plattform einer Stellung zu nahe, in der sie nachgiebig wird oder sich die Aktoren berühren. Verschieben Sie das Programm (Programm ▸ Auf der Maschine platzieren oder eine Nullpunktverschiebung) oder neigen Sie das Werkzeug dort weniger (A, B).</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Correct the G-code at line %1 (double-click the row to go there).</source>
+        <translation>Korrigieren Sie den G-Code in Zeile %1 (ein Doppelklick auf den Eintrag springt dorthin).</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Correct the program file and open it again.</source>
+        <translation>Korrigieren Sie die Programmdatei und öffnen Sie sie erneut.</translation>
+    </message>
+    </context>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
@@ -608,7 +643,52 @@ Doppelklick: alles einpassen.</translation>
         <source>Speed bound by: %1</source>
         <translation>Geschwindigkeit begrenzt durch: %1</translation>
     </message>
-</context>
+<message>
+        <location line="+2" />
+        <source>The tool tip moves within X %1…%2  Y %3…%4  Z %5…%6 mm</source>
+        <translation>Die Werkzeugspitze bewegt sich in X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Actuator</source>
+        <translation>Aktor</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>shortest [mm]</source>
+        <translation>kürzeste [mm]</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>longest [mm]</source>
+        <translation>längste [mm]</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
+        <translation>Hubreserve an der engsten Stelle: %1 mm (Aktor %2, Zeile %3)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>Joint tilt left: %1°</source>
+        <translation>Reserve der Gelenkneigung: %1°</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
+        <translation>Steifigkeit: Konditionszahl bis %1 (1 ist ideal; je größer, desto näher kommt die Plattform einer Stellung, in der sie nachgiebig wird)</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Closest two legs come to each other: %1 mm (surface to surface)</source>
+        <translation>Kleinster Abstand zweier Aktoren: %1 mm (Oberfläche zu Oberfläche)</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>What to do:</source>
+        <translation>Was zu tun ist:</translation>
+    </message>
+    </context>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
@@ -3496,6 +3576,11 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+4" />
         <source>G-code program to open</source>
         <translation>Zu öffnendes G-Code-Programm</translation>
+    </message>
+<message>
+        <location line="+3" />
+        <source>Print the translation files in use and the buttons of a standard dialog, then exit</source>
+        <translation>Gibt die verwendeten Übersetzungsdateien und die Schaltflächen eines Standarddialogs aus und beendet das Programm</translation>
     </message>
 </context>
 <context>

@@ -468,7 +468,42 @@ Klik ganda: tampilkan semua.</translation>
         <source>Message</source>
         <translation>Pesan</translation>
     </message>
-</context>
+<message>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+67" />
+        <source>Line %1 is out of reach where the program sits now. Let Program ▸ Place on the Machine find a work offset where it fits, or set one with Machine ▸ Work Offsets.</source>
+        <translation>Baris %1 di luar jangkauan pada posisi program saat ini. Biarkan Program ▸ Tempatkan di Mesin mencari offset benda kerja yang pas, atau atur sendiri lewat Mesin ▸ Offset Benda Kerja.</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>Line %1 is too fast for actuator %2. Lower the feed F on that line, or turn off Program ▸ Strict Rate Check so that the machine slows down there by itself.</source>
+        <translation>Baris %1 terlalu cepat untuk aktuator %2. Turunkan laju pemakanan F pada baris itu, atau matikan Program ▸ Pemeriksaan Laju Ketat agar mesin melambat sendiri di sana.</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>Line %1 runs slower than programmed: actuator %2 cannot go faster. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Baris %1 berjalan lebih lambat dari yang diprogram: aktuator %2 tidak bisa lebih cepat. Tidak perlu diperbaiki; turunkan F di sana bila perkiraan waktu harus sesuai dengan program.</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Line %1 runs slower than programmed: the machine's speed limits cap it. Nothing to fix; lower F there if the time estimate should match the program.</source>
+        <translation>Baris %1 berjalan lebih lambat dari yang diprogram: batas kecepatan mesin menahannya. Tidak perlu diperbaiki; turunkan F di sana bila perkiraan waktu harus sesuai dengan program.</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>At line %1 the platform would come too close to a pose where it goes soft or the legs touch. Move the program (Program ▸ Place on the Machine, or a work offset) or tilt the tool less (A, B) there.</source>
+        <translation>Pada baris %1 platform akan terlalu dekat dengan pose di mana ia kehilangan kekakuan atau kaki-kakinya bersentuhan. Geser program (Program ▸ Tempatkan di Mesin, atau offset benda kerja) atau kurangi kemiringan pahat (A, B) di sana.</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Correct the G-code at line %1 (double-click the row to go there).</source>
+        <translation>Perbaiki G-code pada baris %1 (klik ganda entri ini untuk menuju ke sana).</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Correct the program file and open it again.</source>
+        <translation>Perbaiki berkas program, lalu buka lagi.</translation>
+    </message>
+    </context>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
@@ -600,7 +635,52 @@ Klik ganda: tampilkan semua.</translation>
         <source>Speed bound by: %1</source>
         <translation>Kecepatan dibatasi oleh: %1</translation>
     </message>
-</context>
+<message>
+        <location line="+2" />
+        <source>The tool tip moves within X %1…%2  Y %3…%4  Z %5…%6 mm</source>
+        <translation>Ujung pahat bergerak dalam X %1…%2  Y %3…%4  Z %5…%6 mm</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Actuator</source>
+        <translation>Aktuator</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>shortest [mm]</source>
+        <translation>terpendek [mm]</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>longest [mm]</source>
+        <translation>terpanjang [mm]</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
+        <translation>Sisa langkah di titik tersempit: %1 mm (aktuator %2, baris %3)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>Joint tilt left: %1°</source>
+        <translation>Sisa kemiringan sendi: %1°</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
+        <translation>Kekakuan: bilangan kondisi hingga %1 (1 ideal; makin besar, makin dekat platform ke pose di mana ia kehilangan kekakuan)</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Closest two legs come to each other: %1 mm (surface to surface)</source>
+        <translation>Jarak terdekat antara dua kaki: %1 mm (permukaan ke permukaan)</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>What to do:</source>
+        <translation>Yang perlu dilakukan:</translation>
+    </message>
+    </context>
 <context>
     <name>hexamill::ui::DroPanel</name>
     <message>
@@ -3474,6 +3554,11 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+4" />
         <source>G-code program to open</source>
         <translation>Program G-code yang akan dibuka</translation>
+    </message>
+<message>
+        <location line="+3" />
+        <source>Print the translation files in use and the buttons of a standard dialog, then exit</source>
+        <translation>Cetak berkas terjemahan yang dipakai dan tombol dialog standar, lalu keluar</translation>
     </message>
 </context>
 <context>

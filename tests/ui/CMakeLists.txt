@@ -14,3 +14,6 @@ hexamill_add_test(tst_autosave SOURCES tst_autosave.cpp session_prompter.h LIBS 
                   LABELS ui)
 hexamill_add_test(tst_help SOURCES tst_help.cpp session_prompter.h LIBS hexamill::ui LABELS ui)
 hexamill_add_test(tst_coords SOURCES tst_coords.cpp LIBS hexamill::ui LABELS ui TIMEOUT 600)
+# The validation panel's plain words and "what to do" hints, on real validations.
+hexamill_add_test(tst_validation_panel SOURCES tst_validation_panel.cpp LIBS hexamill::ui
+                  LABELS ui)
