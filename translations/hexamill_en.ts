@@ -1,9 +1,10 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="en_US" sourcelanguage="en">
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/charts/chart_toolbar.cpp" line="+111" />
+        <location filename="../ui/charts/chart_toolbar.cpp" line="+111"/>
         <source>%Ln sample(s) · %1 s</source>
         <comment>chart status</comment>
         <translation>
@@ -15,7 +16,7 @@
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+111" />
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+111"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n note</numerusform>
@@ -23,7 +24,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+9" />
+        <location line="+9"/>
         <source>%1 of %n warning(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -32,8 +33,8 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+1" />
-        <location line="+24" />
+        <location line="+1"/>
+        <location line="+26"/>
         <source>%n warning(s)</source>
         <translation>
             <numerusform>%n warning</numerusform>
@@ -41,7 +42,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-21" />
+        <location line="-23"/>
         <source>%1 of %n error(s) shown</source>
         <comment>%1 listed of %n found</comment>
         <translation>
@@ -50,8 +51,8 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+1" />
-        <location line="+19" />
+        <location line="+1"/>
+        <location line="+21"/>
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n error</numerusform>
@@ -59,7 +60,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+20" />
+        <location line="+20"/>
         <source>%n line(s)</source>
         <comment>program lines</comment>
         <translation>
@@ -68,7 +69,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+1" />
+        <location line="+1"/>
         <source>%n move(s)</source>
         <comment>motion blocks</comment>
         <translation>
@@ -80,7 +81,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/main_window_files.cpp" line="+162" />
+        <location filename="../ui/main_window_files.cpp" line="+163"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>
@@ -88,33 +89,15 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+440" />
-        <source>&lt;span style='color:#c03030'&gt;%n error(s)&lt;/span&gt;</source>
+        <location filename="../ui/main_window.cpp" line="+445"/>
+        <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
-            <numerusform>&lt;span style='color:#c03030'&gt;%n error&lt;/span&gt;</numerusform>
-            <numerusform>&lt;span style='color:#c03030'&gt;%n errors&lt;/span&gt;</numerusform>
+            <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
+            <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n errors&lt;/span&gt;</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+257" />
-        <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
-
-Use it for this machine?</source>
-        <comment>%1 = the G10 line</comment>
-        <translation>
-            <numerusform>Work offset found: %1
-Worst stroke margin %2 mm over %n point.
-
-Use it for this machine?</numerusform>
-            <numerusform>Work offset found: %1
-Worst stroke margin %2 mm over %n points.
-
-Use it for this machine?</numerusform>
-        </translation>
-    </message>
-<message numerus="yes">
-        <location filename="../ui/main_window_offsets.cpp" line="+115" />
+        <location filename="../ui/main_window_offsets.cpp" line="+116"/>
         <source>Work offset found: %1
 Worst stroke margin %2 mm over %n point(s).
 
@@ -135,7 +118,7 @@ Use it as G54 for this program? %3</numerusform>
 <context>
     <name>hexamill::ui::ToolTableDialog</name>
     <message numerus="yes">
-        <location filename="../ui/settings/tool_table.cpp" line="+142" />
+        <location filename="../ui/settings/tool_table.cpp" line="+142"/>
         <source>%n tool(s) imported from %1, with warnings:
 
 %2</source>
@@ -149,7 +132,7 @@ Use it as G54 for this program? %3</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+46" />
+        <location line="+46"/>
         <source>… and %n more</source>
         <translation>
             <numerusform>… and %n more</numerusform>
