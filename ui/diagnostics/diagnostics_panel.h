@@ -71,8 +71,8 @@ private:
 
     /// The summary shown, kept to show it again in another language (none: no program).
     std::optional<validate::Summary> m_shown;
-    bool m_planned = false;                ///< the shown report's program was planned
-    gcode::Position m_workOffset{};        ///< the shown report's work offset
+    bool m_planned = false;         ///< the shown report's program was planned
+    gcode::Position m_workOffset{}; ///< the shown report's work offset
     int m_workSystem = 0;
     bool m_workG92 = false;
     std::vector<Diagnostic> m_firstOfKind; ///< of the shown report, for the hints
