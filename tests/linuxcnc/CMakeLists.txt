@@ -4,6 +4,9 @@
 # The linuxcncrsh client against a fake linuxcncrsh (fake_rsh_server.h) that misbehaves on
 # purpose: fast, no LinuxCNC needed.
 if(TARGET hexamill_linuxcnc)
+    # Qt6::Network is imported in linuxcnc/'s scope only; the fake server needs it here too
+    # (the ASan preset, without the GUI, finds Qt nowhere else).
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network)
     hexamill_add_test(tst_linuxcnc_client SOURCES tst_linuxcnc_client.cpp fake_rsh_server.h
                       LIBS hexamill::linuxcnc Qt6::Network LABELS "linuxcnc;cli" TIMEOUT 120)
 endif()
