@@ -4,6 +4,7 @@
 // Start and MDI moves refused on a machine that is not homed.
 
 #include "hexamill/validate/validator.h"
+#include "quiet_prompter.h"
 #include "ui/analysis.h"
 #include "ui/diagnostics/diagnostics_panel.h"
 #include "ui/dro_panel.h"
@@ -36,53 +37,14 @@
 #include <cmath>
 
 using namespace hexamill;
+using hexamill::test::QuietPrompter;
 using namespace hexamill::ui;
 
 namespace {
 
-/// Answers questions with `answer` (and counts them), everything else quietly.
-class AnswerPrompter final : public Prompter
-{
-public:
-    QMessageBox::StandardButton answer = QMessageBox::No;
-    QStringList questions;
-
-    QMessageBox::StandardButton question(QWidget *, const QString &title, const QString &text,
-                                         QMessageBox::StandardButtons,
-                                         QMessageBox::StandardButton) override
-    {
-        questions << title + QLatin1Char('\n') + text;
-        return answer;
-    }
-    QStringList warnings;
-
-    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &text,
-                                        QMessageBox::StandardButtons buttons,
-                                        QMessageBox::StandardButton) override
-    {
-        warnings << text;
-        return buttons.testFlag(QMessageBox::Discard) ? QMessageBox::Discard : QMessageBox::Ok;
-    }
-    void information(QWidget *, const QString &, const QString &) override {}
-    void alarm(QWidget *, const QString &, const QString &) override {}
-    void about(QWidget *, const QString &, const QString &) override {}
-    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
-    {
-        return std::nullopt;
-    }
-};
-
 struct CoordsWindow
 {
-    AnswerPrompter *prompter = new AnswerPrompter;
+    QuietPrompter *prompter = new QuietPrompter(QMessageBox::No);
     MainWindow w{nullptr, std::unique_ptr<Prompter>(prompter)};
 
     explicit CoordsWindow(bool homed = true)
@@ -263,7 +225,7 @@ void TestCoords::editedG55MovesTheValidatedPath()
              QStringLiteral("<b style='color:#b06000'>Work offset G55 X5 Z-10</b>"));
     QVERIFY(w.session()->workOffset() == gcode::Position{}); // G54 untouched
     // Kept with the machine: a new window has it.
-    MainWindow other(nullptr, std::make_unique<AnswerPrompter>());
+    MainWindow other(nullptr, std::make_unique<QuietPrompter>(QMessageBox::No));
     QCOMPARE(other.session()->workOffsets()[1][0], 5.0);
 }
 
@@ -348,7 +310,7 @@ void TestCoords::placeProposesAndIsStoredWithTheProgram()
     QVERIFY(w.session()->workOffset() == gcode::Position{});
     QCOMPARE(statusText(w, "StatusWorkOffset"), QStringLiteral("Work offset none"));
     // The placed program again (a new window: after a restart too): its offset is back, shown.
-    MainWindow again(nullptr, std::make_unique<AnswerPrompter>());
+    MainWindow again(nullptr, std::make_unique<QuietPrompter>(QMessageBox::No));
     again.manual()->homeAll();
     QVERIFY(again.openFile(path));
     QVERIFY(again.session()->workOffset() == placed);

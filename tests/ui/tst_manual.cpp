@@ -7,6 +7,7 @@
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/validate/reach.h"
+#include "quiet_prompter.h"
 #include "ui/analysis.h"
 #include "ui/dro_panel.h"
 #include "ui/editor/program_editor.h"
@@ -34,49 +35,16 @@
 #include <QTextDocument>
 
 using namespace hexamill;
+using hexamill::test::QuietPrompter;
 using namespace hexamill::ui;
 
 namespace {
-
-/// Answers nothing: a manual test never asks the operator.
-class SilentPrompter final : public Prompter
-{
-public:
-    int alarms = 0;
-    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
-                                         QMessageBox::StandardButtons,
-                                         QMessageBox::StandardButton) override
-    {
-        return QMessageBox::Yes;
-    }
-    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
-                                        QMessageBox::StandardButtons,
-                                        QMessageBox::StandardButton) override
-    {
-        return QMessageBox::Discard;
-    }
-    void information(QWidget *, const QString &, const QString &) override {}
-    void alarm(QWidget *, const QString &, const QString &) override { ++alarms; }
-    void about(QWidget *, const QString &, const QString &) override {}
-    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
-    {
-        return std::nullopt;
-    }
-};
 
 /// A shown window, homed (MDI moves and programs are refused on a machine not homed) unless
 /// `homed` is false.
 std::unique_ptr<MainWindow> makeWindow(bool homed = true)
 {
-    auto w = std::make_unique<MainWindow>(nullptr, std::make_unique<SilentPrompter>());
+    auto w = std::make_unique<MainWindow>(nullptr, std::make_unique<QuietPrompter>());
     w->runControls()->setSpeed(0.0); // as fast as possible
     w->show();
     if (homed) {

@@ -5,6 +5,7 @@
 #include "hexamill/kinematics/inverse_kinematics.h"
 #include "hexamill/motion/trajectory.h"
 #include "hexamill/validate/validator.h"
+#include "quiet_prompter.h"
 #include "ui/analysis.h"
 #include "ui/application.h"
 #include "ui/charts/charts_panel.h"
@@ -39,44 +40,10 @@
 #include <QToolButton>
 
 using namespace hexamill;
+using hexamill::test::QuietPrompter;
 using namespace hexamill::ui;
 
 namespace {
-
-/// Answers every prompt at once: questions Yes, warnings Discard or Ok, file dialogs cancel.
-class QuietPrompter final : public Prompter
-{
-public:
-    QStringList alarms;
-
-    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
-                                         QMessageBox::StandardButtons,
-                                         QMessageBox::StandardButton) override
-    {
-        return QMessageBox::Yes;
-    }
-    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
-                                        QMessageBox::StandardButtons buttons,
-                                        QMessageBox::StandardButton) override
-    {
-        return buttons.testFlag(QMessageBox::Discard) ? QMessageBox::Discard : QMessageBox::Ok;
-    }
-    void information(QWidget *, const QString &, const QString &) override {}
-    void alarm(QWidget *, const QString &, const QString &text) override { alarms << text; }
-    void about(QWidget *, const QString &, const QString &) override {}
-    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
-    {
-        return std::nullopt;
-    }
-};
 
 const QString kSquare
     = QStringLiteral(HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc");

@@ -3,6 +3,7 @@
 // 200 %), the window lies inside the screen, and Cycle Start, Feed Hold, STOP and the
 // read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well.
 
+#include "quiet_prompter.h"
 #include "ui/application.h"
 #include "ui/dro_panel.h"
 #include "ui/main_window.h"
@@ -26,41 +27,10 @@
 #include <QToolButton>
 
 using namespace hexamill;
+using hexamill::test::QuietPrompter;
 using namespace hexamill::ui;
 
 namespace {
-
-class SilentPrompter final : public Prompter
-{
-public:
-    QMessageBox::StandardButton question(QWidget *, const QString &, const QString &,
-                                         QMessageBox::StandardButtons,
-                                         QMessageBox::StandardButton) override
-    {
-        return QMessageBox::No;
-    }
-    QMessageBox::StandardButton warning(QWidget *, const QString &, const QString &,
-                                        QMessageBox::StandardButtons,
-                                        QMessageBox::StandardButton) override
-    {
-        return QMessageBox::Discard;
-    }
-    void information(QWidget *, const QString &, const QString &) override {}
-    void alarm(QWidget *, const QString &, const QString &) override {}
-    void about(QWidget *, const QString &, const QString &) override {}
-    QString openFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    QString saveFileName(QWidget *, const QString &, const QString &, const QString &) override
-    {
-        return {};
-    }
-    std::optional<int> integer(QWidget *, const QString &, const QString &, int, int, int) override
-    {
-        return std::nullopt;
-    }
-};
 
 /// The part of `w` that is drawn (not covered by its parents' edges), in screen pixels.
 QRect shownOnScreen(const QWidget *w)
@@ -95,7 +65,7 @@ void TestScreenFit::initTestCase()
 
 void TestScreenFit::windowAndRunControlsOnScreen()
 {
-    MainWindow w(nullptr, std::make_unique<SilentPrompter>());
+    MainWindow w(nullptr, std::make_unique<QuietPrompter>(QMessageBox::No));
     QVERIFY(w.openFile(
         QStringLiteral(HEXAMILL_SOURCE_DIR "/resources/examples/paper-square-reachable.nc")));
     w.show(); // as the application shows it
