@@ -390,16 +390,10 @@ def run(a, work, report):
     return ok
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--hexamill", required=True)
-    ap.add_argument("--machine", default="")
-    ap.add_argument("--tolerance", type=float, default=1e-3)
-    ap.add_argument("--timeout", type=float, default=100,
-                    help="seconds for start-up and moves; a forced shutdown takes at most ~75 s more")
-    ap.add_argument("--report")
-    a = ap.parse_args()
-
+def run_test(a, run, prefix, report):
+    """What every LinuxCNC test does around its run(a, work, report): skips (77) without
+    LinuxCNC unless CI=true or HEXAMILL_ORACLE_REQUIRE=true, refuses to start a second
+    LinuxCNC, gives the run a work folder, and writes `report` to --report whatever happens."""
     require = "true" in (os.environ.get("CI", ""), os.environ.get("HEXAMILL_ORACLE_REQUIRE", ""))
     if not shutil.which("linuxcnc") or not shutil.which("linuxcncrsh"):
         msg = "LinuxCNC (linuxcnc, linuxcncrsh) is not installed: scripts/install-deps test"
@@ -411,8 +405,7 @@ def main():
                   "(its script would shut the other down)")
             return 1
         os.remove(LOCKFILE)  # stale: no LinuxCNC process is left
-    work = tempfile.mkdtemp(prefix="hexamill-linuxcnc-")
-    report = {"poses": []}
+    work = tempfile.mkdtemp(prefix=prefix)
     try:
         ok = run(a, work, report)
     finally:
@@ -422,6 +415,19 @@ def main():
         shutil.rmtree(work, ignore_errors=True)
     print(f"runtime {report.get('runtime_s')} s")
     return 0 if ok else 1
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--hexamill", required=True)
+    ap.add_argument("--machine", default="")
+    ap.add_argument("--tolerance", type=float, default=1e-3)
+    ap.add_argument("--timeout", type=float, default=100,
+                    help="seconds for start-up and moves; a forced shutdown takes at most ~75 s more")
+    ap.add_argument("--report")
+    a = ap.parse_args()
+
+    return run_test(a, run, "hexamill-linuxcnc-", {"poses": []})
 
 
 if __name__ == "__main__":

@@ -21,10 +21,8 @@ import json
 import signal
 import socket
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 import check_linuxcnc as lc
@@ -216,28 +214,8 @@ def main():
     ap.add_argument("--report")
     a = ap.parse_args()
 
-    require = "true" in (os.environ.get("CI", ""), os.environ.get("HEXAMILL_ORACLE_REQUIRE", ""))
-    if not shutil.which("linuxcnc") or not shutil.which("linuxcncrsh"):
-        msg = "LinuxCNC (linuxcnc, linuxcncrsh) is not installed: scripts/install-deps test"
-        print(msg + ("" if require else "; skipped"))
-        return 1 if require else 77
-    if os.path.exists(lc.LOCKFILE):
-        if lc.running_lcnc_pids():
-            print(f"FAIL: another LinuxCNC is running ({lc.LOCKFILE}); not starting a second one")
-            return 1
-        os.remove(lc.LOCKFILE)
     a.program = os.path.abspath(a.program)
-    work = tempfile.mkdtemp(prefix="hexamill-linuxcnc-run-")
-    report = {}
-    try:
-        ok = run(a, work, report)
-    finally:
-        if a.report:
-            with open(a.report, "w") as f:
-                json.dump(report, f, indent=1)
-        shutil.rmtree(work, ignore_errors=True)
-    print(f"runtime {report.get('runtime_s')} s")
-    return 0 if ok else 1
+    return lc.run_test(a, run, "hexamill-linuxcnc-run-", {})
 
 
 if __name__ == "__main__":
