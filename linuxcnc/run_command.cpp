@@ -352,12 +352,7 @@ void printResults(const MachineModel &machine, const LinuxcncRun &run, const Pla
         out << j.dump(2) << '\n';
         return;
     }
-    std::string text = control::metricsToText(m, {});
-    if (const auto at = text.find("max voltage:"); at != std::string::npos)
-        text.replace(at, text.find('\n', at) - at, "max voltage: n/a (LinuxCNC's drives)");
-    if (const auto at = text.find("control samples)"); at != std::string::npos)
-        text.replace(at, 16, "LinuxCNC polls)");
-    out << text;
+    out << control::metricsToText(m, {}, {"LinuxCNC polls", "LinuxCNC's drives"});
     char buf[160];
     std::snprintf(buf, sizeof buf, "LinuxCNC: %d polls at %.1f Hz, final pose ", run.polls(),
                   rateHz);

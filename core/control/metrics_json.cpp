@@ -63,12 +63,12 @@ std::string metricsToJson(const Metrics &m, const Alarm &alarm, bool paperMode,
     return root.dump(2) + "\n";
 }
 
-std::string metricsToText(const Metrics &m, const Alarm &alarm)
+std::string metricsToText(const Metrics &m, const Alarm &alarm, const MetricsSource &source)
 {
     std::string out;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "cycle time: %.3f s (%llu control samples)\n", m.cycleTimeS,
-                  static_cast<unsigned long long>(m.samples));
+    std::snprintf(buf, sizeof buf, "cycle time: %.3f s (%llu %s)\n", m.cycleTimeS,
+                  static_cast<unsigned long long>(m.samples), source.samples);
     out += buf;
     out += "actuator  mean err  mean|err|   rms err   max|err|  mean|rate err|  max|rate err|\n";
     out += "              [mm]       [mm]      [mm]       [mm]          [mm/s]         [mm/s]\n";
@@ -86,7 +86,10 @@ std::string metricsToText(const Metrics &m, const Alarm &alarm)
     std::snprintf(buf, sizeof buf, "tool tip error: max %.5f mm, mean %.5f mm\n", m.maxTipErrorMm,
                   m.meanTipErrorMm);
     out += buf;
-    std::snprintf(buf, sizeof buf, "max voltage: %.3f V\n", m.maxVoltageV);
+    if (source.noVoltage)
+        std::snprintf(buf, sizeof buf, "max voltage: n/a (%s)\n", source.noVoltage);
+    else
+        std::snprintf(buf, sizeof buf, "max voltage: %.3f V\n", m.maxVoltageV);
     out += buf;
     if (alarm.active)
         out += "ALARM (" + alarm.code + "): " + alarm.message + "\n";
