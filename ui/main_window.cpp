@@ -364,7 +364,7 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
 
 void MainWindow::loadSimulation()
 {
-    if (m_sim->busy()) {
+    if (machineBusy()) {
         // The running program keeps running; this one loads after it.
         m_session->setLoadPending(true);
         return;
@@ -382,6 +382,13 @@ void MainWindow::loadSimulation()
     } else {
         m_sim->unload();
     }
+}
+
+bool MainWindow::machineBusy() const
+{
+    // (Also between the simulation's end of a manual move and ManualControl seeing it: a load
+    // then would start a new generation and the move would never be seen to end.)
+    return m_sim->busy() || m_manual->running() != ManualControl::Kind::None;
 }
 
 bool MainWindow::programReady() const
@@ -480,7 +487,7 @@ void MainWindow::setWorkOffset(const gcode::Position &offset)
 
 bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
 {
-    if (m_sim->busy()) {
+    if (machineBusy()) {
         m_prompter->information(this, tr("Machine"),
                                 tr("The machine cannot change while a program runs."));
         rebuildRecentMenu();
@@ -584,7 +591,7 @@ void MainWindow::onStatus(const control::RunnerStatus &st)
     if (st.state == control::MachineState::Alarm && st.alarm.active && !m_alarmShown)
         showAlarm(st);
     // A program edited or re-validated while the last one ran is loaded once it is over.
-    if (m_session->loadPending() && !m_sim->busy())
+    if (m_session->loadPending() && !machineBusy())
         loadSimulation();
     updateRunState();
 }
@@ -607,7 +614,7 @@ void MainWindow::showAlarm(const control::RunnerStatus &st)
 void MainWindow::runFromLine()
 {
     const auto &result = m_session->result();
-    if (!result || !result->report.program || m_sim->busy() || refuseUnhomed())
+    if (!result || !result->report.program || machineBusy() || refuseUnhomed())
         return;
     const std::optional<int> line
         = m_prompter->integer(this, tr("Run from line"), tr("Start at line:"), currentProgramLine(),

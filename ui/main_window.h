@@ -108,6 +108,8 @@ public:
     std::shared_ptr<const AnalysisResult> analysisResult() const;
     /// A valid program is analysed, unchanged since, and loaded into the simulation.
     bool programReady() const;
+    /// A program runs, or a manual move (MDI, jog, home): nothing may load over it.
+    bool machineBusy() const;
     /// Why Cycle Start is disabled (empty when it is not).
     QString notReadyReason() const;
     /// Whether opening a dropped file with this name is allowed.

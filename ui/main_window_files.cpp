@@ -63,7 +63,7 @@ void MainWindow::resetProgram()
 
 void MainWindow::newFile()
 {
-    if (m_sim->busy() || !maybeSave())
+    if (machineBusy() || !maybeSave())
         return;
     m_reader->cancel();
     resetProgram();
@@ -85,7 +85,7 @@ void MainWindow::forgetLastRun()
 
 bool MainWindow::openFile(const QString &path)
 {
-    if (m_sim->busy()) {
+    if (machineBusy()) {
         m_prompter->information(this, tr("Open"),
                                 tr("A program is running. Stop it before opening another."));
         return false;
@@ -282,7 +282,7 @@ void MainWindow::rebuildMachineBox()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (m_sim->busy()) {
+    if (machineBusy()) {
         const QMessageBox::StandardButton answer
             = m_prompter->question(this, tr("Quit"), tr("A program is running. Stop it and quit?"),
                                    QMessageBox::Yes | QMessageBox::No, QMessageBox::No);

@@ -86,7 +86,7 @@ WorkFrame MainWindow::restFrame() const
 void MainWindow::showRestFrame()
 {
     // During a run the samples bring the executing command's frame.
-    if (!m_sim->busy())
+    if (!machineBusy())
         m_readout->setRestFrame(restFrame());
 }
 

@@ -14,6 +14,12 @@ bool isBusy(MachineState s)
            || s == MachineState::Held || s == MachineState::Stopping;
 }
 
+bool isStart(RunnerCommandKind k)
+{
+    return k == RunnerCommandKind::CycleStart || k == RunnerCommandKind::Resume
+           || k == RunnerCommandKind::StepBlock;
+}
+
 constexpr std::uint64_t kMaxChunk = 2000; ///< steps per lock of the simulation
 
 } // namespace
@@ -29,7 +35,7 @@ bool MachineRunner::load(const MachineModel &machine,
                          const SimulationOptions &options)
 {
     std::lock_guard lock(m_simMutex);
-    if (m_sim && isBusy(m_sim->state()))
+    if ((m_sim && isBusy(m_sim->state())) || m_pendingStarts.load() > 0)
         return false;
     m_sim = std::make_unique<MachineSimulation>(machine, std::move(trajectory), options);
     ++m_generation;
@@ -41,7 +47,7 @@ bool MachineRunner::load(const MachineModel &machine,
 bool MachineRunner::unload()
 {
     std::lock_guard lock(m_simMutex);
-    if (m_sim && isBusy(m_sim->state()))
+    if ((m_sim && isBusy(m_sim->state())) || m_pendingStarts.load() > 0)
         return false;
     m_sim.reset();
     ++m_generation;
@@ -51,6 +57,8 @@ bool MachineRunner::unload()
 
 void MachineRunner::post(const RunnerCommand &command)
 {
+    if (isStart(command.kind))
+        ++m_pendingStarts; // before it is queued: busy() from now on
     {
         std::lock_guard lock(m_commandMutex);
         m_commands.push_back(command);
@@ -83,6 +91,8 @@ RunnerStatus MachineRunner::status() const
 
 bool MachineRunner::busy() const
 {
+    if (m_pendingStarts.load() > 0)
+        return true;
     std::lock_guard lock(m_statusMutex);
     return m_status.loaded && isBusy(m_status.state);
 }
@@ -96,9 +106,11 @@ bool MachineRunner::activeState() const
            || s == MachineState::Stopping;
 }
 
-void MachineRunner::applyCommands(std::deque<RunnerCommand> &commands)
+unsigned MachineRunner::applyCommands(std::deque<RunnerCommand> &commands)
 {
+    unsigned starts = 0;
     for (const RunnerCommand &c : commands) {
+        starts += isStart(c.kind) ? 1 : 0;
         const bool wasActive = activeState();
         switch (c.kind) {
         case RunnerCommandKind::SetSpeed:
@@ -149,6 +161,7 @@ void MachineRunner::applyCommands(std::deque<RunnerCommand> &commands)
             m_reanchor = true;
     }
     commands.clear();
+    return starts;
 }
 
 void MachineRunner::publishStatus()
@@ -193,7 +206,7 @@ void MachineRunner::run()
         double speed = 1.0;
         {
             std::lock_guard lock(m_simMutex);
-            applyCommands(commands);
+            const unsigned starts = applyCommands(commands);
             active = activeState() && !m_frozen;
             speed = m_speed;
             if (m_sim)
@@ -228,6 +241,8 @@ void MachineRunner::run()
                 active = activeState();
             }
             publishStatus();
+            // Only now, with the started state published, may busy() read the status alone.
+            m_pendingStarts -= starts;
         }
         std::unique_lock lock(m_commandMutex);
         if (m_quit)

@@ -85,6 +85,7 @@ private slots:
     void freezeAndSpeedChangesDoNotChangeTheRun();
     void pacedAtRealTime();
     void loadRefusedMidRun();
+    void postedStartIsBusyBeforeTheWorkerSeesIt();
     void quitWhileRunning();
     void randomCommandStress();
 };
@@ -213,6 +214,28 @@ void TestRunner::loadRefusedMidRun()
     w.runner.post(RunnerCommandKind::Stop);
     QVERIFY(waitFor([&] { return !w.runner.busy(); }, 10.0));
     QVERIFY(w.runner.load(defaultMachine(), shortProgram(), {}));
+}
+
+void TestRunner::postedStartIsBusyBeforeTheWorkerSeesIt()
+{
+    // No worker yet: the Cycle Start waits in the queue. A caller that posted it must see the
+    // machine busy and must not load another trajectory under it (the GUI once reloaded the
+    // program over a jog whose start was still queued, and the jog never ended).
+    MachineRunner runner{1u << 12};
+    QVERIFY(runner.load(defaultMachine(), shortProgram(), {}));
+    QVERIFY(!runner.busy());
+    runner.post(RunnerCommandKind::CycleStart);
+    QVERIFY(runner.busy());
+    QVERIFY(!runner.load(defaultMachine(), shortProgram(), {}));
+    QVERIFY(!runner.unload());
+    // The worker applies it: busy while it runs, and free again once stopped.
+    std::thread worker([&] { runner.run(); });
+    QVERIFY(waitFor([&] { return runner.status().state != MachineState::Idle; }, 5.0));
+    runner.post(RunnerCommandKind::Stop);
+    QVERIFY(waitFor([&] { return !runner.busy(); }, 10.0));
+    QVERIFY(runner.load(defaultMachine(), shortProgram(), {}));
+    runner.requestQuit();
+    worker.join();
 }
 
 void TestRunner::quitWhileRunning()

@@ -3,6 +3,7 @@
 #include "hexamill/control/sample_ring.h"
 #include "hexamill/control/simulation.h"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -70,7 +71,8 @@ public:
     MachineRunner &operator=(const MachineRunner &) = delete;
 
     /// Replaces the simulation (new generation). Refused (returns false) while a program is
-    /// being run: a machine file cannot change mid-run.
+    /// being run, or a Cycle Start, Resume or Step posted for it is not yet applied: a machine
+    /// file cannot change mid-run, and a start must not start a different trajectory.
     bool load(const MachineModel &machine, std::shared_ptr<const motion::Trajectory> trajectory,
               const SimulationOptions &options);
     /// Drops the simulation (refused mid-run like load()).
@@ -88,13 +90,16 @@ public:
     std::size_t drain(std::vector<RunnerSample> &out, std::size_t max = ~std::size_t(0));
 
     RunnerStatus status() const;
-    /// True while a program is between Cycle Start and its end (running, held, stepping...).
+    /// True while a program is between Cycle Start and its end (running, held, stepping...),
+    /// from the moment the Cycle Start (Resume, Step) is posted, not only once the worker has
+    /// applied it: a caller that posts a start and then asks must never see "not busy".
     bool busy() const;
 
 private:
-    void applyCommands(std::deque<RunnerCommand> &commands); // with m_simMutex held
-    void publishStatus();                                    // with m_simMutex held
-    bool activeState() const;                                // with m_simMutex held
+    /// Returns how many of them were starts (Cycle Start, Resume, Step).
+    unsigned applyCommands(std::deque<RunnerCommand> &commands); // with m_simMutex held
+    void publishStatus();                                        // with m_simMutex held
+    bool activeState() const;                                    // with m_simMutex held
 
     // Three locks, never held together except sim -> status: commands (taken briefly by
     // post()), the simulation (held by the worker while it steps a chunk; load() waits for
@@ -103,6 +108,8 @@ private:
     std::condition_variable m_wake;
     std::deque<RunnerCommand> m_commands;
     bool m_quit = false;
+    /// Starts posted and not yet applied and published (see busy()).
+    std::atomic<unsigned> m_pendingStarts{0};
 
     mutable std::mutex m_simMutex;
     std::unique_ptr<MachineSimulation> m_sim;
