@@ -301,7 +301,9 @@ void TestLinuxcncClient::overlongLineRejected()
     RshClient client;
     QSignalSpy ready(&client, &RshClient::ready);
     QSignalSpy down(&client, &RshClient::linkDown);
-    RshSettings s = settingsFor(server);
+    // (A reply timeout far above the time to send the line: under load the 0.9 s default
+    // once ran out first, while the fake server was still writing its 64 MiB.)
+    RshSettings s = settingsFor(server, 20000);
     s.maxLineBytes = 4096;
     client.connectToServer(s);
     QVERIFY(ready.wait(2000));
@@ -312,8 +314,9 @@ void TestLinuxcncClient::overlongLineRejected()
         answered = true;
         ok = r.ok;
     });
-    QVERIFY(down.wait(5000));
-    QVERIFY(down.front().front().toString().contains(QLatin1String("longer than 4096")));
+    QVERIFY(down.wait(20000));
+    QVERIFY2(down.front().front().toString().contains(QLatin1String("longer than 4096")),
+             qPrintable(down.front().front().toString()));
     QVERIFY(answered);
     QVERIFY(!ok);
     QCOMPARE(client.state(), RshClient::State::Disconnected);
