@@ -42,6 +42,7 @@
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QTextDocument>
 #include <QToolButton>
@@ -243,6 +244,21 @@ void MainWindow::addTranslated(std::function<void()> setTexts)
 {
     setTexts();
     m_translators.push_back(std::move(setTexts));
+}
+
+void MainWindow::showEvent(QShowEvent *event)
+{
+    QMainWindow::showEvent(event);
+    // QStatusBar hides its normal widgets for a temporary message only if they are visible: a
+    // message shown before the window was (a program from the command line validated at start)
+    // was drawn over the state and time. Hidden as QStatusBar does it, so that the end of the
+    // message (its timer) shows them again.
+    if (statusBar()->currentMessage().isEmpty())
+        return;
+    for (QLabel *label : {m_stateLabel, m_lineLabel, m_timeLabel, m_validLabel}) {
+        label->hide();
+        label->setAttribute(Qt::WA_WState_ExplicitShowHide, false);
+    }
 }
 
 void MainWindow::changeEvent(QEvent *event)

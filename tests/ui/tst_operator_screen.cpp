@@ -34,6 +34,7 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -125,6 +126,7 @@ private slots:
     void newFileClearsTheLastRunAtOnce();
     void noMinusZeroInTheReadout();
     void workOffsetInSight();
+    void messageBeforeShowIsNotDrawnOverTheLabels();
 };
 
 void TestOperatorScreen::initTestCase()
@@ -475,6 +477,25 @@ void TestOperatorScreen::workOffsetInSight()
         60000);
     w.setWorkOffset({});
     QCOMPARE(statusText(w, "StatusWorkOffset"), QStringLiteral("Work offset none"));
+}
+
+void TestOperatorScreen::messageBeforeShowIsNotDrawnOverTheLabels()
+{
+    // A status message shown before the window (a program from the command line, validated at
+    // start) was drawn over the state and time: QStatusBar hides only visible widgets.
+    ReadyWindow rw;
+    MainWindow &w = rw.window;
+    const auto label = [&](const char *name) { return w.findChild<QLabel *>(QLatin1String(name)); };
+    w.statusBar()->showMessage(QStringLiteral("Validated in 0.06 s"), 60000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(w.statusBar()->currentMessage(), QStringLiteral("Validated in 0.06 s"));
+    for (const char *name : {"StatusState", "StatusLine", "StatusTime"})
+        QVERIFY2(label(name) && !label(name)->isVisible(), name);
+    // Once the message goes, they are back.
+    w.statusBar()->clearMessage();
+    for (const char *name : {"StatusState", "StatusLine", "StatusTime"})
+        QVERIFY2(label(name)->isVisible(), name);
 }
 
 QTEST_MAIN(TestOperatorScreen)
