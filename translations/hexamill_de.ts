@@ -39,17 +39,17 @@
     <message>
         <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
         <source>Simulating… %1 %</source>
-        <translation>Simuliere… %1 %</translation>
+        <translation>Simulation läuft… %1 %</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>max tool-tip error</source>
-        <translation>max. Fehler der Werkzeugspitze</translation>
+        <translation>max. TCP-Abweichung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>RMS tool-tip error</source>
-        <translation>RMS-Fehler der Werkzeugspitze</translation>
+        <translation>RMS der TCP-Abweichung</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -64,35 +64,35 @@
         <translation>Realistisches Profil</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Effekt</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>Max tip [mm]</source>
-        <translation>Max. Spitze [mm]</translation>
+        <source>Max tool-tip error [mm]</source>
+        <translation>Max. TCP-Abweichung [mm]</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>RMS tip [mm]</source>
-        <translation>RMS Spitze [mm]</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Max leg [mm]</source>
-        <translation>Max. Bein [mm]</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Worst line</source>
         <translation>Schlechteste Zeile</translation>
     </message>
     <message>
+        <location line="+0"/>
+        <source>RMS tool-tip error [mm]</source>
+        <translation>RMS der TCP-Abweichung [mm]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Max length error [mm]</source>
+        <translation>Max. Längenabweichung [mm]</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>tool-tip error [mm]</source>
-        <translation>Fehler der Werkzeugspitze [mm]</translation>
+        <translation>TCP-Abweichung [mm]</translation>
     </message>
 </context>
 <context>
@@ -214,7 +214,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+1"/>
         <source>Tool-tip error |actual − desired| (forward kinematics)</source>
-        <translation>Abweichung der Werkzeugspitze |Ist − Soll| (Vorwärtskinematik)</translation>
+        <translation>TCP-Abweichung |Ist − Soll| (Vorwärtskinematik)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -314,7 +314,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+4"/>
         <source>Mean of desired − actual length, signed: the figure the paper reports</source>
-        <translation>Mittelwert von Soll- minus Istlänge, vorzeichenbehaftet: der Wert, den das Paper angibt</translation>
+        <translation>Mittelwert von Soll- minus Istlänge, vorzeichenbehaftet: der Wert, den die Veröffentlichung angibt</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -365,7 +365,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+4"/>
         <source>Length error = desired − actual. The mean error is signed, as the paper reports it; the other columns are magnitudes.</source>
-        <translation>Längenabweichung = Soll − Ist. Die mittlere Abweichung ist vorzeichenbehaftet, wie im Paper angegeben; die übrigen Spalten sind Beträge.</translation>
+        <translation>Längenabweichung = Soll − Ist. Die mittlere Abweichung ist vorzeichenbehaftet, wie in der Veröffentlichung angegeben; die übrigen Spalten sind Beträge.</translation>
     </message>
     <message numerus="yes">
         <location filename="../ui/charts/chart_toolbar.cpp" line="+12"/>
@@ -493,7 +493,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+5"/>
         <source>At line %1 the platform would come too close to a pose where it goes soft or the legs touch. Move the program (Program ▸ Place on the Machine, or a work offset) or tilt the tool less (A, B) there.</source>
-        <translation>In Zeile %1 käme die Plattform einer Stellung zu nahe, in der sie nachgiebig wird oder sich die Aktoren berühren. Verschieben Sie das Programm (Programm ▸ Auf der Maschine platzieren oder eine Nullpunktverschiebung) oder neigen Sie das Werkzeug dort weniger (A, B).</translation>
+        <translation>In Zeile %1 käme die Plattform einer Stellung zu nahe, in der sie nachgiebig wird oder sich Beine berühren. Verschieben Sie das Programm (Programm ▸ Auf der Maschine platzieren oder eine Nullpunktverschiebung) oder neigen Sie das Werkzeug dort weniger (A, B).</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -625,7 +625,17 @@ Doppelklick: alles einpassen.</translation>
         </translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+33"/>
+        <source>Smallest stroke margin: %1 mm (actuator %2, line %3)</source>
+        <translation>Kleinste Hubreserve: %1 mm (Aktor %2, Zeile %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Smallest joint angle margin: %1°</source>
+        <translation>Kleinste Gelenkwinkelreserve: %1°</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>Speed bound by: %1</source>
         <translation>Geschwindigkeit begrenzt durch: %1</translation>
     </message>
@@ -650,24 +660,14 @@ Doppelklick: alles einpassen.</translation>
         <translation>längste [mm]</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
-        <translation>Hubreserve an der engsten Stelle: %1 mm (Aktor %2, Zeile %3)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Joint tilt left: %1°</source>
-        <translation>Reserve der Gelenkneigung: %1°</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+20"/>
         <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
         <translation>Steifigkeit: Konditionszahl bis %1 (1 ist ideal; je größer, desto näher kommt die Plattform einer Stellung, in der sie nachgiebig wird)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Closest two legs come to each other: %1 mm (surface to surface)</source>
-        <translation>Kleinster Abstand zweier Aktoren: %1 mm (Oberfläche zu Oberfläche)</translation>
+        <translation>Kleinster Abstand zweier Beine: %1 mm (Oberfläche zu Oberfläche)</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -742,9 +742,9 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Feed scale</source>
+        <source>Feed override</source>
         <comment>the feed in use, in percent of the programmed</comment>
-        <translation>Vorschubfaktor</translation>
+        <translation>Vorschub-Override</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1254,13 +1254,13 @@ Doppelklick: alles einpassen.</translation>
         <location line="+86"/>
         <source>X Y Z step</source>
         <comment>jog increment of the linear axes</comment>
-        <translation>Schritt X Y Z</translation>
+        <translation>Schrittmaß X Y Z</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>A B C step</source>
         <comment>jog increment of the rotary axes</comment>
-        <translation>Schritt A B C</translation>
+        <translation>Schrittmaß A B C</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1280,12 +1280,12 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
-        <translation>Tasten (wenn weder der Editor noch die MDI-Zeile den Fokus hat): ←/→ X, ↓/↑ Y, Bild↓/Bild↑ Z, [ ] A, ; &apos; B, , . C; I Schrittweite, C kontinuierlich, Strg+Pos1 alle referenzieren.</translation>
+        <translation>Tasten (wenn weder der Editor noch die MDI-Zeile den Fokus hat): ←/→ X, ↓/↑ Y, Bild↓/Bild↑ Z, [ ] A, ; &apos; B, , . C; I Schrittmaß, C kontinuierlich, Strg+Pos1 alle referenzieren.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Jog %1 %2: held for continuous, one step per press otherwise</source>
-        <translation>%1 %2 tippen: gedrückt halten für kontinuierlich, sonst ein Schritt pro Druck</translation>
+        <translation>%1 %2 tippen: gedrückt halten für kontinuierliches Verfahren, sonst ein Schrittmaß je Druck</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1334,7 +1334,7 @@ Doppelklick: alles einpassen.</translation>
         <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+34"/>
         <source>rapid rate</source>
         <comment>speed bound by: G0</comment>
-        <translation>Eilgang</translation>
+        <translation>Eilganggeschwindigkeit</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1379,7 +1379,7 @@ Doppelklick: alles einpassen.</translation>
         <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
         <source>Fidelity</source>
         <comment>tab: sensor, friction, backlash, load</comment>
-        <translation>Genauigkeit</translation>
+        <translation>Modelltreue</translation>
     </message>
     <message>
         <location line="+186"/>
@@ -1446,7 +1446,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>Screw viscous friction</source>
-        <translation>Viskose Reibung der Spindel</translation>
+        <translation>Viskose Reibung des Gewindetriebs</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1605,7 +1605,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>Shortest length</source>
-        <translation>Kürzeste Länge</translation>
+        <translation>Kleinste Länge</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1635,7 +1635,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+6"/>
         <source>DC motor (paper, Equation 17) and ball screw</source>
-        <translation>Gleichstrommotor (Paper, Gleichung 17) und Kugelgewindetrieb</translation>
+        <translation>Gleichstrommotor (Veröffentlichung, Gleichung 17) und Kugelgewindetrieb</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1670,7 +1670,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+3"/>
         <source>Screw lead r_bs</source>
-        <translation>Spindelsteigung r_bs</translation>
+        <translation>Steigung des Gewindetriebs r_bs</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1746,7 +1746,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>Tune the gains for this drive</source>
-        <translation>Reglerverstärkungen für diesen Antrieb auslegen</translation>
+        <translation>Regler auslegen</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1762,7 +1762,7 @@ Doppelklick: alles einpassen.</translation>
         <location line="+2"/>
         <source>Offset</source>
         <comment>sensor zero offset</comment>
-        <translation>Nullpunktversatz</translation>
+        <translation>Sensor-Offset</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1807,14 +1807,9 @@ Doppelklick: alles einpassen.</translation>
         <translation>Grenzwinkel Plattformgelenk</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Rapid feed</source>
-        <translation>Eilgangvorschub</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Maximum feed</source>
-        <translation>Maximaler Vorschub</translation>
+        <translation>Maximalvorschub</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1852,7 +1847,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Probleme:</translation>
     </message>
     <message>
-        <location line="+316"/>
+        <location line="+276"/>
+        <source>Rapid rate</source>
+        <translation>Eilganggeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Die Datei enthält Grenzwerte je Aktor; die Werte hier ersetzen sie für alle sechs.</translation>
     </message>
@@ -1969,9 +1969,9 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>HOLDING</source>
+        <source>FEED HOLD</source>
         <comment>feed hold: decelerating along the path</comment>
-        <translation>HÄLT AN</translation>
+        <translation>VORSCHUBHALT</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2166,7 +2166,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+1"/>
         <source>The paper&apos;s rule: a feed the actuators cannot give is an error, not a slow-down</source>
-        <translation>Die Regel des Papers: Ein Vorschub, den die Aktoren nicht leisten können, ist ein Fehler und keine Verlangsamung</translation>
+        <translation>Die Regel der Veröffentlichung: Ein Vorschub, den die Aktoren nicht leisten können, ist ein Fehler und keine Verlangsamung</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2320,7 +2320,7 @@ Doppelklick: alles einpassen.</translation>
         <location line="+149"/>
         <location line="+60"/>
         <source>Validating %1…</source>
-        <translation>Prüfe %1…</translation>
+        <translation>%1 wird geprüft…</translation>
     </message>
     <message>
         <location filename="../ui/main_window_files.cpp" line="+47"/>
@@ -2353,7 +2353,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+18"/>
         <source>Reading %1…</source>
-        <translation>Lese %1…</translation>
+        <translation>%1 wird gelesen…</translation>
     </message>
     <message numerus="yes">
         <location line="+34"/>
@@ -2543,7 +2543,7 @@ Zum Quittieren Reset drücken.</translation>
     <message>
         <location line="+7"/>
         <source>Searching for a placement…</source>
-        <translation>Suche eine Platzierung…</translation>
+        <translation>Platzierung wird gesucht…</translation>
     </message>
     <message>
         <location line="+47"/>
@@ -2660,7 +2660,7 @@ Nicht erreichbare Zeilen: %2</translation>
     <message>
         <location line="+23"/>
         <source>The machine is in alarm: press Reset first.</source>
-        <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
+        <translation>Die Maschine ist im Alarmzustand: Drücken Sie zuerst Reset.</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2775,17 +2775,17 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
     <message numerus="yes">
         <location line="+5"/>
         <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
+Smallest stroke margin %2 mm, checked at %n point(s).
 
 Use it as G54 for this program? %3</source>
         <comment>%1 = the G10 line, %3 = where it is stored</comment>
         <translation>
             <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm, an %n Punkt geprüft.
+Kleinste Hubreserve %2 mm, geprüft an %n Punkt.
 
 Als G54 für dieses Programm verwenden? %3</numerusform>
             <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm, an %n Punkten geprüft.
+Kleinste Hubreserve %2 mm, geprüft an %n Punkten.
 
 Als G54 für dieses Programm verwenden? %3</numerusform>
         </translation>
@@ -2815,23 +2815,23 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     <name>hexamill::ui::ManualControl</name>
     <message>
         <location filename="../ui/manual_control.cpp" line="+55"/>
-        <source>the stroke maximum of leg %1</source>
-        <translation>dem oberen Hubende von Bein %1</translation>
+        <source>the stroke maximum of actuator %1</source>
+        <translation>dem oberen Hubende von Aktor %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the stroke minimum of leg %1</source>
-        <translation>dem unteren Hubende von Bein %1</translation>
+        <source>the stroke minimum of actuator %1</source>
+        <translation>dem unteren Hubende von Aktor %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the base joint angle limit of leg %1</source>
-        <translation>der Winkelgrenze des Basisgelenks von Bein %1</translation>
+        <source>the base joint angle limit of actuator %1</source>
+        <translation>der Winkelgrenze des Basisgelenks von Aktor %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the platform joint angle limit of leg %1</source>
-        <translation>der Winkelgrenze des Plattformgelenks von Bein %1</translation>
+        <source>the platform joint angle limit of actuator %1</source>
+        <translation>der Winkelgrenze des Plattformgelenks von Aktor %1</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2876,7 +2876,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     <message>
         <location line="+20"/>
         <source>Home</source>
-        <translation>Grundstellung</translation>
+        <translation>Referenzfahrt</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -2887,7 +2887,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     <message>
         <location line="-22"/>
         <source>The machine is in alarm: press Reset first.</source>
-        <translation>Die Maschine ist im Alarm: zuerst Reset drücken.</translation>
+        <translation>Die Maschine ist im Alarmzustand: Drücken Sie zuerst Reset.</translation>
     </message>
     <message>
         <location line="+106"/>

@@ -99,17 +99,17 @@
     <message numerus="yes">
         <location filename="../ui/main_window_offsets.cpp" line="+116"/>
         <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
+Smallest stroke margin %2 mm, checked at %n point(s).
 
 Use it as G54 for this program? %3</source>
         <comment>%1 = the G10 line, %3 = where it is stored</comment>
         <translation>
             <numerusform>Work offset found: %1
-Worst stroke margin %2 mm over %n point.
+Smallest stroke margin %2 mm, checked at %n point.
 
 Use it as G54 for this program? %3</numerusform>
             <numerusform>Work offset found: %1
-Worst stroke margin %2 mm over %n points.
+Smallest stroke margin %2 mm, checked at %n points.
 
 Use it as G54 for this program? %3</numerusform>
         </translation>

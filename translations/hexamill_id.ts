@@ -64,30 +64,30 @@
         <translation>Profil realistis</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Effect</source>
         <comment>accuracy budget column</comment>
         <translation>Efek</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>Max tip [mm]</source>
-        <translation>Maks. ujung [mm]</translation>
+        <source>Max tool-tip error [mm]</source>
+        <translation>Galat ujung pahat maks. [mm]</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>RMS tip [mm]</source>
-        <translation>RMS ujung [mm]</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Max leg [mm]</source>
-        <translation>Maks. kaki [mm]</translation>
-    </message>
-    <message>
-        <location line="+0"/>
         <source>Worst line</source>
         <translation>Baris terburuk</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMS tool-tip error [mm]</source>
+        <translation>Galat RMS ujung pahat [mm]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Max length error [mm]</source>
+        <translation>Galat panjang maks. [mm]</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -139,7 +139,7 @@
     <message>
         <location line="+1"/>
         <source>Fit all</source>
-        <translation>Tampilkan semua</translation>
+        <translation>Paskan semua</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -173,7 +173,7 @@ Drag: pan time. Ctrl+drag, or drag on the value axis: pan values.
 Double-click: fit all.</source>
         <translation>Roda tetikus: zoom sumbu waktu. Ctrl+roda, atau roda di atas sumbu nilai: zoom nilai.
 Seret: geser sumbu waktu. Ctrl+seret, atau seret pada sumbu nilai: geser nilai.
-Klik ganda: tampilkan semua.</translation>
+Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location filename="../ui/charts/chart_plot_tab.cpp" line="+206"/>
@@ -617,7 +617,17 @@ Klik ganda: tampilkan semua.</translation>
         </translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+33"/>
+        <source>Smallest stroke margin: %1 mm (actuator %2, line %3)</source>
+        <translation>Sisa langkah terkecil: %1 mm (aktuator %2, baris %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Smallest joint angle margin: %1°</source>
+        <translation>Sisa sudut sendi terkecil: %1°</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>Speed bound by: %1</source>
         <translation>Kecepatan dibatasi oleh: %1</translation>
     </message>
@@ -642,17 +652,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>terpanjang [mm]</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <source>Stroke left at the tightest point: %1 mm (actuator %2, line %3)</source>
-        <translation>Sisa langkah di titik tersempit: %1 mm (aktuator %2, baris %3)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Joint tilt left: %1°</source>
-        <translation>Sisa kemiringan sendi: %1°</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+20"/>
         <source>Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the platform comes to a pose where it goes soft)</source>
         <translation>Kekakuan: bilangan kondisi hingga %1 (1 ideal; makin besar, makin dekat platform ke pose di mana ia kehilangan kekakuan)</translation>
     </message>
@@ -734,9 +734,9 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Feed scale</source>
+        <source>Feed override</source>
         <comment>the feed in use, in percent of the programmed</comment>
-        <translation>Skala pemakanan</translation>
+        <translation>Override pemakanan</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -823,12 +823,12 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Boring cycle, feed out</source>
-        <translation>Siklus pengeboran dalam (boring), keluar dengan laju makan</translation>
+        <translation>Siklus boring, keluar dengan laju pemakanan</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Boring cycle, spindle stop, rapid out</source>
-        <translation>Siklus boring, spindel berhenti, keluar cepat</translation>
+        <translation>Siklus boring, spindel berhenti, keluar dengan gerak cepat</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -838,7 +838,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Boring cycle with dwell, feed out</source>
-        <translation>Siklus boring dengan jeda, keluar dengan laju makan</translation>
+        <translation>Siklus boring dengan jeda, keluar dengan laju pemakanan</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -853,7 +853,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Linear move at feed</source>
-        <translation>Gerak lurus dengan laju makan</translation>
+        <translation>Gerak lurus dengan laju pemakanan</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -928,22 +928,22 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Inverse-time feed mode</source>
-        <translation>Mode laju makan waktu-terbalik</translation>
+        <translation>Mode laju pemakanan waktu-terbalik</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Units-per-minute feed mode</source>
-        <translation>Mode laju makan satuan per menit</translation>
+        <translation>Mode laju pemakanan satuan per menit</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Feed per revolution</source>
-        <translation>Laju makan per putaran</translation>
+        <translation>Laju pemakanan per putaran</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Cutter compensation off</source>
-        <translation>Kompensasi pahat mati</translation>
+        <translation>Kompensasi radius pahat mati</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1143,7 +1143,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Feed mode (group 5)</source>
-        <translation>Mode laju makan (grup 5)</translation>
+        <translation>Mode laju pemakanan (grup 5)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1153,7 +1153,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Cutter compensation (group 7)</source>
-        <translation>Kompensasi pahat (grup 7)</translation>
+        <translation>Kompensasi radius pahat (grup 7)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1408,7 +1408,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Noise in ADC steps</source>
-        <translation>Derau dalam langkah ADC</translation>
+        <translation>Derau dalam tingkat ADC (LSB)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1561,7 +1561,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+8"/>
         <source>Offsets and home</source>
-        <translation>Offset dan posisi home</translation>
+        <translation>Offset dan posisi awal (home)</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1576,12 +1576,12 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+1"/>
         <source>Home position</source>
-        <translation>Posisi home</translation>
+        <translation>Posisi awal (home)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Home orientation A B C</source>
-        <translation>Orientasi home A B C</translation>
+        <translation>Orientasi posisi awal A B C</translation>
     </message>
     <message>
         <location line="-70"/>
@@ -1622,7 +1622,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Derive limits from the drive</source>
-        <translation>Turunkan batas dari penggerak</translation>
+        <translation>Hitung batas dari penggerak</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1698,27 +1698,27 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+4"/>
         <source>Plant steps per period</source>
-        <translation>Langkah plant per periode</translation>
+        <translation>Iterasi plant per periode</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Length loop Kp</source>
-        <translation>Loop panjang Kp</translation>
+        <translation>Kp kendali panjang aktuator</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Length loop Ki</source>
-        <translation>Loop panjang Ki</translation>
+        <translation>Ki kendali panjang aktuator</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Rate loop Kp</source>
-        <translation>Loop laju Kp</translation>
+        <translation>Kp kendali laju aktuator</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Rate loop Ki</source>
-        <translation>Loop laju Ki</translation>
+        <translation>Ki kendali laju aktuator</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1733,12 +1733,12 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+3"/>
         <source>Following-error limit</source>
-        <translation>Batas galat pelacakan</translation>
+        <translation>Batas galat pelacakan (following error)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Tune the gains for this drive</source>
-        <translation>Setel penguatan untuk penggerak ini</translation>
+        <translation>Setel penguatan</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1754,7 +1754,7 @@ Klik ganda: tampilkan semua.</translation>
         <location line="+2"/>
         <source>Offset</source>
         <comment>sensor zero offset</comment>
-        <translation>Offset nol</translation>
+        <translation>Offset sensor</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1799,12 +1799,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Batas sudut sendi platform</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Rapid feed</source>
-        <translation>Laju gerak cepat</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Maximum feed</source>
         <translation>Laju pemakanan maksimum</translation>
     </message>
@@ -1844,7 +1839,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Masalah:</translation>
     </message>
     <message>
-        <location line="+316"/>
+        <location line="+276"/>
+        <source>Rapid rate</source>
+        <translation>Laju gerak cepat</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>The file gives per-actuator limits; the values here replace them for all six.</source>
         <translation>Berkas ini memberi batas per aktuator; nilai di sini menggantikannya untuk keenam aktuator.</translation>
     </message>
@@ -1961,9 +1961,9 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>HOLDING</source>
+        <source>FEED HOLD</source>
         <comment>feed hold: decelerating along the path</comment>
-        <translation>MENAHAN</translation>
+        <translation>TAHAN PEMAKANAN</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2077,7 +2077,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+1"/>
         <source>Open &amp;Recent</source>
-        <translation>Buka &amp;Terbaru</translation>
+        <translation>Buka Berkas &amp;Terakhir</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2528,7 +2528,7 @@ Tekan Reset untuk menghapusnya.</translation>
     <message>
         <location line="+9"/>
         <source>Running from line %1 (approach from home first)</source>
-        <translation>Berjalan dari baris %1 (mendekat dari posisi home terlebih dahulu)</translation>
+        <translation>Berjalan dari baris %1 (terlebih dahulu mendekat dari posisi awal)</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -2765,13 +2765,13 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
     <message numerus="yes">
         <location line="+5"/>
         <source>Work offset found: %1
-Worst stroke margin %2 mm over %n point(s).
+Smallest stroke margin %2 mm, checked at %n point(s).
 
 Use it as G54 for this program? %3</source>
         <comment>%1 = the G10 line, %3 = where it is stored</comment>
         <translation>
             <numerusform>Offset benda kerja ditemukan: %1
-Margin langkah terkecil %2 mm pada %n titik.
+Sisa langkah terkecil %2 mm, diperiksa pada %n titik.
 
 Gunakan sebagai G54 untuk program ini? %3</numerusform>
         </translation>
@@ -2789,7 +2789,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="+2"/>
         <source>Programs and MDI moves are refused until the machine is homed (Home all); jogging works.</source>
-        <translation>Program dan gerakan MDI ditolak sampai mesin ke posisi awal (home) (Semua ke posisi awal (home)); jog tetap bisa.</translation>
+        <translation>Program dan gerakan MDI ditolak sebelum mesin dibawa ke posisi awal (tombol “Semua ke posisi awal (home)”); jog tetap bisa.</translation>
     </message>
     <message>
         <location line="+10"/>
@@ -2801,22 +2801,22 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <name>hexamill::ui::ManualControl</name>
     <message>
         <location filename="../ui/manual_control.cpp" line="+55"/>
-        <source>the stroke maximum of leg %1</source>
-        <translation>batas panjang maksimum aktuator %1</translation>
+        <source>the stroke maximum of actuator %1</source>
+        <translation>batas langkah maksimum aktuator %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the stroke minimum of leg %1</source>
-        <translation>batas panjang minimum aktuator %1</translation>
+        <source>the stroke minimum of actuator %1</source>
+        <translation>batas langkah minimum aktuator %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the base joint angle limit of leg %1</source>
+        <source>the base joint angle limit of actuator %1</source>
         <translation>batas sudut sendi dasar aktuator %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>the platform joint angle limit of leg %1</source>
+        <source>the platform joint angle limit of actuator %1</source>
         <translation>batas sudut sendi platform aktuator %1</translation>
     </message>
     <message>
@@ -2827,7 +2827,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="+2"/>
         <source>the minimum gap between two legs</source>
-        <translation>celah minimum antara dua aktuator</translation>
+        <translation>celah minimum antara dua kaki</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3175,7 +3175,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+1"/>
         <source>S&amp;tep</source>
         <comment>run one block</comment>
-        <translation>Lang&amp;kah</translation>
+        <translation>&amp;Maju Satu Blok</translation>
     </message>
     <message>
         <location line="+0"/>

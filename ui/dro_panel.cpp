@@ -261,7 +261,7 @@ void DroPanel::retranslate()
     m_lineCaption->setText(tr("Line", "program line being executed"));
     m_elapsedCaption->setText(tr("Elapsed", "time since Cycle Start"));
     m_remainingCaption->setText(tr("Remaining", "time left in the program"));
-    m_feedCaption->setText(tr("Feed scale", "the feed in use, in percent of the programmed"));
+    m_feedCaption->setText(tr("Feed override", "the feed in use, in percent of the programmed"));
     if (m_hasStatus)
         showState();
     else

@@ -88,7 +88,7 @@ QString machineStateText(control::MachineState state)
         return QCoreApplication::translate("hexamill::ui::MachineState", "STEPPING",
                                            "single block: running to the end of the block");
     case MachineState::Holding:
-        return QCoreApplication::translate("hexamill::ui::MachineState", "HOLDING",
+        return QCoreApplication::translate("hexamill::ui::MachineState", "FEED HOLD",
                                            "feed hold: decelerating along the path");
     case MachineState::Held:
         return QCoreApplication::translate("hexamill::ui::MachineState", "HELD",

@@ -113,7 +113,7 @@ void MainWindow::proposePlacement(const validate::Placement &p)
                                     .arg(QFileInfo(m_document->filePath()).fileName());
     const QMessageBox::StandardButton answer
         = m_prompter->question(this, tr("Place program"),
-                               tr("Work offset found: %1\nWorst stroke margin %2 mm over "
+                               tr("Work offset found: %1\nSmallest stroke margin %2 mm, checked at "
                                   "%n point(s).\n\nUse it as G54 for this program? %3",
                                   "%1 = the G10 line, %3 = where it is stored", int(p.samples))
                                    .arg(g10)

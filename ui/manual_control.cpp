@@ -52,13 +52,13 @@ QString ManualControl::limitText(const validate::PoseCheck &check)
     case PoseLimit::None:
         break;
     case PoseLimit::StrokeMax:
-        return tr("the stroke maximum of leg %1").arg(check.leg + 1);
+        return tr("the stroke maximum of actuator %1").arg(check.leg + 1);
     case PoseLimit::StrokeMin:
-        return tr("the stroke minimum of leg %1").arg(check.leg + 1);
+        return tr("the stroke minimum of actuator %1").arg(check.leg + 1);
     case PoseLimit::BaseJoint:
-        return tr("the base joint angle limit of leg %1").arg(check.leg + 1);
+        return tr("the base joint angle limit of actuator %1").arg(check.leg + 1);
     case PoseLimit::PlatformJoint:
-        return tr("the platform joint angle limit of leg %1").arg(check.leg + 1);
+        return tr("the platform joint angle limit of actuator %1").arg(check.leg + 1);
     case PoseLimit::Singularity:
         return tr("the singularity margin");
     case PoseLimit::Clearance:

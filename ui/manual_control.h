@@ -73,7 +73,7 @@ public:
 
     /// Why an MDI move (or a program) is refused on a machine not homed.
     static QString notHomedText();
-    /// The limit a jog stops at, in words ("the stroke minimum of leg 3").
+    /// The limit a jog stops at, in words ("the stroke minimum of actuator 3").
     static QString limitText(const validate::PoseCheck &check);
 
     /// Jog speeds [mm/min] and [deg/min].

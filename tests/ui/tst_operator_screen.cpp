@@ -357,7 +357,7 @@ void TestOperatorScreen::bannerAndStatusBarShareTheWords()
     st.state = control::MachineState::Holding;
     st.frozen = true;
     dro.setStatus(st);
-    QCOMPARE(dro.stateText(), QStringLiteral("HOLDING (paused)"));
+    QCOMPARE(dro.stateText(), QStringLiteral("FEED HOLD (paused)"));
 }
 
 void TestOperatorScreen::cycleStartAfterTheEndRunsAgain()

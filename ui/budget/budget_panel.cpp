@@ -128,8 +128,9 @@ void BudgetPanel::retranslate()
 {
     m_compute->setText(tr("Compute budget", "run the accuracy budget"));
     m_realistic->setText(tr("Realistic profile", "use the realistic drive profile"));
-    m_table->setHorizontalHeaderLabels({tr("Effect", "accuracy budget column"), tr("Max tip [mm]"),
-                                        tr("RMS tip [mm]"), tr("Max leg [mm]"), tr("Worst line")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("Effect", "accuracy budget column"), tr("Max tool-tip error [mm]"),
+         tr("RMS tool-tip error [mm]"), tr("Max length error [mm]"), tr("Worst line")});
     m_chart->yAxis->setLabel(tr("tool-tip error [mm]"));
 }
 

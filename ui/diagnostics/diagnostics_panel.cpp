@@ -197,11 +197,11 @@ QString DiagnosticsPanel::marginsHtml(const validate::Summary &s)
 {
     // What each margin means, said in full: no "condition" or "leg gap".
     QStringList lines;
-    lines << tr("Stroke left at the tightest point: %1 mm (actuator %2, line %3)")
+    lines << tr("Smallest stroke margin: %1 mm (actuator %2, line %3)")
                  .arg(s.worstStrokeMarginMm, 0, 'f', 2)
                  .arg(s.worstStrokeLeg + 1)
                  .arg(s.worstStrokeLine);
-    lines << tr("Joint tilt left: %1°").arg(radToDeg(s.worstJointMarginRad), 0, 'f', 1);
+    lines << tr("Smallest joint angle margin: %1°").arg(radToDeg(s.worstJointMarginRad), 0, 'f', 1);
     lines << tr("Stiffness: condition number up to %1 (1 is ideal; the larger, the closer the "
                 "platform comes to a pose where it goes soft)")
                  .arg(s.maxConditionNumber, 0, 'f', 1);

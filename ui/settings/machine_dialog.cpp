@@ -540,7 +540,7 @@ void MachineDialog::buildChecksPage(QVBoxLayout *v)
               addField(QStringLiteral("jointLimits.baseMaxDeg"), 0.1, 179.9, 2, kDeg));
     f->addRow(tr("Platform joint limit"),
               addField(QStringLiteral("jointLimits.platformMaxDeg"), 0.1, 179.9, 2, kDeg));
-    f->addRow(tr("Rapid feed"), addField(QStringLiteral("planner.rapidFeedMmPerMin"), 0.001, 1e6, 1,
+    f->addRow(tr("Rapid rate"), addField(QStringLiteral("planner.rapidFeedMmPerMin"), 0.001, 1e6, 1,
                                          QStringLiteral(" mm/min")));
     f->addRow(tr("Maximum feed"), addField(QStringLiteral("planner.maxFeedMmPerMin"), 0.001, 1e6, 1,
                                            QStringLiteral(" mm/min")));
