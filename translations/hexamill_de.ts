@@ -1451,12 +1451,12 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+2"/>
         <source>Nut backlash</source>
-        <translation>Mutterspiel</translation>
+        <translation>Umkehrspiel der Mutter</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Backlash compensation</source>
-        <translation>Spielkompensation</translation>
+        <translation>Umkehrspielkompensation</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -1443,12 +1443,12 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Nut backlash</source>
-        <translation>Celah mur</translation>
+        <translation>Backlash mur</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Backlash compensation</source>
-        <translation>Kompensasi celah</translation>
+        <translation>Kompensasi backlash</translation>
     </message>
     <message>
         <location line="+2"/>
