@@ -16,7 +16,7 @@
     <message>
         <location line="+2"/>
         <source>The recovery file %1 is too large to be one (%2 MB).</source>
-        <translation>Die Wiederherstellungsdatei %1 ist zu groß, um eine zu sein (%2 MB).</translation>
+        <translation>%1 ist zu groß für eine Wiederherstellungsdatei (%2 MB).</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -77,7 +77,7 @@
     <message>
         <location line="+1"/>
         <source>Worst line</source>
-        <translation>Schlechteste Zeile</translation>
+        <translation>Ungünstigste Zeile</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -604,7 +604,7 @@ Doppelklick: alles einpassen.</translation>
         <location line="+6"/>
         <source>Cycle time &lt;b&gt;%1&lt;/b&gt;, path %2 mm, %3, %4</source>
         <comment>%3 = lines, %4 = moves</comment>
-        <translation>Zykluszeit &lt;b&gt;%1&lt;/b&gt;, Bahn %2 mm, %3, %4</translation>
+        <translation>Zykluszeit &lt;b&gt;%1&lt;/b&gt;, Bahnlänge %2 mm, %3, %4</translation>
     </message>
     <message numerus="yes">
         <location line="+3"/>
@@ -738,7 +738,7 @@ Doppelklick: alles einpassen.</translation>
         <location line="+1"/>
         <source>Remaining</source>
         <comment>time left in the program</comment>
-        <translation>Verbleibend</translation>
+        <translation>Restzeit</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -16,7 +16,7 @@
     <message>
         <location line="+2"/>
         <source>The recovery file %1 is too large to be one (%2 MB).</source>
-        <translation>Berkas pemulihan %1 terlalu besar untuk berkas pemulihan (%2 MB).</translation>
+        <translation>%1 terlalu besar untuk sebuah berkas pemulihan (%2 MB).</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -398,7 +398,7 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+6"/>
         <source>Export run as CSV</source>
-        <translation>Ekspor hasil jalan sebagai CSV</translation>
+        <translation>Ekspor hasil simulasi sebagai CSV</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -598,7 +598,7 @@ Klik ganda: paskan semua.</translation>
         <location line="+6"/>
         <source>Cycle time &lt;b&gt;%1&lt;/b&gt;, path %2 mm, %3, %4</source>
         <comment>%3 = lines, %4 = moves</comment>
-        <translation>Waktu siklus &lt;b&gt;%1&lt;/b&gt;, lintasan %2 mm, %3, %4</translation>
+        <translation>Waktu siklus &lt;b&gt;%1&lt;/b&gt;, panjang lintasan %2 mm, %3, %4</translation>
     </message>
     <message numerus="yes">
         <location line="+3"/>
@@ -730,7 +730,7 @@ Klik ganda: paskan semua.</translation>
         <location line="+1"/>
         <source>Remaining</source>
         <comment>time left in the program</comment>
-        <translation>Sisa</translation>
+        <translation>Sisa waktu</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2097,7 +2097,7 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+1"/>
         <source>Export Run as &amp;CSV…</source>
-        <translation>Ekspor Hasil Jalan sebagai &amp;CSV…</translation>
+        <translation>Ekspor Hasil Simulasi sebagai &amp;CSV…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2588,7 +2588,7 @@ Baris di luar jangkauan: %2</translation>
     <message>
         <location line="+7"/>
         <source>Export run as CSV</source>
-        <translation>Ekspor hasil jalan sebagai CSV</translation>
+        <translation>Ekspor hasil simulasi sebagai CSV</translation>
     </message>
     <message>
         <location line="+0"/>

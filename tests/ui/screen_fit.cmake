@@ -21,4 +21,15 @@ if(HEXAMILL_XVFB_RUN)
                 ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=${_scale}")
         endforeach()
     endforeach()
+    # The translations on the common laptop screen: the German words are the longest.
+    foreach(_language de id)
+        add_test(NAME tst_screen_fit_1280x720_${_language}
+                 COMMAND ${HEXAMILL_XVFB_RUN} -a -s "-screen 0 1280x720x24"
+                         "${CMAKE_CURRENT_SOURCE_DIR}/with_window_manager.sh"
+                         $<TARGET_FILE:tst_screen_fit>)
+        set_tests_properties(tst_screen_fit_1280x720_${_language} PROPERTIES
+            LABELS "ui;xvfb;screen;i18n"
+            TIMEOUT 180
+            ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=1;HEXAMILL_TEST_LANGUAGE=${_language}")
+    endforeach()
 endif()

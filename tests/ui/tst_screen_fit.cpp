@@ -1,7 +1,8 @@
 // The main window on real screens (issue 16), under xvfb with a window manager: at the screen
 // size and QT_SCALE_FACTOR ctest gives it (1024×600, 1280×720, 1366×768 at 100, 150 and
 // 200 %), the window lies inside the screen, and Cycle Start, Feed Hold, STOP and the
-// read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well.
+// read-out are on it, unclipped. HEXAMILL_SCREENSHOT=file.png saves the screen as well;
+// HEXAMILL_TEST_LANGUAGE=de (or id) runs it in that language (German words are the longest).
 
 #include "quiet_prompter.h"
 #include "ui/application.h"
@@ -60,7 +61,9 @@ void TestScreenFit::initTestCase()
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_screen_fit"));
-    installTranslations(QStringLiteral("en")); // as the application: "1 error", not "1 error(s)"
+    // As the application: "1 error", not "1 error(s)"; a translation where ctest asks for one.
+    const QString language = qEnvironmentVariable("HEXAMILL_TEST_LANGUAGE", QStringLiteral("en"));
+    QCOMPARE(installTranslations(language), language);
 }
 
 void TestScreenFit::windowAndRunControlsOnScreen()
