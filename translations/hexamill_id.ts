@@ -3175,7 +3175,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+1"/>
         <source>S&amp;tep</source>
         <comment>run one block</comment>
-        <translation>&amp;Maju Satu Blok</translation>
+        <translation>Maju Satu &amp;Blok</translation>
     </message>
     <message>
         <location line="+0"/>
