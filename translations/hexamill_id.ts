@@ -644,12 +644,12 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+1"/>
         <source>shortest [mm]</source>
-        <translation>terpendek [mm]</translation>
+        <translation>min. [mm]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>longest [mm]</source>
-        <translation>terpanjang [mm]</translation>
+        <translation>maks. [mm]</translation>
     </message>
     <message>
         <location line="+20"/>
