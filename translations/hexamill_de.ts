@@ -1265,7 +1265,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+1"/>
         <source>Jog speed</source>
-        <translation>Tippgeschwindigkeit</translation>
+        <translation>Tippvorschub</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -1262,7 +1262,7 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+1"/>
         <source>Home all</source>
-        <translation>Semua ke posisi awal (home)</translation>
+        <translation>Ke posisi awal</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1272,7 +1272,7 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+2"/>
         <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
-        <translation>Tombol (saat fokus tidak di editor maupun baris MDI): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I inkremen, C kontinu, Ctrl+Home semua ke posisi awal (home).</translation>
+        <translation>Tombol (saat fokus tidak di editor maupun baris MDI): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I inkremen, C kontinu, Ctrl+Home ke posisi awal (home).</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1294,12 +1294,12 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+58"/>
         <source>Homed</source>
-        <translation>Sudah di posisi awal (home)</translation>
+        <translation>Di posisi awal</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>&lt;b style=&apos;color:#b07000&apos;&gt;NOT HOMED&lt;/b&gt;</source>
-        <translation>&lt;b style=&apos;color:#b07000&apos;&gt;BELUM KE POSISI AWAL (HOME)&lt;/b&gt;</translation>
+        <translation>&lt;b style=&apos;color:#b07000&apos;&gt;BELUM DI POSISI AWAL&lt;/b&gt;</translation>
     </message>
 </context>
 <context>
@@ -2645,7 +2645,7 @@ Baris di luar jangkauan: %2</translation>
     <message>
         <location line="+14"/>
         <source>Home all: %1</source>
-        <translation>Semua ke posisi awal (home): %1</translation>
+        <translation>Ke posisi awal: %1</translation>
     </message>
     <message>
         <location line="+23"/>
@@ -2671,7 +2671,7 @@ Baris di luar jangkauan: %2</translation>
     <message>
         <location line="+3"/>
         <source>Homing</source>
-        <translation>Menuju posisi awal (home)</translation>
+        <translation>Menuju posisi awal</translation>
     </message>
     <message>
         <location filename="../ui/main_window_session.cpp" line="+32"/>
@@ -2735,7 +2735,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
     <message>
         <location filename="../ui/main_window.cpp" line="-363"/>
         <source>the machine is not homed: press Home all first</source>
-        <translation>mesin belum ke posisi awal (home): tekan Semua ke posisi awal (home) dulu</translation>
+        <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
     <message>
         <location line="+40"/>
@@ -2784,17 +2784,17 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="+9"/>
         <source>&lt;b style=&apos;color:#c03030&apos;&gt;NOT HOMED&lt;/b&gt;</source>
-        <translation>&lt;b style=&apos;color:#c03030&apos;&gt;BELUM KE POSISI AWAL (HOME)&lt;/b&gt;</translation>
+        <translation>&lt;b style=&apos;color:#c03030&apos;&gt;BELUM DI POSISI AWAL&lt;/b&gt;</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Programs and MDI moves are refused until the machine is homed (Home all); jogging works.</source>
-        <translation>Program dan gerakan MDI ditolak sebelum mesin dibawa ke posisi awal (tombol “Semua ke posisi awal (home)”); jog tetap bisa.</translation>
+        <translation>Program dan gerakan MDI ditolak sampai mesin di posisi awal (home): tekan “Ke posisi awal”; jog tetap bisa.</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Refused: the machine is not homed. Press Home all first.</source>
-        <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
+        <translation>Ditolak: mesin belum di posisi awal (home). Tekan “Ke posisi awal” dulu.</translation>
     </message>
 </context>
 <context>
@@ -2883,7 +2883,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="+6"/>
         <source>Homed.</source>
-        <translation>Sudah di posisi awal (home).</translation>
+        <translation>Sudah di posisi awal.</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2893,7 +2893,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="-279"/>
         <source>The machine is not homed: press Home all first.</source>
-        <translation>Mesin belum ke posisi awal (home): tekan Semua ke posisi awal (home) dulu.</translation>
+        <translation>Mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu.</translation>
     </message>
 </context>
 <context>
