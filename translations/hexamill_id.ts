@@ -644,12 +644,12 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+1"/>
         <source>shortest [mm]</source>
-        <translation>min. [mm]</translation>
+        <translation>terpendek [mm]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>longest [mm]</source>
-        <translation>maks. [mm]</translation>
+        <translation>terpanjang [mm]</translation>
     </message>
     <message>
         <location line="+20"/>
