@@ -6,7 +6,8 @@
 # translation (its diagnostics and the command line stay English).
 #
 #   cmake --build <build> --target update_translations    # lupdate: code strings -> .ts
-#   (translate the new entries in Qt Linguist: linguist translations/hexamill_de.ts)
+#   (translate the new entries in Qt Linguist: linguist translations/hexamill_de.ts, with the
+#   words of docs/glossary.md: one word per concept in each language)
 #   cmake --build <build> --target release_translations   # lrelease only (the build does it too)
 #   ctest --test-dir <build> -L i18n                       # complete, current, consistent?
 
