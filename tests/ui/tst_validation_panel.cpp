@@ -129,8 +129,7 @@ void TestValidationPanel::summaryInPlainWords()
              qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("Stiffness: condition number up to ")),
              qPrintable(summary));
-    QVERIFY2(summary.contains(QStringLiteral("Smallest stroke margin: ")),
-             qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("Smallest stroke margin: ")), qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("mm (surface to surface)")), qPrintable(summary));
     // The leg ranges: a table, one column per actuator, with both rows.
     QVERIFY2(summary.contains(QStringLiteral("<table")), qPrintable(summary));
