@@ -2176,7 +2176,7 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+1"/>
         <source>Find the work offset that puts every point in reach with the largest margin</source>
-        <translation>Die Nullpunktverschiebung suchen, bei der jeder Punkt mit der größten Reserve erreichbar ist</translation>
+        <translation>Die Nullpunktverschiebung suchen, bei der jeder Punkt mit der größten Hubreserve erreichbar ist</translation>
     </message>
     <message>
         <location line="+2"/>

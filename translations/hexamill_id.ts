@@ -2168,7 +2168,7 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+1"/>
         <source>Find the work offset that puts every point in reach with the largest margin</source>
-        <translation>Cari offset benda kerja yang membuat setiap titik terjangkau dengan margin terbesar</translation>
+        <translation>Cari offset benda kerja yang membuat setiap titik terjangkau dengan sisa langkah terbesar</translation>
     </message>
     <message>
         <location line="+2"/>
