@@ -22,3 +22,16 @@ if(HEXAMILL_XVFB_RUN)
         TIMEOUT 300
         ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
+
+# The display level of detail (path_lod.cpp) is plain C++ over core, like the geometry builder:
+# both are compiled in, so the test needs neither Qt3D nor the ui library.
+add_executable(tst_path_lod tst_path_lod.cpp
+               "${PROJECT_SOURCE_DIR}/ui/view3d/path_geometry.cpp"
+               "${PROJECT_SOURCE_DIR}/ui/view3d/path_lod.cpp")
+target_link_libraries(tst_path_lod PRIVATE hexamill::core_internal Qt6::Test Qt6::Core
+                                           hexamill::warnings hexamill::sanitizers)
+target_include_directories(tst_path_lod PRIVATE "${HEXAMILL_TESTS_DIR}" "${PROJECT_SOURCE_DIR}")
+set_target_properties(tst_path_lod PROPERTIES AUTOMOC ON)
+add_test(NAME tst_path_lod COMMAND tst_path_lod)
+set_tests_properties(tst_path_lod PROPERTIES LABELS "ui;view3d" TIMEOUT 60
+                                            ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
