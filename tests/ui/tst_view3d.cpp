@@ -17,6 +17,7 @@
 #include "ui/view3d/orbit_camera.h"
 #include "ui/view3d/path_entity.h"
 #include "ui/view3d/path_geometry.h"
+#include "ui/view3d/path_lod.h"
 #include "ui/view3d/scene_nodes.h"
 #include "ui/view3d/workspace_entity.h"
 #include "ui/view3d/workspace_mesh.h"
@@ -26,7 +27,9 @@
 #include <QPointer>
 #include <QSignalSpy>
 #include <QTest>
+#include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
+#include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QLayer>
@@ -113,6 +116,7 @@ private slots:
     void distanceAlongThePath();
     void pickingFindsTheLine();
     void pathEntityUsesTheBuffers();
+    void pathEntityDrawsALevel();
 
     // Workspace and camera.
     void workspaceHull();
@@ -658,6 +662,51 @@ void TestView3D::pathEntityUsesTheBuffers()
     QVERIFY(!entity->envelope()->isEnabled());
     entity->setGeometry(nullptr);
     QCOMPARE(entity->renderer(PathBufferKind::Feed)->vertexCount(), 0);
+}
+
+void TestView3D::pathEntityDrawsALevel()
+{
+    Qt3DCore::QEntity root;
+    auto *entity
+        = new PathEntity(new Qt3DRender::QLayer(&root), new Qt3DRender::QLayer(&root), &root);
+    auto geometry
+        = std::make_shared<const PathGeometry>(buildPathGeometry(*m_example, m_exampleMargins));
+    const PathLodIndex rapids = buildPathLodIndex(geometry->rapids);
+    const PathLodIndex feeds = buildPathLodIndex(geometry->feeds);
+    // A coarse level: fewer vertices than the path.
+    auto level = std::make_shared<const PathLevel>(
+        buildPathLevel(*geometry, rapids, feeds, 5.0, kLodDefaultMaxVertices));
+    const std::size_t full = geometry->rapids.vertexCount() + geometry->feeds.vertexCount();
+    QVERIFY(level->vertexCount() < full);
+    entity->setGeometry(geometry, level);
+    QCOMPARE(entity->drawnVertexCount(), level->vertexCount());
+    QCOMPARE(entity->level(), level.get());
+    for (const PathBufferKind kind : {PathBufferKind::Rapid, PathBufferKind::Feed}) {
+        const SimplifiedBuffer &s = kind == PathBufferKind::Rapid ? level->rapids : level->feeds;
+        QCOMPARE(entity->renderer(kind)->vertexCount(), int(s.buffer.vertexCount()));
+        QCOMPARE(entity->buffer(kind)->data(), floatBytes(s.buffer.data));
+    }
+    // The highlighted line: its own vertices of the full path, not the level's chords.
+    const std::uint32_t line = m_example->program().commands[m_example->pieces()[5].command].line;
+    entity->setHighlightedLine(line);
+    const PathGeometry::LineRanges r = geometry->lineRanges(line);
+    QVERIFY(!r.feeds.empty());
+    QCOMPARE(entity->highlightRanges().feeds, r.feeds);
+    Qt3DRender::QGeometryRenderer *highlight = entity->highlightRenderer(PathBufferKind::Feed);
+    QVERIFY(highlight->geometry() != entity->renderer(PathBufferKind::Feed)->geometry());
+    QCOMPARE(highlight->firstVertex(), 0);
+    QCOMPARE(highlight->vertexCount(), int(r.feeds.count));
+    const auto attributes = highlight->geometry()->attributes();
+    QVERIFY(!attributes.isEmpty());
+    QCOMPARE(attributes.front()->buffer()->data(),
+             floatBytes(geometry->feeds.data.data() + r.feeds.first * kPathFloatsPerVertex,
+                        r.feeds.count * kPathFloatsPerVertex));
+    // Back to the whole path: the shared buffers again.
+    entity->setLevel(nullptr);
+    QCOMPARE(entity->drawnVertexCount(), full);
+    QCOMPARE(highlight->geometry(), entity->renderer(PathBufferKind::Feed)->geometry());
+    QCOMPARE(highlight->firstVertex(), int(r.feeds.first));
+    QCOMPARE(entity->buffer(PathBufferKind::Feed)->data(), floatBytes(geometry->feeds.data));
 }
 
 void TestView3D::workspaceHull()

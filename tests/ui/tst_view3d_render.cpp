@@ -144,6 +144,7 @@ class TestView3DRender : public QObject
 private slots:
     void initTestCase();
     void rendersTheMachineAndThePath();
+    void hugePathIsDrawnAtALevel();
 
 private:
     QTemporaryDir m_dir;
@@ -328,6 +329,71 @@ void TestView3DRender::rendersTheMachineAndThePath()
     const QByteArray keep = qgetenv("HEXAMILL_VIEW3D_SCREENSHOT");
     if (!keep.isEmpty())
         QVERIFY(shot.copy(viewRect).save(QString::fromLocal8Bit(keep)));
+}
+
+void TestView3DRender::hugePathIsDrawnAtALevel()
+{
+    // A spiral of 6000 short moves drawn with a cap of 1500 vertices: a level of detail, built
+    // in the background, rebuilt when the camera moves far enough, drawn on the screen.
+    std::string text = "G21 G90 G64\nG0 X20 Y0 Z400\n";
+    for (int i = 0; i <= 6000; ++i) {
+        const double r = 20.0 + i * 0.01, a = i * 0.05;
+        text += "G1 X" + std::to_string(r * std::cos(a)) + " Y" + std::to_string(r * std::sin(a))
+                + " Z" + std::to_string(400.0 + i * 0.002) + " F3000\n";
+    }
+    text += "M30\n";
+    const MachineModel &machine = defaultMachine();
+    gcode::ParseOptions parseOptions = validate::parseOptionsFor(machine);
+    parseOptions.fileName = "spiral.nc";
+    auto program = std::make_shared<gcode::Program>(gcode::parseProgram(text, parseOptions));
+    validate::ValidateOptions options;
+    options.threads = 2;
+    const auto [trajectory, report] = validate::validateProgram(program, machine, options);
+    QVERIFY(trajectory);
+
+    MachineView3D view;
+    view.setWindowFlag(Qt::FramelessWindowHint);
+    view.setGeometry(0, 0, 1280, 800);
+    view.setMaxDrawnVertices(1500);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QSignalSpy levels(&view, &MachineView3D::pathLevelChanged);
+    view.setTrajectory(trajectory, report.pieceStrokeMargin);
+    QTRY_VERIFY_WITH_TIMEOUT(view.isPathReady(), 20000);
+    MachineView3D::PathDisplay shown = view.pathDisplay();
+    QVERIFY(shown.fullVertices > 6000);
+    QVERIFY(shown.simplified);
+    QVERIFY(shown.drawnVertices <= 1500);
+
+    // Framed: the spiral's points are a few pixels apart, so the cap decides the tolerance.
+    view.setViewPreset(MachineView3D::ViewPreset::Iso);
+    view.zoomToFit(MachineView3D::FitTarget::Program);
+    QTest::qWait(400); // the debounce and, if due, a rebuild
+    QTRY_VERIFY_WITH_TIMEOUT(view.pathDisplay().capped, 10000);
+    shown = view.pathDisplay();
+    qInfo("framed: %zu of %zu vertices, %.4f mm = %.2f px", shown.drawnVertices, shown.fullVertices,
+          shown.toleranceMm, shown.errorPx());
+    QVERIFY(shown.drawnVertices <= 1500);
+    const QRect viewRect(view.mapToGlobal(QPoint(0, 0)), view.size());
+    const QRgb background = qRgb(30, 34, 42);
+    ImageStats stats;
+    const QImage shot
+        = screenshotUntil(m_dir.filePath(QStringLiteral("lod.png")), [&](const QImage &image) {
+              stats = analyse(image, viewRect.intersected(image.rect()), background);
+              return stats.pathPixels > 1000;
+          });
+    qInfo("level of detail: path pixels %d", stats.pathPixels);
+    QVERIFY2(stats.pathPixels > 1000, "the simplified path is not drawn");
+
+    // Far away: a pixel is large, the cap no longer binds and the bound is within a pixel.
+    const int before = int(levels.count());
+    view.setCamera(-112.0f, 24.0f, QVector3D(0.0f, 0.0f, 400.0f), 40000.0f);
+    QTRY_VERIFY_WITH_TIMEOUT(levels.count() > before && !view.pathDisplay().capped, 10000);
+    shown = view.pathDisplay();
+    qInfo("far: %zu of %zu vertices, %.4f mm = %.2f px", shown.drawnVertices, shown.fullVertices,
+          shown.toleranceMm, shown.errorPx());
+    QVERIFY(shown.errorPx() <= 1.0);
+    QVERIFY(shown.drawnVertices < 1500);
 }
 
 QTEST_MAIN(TestView3DRender)

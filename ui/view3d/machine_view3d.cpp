@@ -6,6 +6,7 @@
 #include "ui/view3d/orbit_camera.h"
 #include "ui/view3d/path_entity.h"
 #include "ui/view3d/path_geometry.h"
+#include "ui/view3d/path_lod.h"
 #include "ui/view3d/scene_nodes.h"
 #include "ui/view3d/workspace_entity.h"
 
@@ -14,6 +15,7 @@
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <Qt3DCore/QEntity>
@@ -36,14 +38,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 namespace hexamill::ui {
+
+/// A built path: its geometry and, when it is too large to draw whole, its level-of-detail
+/// index and the level to draw first.
+struct BuiltPath
+{
+    std::shared_ptr<const PathGeometry> geometry;
+    std::shared_ptr<const PathLod> lod;
+    std::shared_ptr<const PathLevel> level;
+};
 
 namespace {
 
 /// Programs with more pieces than this get their path built in the background.
 constexpr std::size_t kSyncBuildPieces = 50'000;
+/// Quiet time after a camera change before the level of detail is checked [ms].
+constexpr int kLodDebounceMs = 120;
 /// Mouse travel below which a press-release is a click, not a drag [px].
 constexpr int kClickSlopPx = 4;
 /// How near the cursor a path point must be to be picked [px].
@@ -55,6 +69,24 @@ const QColor kBackground(30, 34, 42);
 QString translatedUnavailableReason()
 {
     return QCoreApplication::translate("hexamill::ui::MachineView3D", openGLUnavailableReason());
+}
+
+/// `geometry` as it is drawn: whole up to `maxVertices`, else at the level `view` asks for.
+/// The heavy part of a huge path (off the GUI thread).
+BuiltPath withLevelOfDetail(std::shared_ptr<const PathGeometry> geometry, const LodView &view,
+                            std::size_t maxVertices)
+{
+    BuiltPath out{std::move(geometry), nullptr, nullptr};
+    const PathGeometry &g = *out.geometry;
+    if (g.rapids.vertexCount() + g.feeds.vertexCount() <= maxVertices)
+        return out;
+    auto lod = std::make_shared<PathLod>();
+    lod->rapids = buildPathLodIndex(g.rapids);
+    lod->feeds = buildPathLodIndex(g.feeds);
+    out.level = std::make_shared<const PathLevel>(
+        buildPathLevel(g, lod->rapids, lod->feeds, lodRequest(g, view), maxVertices));
+    out.lod = std::move(lod);
+    return out;
 }
 
 } // namespace
@@ -72,7 +104,11 @@ public:
     void addLight(const QVector3D &direction, float intensity);
     void applyCamera();
     void buildPath();
-    void showPath(std::shared_ptr<const PathGeometry> geometry);
+    void dropBuilds();
+    void startBuild(std::function<BuiltPath()> job);
+    void showPath(const BuiltPath &built);
+    LodView lodView() const;
+    void checkLevel();
     void updateToolOffset(std::size_t piece);
     bool eventFilter(QObject *watched, QEvent *event) override;
     std::uint32_t pick(const QPoint &pos) const;
@@ -87,7 +123,14 @@ public:
     bool workspaceShown = true, envelopeShown = true, pathReady = true;
     std::size_t pieceHint = 0;
     int generation = 0;
-    QFutureWatcher<std::shared_ptr<const PathGeometry>> *watcher = nullptr;
+    QFutureWatcher<BuiltPath> *watcher = nullptr;
+    /// The level-of-detail index of a huge path (null: drawn whole), the level being rebuilt
+    /// and whether the view changed again meanwhile.
+    std::shared_ptr<const PathLod> lod;
+    QFutureWatcher<std::shared_ptr<const PathLevel>> *levelWatcher = nullptr;
+    bool levelPending = false;
+    QTimer *lodTimer = nullptr;
+    std::size_t maxDrawn = kLodDefaultMaxVertices;
     /// The workspace shown (its mesh is rebuilt only when it changes) and the build of a
     /// large one's mesh off the GUI thread.
     std::optional<validate::Workspace> shownWorkspace;
@@ -144,6 +187,8 @@ MachineView3D::~MachineView3D()
 {
     if (d->watcher)
         d->watcher->disconnect();
+    if (d->levelWatcher)
+        d->levelWatcher->disconnect();
 }
 
 bool MachineView3D::openGLAvailable()
@@ -182,6 +227,11 @@ void MachineView3D::Private::createScene()
     container = QWidget::createWindowContainer(window, q);
     container->setFocusPolicy(Qt::StrongFocus);
     container->setMinimumSize(160, 120);
+
+    lodTimer = new QTimer(this);
+    lodTimer->setSingleShot(true);
+    lodTimer->setInterval(kLodDebounceMs);
+    connect(lodTimer, &QTimer::timeout, this, [this] { checkLevel(); });
 
     orbit.setAngles(-112.0f, 24.0f);
     const auto [lo, hi] = scene->bounds();
@@ -252,6 +302,8 @@ void MachineView3D::Private::applyCamera()
     path->setDashLength(std::max(1.5f, orbit.distance() * 0.004f));
     if (!size.isEmpty())
         path->setViewportSize(size);
+    if (lod)
+        lodTimer->start(); // (restarted by every move of a drag: checked when it pauses)
 }
 
 void MachineView3D::setMachine(const MachineModel &machine)
@@ -274,46 +326,77 @@ void MachineView3D::setTrajectory(std::shared_ptr<const motion::Trajectory> traj
 void MachineView3D::Private::buildPath()
 {
     ++generation;
-    if (watcher) {
-        // An earlier build still running: its result is dropped, its watcher goes.
-        watcher->disconnect();
-        watcher->deleteLater();
-        watcher = nullptr;
-    }
+    dropBuilds();
+    lod.reset();
     if (!scene) {
         geometry.reset();
         pathReady = true;
         return;
     }
     if (!trajectory) {
-        showPath(nullptr);
+        showPath({});
         return;
     }
+    const LodView view = lodView();
     if (trajectory->pieces().size() <= kSyncBuildPieces) {
-        showPath(std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins)));
+        auto built = std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins));
+        if (built->rapids.vertexCount() + built->feeds.vertexCount() <= maxDrawn) {
+            showPath({std::move(built), nullptr, nullptr});
+            return;
+        }
+        // Few pieces but many chords: only the level of detail goes to the background.
+        startBuild([built, view, cap = maxDrawn] {
+            lowerBackgroundThreadPriority();
+            return withLevelOfDetail(built, view, cap);
+        });
         return;
     }
+    startBuild([trajectory = trajectory, margins = margins, view, cap = maxDrawn] {
+        lowerBackgroundThreadPriority();
+        return withLevelOfDetail(
+            std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins)), view,
+            cap);
+    });
+}
+
+void MachineView3D::Private::dropBuilds()
+{
+    // Builds still running: their results are dropped, their watchers go.
+    if (watcher) {
+        watcher->disconnect();
+        watcher->deleteLater();
+        watcher = nullptr;
+    }
+    if (levelWatcher) {
+        levelWatcher->disconnect();
+        levelWatcher->deleteLater();
+        levelWatcher = nullptr;
+    }
+    levelPending = false;
+    if (lodTimer)
+        lodTimer->stop();
+}
+
+void MachineView3D::Private::startBuild(std::function<BuiltPath()> job)
+{
     pathReady = false;
-    watcher = new QFutureWatcher<std::shared_ptr<const PathGeometry>>(q);
-    const int job = generation;
-    connect(watcher, &QFutureWatcherBase::finished, q, [this, job, w = watcher] {
+    watcher = new QFutureWatcher<BuiltPath>(q);
+    const int id = generation;
+    connect(watcher, &QFutureWatcherBase::finished, q, [this, id, w = watcher] {
         w->deleteLater();
         if (watcher == w)
             watcher = nullptr; // (the destructor and the next build must not touch it)
-        if (job == generation)
+        if (id == generation)
             showPath(w->result());
     });
-    watcher->setFuture(QtConcurrent::run(
-        [trajectory = trajectory, margins = margins]() -> std::shared_ptr<const PathGeometry> {
-            lowerBackgroundThreadPriority();
-            return std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins));
-        }));
+    watcher->setFuture(QtConcurrent::run(std::move(job)));
 }
 
-void MachineView3D::Private::showPath(std::shared_ptr<const PathGeometry> built)
+void MachineView3D::Private::showPath(const BuiltPath &built)
 {
-    geometry = std::move(built);
-    path->setGeometry(geometry);
+    geometry = built.geometry;
+    lod = built.lod;
+    path->setGeometry(geometry, built.level);
     path->setHighlightedLine(highlighted);
     path->setExecutedDistance(-1.0);
     path->setMarker(pose.position, geometry && !geometry->empty());
@@ -321,6 +404,78 @@ void MachineView3D::Private::showPath(std::shared_ptr<const PathGeometry> built)
         updateToolOffset(0);
     pathReady = true;
     emit q->pathReady();
+    if (lod)
+        lodTimer->start(); // the camera may have moved while the level was built
+}
+
+LodView MachineView3D::Private::lodView() const
+{
+    LodView v;
+    v.view = toEigen(orbit.viewMatrix());
+    v.fovYDeg = orbit.fieldOfViewDeg();
+    // Device pixels: a pixel of a high-DPI screen is smaller.
+    v.heightPx
+        = window && window->height() > 0 ? window->height() * window->devicePixelRatio() : 800.0;
+    v.nearPlane = orbit.nearPlane();
+    return v;
+}
+
+void MachineView3D::Private::checkLevel()
+{
+    if (!lod || !geometry || !path->level())
+        return;
+    if (levelWatcher) {
+        levelPending = true; // checked again when the running build is in
+        return;
+    }
+    const double request = lodRequest(*geometry, lodView());
+    const double wanted = lodTolerance(lod->rapids, lod->feeds, request, maxDrawn);
+    if (!lodLevelStale(path->level()->toleranceMm, wanted))
+        return;
+    levelWatcher = new QFutureWatcher<std::shared_ptr<const PathLevel>>(q);
+    const int id = generation;
+    connect(levelWatcher, &QFutureWatcherBase::finished, q, [this, id, w = levelWatcher] {
+        w->deleteLater();
+        if (levelWatcher == w)
+            levelWatcher = nullptr;
+        if (id != generation)
+            return;
+        path->setLevel(w->result());
+        emit q->pathLevelChanged();
+        if (levelPending) {
+            levelPending = false;
+            checkLevel();
+        }
+    });
+    levelWatcher->setFuture(QtConcurrent::run(
+        [g = geometry, lod = lod, request, cap = maxDrawn]() -> std::shared_ptr<const PathLevel> {
+            lowerBackgroundThreadPriority();
+            return std::make_shared<const PathLevel>(
+                buildPathLevel(*g, lod->rapids, lod->feeds, request, cap));
+        }));
+}
+
+void MachineView3D::setMaxDrawnVertices(std::size_t vertices)
+{
+    d->maxDrawn = std::max<std::size_t>(vertices, 16);
+    if (d->trajectory)
+        d->buildPath();
+}
+
+MachineView3D::PathDisplay MachineView3D::pathDisplay() const
+{
+    PathDisplay out;
+    if (!d->geometry || !d->path)
+        return out;
+    out.fullVertices = d->geometry->rapids.vertexCount() + d->geometry->feeds.vertexCount();
+    out.drawnVertices = d->path->drawnVertexCount();
+    out.pixelMm = lodRequest(*d->geometry, d->lodView()) / kLodPixelFraction;
+    if (const PathLevel *level = d->path->level()) {
+        out.simplified = true;
+        out.toleranceMm = level->toleranceMm;
+        out.capped = level->capped;
+    }
+    return out;
 }
 
 void MachineView3D::Private::updateToolOffset(std::size_t piece)

@@ -91,11 +91,30 @@ public:
     /// built in the background; pathReady() says when).
     bool isPathReady() const;
 
+    /// How the path is drawn: all of it, or (a huge one) at a level of detail.
+    struct PathDisplay
+    {
+        std::size_t fullVertices = 0;  ///< of the whole path (rapids and feeds)
+        std::size_t drawnVertices = 0; ///< uploaded for drawing
+        bool simplified = false;       ///< a level of detail is drawn
+        double toleranceMm = 0.0;      ///< its bound: no drawn point is farther from the path
+        double pixelMm = 0.0;          ///< one pixel at the path's nearest depth, now [mm]
+        bool capped = false;           ///< the vertex cap raised the tolerance above a pixel
+        /// The bound in pixels at the nearest depth (≤ 1 unless capped or a rebuild is due).
+        double errorPx() const { return pixelMm > 0.0 ? toleranceMm / pixelMm : 0.0; }
+    };
+    PathDisplay pathDisplay() const;
+    /// The most vertices drawn: a larger path is drawn at a level of detail (default
+    /// kLodDefaultMaxVertices, 200,000). Rebuilds the path shown.
+    void setMaxDrawnVertices(std::size_t vertices);
+
 signals:
     /// The operator clicked a point of the tool path: its source line.
     void linePicked(std::uint32_t line);
     /// The path geometry of the last setTrajectory() is built and uploaded.
     void pathReady();
+    /// Another level of detail of the path is drawn (the view changed enough).
+    void pathLevelChanged();
 
 protected:
     void changeEvent(QEvent *event) override;

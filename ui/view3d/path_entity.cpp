@@ -104,6 +104,8 @@ void PathEntity::buildLayer(Layer &layer, bool rapid)
         }
     }
 
+    layer.highlightBuffer = new Qt3DCore::QBuffer(this);
+    layer.highlightGeometry = makePathGeometry(layer.highlightBuffer, 0, this);
     layer.highlight = new Qt3DRender::QGeometryRenderer(this);
     layer.highlight->setGeometry(layer.geometry);
     layer.highlight->setPrimitiveType(Qt3DRender::QGeometryRenderer::LineStrip);
@@ -132,18 +134,36 @@ void PathEntity::upload(Layer &layer, const PathBuffer &data)
     layer.xray->setEnabled(n > 0 && m_xray);
 }
 
-void PathEntity::setGeometry(std::shared_ptr<const PathGeometry> geometry)
+void PathEntity::setGeometry(std::shared_ptr<const PathGeometry> geometry,
+                             std::shared_ptr<const PathLevel> level)
 {
     m_geometry = std::move(geometry);
-    static const PathBuffer none;
-    m_thickPasses = m_geometry && m_geometry->feeds.vertexCount() > kThickFeedVertexLimit ? 0 : 2;
-    m_xray
-        = !m_geometry
-          || m_geometry->feeds.vertexCount() + m_geometry->rapids.vertexCount() <= kXrayVertexLimit;
-    upload(m_rapids, m_geometry ? m_geometry->rapids : none);
-    upload(m_feeds, m_geometry ? m_geometry->feeds : none);
+    m_level = m_geometry ? std::move(level) : nullptr;
+    uploadDrawn();
     buildEnvelope();
     updateHighlight();
+}
+
+void PathEntity::setLevel(std::shared_ptr<const PathLevel> level)
+{
+    m_level = m_geometry ? std::move(level) : nullptr;
+    uploadDrawn();
+    updateHighlight();
+}
+
+void PathEntity::uploadDrawn()
+{
+    static const PathBuffer none;
+    const PathBuffer &rapids
+        = m_level ? m_level->rapids.buffer : (m_geometry ? m_geometry->rapids : none);
+    const PathBuffer &feeds
+        = m_level ? m_level->feeds.buffer : (m_geometry ? m_geometry->feeds : none);
+    // The extra passes follow what is drawn: a level brings them back on a huge path.
+    m_drawn = rapids.vertexCount() + feeds.vertexCount();
+    m_thickPasses = feeds.vertexCount() > kThickFeedVertexLimit ? 0 : 2;
+    m_xray = m_drawn <= kXrayVertexLimit;
+    upload(m_rapids, rapids);
+    upload(m_feeds, feeds);
 }
 
 void PathEntity::buildEnvelope()
@@ -190,14 +210,28 @@ void PathEntity::setHighlightedLine(std::uint32_t line)
 void PathEntity::updateHighlight()
 {
     m_ranges = m_geometry ? m_geometry->lineRanges(m_line) : PathGeometry::LineRanges{};
-    const std::pair<Layer *, VertexRange> layers[]
-        = {{&m_rapids, m_ranges.rapids}, {&m_feeds, m_ranges.feeds}};
-    for (const auto &[layer, range] : layers) {
-        layer->highlight->setFirstVertex(int(range.first));
-        layer->highlight->setVertexCount(int(range.count));
-        for (Qt3DCore::QEntity *e : layer->highlightEntities)
-            e->setEnabled(!range.empty());
+    highlightRange(m_rapids, PathBufferKind::Rapid, m_ranges.rapids);
+    highlightRange(m_feeds, PathBufferKind::Feed, m_ranges.feeds);
+}
+
+void PathEntity::highlightRange(Layer &layer, PathBufferKind kind, VertexRange range)
+{
+    if (m_level && !range.empty()) {
+        // The level's chords may run far past the line: draw the line's own vertices.
+        const PathBuffer &full = m_geometry->buffer(kind);
+        layer.highlightBuffer->setData(
+            floatBytes(full.data.data() + std::size_t(range.first) * kPathFloatsPerVertex,
+                       std::size_t(range.count) * kPathFloatsPerVertex));
+        setVertexCount(layer.highlightGeometry, range.count);
+        layer.highlight->setGeometry(layer.highlightGeometry);
+        range.first = 0;
+    } else {
+        layer.highlight->setGeometry(layer.geometry);
     }
+    layer.highlight->setFirstVertex(int(range.first));
+    layer.highlight->setVertexCount(int(range.count));
+    for (Qt3DCore::QEntity *e : layer.highlightEntities)
+        e->setEnabled(!range.empty());
 }
 
 void PathEntity::setMarker(const Eigen::Vector3d &position, bool visible)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ui/view3d/path_geometry.h"
+#include "ui/view3d/path_lod.h"
 
 #include <QSize>
 #include <Qt3DCore/QEntity>
@@ -31,6 +32,11 @@ class LineMaterial;
 /// highlighted line drawn bright and thick on top by renderers sharing the same buffers with a
 /// vertex range, the program envelope (dashed box) and the current position marker. A run only
 /// changes uniforms and transforms; nothing is rebuilt until the geometry changes.
+///
+/// A huge path is drawn at a level of detail (PathLevel, path_lod.h): its simplified buffers
+/// instead of the full ones. The highlighted line is then drawn from its own small buffer with
+/// the line's original vertices, so it stays exact. Picking and distances use the full
+/// geometry either way.
 class PathEntity : public Qt3DCore::QEntity
 {
     Q_OBJECT
@@ -42,8 +48,15 @@ public:
                Qt3DCore::QNode *parent = nullptr);
     ~PathEntity() override;
 
-    /// Uploads a new path (nullptr: none). Keeps the highlighted line number.
-    void setGeometry(std::shared_ptr<const PathGeometry> geometry);
+    /// Uploads a new path (nullptr: none), all of it or, with `level`, that level of it.
+    /// Keeps the highlighted line number.
+    void setGeometry(std::shared_ptr<const PathGeometry> geometry,
+                     std::shared_ptr<const PathLevel> level = nullptr);
+    /// Draws another level of the same geometry (nullptr: all of it).
+    void setLevel(std::shared_ptr<const PathLevel> level);
+    const PathLevel *level() const { return m_level.get(); }
+    /// Vertices uploaded for drawing (rapids and feeds; the level's when there is one).
+    std::size_t drawnVertexCount() const { return m_drawn; }
     const PathGeometry *geometry() const { return m_geometry.get(); }
     std::shared_ptr<const PathGeometry> geometryPtr() const { return m_geometry; }
 
@@ -54,7 +67,7 @@ public:
     /// Highlights the pieces of a source line (0 = none).
     void setHighlightedLine(std::uint32_t line);
     std::uint32_t highlightedLine() const { return m_line; }
-    /// The vertex ranges drawn highlighted.
+    /// The vertex ranges of the full geometry drawn highlighted.
     const PathGeometry::LineRanges &highlightRanges() const { return m_ranges; }
 
     void setMarker(const Eigen::Vector3d &position, bool visible);
@@ -83,6 +96,9 @@ private:
         Qt3DCore::QGeometry *geometry = nullptr;
         Qt3DRender::QGeometryRenderer *renderer = nullptr;
         Qt3DRender::QGeometryRenderer *highlight = nullptr;
+        /// The highlighted line's own vertices, drawn when a level is shown.
+        Qt3DCore::QBuffer *highlightBuffer = nullptr;
+        Qt3DCore::QGeometry *highlightGeometry = nullptr;
         std::vector<Qt3DCore::QEntity *> entities; ///< normal passes
         std::vector<LineMaterial *> materials;     ///< of the normal and x-ray passes
         Qt3DCore::QEntity *xray = nullptr;
@@ -90,13 +106,17 @@ private:
     };
     void buildLayer(Layer &layer, bool rapid);
     void upload(Layer &layer, const PathBuffer &data);
+    void uploadDrawn();
     void updateHighlight();
+    void highlightRange(Layer &layer, PathBufferKind kind, VertexRange range);
     void updateOffsets();
     void buildEnvelope();
 
     Qt3DRender::QLayer *m_xrayLayer;
     Qt3DRender::QLayer *m_overlay;
     std::shared_ptr<const PathGeometry> m_geometry;
+    std::shared_ptr<const PathLevel> m_level;
+    std::size_t m_drawn = 0;
     Layer m_rapids, m_feeds;
     std::vector<LineMaterial *> m_highlightMaterials; ///< with their pixel offsets
     std::vector<QPoint> m_highlightOffsets;
