@@ -6,7 +6,12 @@
 // time between its consecutive runs, so anything that blocks the GUI thread (file reading,
 // the editor, the model, geometry upload) shows as a gap. Prints one JSON object.
 //
-//   bench_gui_open [LINES] [--repeat N]
+// Then it orbits the view with the mouse for 5 s (a drag, one move every 16 ms) and reports
+// the worst gap over that time apart, and what the view draws: the path's vertices, those
+// drawn (a level of detail above 200,000) and the level's error bound in mm and in pixels at
+// the path's nearest depth.
+//
+//   bench_gui_open [LINES] [--repeat N] [--orbit-ms MS]
 // Run it under xvfb-run (xcb, Mesa renders the path) or with QT_QPA_PLATFORM=offscreen (no
 // OpenGL: the 3D view is off and only validation is timed). scripts/bench does the former.
 
@@ -26,9 +31,11 @@
 #include <QJsonObject>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUrl>
+#include <QWindow>
 
 #include <algorithm>
 #include <cstdio>
@@ -118,6 +125,50 @@ public:
     int m_depth = 0;
 };
 
+/// The 3D view's Qt3D window (a child window inside the view's container), or nullptr.
+QWindow *sceneWindow()
+{
+    const auto windows = QGuiApplication::allWindows();
+    for (QWindow *w : windows)
+        if (w->inherits("Qt3DExtras::Qt3DWindow"))
+            return w;
+    return nullptr;
+}
+
+/// Drags the left mouse button across `window` (an orbit of the view) for `ms` milliseconds,
+/// one 3 px move every 16 ms, as a hand would; returns the moves sent.
+int orbitFor(QWindow *window, int ms)
+{
+    const QPointF centre(window->width() / 2.0, window->height() / 2.0);
+    QMouseEvent press(QEvent::MouseButtonPress, centre, centre, Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QCoreApplication::sendEvent(window, &press);
+    QElapsedTimer clock;
+    clock.start();
+    int moves = 0;
+    QPointF p = centre;
+    QTimer tick;
+    QEventLoop loop;
+    QObject::connect(&tick, &QTimer::timeout, &loop, [&] {
+        if (clock.elapsed() >= ms) {
+            loop.quit();
+            return;
+        }
+        // Back and forth over 300 px, slightly up and down.
+        const int phase = moves % 200;
+        p += QPointF(phase < 100 ? 3.0 : -3.0, (moves / 50) % 2 ? 0.5 : -0.5);
+        QMouseEvent move(QEvent::MouseMove, p, p, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(window, &move);
+        ++moves;
+    });
+    tick.start(16);
+    loop.exec();
+    QMouseEvent release(QEvent::MouseButtonRelease, p, p, Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
+    QCoreApplication::sendEvent(window, &release);
+    return moves;
+}
+
 void drop(QWidget &target, const QString &path)
 {
     QMimeData mime;
@@ -202,11 +253,13 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("HexaMill-bench"));
     QApplication::setApplicationName(QStringLiteral("bench_gui_open"));
     qint64 lines = 1000000;
-    int repeat = 1;
+    int repeat = 1, orbitMs = 5000;
     const QStringList args = app.arguments();
     for (int i = 1; i < args.size(); ++i) {
         if (args[i] == QLatin1String("--repeat") && i + 1 < args.size())
             repeat = std::max(1, args[++i].toInt());
+        else if (args[i] == QLatin1String("--orbit-ms") && i + 1 < args.size())
+            orbitMs = std::max(0, args[++i].toInt());
         else
             lines = std::max<qint64>(16, args[i].toLongLong());
     }
@@ -240,16 +293,23 @@ int main(int argc, char **argv)
         bool analysed = false, drawn = false;
         QElapsedTimer clock;
         double analysedS = -1, drawnS = -1;
+        // The path counts as drawn when the view is ready after the analysis: opening the file
+        // clears the old path first (a pathReady of its own), and a large path is built after
+        // the analysis is shown.
         auto c1 = QObject::connect(&window, &ui::MainWindow::analysisShown, [&] {
             if (!analysed && window.programReady()) {
                 analysed = true;
                 analysedS = double(clock.nsecsElapsed()) * 1e-9;
+                if (has3d && view->isPathReady()) {
+                    drawn = true;
+                    drawnS = analysedS;
+                }
             }
         });
         QMetaObject::Connection c2;
         if (has3d)
             c2 = QObject::connect(view, &ui::MachineView3D::pathReady, [&] {
-                if (!drawn) {
+                if (analysed && !drawn) {
                     drawn = true;
                     drawnS = double(clock.nsecsElapsed()) * 1e-9;
                 }
@@ -267,10 +327,31 @@ int main(int argc, char **argv)
         QObject::disconnect(c1);
         QObject::disconnect(c2);
         QJsonObject run;
+        // Then orbit the view for 5 s: each drag step re-renders the path.
+        if (QWindow *scene = has3d ? sceneWindow() : nullptr; scene && ok && orbitMs > 0) {
+            GapMonitor orbitGaps;
+            orbitGaps.start();
+            run[QStringLiteral("orbit_moves")] = orbitFor(scene, orbitMs);
+            spin([] { return false; }, 300);
+            orbitGaps.stop();
+            run[QStringLiteral("orbit_s")] = orbitMs / 1000.0;
+            run[QStringLiteral("orbit_worst_event_loop_gap_ms")] = orbitGaps.worstMs();
+            run[QStringLiteral("orbit_gaps_over_50ms")] = orbitGaps.over50();
+        }
         run[QStringLiteral("drop_to_validated_s")] = analysedS;
         run[QStringLiteral("drop_to_path_drawn_s")] = drawnS;
         run[QStringLiteral("worst_event_loop_gap_ms")] = gaps.worstMs();
         run[QStringLiteral("gaps_over_50ms")] = gaps.over50();
+        if (has3d) {
+            // What the view draws after the orbit (path_lod.h: the level of detail).
+            const ui::MachineView3D::PathDisplay shown = view->pathDisplay();
+            run[QStringLiteral("path_vertices")] = double(shown.fullVertices);
+            run[QStringLiteral("drawn_vertices")] = double(shown.drawnVertices);
+            run[QStringLiteral("level_of_detail")] = shown.simplified;
+            run[QStringLiteral("error_bound_mm")] = shown.toleranceMm;
+            run[QStringLiteral("error_bound_px")] = shown.errorPx();
+            run[QStringLiteral("error_bound_capped")] = shown.capped;
+        }
         runs.append(run);
         // The next run opens the same file again: give the window a fresh start.
         spin([] { return false; }, 200);

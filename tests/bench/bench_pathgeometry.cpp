@@ -5,13 +5,15 @@
 //
 // Setup (not timed): generate, parse and plan the program (tests/bench/program_generator.h),
 // stroke margins from the validator.
-// Counters: pieces, rapid/feed vertices, geometry MB, and the process's peak RSS.
+// Counters: pieces, rapid/feed vertices, geometry MB, and the process's peak RSS. The display
+// level of detail: its index, one level, the error bound and the vertices it draws.
 
 #include "hexamill/gcode/parser.h"
 #include "hexamill/motion/planner.h"
 #include "hexamill/validate/validator.h"
 #include "program_generator.h"
 #include "ui/view3d/path_geometry.h"
+#include "ui/view3d/path_lod.h"
 
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
@@ -128,6 +130,41 @@ BENCHMARK(BM_BuildPathGeometry)
     ->UseRealTime()
     ->MinTime(3.0);
 
+/// Looking at the whole program from the front, above (400 mm back, 250 mm up, 35° vertical
+/// field of view, a 1280 × 800 viewport): the view of the picking and level-of-detail runs.
+struct BenchCamera
+{
+    Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
+    Eigen::Matrix4f projection = Eigen::Matrix4f::Zero();
+    static constexpr float kFovDeg = 35.0f, kNear = 10.0f, kFar = 5000.0f;
+    static constexpr double kWidth = 1280.0, kHeight = 800.0;
+    Eigen::Matrix4f viewProjection() const { return projection * view; }
+};
+
+BenchCamera benchCamera(const ui::PathGeometry &g)
+{
+    BenchCamera c;
+    const Eigen::Vector3f centre = 0.5f * (g.boundsMin + g.boundsMax);
+    const Eigen::Vector3f eye = centre + Eigen::Vector3f(0.0f, -400.0f, 250.0f);
+    const Eigen::Vector3f f0 = (centre - eye).normalized();
+    const Eigen::Vector3f r = f0.cross(Eigen::Vector3f::UnitZ()).normalized();
+    const Eigen::Vector3f u = r.cross(f0);
+    c.view.block<1, 3>(0, 0) = r.transpose();
+    c.view.block<1, 3>(1, 0) = u.transpose();
+    c.view.block<1, 3>(2, 0) = -f0.transpose();
+    c.view(0, 3) = -r.dot(eye);
+    c.view(1, 3) = -u.dot(eye);
+    c.view(2, 3) = f0.dot(eye);
+    const float n = BenchCamera::kNear, fa = BenchCamera::kFar;
+    const float t = std::tan(0.5f * BenchCamera::kFovDeg * float(M_PI) / 180.0f);
+    c.projection(0, 0) = 1.0f / (t * float(BenchCamera::kWidth / BenchCamera::kHeight));
+    c.projection(1, 1) = 1.0f / t;
+    c.projection(2, 2) = -(fa + n) / (fa - n);
+    c.projection(2, 3) = -2.0f * fa * n / (fa - n);
+    c.projection(3, 2) = -1.0f;
+    return c;
+}
+
 void BM_PickPath(benchmark::State &state)
 {
     const Fixture &f = fixture();
@@ -136,27 +173,7 @@ void BM_PickPath(benchmark::State &state)
         return;
     }
     const ui::PathGeometry g = ui::buildPathGeometry(*f.trajectory, f.margins);
-    // Looking at the whole program from the front, above; a click in the middle.
-    const Eigen::Vector3f centre = 0.5f * (g.boundsMin + g.boundsMax);
-    const Eigen::Vector3f eye = centre + Eigen::Vector3f(0.0f, -400.0f, 250.0f);
-    const Eigen::Vector3f f0 = (centre - eye).normalized();
-    const Eigen::Vector3f r = f0.cross(Eigen::Vector3f::UnitZ()).normalized();
-    const Eigen::Vector3f u = r.cross(f0);
-    Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
-    view.block<1, 3>(0, 0) = r.transpose();
-    view.block<1, 3>(1, 0) = u.transpose();
-    view.block<1, 3>(2, 0) = -f0.transpose();
-    view(0, 3) = -r.dot(eye);
-    view(1, 3) = -u.dot(eye);
-    view(2, 3) = f0.dot(eye);
-    const float n = 10.0f, fa = 5000.0f, t = std::tan(0.5f * 35.0f * float(M_PI) / 180.0f);
-    Eigen::Matrix4f projection = Eigen::Matrix4f::Zero();
-    projection(0, 0) = 1.0f / (t * 1.6f);
-    projection(1, 1) = 1.0f / t;
-    projection(2, 2) = -(fa + n) / (fa - n);
-    projection(2, 3) = -2.0f * fa * n / (fa - n);
-    projection(3, 2) = -1.0f;
-    const Eigen::Matrix4f vp = projection * view;
+    const Eigen::Matrix4f vp = benchCamera(g).viewProjection();
     std::size_t hits = 0;
     for (auto _ : state) {
         const ui::PathPick pick = ui::pickPath(g, vp, 1280, 800, 640, 400);
@@ -168,6 +185,62 @@ void BM_PickPath(benchmark::State &state)
         = double(hits) / double(std::max<std::int64_t>(1, state.iterations()));
 }
 BENCHMARK(BM_PickPath)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The display level of detail of the whole path (ui/view3d/path_lod.h): building the index
+/// (once per program, off the GUI thread), then one level for the bench camera (each time the
+/// view changes enough). Counters: the vertices drawn against the full path, the tolerance the
+/// level keeps [mm] and in pixels at the nearest depth of the path, whether the cap raised it,
+/// and the largest deviation measured on the result (not timed: a brute-force check).
+void BM_PathLodIndex(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    if (!f.trajectory) {
+        state.SkipWithError("the benchmark program could not be planned");
+        return;
+    }
+    const ui::PathGeometry g = ui::buildPathGeometry(*f.trajectory, f.margins);
+    for (auto _ : state) {
+        const ui::PathLodIndex feeds = ui::buildPathLodIndex(g.feeds);
+        const ui::PathLodIndex rapids = ui::buildPathLodIndex(g.rapids);
+        benchmark::DoNotOptimize(feeds.keep.data());
+        benchmark::DoNotOptimize(rapids.keep.data());
+    }
+    state.counters["vertices"] = double(g.rapids.vertexCount() + g.feeds.vertexCount());
+}
+BENCHMARK(BM_PathLodIndex)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void BM_PathLodLevel(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    if (!f.trajectory) {
+        state.SkipWithError("the benchmark program could not be planned");
+        return;
+    }
+    const ui::PathGeometry g = ui::buildPathGeometry(*f.trajectory, f.margins);
+    const ui::PathLodIndex feeds = ui::buildPathLodIndex(g.feeds);
+    const ui::PathLodIndex rapids = ui::buildPathLodIndex(g.rapids);
+    const BenchCamera camera = benchCamera(g);
+    const double pixelMm
+        = ui::pixelFootprintMm(camera.view, g.boundsMin, g.boundsMax, BenchCamera::kFovDeg,
+                               BenchCamera::kHeight, BenchCamera::kNear);
+    ui::PathLevel level;
+    for (auto _ : state) {
+        level = ui::buildPathLevel(g, rapids, feeds, pixelMm, ui::kLodDefaultMaxVertices);
+        benchmark::DoNotOptimize(level.feeds.buffer.data.data());
+    }
+    const double measured = std::max(ui::simplificationError(g.feeds, level.feeds, 4),
+                                     ui::simplificationError(g.rapids, level.rapids, 4));
+    state.counters["vertices_full"] = double(g.rapids.vertexCount() + g.feeds.vertexCount());
+    state.counters["vertices_drawn"] = double(level.vertexCount());
+    state.counters["vertex_cap"] = double(ui::kLodDefaultMaxVertices);
+    state.counters["pixel_mm"] = pixelMm;
+    state.counters["tolerance_mm"] = level.toleranceMm;
+    state.counters["error_bound_px"] = level.toleranceMm / pixelMm;
+    state.counters["measured_error_mm"] = measured;
+    state.counters["measured_error_px"] = measured / pixelMm;
+    state.counters["capped"] = level.capped ? 1.0 : 0.0;
+}
+BENCHMARK(BM_PathLodLevel)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ExecutedDistance(benchmark::State &state)
 {

@@ -3,5 +3,6 @@
 # no Qt3D.
 hexamill_add_benchmark(bench_pathgeometry
     SOURCES bench_pathgeometry.cpp program_generator.cpp
-            "${PROJECT_SOURCE_DIR}/ui/view3d/path_geometry.cpp")
+            "${PROJECT_SOURCE_DIR}/ui/view3d/path_geometry.cpp"
+            "${PROJECT_SOURCE_DIR}/ui/view3d/path_lod.cpp")
 target_include_directories(bench_pathgeometry PRIVATE "${PROJECT_SOURCE_DIR}")
