@@ -34,7 +34,7 @@ if(HEXAMILL_BUILD_UI OR HEXAMILL_BUILD_TESTS)
     # Core tests use Qt Test (QtCore only); the UI needs the rest.
     set(_qt_components Core Test)
     if(HEXAMILL_BUILD_UI)
-        list(APPEND _qt_components Gui Widgets Concurrent PrintSupport Svg
+        list(APPEND _qt_components Gui Widgets Concurrent PrintSupport Svg Network
              3DCore 3DRender 3DExtras 3DInput 3DLogic LinguistTools)
     endif()
     find_package(Qt6 6.4 REQUIRED COMPONENTS ${_qt_components})

@@ -131,7 +131,13 @@ else()
 endif()
 # Loaded at run time, so dpkg-shlibdeps cannot see them: the SVG icon engine and image format,
 # and Qt 3D's renderer plugins. (The xcb platform plugin is part of libqt6gui6.)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6, libqt63drender6")
+# libqt6keychain1 is linked (dpkg-shlibdeps finds it too), listed for builds without dpkg-dev.
+get_property(_hexamill_keychain GLOBAL PROPERTY HEXAMILL_WITH_KEYCHAIN)
+if(_hexamill_keychain)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6, libqt63drender6, libqt6keychain1")
+else()
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6, libqt63drender6")
+endif()
 # qt6-translations-l10n: Qt's own strings (dialog buttons) in the language of the interface.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-wayland, libgl1-mesa-dri, qt6-translations-l10n")
 include(CPack)

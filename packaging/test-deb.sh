@@ -57,7 +57,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [[ -n $(field Installed-Size) ]] || fail "no Installed-Size"
 depends=$(field Depends)
 dep_names=$(sed -e 's/ *([^)]*)//g' -e 's/ *| */\n/g' -e 's/, */\n/g' <<<"$depends")
-for dep in libc6 libstdc++6 libqt6core6 libqt6gui6 libqt6widgets6 libqt6svg6 libqt63drender6; do
+for dep in libc6 libstdc++6 libqt6core6 libqt6gui6 libqt6widgets6 libqt6svg6 libqt63drender6 libqt6keychain1; do
     grep -qxF "$dep" <<<"$dep_names" || fail "Depends lacks $dep: $depends"
 done
 description=$(field Description)

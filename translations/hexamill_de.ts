@@ -420,7 +420,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+157"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+180"/>
         <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
         <translation>Zeile %1 von %2 (eine Unterprogrammdatei des Programms; Doppelklick zeigt sie)</translation>
     </message>
@@ -1374,6 +1374,128 @@ Doppelklick: alles einpassen.</translation>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::LinuxcncBackend</name>
+    <message>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <source>LinuxCNC disconnected: %1</source>
+        <translation>LinuxCNC getrennt: %1</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
+        <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+8"/>
+        <source>HexaMill refuses to run on LinuxCNC: %1</source>
+        <translation>HexaMill verweigert den Lauf auf LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC is not ready: connect and home it first</source>
+        <translation>LinuxCNC ist nicht bereit: zuerst verbinden und referenzieren</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>linuxcncrsh&apos;s &apos;set open&apos; takes a path without spaces: %1</source>
+        <translation>„set open“ von linuxcncrsh nimmt nur Pfade ohne Leerzeichen: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>LinuxCNC opened &apos;%1&apos;, not %2</source>
+        <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
+    </message>
+    <message>
+        <location line="+122"/>
+        <source>LinuxCNC is not connected</source>
+        <translation>LinuxCNC ist nicht verbunden</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::LinuxcncDialog</name>
+    <message>
+        <location filename="../ui/settings/linuxcnc_dialog.cpp" line="+41"/>
+        <source>Remember the passwords in the system keyring</source>
+        <translation>Passwörter im Schlüsselbund des Systems speichern</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Connect to LinuxCNC</source>
+        <translation>Mit LinuxCNC verbinden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(LinuxCNC sees the same paths)</source>
+        <translation>(LinuxCNC sieht dieselben Pfade)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the same folder as LinuxCNC sees it</source>
+        <translation>derselbe Ordner, wie LinuxCNC ihn sieht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Local folder</source>
+        <translation>Lokaler Ordner</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Host:</source>
+        <translation>&amp;Host:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Port:</source>
+        <translation>&amp;Port:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Connect password:</source>
+        <translation>&amp;Verbindungspasswort:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Enable password:</source>
+        <translation>&amp;Freigabepasswort:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Local folder:</source>
+        <translation>&amp;Lokaler Ordner:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC &amp;sees it as:</source>
+        <translation>LinuxCNC &amp;sieht ihn als:</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>This HexaMill was built without a keyring: the passwords are not stored; type them each time.</source>
+        <translation>Dieses HexaMill wurde ohne Schlüsselbund gebaut: Die Passwörter werden nicht gespeichert; bitte jedes Mal eingeben.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>C&amp;onnect</source>
+        <translation>Verb&amp;inden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>linuxcncrsh, LinuxCNC&apos;s text protocol on TCP (DISPLAY = linuxcncrsh in its INI, or linuxcncrsh started beside it).</source>
+        <translation>linuxcncrsh, das Textprotokoll von LinuxCNC über TCP (DISPLAY = linuxcncrsh in seiner INI, oder linuxcncrsh daneben gestartet).</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>%1 is not this computer: linuxcncrsh sends its passwords in clear text, so anyone on the network between can read them.</source>
+        <translation>%1 ist nicht dieser Rechner: linuxcncrsh sendet seine Passwörter im Klartext, jeder im Netz dazwischen kann sie lesen.</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
         <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
@@ -2027,12 +2149,12 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+685"/>
+        <location filename="../ui/main_window.cpp" line="+705"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+99"/>
+        <location filename="../ui/main_window_layout.cpp" line="+102"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
@@ -2204,7 +2326,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschinendatei &amp;laden…</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+58"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2280,7 +2402,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-201"/>
+        <location filename="../ui/main_window.cpp" line="-205"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -2295,7 +2417,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-396"/>
+        <location filename="../ui/main_window.cpp" line="-409"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2317,7 +2439,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+152"/>
         <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Prüfe %1…</translation>
@@ -2461,7 +2583,19 @@ Doppelklick: alles einpassen.</translation>
         <translation>die Simulation führt noch das vorige Programm aus</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+16"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+217"/>
+        <source>LinuxCNC&apos;s configuration does not match the machine file</source>
+        <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+2"/>
+        <source>LinuxCNC is not homed: press Home all first</source>
+        <translation>LinuxCNC ist nicht referenziert: zuerst „Alle referenzieren“ drücken</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;gültig&lt;/span&gt; · Zykluszeit %1</translation>
     </message>
@@ -2479,7 +2613,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+28"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
@@ -2636,7 +2770,7 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+70"/>
+        <location filename="../ui/main_window_manual.cpp" line="+73"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI und Tippbetrieb</translation>
@@ -2733,7 +2867,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Unterstützte &amp;G-Codes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="-114"/>
+        <location filename="../ui/main_window_layout.cpp" line="-117"/>
         <source>Work O&amp;ffsets…</source>
         <translation>&amp;Nullpunktverschiebungen…</translation>
     </message>
@@ -2743,12 +2877,12 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-363"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+48"/>
         <source>The work offset the program is validated and run with (Machine ▸ Work Offsets…)</source>
         <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
@@ -2809,6 +2943,138 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+10"/>
         <source>Refused: the machine is not homed. Press Home all first.</source>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-165"/>
+        <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
+        <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Connect to Linux&amp;CNC…</source>
+        <translation>Mit Linux&amp;CNC verbinden…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC: Estop Reset and &amp;Machine On</source>
+        <translation>LinuxCNC: Not-Aus quittieren und &amp;Maschine ein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Disconnect from LinuxCNC</source>
+        <translation>Verbindung zu LinuxCNC &amp;beenden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>LinuxCNC finished the program</source>
+        <translation>LinuxCNC hat das Programm beendet</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The passwords were not stored in the keyring: %1</source>
+        <translation>Die Passwörter wurden nicht im Schlüsselbund gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+69"/>
+        <source>LinuxCNC</source>
+        <translation>LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>Stop the simulation before connecting to LinuxCNC.</source>
+        <translation>Vor dem Verbinden mit LinuxCNC die Simulation stoppen.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the built-in machine</source>
+        <translation>die eingebaute Maschine</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Disconnected from LinuxCNC</source>
+        <translation>Von LinuxCNC getrennt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+51"/>
+        <source>LinuxCNC %1: disconnected</source>
+        <translation>LinuxCNC %1: getrennt</translation>
+    </message>
+    <message>
+        <location line="-49"/>
+        <source>LinuxCNC %1: connecting…</source>
+        <translation>LinuxCNC %1: verbinde…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC %1: configuration does not match, refused</source>
+        <translation>LinuxCNC %1: Konfiguration passt nicht, abgelehnt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>ESTOP</source>
+        <translation>NOT-AUS</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>machine off</source>
+        <translation>Maschine aus</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>feed hold</source>
+        <translation>Vorschubhalt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>idle</source>
+        <translation>bereit</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not homed</source>
+        <translation>nicht referenziert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC %1: %2</source>
+        <comment>%1 = host:port, %2 = its state</comment>
+        <translation>LinuxCNC %1: %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>LinuxCNC %1 matches the machine file: programs run on it</source>
+        <translation>LinuxCNC %1 passt zur Maschinendatei: Programme laufen darauf</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>HexaMill refuses to run programs on this LinuxCNC.
+
+%1</source>
+        <translation>HexaMill verweigert Programmläufe auf diesem LinuxCNC.
+
+%1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>LinuxCNC error: %1</source>
+        <translation>LinuxCNC-Fehler: %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>save the program first: LinuxCNC reads it from its file</source>
+        <translation>zuerst das Programm speichern: LinuxCNC liest es aus seiner Datei</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>HexaMill refuses to send the program to LinuxCNC: %1</source>
+        <translation>HexaMill verweigert das Senden des Programms an LinuxCNC: %1</translation>
     </message>
 </context>
 <context>
@@ -3006,6 +3272,14 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+4"/>
         <source>Line %1 of %2</source>
         <translation>Zeile %1 von %2</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::PasswordStore</name>
+    <message>
+        <location filename="../ui/password_store.cpp" line="+65"/>
+        <source>HexaMill was built without a keyring (QtKeychain)</source>
+        <translation>HexaMill wurde ohne Schlüsselbund (QtKeychain) gebaut</translation>
     </message>
 </context>
 <context>

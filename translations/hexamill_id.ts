@@ -419,7 +419,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsModel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+157"/>
+        <location filename="../ui/diagnostics/diagnostics_model.cpp" line="+180"/>
         <source>Line %1 of %2 (a subroutine file of the program; double-click to see it)</source>
         <translation>Baris %1 dari %2 (berkas subrutin program ini; klik ganda untuk melihatnya)</translation>
     </message>
@@ -1366,6 +1366,128 @@ Klik ganda: tampilkan semua.</translation>
     </message>
 </context>
 <context>
+    <name>hexamill::ui::LinuxcncBackend</name>
+    <message>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <source>LinuxCNC disconnected: %1</source>
+        <translation>LinuxCNC terputus: %1</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
+        <translation>LinuxCNC menolak 'set %1': %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+8"/>
+        <source>HexaMill refuses to run on LinuxCNC: %1</source>
+        <translation>HexaMill menolak berjalan di LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC is not ready: connect and home it first</source>
+        <translation>LinuxCNC belum siap: sambungkan dan lakukan homing dahulu</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>linuxcncrsh&apos;s &apos;set open&apos; takes a path without spaces: %1</source>
+        <translation>'set open' dari linuxcncrsh hanya menerima path tanpa spasi: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>LinuxCNC opened &apos;%1&apos;, not %2</source>
+        <translation>LinuxCNC membuka '%1', bukan %2</translation>
+    </message>
+    <message>
+        <location line="+122"/>
+        <source>LinuxCNC is not connected</source>
+        <translation>LinuxCNC tidak tersambung</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::LinuxcncDialog</name>
+    <message>
+        <location filename="../ui/settings/linuxcnc_dialog.cpp" line="+41"/>
+        <source>Remember the passwords in the system keyring</source>
+        <translation>Simpan kata sandi di keyring sistem</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Connect to LinuxCNC</source>
+        <translation>Sambungkan ke LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(LinuxCNC sees the same paths)</source>
+        <translation>(LinuxCNC melihat path yang sama)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the same folder as LinuxCNC sees it</source>
+        <translation>folder yang sama seperti dilihat LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse…</source>
+        <translation>Telusuri…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Local folder</source>
+        <translation>Folder lokal</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Host:</source>
+        <translation>&amp;Host:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Port:</source>
+        <translation>&amp;Port:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Connect password:</source>
+        <translation>Kata sandi &amp;sambung:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Enable password:</source>
+        <translation>Kata sandi &amp;aktifkan:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Local folder:</source>
+        <translation>Folder &amp;lokal:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC &amp;sees it as:</source>
+        <translation>LinuxCNC &amp;melihatnya sebagai:</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>This HexaMill was built without a keyring: the passwords are not stored; type them each time.</source>
+        <translation>HexaMill ini dibangun tanpa keyring: kata sandi tidak disimpan; ketikkan setiap kali.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>C&amp;onnect</source>
+        <translation>Samb&amp;ungkan</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>linuxcncrsh, LinuxCNC&apos;s text protocol on TCP (DISPLAY = linuxcncrsh in its INI, or linuxcncrsh started beside it).</source>
+        <translation>linuxcncrsh, protokol teks LinuxCNC lewat TCP (DISPLAY = linuxcncrsh di INI-nya, atau linuxcncrsh dijalankan di sampingnya).</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>%1 is not this computer: linuxcncrsh sends its passwords in clear text, so anyone on the network between can read them.</source>
+        <translation>%1 bukan komputer ini: linuxcncrsh mengirim kata sandinya sebagai teks biasa, siapa pun di jaringan di antaranya dapat membacanya.</translation>
+    </message>
+</context>
+<context>
     <name>hexamill::ui::MachineDialog</name>
     <message>
         <location filename="../ui/settings/machine_dialog.cpp" line="+252"/>
@@ -2019,12 +2141,12 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+685"/>
+        <location filename="../ui/main_window.cpp" line="+705"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+99"/>
+        <location filename="../ui/main_window_layout.cpp" line="+102"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
@@ -2196,7 +2318,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>&amp;Muat Berkas Mesin…</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+58"/>
         <source>&amp;View</source>
         <translation>&amp;Tampilan</translation>
     </message>
@@ -2272,7 +2394,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-201"/>
+        <location filename="../ui/main_window.cpp" line="-205"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -2287,7 +2409,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-396"/>
+        <location filename="../ui/main_window.cpp" line="-409"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2309,7 +2431,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+152"/>
         <location line="+60"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
@@ -2452,7 +2574,19 @@ Klik ganda: tampilkan semua.</translation>
         <translation>simulasi masih menjalankan program sebelumnya</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+16"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+217"/>
+        <source>LinuxCNC&apos;s configuration does not match the machine file</source>
+        <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+2"/>
+        <source>LinuxCNC is not homed: press Home all first</source>
+        <translation>LinuxCNC belum di-homing: tekan Home semua dahulu</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · cycle %1</source>
         <translation>&lt;span style=&apos;color:#2a8a3a&apos;&gt;valid&lt;/span&gt; · waktu siklus %1</translation>
     </message>
@@ -2469,7 +2603,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+28"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
@@ -2626,7 +2760,7 @@ Baris di luar jangkauan: %2</translation>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+70"/>
+        <location filename="../ui/main_window_manual.cpp" line="+73"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI dan jog</translation>
@@ -2723,7 +2857,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Kode &amp;G yang Didukung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="-114"/>
+        <location filename="../ui/main_window_layout.cpp" line="-117"/>
         <source>Work O&amp;ffsets…</source>
         <translation>O&amp;ffset Benda Kerja…</translation>
     </message>
@@ -2733,12 +2867,12 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-363"/>
+        <location filename="../ui/main_window.cpp" line="-375"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum ke posisi awal (home): tekan Semua ke posisi awal (home) dulu</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+48"/>
         <source>The work offset the program is validated and run with (Machine ▸ Work Offsets…)</source>
         <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
@@ -2795,6 +2929,138 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+10"/>
         <source>Refused: the machine is not homed. Press Home all first.</source>
         <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-165"/>
+        <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
+        <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Connect to Linux&amp;CNC…</source>
+        <translation>Sambungkan ke Linux&amp;CNC…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC: Estop Reset and &amp;Machine On</source>
+        <translation>LinuxCNC: Reset Estop dan Mesin &amp;Nyala</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Disconnect from LinuxCNC</source>
+        <translation>Putuskan &amp;dari LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>LinuxCNC finished the program</source>
+        <translation>LinuxCNC selesai menjalankan program</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The passwords were not stored in the keyring: %1</source>
+        <translation>Kata sandi tidak disimpan di keyring: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+69"/>
+        <source>LinuxCNC</source>
+        <translation>LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="-68"/>
+        <source>Stop the simulation before connecting to LinuxCNC.</source>
+        <translation>Hentikan simulasi sebelum menyambung ke LinuxCNC.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the built-in machine</source>
+        <translation>mesin bawaan</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Disconnected from LinuxCNC</source>
+        <translation>Terputus dari LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+51"/>
+        <source>LinuxCNC %1: disconnected</source>
+        <translation>LinuxCNC %1: terputus</translation>
+    </message>
+    <message>
+        <location line="-49"/>
+        <source>LinuxCNC %1: connecting…</source>
+        <translation>LinuxCNC %1: menyambung…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC %1: configuration does not match, refused</source>
+        <translation>LinuxCNC %1: konfigurasi tidak cocok, ditolak</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>ESTOP</source>
+        <translation>ESTOP</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>machine off</source>
+        <translation>mesin mati</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>running</source>
+        <translation>berjalan</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>feed hold</source>
+        <translation>tahan pemakanan</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>idle</source>
+        <translation>siaga</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not homed</source>
+        <translation>belum di-homing</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC %1: %2</source>
+        <comment>%1 = host:port, %2 = its state</comment>
+        <translation>LinuxCNC %1: %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>LinuxCNC %1 matches the machine file: programs run on it</source>
+        <translation>LinuxCNC %1 cocok dengan berkas mesin: program berjalan di sana</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>HexaMill refuses to run programs on this LinuxCNC.
+
+%1</source>
+        <translation>HexaMill menolak menjalankan program di LinuxCNC ini.
+
+%1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>LinuxCNC error: %1</source>
+        <translation>Galat LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>save the program first: LinuxCNC reads it from its file</source>
+        <translation>simpan program dahulu: LinuxCNC membacanya dari berkasnya</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>HexaMill refuses to send the program to LinuxCNC: %1</source>
+        <translation>HexaMill menolak mengirim program ke LinuxCNC: %1</translation>
     </message>
 </context>
 <context>
@@ -2992,6 +3258,14 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+4"/>
         <source>Line %1 of %2</source>
         <translation>Baris %1 dari %2</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::PasswordStore</name>
+    <message>
+        <location filename="../ui/password_store.cpp" line="+65"/>
+        <source>HexaMill was built without a keyring (QtKeychain)</source>
+        <translation>HexaMill dibangun tanpa keyring (QtKeychain)</translation>
     </message>
 </context>
 <context>

@@ -12,11 +12,14 @@ add_library(hexamill_ui STATIC
     dro_panel.cpp dro_panel.h
     format.cpp format.h
     large_file_reader.cpp large_file_reader.h
+    linuxcnc_backend.cpp linuxcnc_backend.h machine_backend.h
     machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
-    main_window_manual.cpp main_window_offsets.cpp main_window_session.cpp
+    main_window_linuxcnc.cpp main_window_manual.cpp main_window_offsets.cpp
+    main_window_session.cpp
     manual_control.cpp manual_control.h
     mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
+    password_store.cpp password_store.h
     placement_controller.cpp placement_controller.h
     program_session.cpp program_session.h
     program_document.cpp program_document.h
@@ -25,6 +28,7 @@ add_library(hexamill_ui STATIC
     run_controls.cpp run_controls.h
     run_panel.cpp run_panel.h
     screen_fit.cpp screen_fit.h
+    simulation_backend.cpp simulation_backend.h
     simulation_controller.cpp simulation_controller.h
     diagnostics/diagnostics_model.cpp diagnostics/diagnostics_model.h
     diagnostics/diagnostics_panel.cpp diagnostics/diagnostics_panel.h
@@ -33,6 +37,7 @@ add_library(hexamill_ui STATIC
     editor/program_editor.cpp editor/program_editor.h
     editor/source_viewer.cpp editor/source_viewer.h
     help/help_dialog.cpp help/help_dialog.h help/welcome_page.cpp help/welcome_page.h help/help.qrc
+    settings/linuxcnc_dialog.cpp settings/linuxcnc_dialog.h
     settings/machine_dialog.cpp settings/machine_dialog.h
     settings/preferences_dialog.cpp settings/preferences_dialog.h
     settings/tool_table.cpp settings/tool_table.h
@@ -53,6 +58,18 @@ target_link_libraries(hexamill_ui
 target_compile_definitions(hexamill_ui PRIVATE
     HEXAMILL_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 set_target_properties(hexamill_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+# LinuxCNC as a back-end (Machine ▸ Connect to LinuxCNC…): the linuxcncrsh client of linuxcnc/.
+target_link_libraries(hexamill_ui PUBLIC hexamill::linuxcnc)
+# The linuxcncrsh passwords go in the system keyring (QtKeychain, Debian: qtkeychain-qt6-dev).
+# Without it HexaMill builds, stores no password, and says so in the Connect dialog.
+find_package(Qt6Keychain QUIET)
+if(Qt6Keychain_FOUND)
+    target_link_libraries(hexamill_ui PRIVATE Qt6Keychain::Qt6Keychain)
+    target_compile_definitions(hexamill_ui PRIVATE HEXAMILL_WITH_KEYCHAIN)
+    set_property(GLOBAL PROPERTY HEXAMILL_WITH_KEYCHAIN ON) # the DEB depends on it
+else()
+    message(STATUS "QtKeychain (qtkeychain-qt6-dev) not found: LinuxCNC passwords are not stored")
+endif()
 
 # Translations: .ts sources in translations/, compiled and embedded under :/i18n.
 include(${PROJECT_SOURCE_DIR}/translations/translations.cmake)

@@ -17,8 +17,10 @@
 #include "ui/editor/source_viewer.h"
 #include "ui/format.h"
 #include "ui/large_file_reader.h"
+#include "ui/linuxcnc_backend.h"
 #include "ui/machine_readout.h"
 #include "ui/manual_control.h"
+#include "ui/password_store.h"
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
@@ -30,6 +32,7 @@
 #include "ui/settings/machine_dialog.h"
 #include "ui/settings/preferences_dialog.h"
 #include "ui/settings/tool_table.h"
+#include "ui/simulation_backend.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
 
@@ -144,6 +147,9 @@ MainWindow::MainWindow(QWidget *parent, std::unique_ptr<Prompter> prompter)
     m_document = new ProgramDocument(this);
     m_sim = new SimulationController(this);
     m_manual = new ManualControl(m_session, m_sim, this);
+    m_simBackend = new SimulationBackend(m_sim, m_manual, m_session, this);
+    m_lcnc = new LinuxcncBackend(this);
+    m_passwords = new PasswordStore(this);
     m_analysis = new AnalysisController(this);
     m_reader = new LargeFileReader(this);
     m_placement = new PlacementController(this);
@@ -423,13 +429,23 @@ QString MainWindow::notReadyReason() const
 
 void MainWindow::updateRunState()
 {
-    const control::RunnerStatus st = m_sim->status();
+    const bool lcnc = linuxcncConnected();
     const bool ready = programReady();
+    const control::RunnerStatus st = lcnc ? m_lcnc->runnerStatus(ready) : m_sim->status();
     // A valid program on a machine not homed: Cycle Start disabled, and the tip says why.
-    const bool homed = m_manual->homed();
-    m_run->update(st, ready && homed,
-                  ready && !homed ? tr("the machine is not homed: press Home all first")
-                                  : notReadyReason());
+    const bool homed = lcnc ? m_lcnc->link() == LinuxcncBackend::Link::Ready : m_manual->homed();
+    QString reason = notReadyReason();
+    if (ready && !homed)
+        reason = !lcnc ? tr("the machine is not homed: press Home all first")
+                 : m_lcnc->link() == LinuxcncBackend::Link::Refused
+                     ? tr("LinuxCNC's configuration does not match the machine file")
+                     : tr("LinuxCNC is not homed: press Home all first");
+    m_run->update(st, ready && homed, reason);
+    if (lcnc) {
+        // Single block and Step are the simulation's; LinuxCNC runs the program whole.
+        m_run->step()->setEnabled(false);
+        m_run->singleBlock()->setEnabled(false);
+    }
     const bool busy = st.loaded
                       && (st.state == control::MachineState::Running
                           || st.state == control::MachineState::Stepping
@@ -500,6 +516,10 @@ bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
 
 void MainWindow::cycleStart()
 {
+    if (linuxcncConnected()) {
+        cycleStartOnLinuxcnc();
+        return;
+    }
     const control::RunnerStatus st = m_sim->status();
     if (st.state == control::MachineState::Held) {
         m_sim->resume();
@@ -522,7 +542,7 @@ void MainWindow::cycleStart()
         return;
     }
     m_charts->clear();
-    m_sim->cycleStart();
+    m_simBackend->cycleStart();
 }
 
 void MainWindow::onSamples(const std::vector<control::ControlSample> &samples)

@@ -41,6 +41,11 @@ class ChartsPanel;
 class DiagnosticsPanel;
 class DroPanel;
 class LargeFileReader;
+class LinuxcncBackend;
+struct LinuxcncConnection;
+class MachineBackend;
+class PasswordStore;
+class SimulationBackend;
 class JogPanel;
 class LargeProgramView;
 struct LineIndexedText;
@@ -101,6 +106,15 @@ public:
     RunPanel *runPanel() const { return m_runPanel; }
     MachineReadout *readout() const { return m_readout; }
     SimulationController *simulation() const { return m_sim; }
+    /// LinuxCNC (main_window_linuxcnc.cpp): its back-end, connected or not.
+    LinuxcncBackend *linuxcnc() const { return m_lcnc; }
+    /// The back-end the run controls drive: LinuxCNC while it is connected, else the
+    /// simulation.
+    MachineBackend *backend() const;
+    /// Connects to LinuxCNC (what Machine ▸ Connect to LinuxCNC… does after its dialog).
+    void connectLinuxcnc(const LinuxcncConnection &connection);
+    void disconnectLinuxcnc();
+    PasswordStore *passwords() const { return m_passwords; }
     AnalysisController *analysis() const { return m_analysis; }
     ProgramSession *session() const { return m_session; }
     Prompter &prompter() const { return *m_prompter; }
@@ -268,6 +282,16 @@ private:
     void exportCharts(bool csv);
     void showAbout();
 
+    // LinuxCNC (main_window_linuxcnc.cpp).
+    void createLinuxcncActions(QMenu *machine);
+    void showLinuxcncDialog();
+    bool linuxcncConnected() const;
+    void cycleStartOnLinuxcnc();
+    void onLinuxcncLink();
+    void onLinuxcncSample(const control::ControlSample &sample);
+    void onMachineMessage(bool error, const QString &text);
+    QString linuxcncStateText() const;
+
     std::unique_ptr<Prompter> m_prompter;
     ProgramSession *m_session = nullptr;
     ProgramDocument *m_document = nullptr;
@@ -289,6 +313,11 @@ private:
     MachineReadout *m_readout = nullptr;
 
     SimulationController *m_sim = nullptr;
+    SimulationBackend *m_simBackend = nullptr;
+    LinuxcncBackend *m_lcnc = nullptr;
+    PasswordStore *m_passwords = nullptr;
+    QAction *m_connectAct = nullptr, *m_disconnectAct = nullptr, *m_machineOnAct = nullptr;
+    int m_lcncShownKey = -1; ///< the LinuxCNC state last shown (updateRunState on a change)
     AnalysisController *m_analysis = nullptr;
     LargeFileReader *m_reader = nullptr;
     PlacementController *m_placement = nullptr;

@@ -10,11 +10,13 @@
 #include "ui/dro_panel.h"
 #include "ui/editor/large_program_view.h"
 #include "ui/editor/program_editor.h"
+#include "ui/linuxcnc_backend.h"
 #include "ui/main_window.h"
 #include "ui/program_session.h"
 #include "ui/prompter.h"
 #include "ui/run_controls.h"
 #include "ui/screen_fit.h"
+#include "ui/simulation_backend.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
 
@@ -292,9 +294,12 @@ void MainWindow::createMachineMenu()
         offsetsAct->setStatusTip(tr("G54 ... G59.3 and G92: edit, touch off"));
         loadAct->setText(tr("&Load Machine File…"));
     });
+    createLinuxcncActions(machine);
     connect(m_run->cycleStart(), &QAction::triggered, this, &MainWindow::cycleStart);
-    connect(m_run->feedHold(), &QAction::triggered, m_sim, &SimulationController::feedHold);
-    connect(m_run->resume(), &QAction::triggered, m_sim, &SimulationController::resume);
+    // Feed Hold, Resume, Stop and the override go to the back-end in use (LinuxCNC while it is
+    // connected); single block, step, reset and speed are the simulation's own.
+    connect(m_run->feedHold(), &QAction::triggered, this, [this] { backend()->feedHold(); });
+    connect(m_run->resume(), &QAction::triggered, this, [this] { backend()->resume(); });
     connect(m_run->singleBlock(), &QAction::toggled, m_sim, &SimulationController::setSingleBlock);
     connect(m_run->step(), &QAction::triggered, this, [this] {
         if (m_sim->status().state == control::MachineState::Idle && refuseUnhomed())
@@ -303,10 +308,10 @@ void MainWindow::createMachineMenu()
             m_charts->clear();
         m_sim->stepBlock();
     });
-    connect(m_run->stop(), &QAction::triggered, m_sim, &SimulationController::stop);
+    connect(m_run->stop(), &QAction::triggered, this, [this] { backend()->stop(); });
     connect(m_run->reset(), &QAction::triggered, m_sim, &SimulationController::reset);
-    connect(m_run, &RunControls::feedOverrideChanged, m_sim,
-            &SimulationController::setFeedOverride);
+    connect(m_run, &RunControls::feedOverrideChanged, this,
+            [this](double factor) { backend()->setFeedOverride(factor); });
     connect(m_run, &RunControls::speedChanged, m_sim, &SimulationController::setSpeed);
 }
 

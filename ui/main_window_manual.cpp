@@ -3,6 +3,7 @@
 
 #include "ui/analysis.h"
 #include "ui/jog_panel.h"
+#include "ui/linuxcnc_backend.h"
 #include "ui/main_window.h"
 #include "ui/manual_control.h"
 #include "ui/mdi_panel.h"
@@ -10,6 +11,7 @@
 #include "ui/program_session.h"
 #include "ui/run_controls.h"
 #include "ui/screen_fit.h"
+#include "ui/simulation_backend.h"
 #include "ui/simulation_controller.h"
 
 #include <QAction>
@@ -139,7 +141,7 @@ void MainWindow::onJogReleased(int axis)
 void MainWindow::homeAll()
 {
     QString error;
-    if (!m_manual->homeAll(&error))
+    if (!backend()->homeAll(&error))
         statusBar()->showMessage(tr("Home all: %1").arg(error), 5000);
     updateManualState(m_sim->status());
 }

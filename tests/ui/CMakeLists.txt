@@ -17,3 +17,11 @@ hexamill_add_test(tst_coords SOURCES tst_coords.cpp LIBS hexamill::ui LABELS ui 
 # The validation panel's plain words and "what to do" hints, on real validations.
 hexamill_add_test(tst_validation_panel SOURCES tst_validation_panel.cpp LIBS hexamill::ui
                   LABELS ui)
+# The main window driving LinuxCNC through the fake linuxcncrsh of tests/linuxcnc (issue 18
+# item 2): connect, refusals, the run controls as rsh commands, errors, passwords. Fast.
+if(TARGET hexamill_linuxcnc)
+    hexamill_add_test(tst_linuxcnc_gui SOURCES tst_linuxcnc_gui.cpp
+                      ${PROJECT_SOURCE_DIR}/tests/linuxcnc/fake_rsh_server.h
+                      LIBS hexamill::ui Qt6::Network LABELS "ui;linuxcnc" TIMEOUT 60)
+    target_include_directories(tst_linuxcnc_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/linuxcnc)
+endif()

@@ -27,6 +27,29 @@ void DiagnosticsModel::setDiagnostics(std::vector<Diagnostic> diagnostics,
     endResetModel();
 }
 
+void DiagnosticsModel::appendDiagnostics(const std::vector<Diagnostic> &diagnostics)
+{
+    if (diagnostics.empty())
+        return;
+    const int first = int(m_items.size());
+    beginInsertRows({}, first, first + int(diagnostics.size()) - 1);
+    for (const Diagnostic &d : diagnostics) {
+        m_items.push_back(d);
+        ++m_counts[int(d.severity)];
+    }
+    endInsertRows();
+}
+
+void DiagnosticsModel::removeCodePrefix(const std::string &prefix)
+{
+    beginResetModel();
+    std::erase_if(m_items, [&prefix](const Diagnostic &d) { return d.code.rfind(prefix, 0) == 0; });
+    m_counts[0] = m_counts[1] = m_counts[2] = 0;
+    for (const Diagnostic &d : m_items)
+        ++m_counts[int(d.severity)];
+    endResetModel();
+}
+
 namespace {
 
 /// The actuator a validation message names ("... actuator 3 ..."), 0 when none. The messages

@@ -38,6 +38,10 @@ public:
 
     /// `mainFile`: the program's own file as the diagnostics name it (Program::fileName).
     void setDiagnostics(std::vector<Diagnostic> diagnostics, const std::string &mainFile = {});
+    /// Adds diagnostics after the others (the machine's messages: LinuxCNC's errors).
+    void appendDiagnostics(const std::vector<Diagnostic> &diagnostics);
+    /// Removes the diagnostics whose code starts with `prefix`.
+    void removeCodePrefix(const std::string &prefix);
     /// Whether a diagnostic is from another file than the program's own.
     bool isOtherFile(const Diagnostic &d) const;
     const Diagnostic &diagnostic(int row) const { return m_items[std::size_t(row)]; }

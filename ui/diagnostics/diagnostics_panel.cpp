@@ -286,6 +286,7 @@ void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Po
     m_workG92 = g92;
     m_model->setDiagnostics(report.diagnostics,
                             report.program ? report.program->fileName : std::string());
+    m_model->appendDiagnostics(m_machineMessages);
     // "file.ngc:12" for the lines of subroutine files: wider than a line number.
     const bool otherFiles
         = std::any_of(report.diagnostics.begin(), report.diagnostics.end(),
@@ -299,6 +300,35 @@ void DiagnosticsPanel::setReport(const validate::Report &report, const gcode::Po
     m_planned = report.planned;
     m_busy = false;
     showSummary();
+    updateCounts();
+}
+
+void DiagnosticsPanel::addMachineMessage(Severity severity, const QString &text, int line)
+{
+    Diagnostic d;
+    d.line = std::uint32_t(std::max(0, line));
+    d.column = line > 0 ? 1 : 0;
+    d.severity = severity;
+    d.code = severity == Severity::Error ? "linuxcnc.error" : "linuxcnc.message";
+    d.message = text.toStdString();
+    constexpr std::size_t kMaxMachineMessages = 200;
+    if (m_machineMessages.size() == kMaxMachineMessages) {
+        // Drop the oldest: the model is rebuilt from the report's rows and the kept ones.
+        m_machineMessages.erase(m_machineMessages.begin());
+        m_model->removeCodePrefix("linuxcnc.");
+        m_model->appendDiagnostics(m_machineMessages);
+    }
+    m_machineMessages.push_back(d);
+    m_model->appendDiagnostics({d});
+    updateCounts();
+}
+
+void DiagnosticsPanel::clearMachineMessages()
+{
+    if (m_machineMessages.empty())
+        return;
+    m_machineMessages.clear();
+    m_model->removeCodePrefix("linuxcnc.");
     updateCounts();
 }
 
@@ -329,6 +359,7 @@ void DiagnosticsPanel::clear()
 {
     m_firstOfKind.clear();
     m_model->setDiagnostics({});
+    m_model->appendDiagnostics(m_machineMessages);
     m_shown.reset();
     m_busy = false;
     showSummary();

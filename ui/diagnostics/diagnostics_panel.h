@@ -32,6 +32,13 @@ public:
     void setReport(const validate::Report &report, const gcode::Position &workOffset = {},
                    int system = 0, bool g92 = false);
     void setBusy(const QString &what); ///< shown instead of the summary while analysing
+    /// A message from the machine (LinuxCNC's `get error`: an Error, its operator messages: a
+    /// Note) at `line` of the program (0: none), code "linuxcnc.error" / "linuxcnc.message".
+    /// Kept under the program's diagnostics (also when it is validated again) until
+    /// clearMachineMessages(); the last 200 only.
+    void addMachineMessage(Severity severity, const QString &text, int line);
+    void clearMachineMessages();
+    const std::vector<Diagnostic> &machineMessages() const { return m_machineMessages; }
     void clear();
 
     DiagnosticsModel *model() const { return m_model; }
@@ -78,6 +85,7 @@ private:
     std::vector<Diagnostic> m_firstOfKind; ///< of the shown report, for the hints
     bool m_busy = false;                   ///< the summary line shows setBusy()'s text
 
+    std::vector<Diagnostic> m_machineMessages;
     DiagnosticsModel *m_model;
     DiagnosticsFilter *m_filter;
     QTableView *m_view;

@@ -1,0 +1,355 @@
+// The main window driving LinuxCNC (issue 18 item 2) against the fake linuxcncrsh of
+// tests/linuxcnc, offscreen: connect, the consistency refusal, an invalid program never
+// sent, Cycle Start / Feed Hold / Resume / Stop / feed override as their rsh commands, the
+// DRO and the charts fed by LinuxCNC's polls, LinuxCNC's errors in the diagnostics panel, a
+// dropped link shown as disconnected, and the passwords never in QSettings.
+
+#include "fake_rsh_server.h"
+#include "hexamill/common/units.h"
+#include "hexamill/kinematics/inverse_kinematics.h"
+#include "hexamill/machine/machine_model.h"
+#include "quiet_prompter.h"
+#include "ui/analysis.h"
+#include "ui/charts/charts_panel.h"
+#include "ui/diagnostics/diagnostics_model.h"
+#include "ui/diagnostics/diagnostics_panel.h"
+#include "ui/dro_panel.h"
+#include "ui/linuxcnc_backend.h"
+#include "ui/main_window.h"
+#include "ui/password_store.h"
+#include "ui/run_controls.h"
+#include "ui/settings/linuxcnc_dialog.h"
+#include "ui/simulation_backend.h"
+#include "ui/simulation_controller.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+using namespace hexamill;
+using namespace hexamill::ui;
+
+namespace {
+
+/// The fake LinuxCNC standing at the built-in machine's home with the joints HexaMill's IK
+/// gives there: its configuration "matches".
+void matchHome(FakeRshServer &server)
+{
+    const MachineModel &m = defaultMachine();
+    const LegVector l = inverseKinematics(m, m.home);
+    for (int i = 0; i < 6; ++i)
+        server.joints[std::size_t(i)] = l[i];
+    const Pose &h = m.home;
+    server.pose = {h.position.x(),         h.position.y(),         h.position.z(),
+                   radToDeg(h.angles.x()), radToDeg(h.angles.y()), radToDeg(h.angles.z())};
+}
+
+LinuxcncConnection connectionTo(const FakeRshServer &server)
+{
+    LinuxcncConnection c;
+    c.rsh.host = QStringLiteral("127.0.0.1");
+    c.rsh.port = server.port();
+    return c;
+}
+
+QString writeProgram(QTemporaryDir &dir, const QString &name, const QByteArray &text)
+{
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return {};
+    f.write(text);
+    return path;
+}
+
+struct Window
+{
+    test::QuietPrompter *prompter = new test::QuietPrompter;
+    std::unique_ptr<MainWindow> w
+        = std::make_unique<MainWindow>(nullptr, std::unique_ptr<Prompter>(prompter));
+};
+
+bool openAndValidate(MainWindow &w, const QString &path)
+{
+    return w.openFile(path)
+           && QTest::qWaitFor([&] { return !w.analysis()->running() && w.analysisResult(); },
+                              20000);
+}
+
+/// A valid move near home (the workspace around home is small).
+const QByteArray kValidProgram = "G91 G1 X1 F600\nG90\nM2\n";
+
+void maybeScreenshot(QWidget *widget, const char *name)
+{
+    const QString dir = qEnvironmentVariable("HEXAMILL_SCREENSHOT_DIR");
+    if (!dir.isEmpty())
+        widget->grab().save(QDir(dir).filePath(QString::fromLatin1(name) + QStringLiteral(".png")));
+}
+
+} // namespace
+
+class TestLinuxcncGui : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void connectsAndShowsLinuxcnc();
+    void refusesMismatchedConfiguration();
+    void refusesInvalidProgram();
+    void runControlsMapToRshCommands();
+    void linuxcncErrorInDiagnostics();
+    void dropShownAsDisconnected();
+    void passwordsNeverInSettings();
+};
+
+void TestLinuxcncGui::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_linuxcnc_gui"));
+}
+
+void TestLinuxcncGui::init()
+{
+    QSettings().clear();
+}
+
+void TestLinuxcncGui::connectsAndShowsLinuxcnc()
+{
+    FakeRshServer server;
+    matchHome(server);
+    Window win;
+    MainWindow &w = *win.w;
+    QCOMPARE(w.backend(), static_cast<MachineBackend *>(w.findChild<SimulationBackend *>()));
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 5000);
+    QCOMPARE(w.backend(), static_cast<MachineBackend *>(w.linuxcnc()));
+    QVERIFY(win.prompter->warnings.isEmpty());
+    // The read-out follows LinuxCNC's polls (≥ 20 Hz: 40 ms).
+    const double z = server.pose[2];
+    QTRY_COMPARE(w.dro()->axisText(2, true).toDouble(), std::round(z * 1000.0) / 1000.0);
+    QTRY_COMPARE(w.dro()->legText(0).toDouble(), std::round(server.joints[0] * 1000.0) / 1000.0);
+    const int before = w.linuxcnc()->lcnc().polls();
+    QTest::qWait(500);
+    QVERIFY2(w.linuxcnc()->lcnc().polls() - before >= 10,
+             qPrintable(QString::number(w.linuxcnc()->lcnc().polls() - before)));
+    // Machine ▸ LinuxCNC: Estop Reset and Machine On sends both.
+    w.backend()->machineOn();
+    QTRY_COMPARE(server.count(QStringLiteral("set machine on")), 1);
+    QCOMPARE(server.count(QStringLiteral("set estop off")), 1);
+    QTRY_VERIFY(w.linuxcnc()->machineStatus().state == MachineStatus::State::Idle);
+    maybeScreenshot(&w, "linuxcnc-connected");
+    w.disconnectLinuxcnc();
+    QCOMPARE(w.linuxcnc()->link(), LinuxcncBackend::Link::Offline);
+    QCOMPARE(w.backend(), static_cast<MachineBackend *>(w.findChild<SimulationBackend *>()));
+}
+
+void TestLinuxcncGui::refusesMismatchedConfiguration()
+{
+    FakeRshServer server;
+    matchHome(server);
+    server.joints[3] += 0.05; // 0.05 mm off: another configuration
+    QTemporaryDir dir;
+    const QString path = writeProgram(dir, QStringLiteral("ok.nc"), kValidProgram);
+    Window win;
+    MainWindow &w = *win.w;
+    QVERIFY(openAndValidate(w, path));
+    QVERIFY(w.programReady());
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Refused, 5000);
+    QTRY_COMPARE(win.prompter->warnings.size(), 1);
+    QVERIFY2(win.prompter->warnings[0].contains(QStringLiteral("does not match the machine file")),
+             qPrintable(win.prompter->warnings[0]));
+    QVERIFY(win.prompter->warnings[0].contains(QStringLiteral("joint 3")));
+    QVERIFY(!w.runControls()->cycleStart()->isEnabled());
+    w.runControls()->cycleStart()->trigger();
+    emit w.runControls()->cycleStart()->triggered(); // (even if a stale button sent it)
+    QTest::qWait(200);
+    QCOMPARE(server.count(QStringLiteral("set open")), 0);
+    QCOMPARE(server.count(QStringLiteral("set run")), 0);
+    QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("refuses")),
+             qPrintable(w.statusBar()->currentMessage()));
+}
+
+void TestLinuxcncGui::refusesInvalidProgram()
+{
+    FakeRshServer server;
+    matchHome(server);
+    QTemporaryDir dir;
+    // Out of the machine's reach: a valid G-code line, an invalid program on this machine.
+    const QString path = writeProgram(dir, QStringLiteral("far.nc"), "G90 G1 X900 F600\nM2\n");
+    Window win;
+    MainWindow &w = *win.w;
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 5000);
+    QVERIFY(openAndValidate(w, path));
+    QVERIFY(!w.programReady());
+    QVERIFY(!w.runControls()->cycleStart()->isEnabled());
+    emit w.runControls()->cycleStart()->triggered();
+    QTest::qWait(200);
+    QCOMPARE(server.count(QStringLiteral("set open")), 0);
+    QCOMPARE(server.count(QStringLiteral("set mode auto")), 0);
+    QCOMPARE(server.count(QStringLiteral("set run")), 0);
+    QVERIFY2(w.statusBar()->currentMessage().contains(
+                 QStringLiteral("refuses to send the program to LinuxCNC")),
+             qPrintable(w.statusBar()->currentMessage()));
+}
+
+void TestLinuxcncGui::runControlsMapToRshCommands()
+{
+    FakeRshServer server;
+    matchHome(server);
+    server.runPolls = 100000; // runs until Stop
+    QTemporaryDir dir;
+    const QString path = writeProgram(dir, QStringLiteral("ok.nc"), kValidProgram);
+    Window win;
+    MainWindow &w = *win.w;
+    LinuxcncConnection c = connectionTo(server);
+    c.localFolder = dir.path();
+    c.remoteFolder = QStringLiteral("/home/cnc/nc_files");
+    w.connectLinuxcnc(c);
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 5000);
+    QVERIFY(openAndValidate(w, path));
+    QTRY_VERIFY2(w.runControls()->cycleStart()->isEnabled(), qPrintable(w.notReadyReason()));
+    w.runControls()->cycleStart()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(server.count(QStringLiteral("set run")), 1, 3000);
+    // Mode auto, the program under its mapped path, a check that LinuxCNC opened it, run.
+    const QStringList sets = [&] {
+        QStringList out;
+        for (const QString &r : server.received)
+            if (r.startsWith(QStringLiteral("set ")) || r == QStringLiteral("get program"))
+                out << r;
+        return out;
+    }();
+    const qsizetype at = sets.indexOf(QStringLiteral("set mode auto"));
+    QVERIFY2(at >= 0, qPrintable(sets.join(QLatin1Char('|'))));
+    QCOMPARE(sets.mid(at, 4),
+             (QStringList{QStringLiteral("set mode auto"),
+                          QStringLiteral("set open /home/cnc/nc_files/ok.nc"),
+                          QStringLiteral("get program"), QStringLiteral("set run")}));
+    // LinuxCNC's executing line (the fake says 3) and its joints on the charts.
+    QTRY_VERIFY(w.linuxcnc()->running());
+    QTRY_VERIFY(w.charts()->sampleCount() >= 3);
+    QTRY_COMPARE(w.lineLabelText(), QStringLiteral("Line 3"));
+    w.runControls()->setFeedOverride(0.8);
+    QTRY_COMPARE(server.count(QStringLiteral("set feed_override 80")), 1);
+    QTRY_VERIFY(w.runControls()->feedHold()->isEnabled());
+    w.runControls()->feedHold()->trigger();
+    QTRY_COMPARE(server.count(QStringLiteral("set pause")), 1);
+    emit w.runControls()->resume()->triggered();
+    QTRY_COMPARE(server.count(QStringLiteral("set resume")), 1);
+    emit w.runControls()->stop()->triggered();
+    QTRY_COMPARE(server.count(QStringLiteral("set abort")), 1);
+    QTRY_VERIFY(!w.linuxcnc()->running());
+    // Nothing was sent twice, and the simulation never ran.
+    QCOMPARE(server.count(QStringLiteral("set run")), 1);
+    QCOMPARE(server.count(QStringLiteral("set open")), 1);
+    QVERIFY(!w.simulation()->busy());
+}
+
+void TestLinuxcncGui::linuxcncErrorInDiagnostics()
+{
+    FakeRshServer server;
+    matchHome(server);
+    Window win;
+    MainWindow &w = *win.w;
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 5000);
+    server.setFault(FakeRshServer::Fault::Error, "get error");
+    DiagnosticsModel *model = w.diagnosticsPanel()->model();
+    auto found = [&] {
+        for (int r = 0; r < model->rowCount(); ++r) {
+            const Diagnostic &d = model->diagnostic(r);
+            if (d.code == "linuxcnc.error" && d.severity == Severity::Error
+                && d.message.find("fake joint 2 following error") != std::string::npos)
+                return true;
+        }
+        return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(found(), 3000);
+    QCOMPARE(model->count(Severity::Error), 1);
+    // Kept when a program is validated again.
+    QTemporaryDir dir;
+    QVERIFY(openAndValidate(w, writeProgram(dir, QStringLiteral("ok.nc"), kValidProgram)));
+    QVERIFY(found());
+}
+
+void TestLinuxcncGui::dropShownAsDisconnected()
+{
+    FakeRshServer server;
+    matchHome(server);
+    Window win;
+    MainWindow &w = *win.w;
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 5000);
+    server.setFault(FakeRshServer::Fault::Close, "get program_status");
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Offline, 1000);
+    QVERIFY2(server.faultClock.elapsed() < 1000,
+             qPrintable(QString::number(server.faultClock.elapsed())));
+    QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("disconnected")));
+    QCOMPARE(server.connections, 1); // never reconnects on its own
+    QTest::qWait(300);
+    QCOMPARE(server.connections, 1);
+}
+
+void TestLinuxcncGui::passwordsNeverInSettings()
+{
+    const QString connectPw = QStringLiteral("c0nnectSecret42");
+    const QString enablePw = QStringLiteral("en4bleSecret42");
+    PasswordStore store;
+    LinuxcncDialog dialog(&store);
+    LinuxcncConnection c;
+    c.rsh.host = QStringLiteral("cnc-mill.example");
+    c.rsh.port = 5008;
+    c.rsh.connectPassword = connectPw;
+    c.rsh.enablePassword = enablePw;
+    c.localFolder = QStringLiteral("/tmp/nc");
+    c.remoteFolder = QStringLiteral("/home/cnc/nc");
+    dialog.setConnection(c);
+    // A host that is not this computer: the clear-text warning.
+    QVERIFY(dialog.warningLabel()->text().contains(QStringLiteral("clear text")));
+    maybeScreenshot(&dialog, "linuxcnc-dialog");
+    bool stored = false;
+    QString error;
+    dialog.store([&](const QString &e) {
+        stored = true;
+        error = e;
+    });
+    // (The keyring may be absent here: then the error says so, and still nothing is in
+    // QSettings.)
+    QTRY_VERIFY_WITH_TIMEOUT(stored, 10000);
+    qInfo("keyring: %s", error.isEmpty() ? "stored" : qPrintable(error));
+    QSettings settings;
+    settings.sync();
+    for (const QString &key : settings.allKeys()) {
+        const QString value = settings.value(key).toString();
+        QVERIFY2(!value.contains(connectPw) && !value.contains(enablePw), qPrintable(key));
+    }
+    QFile file(settings.fileName());
+    QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(settings.fileName()));
+    const QByteArray bytes = file.readAll();
+    QVERIFY(bytes.contains("cnc-mill.example"));
+    QVERIFY(!bytes.contains(connectPw.toUtf8()));
+    QVERIFY(!bytes.contains(enablePw.toUtf8()));
+    // What is kept comes back (without the passwords).
+    const LinuxcncConnection back = LinuxcncDialog::loadSettings();
+    QCOMPARE(back.rsh.host, c.rsh.host);
+    QCOMPARE(back.rsh.port, c.rsh.port);
+    QCOMPARE(back.remoteFolder, c.remoteFolder);
+    QCOMPARE(LinuxcncConnection(back).mapPath(QStringLiteral("/tmp/nc/a/b.nc")),
+             QStringLiteral("/home/cnc/nc/a/b.nc"));
+    QCOMPARE(back.mapPath(QStringLiteral("/tmp/ncx/b.nc")), QStringLiteral("/tmp/ncx/b.nc"));
+}
+
+QTEST_MAIN(TestLinuxcncGui)
+#include "tst_linuxcnc_gui.moc"

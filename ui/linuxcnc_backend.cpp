@@ -1,0 +1,294 @@
+#include "ui/linuxcnc_backend.h"
+
+#include "hexamill/common/units.h"
+#include "hexamill/motion/trajectory.h"
+#include "linuxcnc/consistency.h"
+
+#include <QDir>
+
+namespace hexamill::ui {
+
+using linuxcnc::LinuxcncStatus;
+using linuxcnc::ProgramStatus;
+
+QString LinuxcncConnection::mapPath(const QString &localFile) const
+{
+    if (localFolder.isEmpty())
+        return localFile;
+    const QString from = QDir::cleanPath(localFolder);
+    const QString file = QDir::cleanPath(localFile);
+    if (file != from && !file.startsWith(from + QLatin1Char('/')))
+        return localFile;
+    QString to = QDir::cleanPath(remoteFolder.isEmpty() ? from : remoteFolder);
+    return to + file.mid(from.size());
+}
+
+LinuxcncBackend::LinuxcncBackend(QObject *parent)
+    : MachineBackend(parent)
+{
+    connect(&m_lcnc, &linuxcnc::LinuxcncMachine::ready, this, [this] {
+        setLink(Link::Checking);
+        // Messages LinuxCNC queued before HexaMill came are shown, then the polls start.
+        m_lcnc.drainMessages([this] { m_lcnc.startPolling(40); });
+    });
+    connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linkDown, this, [this](const QString &reason) {
+        m_runStarted = false;
+        setLink(Link::Offline);
+        emit message(true, tr("LinuxCNC disconnected: %1").arg(reason));
+    });
+    connect(&m_lcnc, &linuxcnc::LinuxcncMachine::statusUpdated, this, &LinuxcncBackend::onStatus);
+    connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linuxcncMessage, this, &LinuxcncBackend::message);
+}
+
+void LinuxcncBackend::connectTo(const LinuxcncConnection &connection, const MachineModel &machine,
+                                const QString &machineName)
+{
+    disconnectFrom();
+    m_connection = connection;
+    m_machine = machine;
+    m_machineName = machineName.toStdString();
+    m_refusal.clear();
+    m_haveLast = false;
+    setLink(Link::Connecting);
+    m_lcnc.connectToServer(connection.rsh);
+}
+
+void LinuxcncBackend::disconnectFrom()
+{
+    if (m_link == Link::Offline)
+        return;
+    m_lcnc.disconnectFromServer();
+    m_runStarted = false;
+    setLink(Link::Offline);
+}
+
+QString LinuxcncBackend::where() const
+{
+    return QStringLiteral("%1:%2").arg(m_connection.rsh.host).arg(m_connection.rsh.port);
+}
+
+void LinuxcncBackend::setLink(Link link)
+{
+    if (link == m_link)
+        return;
+    m_link = link;
+    emit linkChanged(link);
+}
+
+void LinuxcncBackend::send(const QString &what,
+                           const std::function<void(linuxcnc::LinuxcncMachine::Done)> &cmd,
+                           std::function<void()> then)
+{
+    cmd([this, what, then = std::move(then)](bool ok, const QString &reply) {
+        if (!ok) {
+            // A drop is reported once by linkDown; a NAK here.
+            if (!reply.isEmpty())
+                emit message(true, tr("LinuxCNC refused 'set %1': %2").arg(what, reply));
+            return;
+        }
+        if (then)
+            then();
+    });
+}
+
+void LinuxcncBackend::check(const LinuxcncStatus &s)
+{
+    const linuxcnc::ConsistencyCheck c = linuxcnc::checkConsistency(
+        m_machine, s.joints, s.pose, m_machineName, where().toStdString());
+    m_refusal = c.ok ? QString() : QString::fromStdString(c.message);
+    setLink(c.ok ? Link::Ready : Link::Refused);
+    if (!c.ok)
+        emit message(true, tr("HexaMill refuses to run on LinuxCNC: %1").arg(m_refusal));
+}
+
+void LinuxcncBackend::startProgram(const QString &localFile,
+                                   std::shared_ptr<const motion::Trajectory> plan)
+{
+    if (m_link != Link::Ready || !plan) {
+        emit message(true, m_link == Link::Refused
+                               ? tr("HexaMill refuses to run on LinuxCNC: %1").arg(m_refusal)
+                               : tr("LinuxCNC is not ready: connect and home it first"));
+        return;
+    }
+    const QString remote = m_connection.mapPath(localFile);
+    if (remote.contains(QLatin1Char(' ')) || remote.contains(QLatin1Char('\t'))) {
+        emit message(true,
+                     tr("linuxcncrsh's 'set open' takes a path without spaces: %1").arg(remote));
+        return;
+    }
+    m_plan = std::make_unique<linuxcnc::PlannedLegPath>(*plan);
+    m_run.clear();
+    send(
+        QStringLiteral("mode auto"), [this](auto d) { m_lcnc.setMode(QStringLiteral("auto"), d); },
+        [this, remote] {
+            send(
+                QStringLiteral("open"), [this, remote](auto d) { m_lcnc.openProgram(remote, d); },
+                [this, remote] {
+                    m_lcnc.get(QStringLiteral("program"), [this, remote](const auto &r) {
+                        if (!r.ok)
+                            return;
+                        if (r.reply.mid(8) != remote) {
+                            emit message(
+                                true,
+                                tr("LinuxCNC opened '%1', not %2").arg(r.reply.mid(8), remote));
+                            return;
+                        }
+                        // Sent once: a drop now ends the run, it is never sent again.
+                        send(
+                            QStringLiteral("run"), [this](auto d) { m_lcnc.run(d); },
+                            [this] {
+                                m_runStarted = true;
+                                m_seenRunning = false;
+                                m_runPolls = 0;
+                                m_runStartS = m_lcnc.status().pollTimeS;
+                            });
+                    });
+                });
+        });
+}
+
+void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
+{
+    if (m_link == Link::Checking && s.allHomed())
+        check(s);
+    const control::ControlSample sample = toSample(s);
+    if (m_runStarted) {
+        ++m_runPolls;
+        if (s.program == ProgramStatus::Running || s.program == ProgramStatus::Paused) {
+            m_seenRunning = true;
+            if (s.programLine > 0)
+                m_run.push_back({sample.time, s.programLine, s.joints, s.pose});
+        } else if (s.program == ProgramStatus::Idle && (m_seenRunning || m_runPolls > 25)) {
+            m_runStarted = false;
+            emit runEnded(linuxcnc::linuxcncMetrics(m_machine, *m_plan, m_run, sample.time));
+        }
+    }
+    m_last = sample;
+    m_lastPollS = s.pollTimeS;
+    m_haveLast = true;
+    emit sampleReady(sample);
+}
+
+control::ControlSample LinuxcncBackend::toSample(const LinuxcncStatus &s)
+{
+    control::ControlSample c;
+    c.time = s.pollTimeS - (m_runStarted ? m_runStartS : 0.0);
+    c.plannedTime = c.time;
+    c.line = std::uint32_t(std::max(0, s.programLine));
+    c.state = runnerStatus(true).state;
+    c.feedScale = c.state == control::MachineState::Running ? 1.0 : 0.0;
+    for (int i = 0; i < kLegCount; ++i)
+        c.lengthActual[i] = s.joints[std::size_t(i)];
+    c.lengthMeasured = c.lengthActual;
+    c.poseActual = Pose{{s.pose[0], s.pose[1], s.pose[2]},
+                        {degToRad(s.pose[3]), degToRad(s.pose[4]), degToRad(s.pose[5])}};
+    c.lengthDesired = c.lengthActual;
+    c.poseDesired = c.poseActual;
+    c.rateActual.setZero();
+    c.rateDesired.setZero();
+    c.voltage.setZero();
+    c.current.setZero();
+    if (m_runStarted && m_plan && c.line > 0) {
+        const auto match = m_plan->nearest(int(c.line), c.lengthActual);
+        if (match.found) {
+            c.lengthDesired = match.length;
+            c.rateDesired = match.rate;
+            c.poseDesired.position = match.tip;
+            c.tipErrorMm = (match.tip - c.poseActual.position).norm();
+        }
+    }
+    const double dt = s.pollTimeS - m_lastPollS;
+    if (m_haveLast && m_runStarted && dt > 0.0)
+        c.rateActual = (c.lengthActual - m_last.lengthActual) / dt;
+    return c;
+}
+
+control::RunnerStatus LinuxcncBackend::runnerStatus(bool loaded) const
+{
+    control::RunnerStatus st;
+    st.loaded = loaded;
+    switch (m_lcnc.status().program) {
+    case ProgramStatus::Running:
+        st.state = control::MachineState::Running;
+        break;
+    case ProgramStatus::Paused:
+        st.state = control::MachineState::Held;
+        break;
+    default:
+        st.state = control::MachineState::Idle;
+    }
+    return st;
+}
+
+void LinuxcncBackend::cycleStart()
+{
+    if (m_lcnc.status().program == ProgramStatus::Paused)
+        resume();
+}
+
+void LinuxcncBackend::feedHold()
+{
+    send(QStringLiteral("pause"), [this](auto d) { m_lcnc.pause(d); });
+}
+
+void LinuxcncBackend::resume()
+{
+    send(QStringLiteral("resume"), [this](auto d) { m_lcnc.resume(d); });
+}
+
+void LinuxcncBackend::stop()
+{
+    send(QStringLiteral("abort"), [this](auto d) { m_lcnc.abort(d); });
+}
+
+void LinuxcncBackend::setFeedOverride(double factor)
+{
+    send(QStringLiteral("feed_override"),
+         [this, factor](auto d) { m_lcnc.setFeedOverride(factor * 100.0, d); });
+}
+
+bool LinuxcncBackend::homeAll(QString *error)
+{
+    if (m_link == Link::Offline || m_link == Link::Connecting) {
+        if (error)
+            *error = tr("LinuxCNC is not connected");
+        return false;
+    }
+    send(
+        QStringLiteral("mode manual"),
+        [this](auto d) { m_lcnc.setMode(QStringLiteral("manual"), d); },
+        [this] { send(QStringLiteral("home -1"), [this](auto d) { m_lcnc.homeAll(d); }); });
+    return true;
+}
+
+void LinuxcncBackend::machineOn()
+{
+    send(
+        QStringLiteral("estop off"), [this](auto d) { m_lcnc.estopOff(d); },
+        [this] { send(QStringLiteral("machine on"), [this](auto d) { m_lcnc.machineOn(d); }); });
+}
+
+MachineStatus LinuxcncBackend::machineStatus() const
+{
+    const LinuxcncStatus &l = m_lcnc.status();
+    MachineStatus s;
+    if (m_link == Link::Offline || m_link == Link::Connecting)
+        s.state = MachineStatus::State::Offline;
+    else if (l.estop)
+        s.state = MachineStatus::State::EStop;
+    else if (!l.machineOn)
+        s.state = MachineStatus::State::MachineOff;
+    else if (l.program == ProgramStatus::Running)
+        s.state = MachineStatus::State::Running;
+    else if (l.program == ProgramStatus::Paused)
+        s.state = MachineStatus::State::Held;
+    else
+        s.state = MachineStatus::State::Idle;
+    s.homed = l.allHomed();
+    s.pose = l.pose;
+    s.legs = l.joints;
+    s.line = l.programLine;
+    return s;
+}
+
+} // namespace hexamill::ui

@@ -1,0 +1,117 @@
+#pragma once
+
+#include "hexamill/control/runner.h"
+#include "hexamill/control/simulation.h"
+#include "hexamill/machine/machine_model.h"
+#include "linuxcnc/following.h"
+#include "linuxcnc/linuxcnc_machine.h"
+#include "ui/machine_backend.h"
+
+#include <memory>
+#include <vector>
+
+namespace hexamill::motion {
+class Trajectory;
+}
+
+namespace hexamill::ui {
+
+/// Where LinuxCNC is and how it sees HexaMill's files (Machine ▸ Connect to LinuxCNC…).
+struct LinuxcncConnection
+{
+    linuxcnc::RshSettings rsh;
+    /// A program under `localFolder` is opened by LinuxCNC under `remoteFolder` (another
+    /// host, a container, a mount); both empty: LinuxCNC sees the same path.
+    QString localFolder;
+    QString remoteFolder;
+
+    /// `localFile` as LinuxCNC sees it (unchanged when it is not under `localFolder`).
+    QString mapPath(const QString &localFile) const;
+};
+
+/// LinuxCNC over linuxcncrsh as a MachineBackend (issue 18 item 2). It owns a LinuxcncMachine
+/// on the GUI thread (a poll is a few hundred bytes every 40 ms, no blocking wait), runs the
+/// consistency check once LinuxCNC is homed, sends a validated program (`set mode auto`,
+/// `set open` with the mapped path, `set run`), and turns every poll into a ControlSample
+/// with LinuxCNC's joints as the actual lengths and HexaMill's planned leg path
+/// (PlannedLegPath) as the desired ones, so that the charts show its following error.
+/// Nothing is ever re-sent on its own: after a drop the operator connects again.
+class LinuxcncBackend : public MachineBackend
+{
+    Q_OBJECT
+
+public:
+    enum class Link {
+        Offline,    ///< not connected, or the link dropped
+        Connecting, ///< TCP and the login
+        Checking,   ///< connected; waiting for LinuxCNC to be homed to check its configuration
+        Ready,      ///< its configuration matches the machine file: programs may run
+        Refused,    ///< it does not match: nothing is sent (refusal() says why)
+    };
+
+    explicit LinuxcncBackend(QObject *parent = nullptr);
+
+    void connectTo(const LinuxcncConnection &connection, const MachineModel &machine,
+                   const QString &machineName);
+    void disconnectFrom();
+    Link link() const { return m_link; }
+    bool connected() const { return m_link != Link::Offline; }
+    /// Why it refuses to run (the consistency check's message), empty otherwise.
+    const QString &refusal() const { return m_refusal; }
+    /// "host:port".
+    QString where() const;
+    const LinuxcncConnection &connection() const { return m_connection; }
+    linuxcnc::LinuxcncMachine &lcnc() { return m_lcnc; }
+    const linuxcnc::LinuxcncStatus &lcncStatus() const { return m_lcnc.status(); }
+
+    /// Sends `localFile` (validated into `plan`) and runs it: mode auto, open, a check that
+    /// LinuxCNC opened that path, run. Refused (message()) unless link() is Ready.
+    void startProgram(const QString &localFile, std::shared_ptr<const motion::Trajectory> plan);
+    /// A program was sent and LinuxCNC has not finished it yet.
+    bool running() const { return m_runStarted; }
+    /// The run controls' view of LinuxCNC (`loaded`: a program may be started).
+    control::RunnerStatus runnerStatus(bool loaded) const;
+
+    void cycleStart() override;
+    void feedHold() override;
+    void resume() override;
+    void stop() override;
+    void setFeedOverride(double factor) override;
+    bool homeAll(QString *error) override;
+    void machineOn() override;
+    MachineStatus machineStatus() const override;
+
+signals:
+    void linkChanged(hexamill::ui::LinuxcncBackend::Link link);
+    /// One per poll: LinuxCNC's joints against the planned legs (desired = actual when no
+    /// program runs).
+    void sampleReady(const hexamill::control::ControlSample &sample);
+    /// LinuxCNC went idle after a run: the following error over it (linuxcncMetrics).
+    void runEnded(const hexamill::control::Metrics &metrics);
+
+private:
+    void setLink(Link link);
+    void onStatus(const linuxcnc::LinuxcncStatus &s);
+    void check(const linuxcnc::LinuxcncStatus &s);
+    control::ControlSample toSample(const linuxcnc::LinuxcncStatus &s);
+    /// One `set`; a NAK is reported as message() naming it, then `then` runs only on an ACK.
+    void send(const QString &what, const std::function<void(linuxcnc::LinuxcncMachine::Done)> &cmd,
+              std::function<void()> then = {});
+
+    linuxcnc::LinuxcncMachine m_lcnc;
+    LinuxcncConnection m_connection;
+    MachineModel m_machine;
+    std::string m_machineName;
+    Link m_link = Link::Offline;
+    QString m_refusal;
+    std::unique_ptr<linuxcnc::PlannedLegPath> m_plan;
+    std::vector<linuxcnc::RunSample> m_run;
+    bool m_runStarted = false, m_seenRunning = false;
+    int m_runPolls = 0;
+    double m_runStartS = 0.0;
+    control::ControlSample m_last;
+    double m_lastPollS = 0.0;
+    bool m_haveLast = false;
+};
+
+} // namespace hexamill::ui
