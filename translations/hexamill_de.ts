@@ -1381,7 +1381,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC getrennt: %1</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+49"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
@@ -1397,17 +1397,17 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC ist nicht bereit: zuerst verbinden und referenzieren</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>linuxcncrsh&apos;s &apos;set open&apos; takes a path without spaces: %1</source>
         <translation>„set open“ von linuxcncrsh nimmt nur Pfade ohne Leerzeichen: %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>LinuxCNC opened &apos;%1&apos;, not %2</source>
         <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+121"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC ist nicht verbunden</translation>
     </message>
@@ -1440,12 +1440,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Local folder</source>
         <translation>Lokaler Ordner</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>&amp;Host:</source>
         <translation>&amp;Host:</translation>
     </message>
@@ -2154,7 +2154,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+102"/>
+        <location filename="../ui/main_window_layout.cpp" line="+101"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Genauigkeitsbudget</translation>
@@ -2584,7 +2584,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+217"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+239"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
     </message>
@@ -2770,7 +2770,7 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;CNC-Bedienoberfläche und Simulator für eine Fünfachs-Fräsmaschine auf einer 6-UPS-Stewart-Plattform.&lt;/p&gt;&lt;p&gt;G-Code → Interpolation → modifizierte inverse Kinematik → Vorschübe innerhalb der Grenzen jedes Aktors geplant → PI-Kaskadenregelung an sechs Kugelgewindeantrieben mit Gleichstrommotor.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+73"/>
+        <location filename="../ui/main_window_manual.cpp" line="+72"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI und Tippbetrieb</translation>
@@ -2945,7 +2945,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-165"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-169"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
     </message>
@@ -2976,12 +2976,12 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+69"/>
+        <location line="+72"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-71"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Vor dem Verbinden mit LinuxCNC die Simulation stoppen.</translation>
     </message>
@@ -2997,12 +2997,12 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+51"/>
+        <location line="+55"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: getrennt</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-53"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: verbinde…</translation>
     </message>
@@ -3053,7 +3053,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <translation>LinuxCNC %1 passt zur Maschinendatei: Programme laufen darauf</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>HexaMill refuses to run programs on this LinuxCNC.
 
 %1</source>
@@ -3062,12 +3062,17 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
 %1</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>LinuxCNC error: %1</source>
         <translation>LinuxCNC-Fehler: %1</translation>
     </message>
     <message>
         <location line="+20"/>
+        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
+        <translation>das Programm wurde von der Stelle aus geprüft, an der die simulierte Maschine steht, und LinuxCNC steht woanders: zuerst dorthin fahren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>save the program first: LinuxCNC reads it from its file</source>
         <translation>zuerst das Programm speichern: LinuxCNC liest es aus seiner Datei</translation>
     </message>
@@ -3277,7 +3282,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
 <context>
     <name>hexamill::ui::PasswordStore</name>
     <message>
-        <location filename="../ui/password_store.cpp" line="+65"/>
+        <location filename="../ui/password_store.cpp" line="+64"/>
         <source>HexaMill was built without a keyring (QtKeychain)</source>
         <translation>HexaMill wurde ohne Schlüsselbund (QtKeychain) gebaut</translation>
     </message>

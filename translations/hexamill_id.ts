@@ -1373,9 +1373,9 @@ Klik ganda: tampilkan semua.</translation>
         <translation>LinuxCNC terputus: %1</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+49"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
-        <translation>LinuxCNC menolak 'set %1': %2</translation>
+        <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -1389,17 +1389,17 @@ Klik ganda: tampilkan semua.</translation>
         <translation>LinuxCNC belum siap: sambungkan dan lakukan homing dahulu</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>linuxcncrsh&apos;s &apos;set open&apos; takes a path without spaces: %1</source>
-        <translation>'set open' dari linuxcncrsh hanya menerima path tanpa spasi: %1</translation>
+        <translation>&apos;set open&apos; dari linuxcncrsh hanya menerima path tanpa spasi: %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>LinuxCNC opened &apos;%1&apos;, not %2</source>
-        <translation>LinuxCNC membuka '%1', bukan %2</translation>
+        <translation>LinuxCNC membuka &apos;%1&apos;, bukan %2</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+121"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC tidak tersambung</translation>
     </message>
@@ -1432,12 +1432,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Telusuri…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Local folder</source>
         <translation>Folder lokal</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>&amp;Host:</source>
         <translation>&amp;Host:</translation>
     </message>
@@ -2146,7 +2146,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="+102"/>
+        <location filename="../ui/main_window_layout.cpp" line="+101"/>
         <source>Accuracy budget</source>
         <comment>dock title</comment>
         <translation>Anggaran akurasi</translation>
@@ -2575,7 +2575,7 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+217"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+239"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
     </message>
@@ -2760,7 +2760,7 @@ Baris di luar jangkauan: %2</translation>
         <translation>&lt;h3&gt;HexaMill %1&lt;/h3&gt;&lt;p&gt;HMI CNC dan simulator untuk mesin frais lima sumbu pada platform Stewart 6-UPS.&lt;/p&gt;&lt;p&gt;G-code → interpolasi → kinematika balik termodifikasi → laju pemakanan direncanakan dalam batas setiap aktuator → PI kaskade pada enam penggerak ulir bola bermotor DC.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_manual.cpp" line="+73"/>
+        <location filename="../ui/main_window_manual.cpp" line="+72"/>
         <source>MDI and jog</source>
         <comment>dock title: manual data input, jogging</comment>
         <translation>MDI dan jog</translation>
@@ -2931,7 +2931,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-165"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-169"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
     </message>
@@ -2962,12 +2962,12 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+69"/>
+        <location line="+72"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-71"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Hentikan simulasi sebelum menyambung ke LinuxCNC.</translation>
     </message>
@@ -2983,12 +2983,12 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+51"/>
+        <location line="+55"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: terputus</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-53"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: menyambung…</translation>
     </message>
@@ -3039,7 +3039,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <translation>LinuxCNC %1 cocok dengan berkas mesin: program berjalan di sana</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>HexaMill refuses to run programs on this LinuxCNC.
 
 %1</source>
@@ -3048,12 +3048,17 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
 %1</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>LinuxCNC error: %1</source>
         <translation>Galat LinuxCNC: %1</translation>
     </message>
     <message>
         <location line="+20"/>
+        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
+        <translation>program divalidasi dari posisi mesin simulasi, dan LinuxCNC berada di tempat lain: pindahkan ke sana dahulu</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>save the program first: LinuxCNC reads it from its file</source>
         <translation>simpan program dahulu: LinuxCNC membacanya dari berkasnya</translation>
     </message>
@@ -3263,7 +3268,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
 <context>
     <name>hexamill::ui::PasswordStore</name>
     <message>
-        <location filename="../ui/password_store.cpp" line="+65"/>
+        <location filename="../ui/password_store.cpp" line="+64"/>
         <source>HexaMill was built without a keyring (QtKeychain)</source>
         <translation>HexaMill dibangun tanpa keyring (QtKeychain)</translation>
     </message>

@@ -187,6 +187,7 @@ void MainWindow::onLinuxcncLink()
         statusBar()->showMessage(tr("LinuxCNC %1: disconnected").arg(m_lcnc->where()), 8000);
         // The displays return to the simulated machine, where it stands.
         m_readout->showAtRest(m_session->machine(), m_manual->pose());
+        showHomed(m_manual->homed());
         break;
     default:
         break;
@@ -212,7 +213,7 @@ void MainWindow::onLinuxcncSample(const control::ControlSample &sample)
         m_lcncShownKey = key;
         m_stateLabel->setText(linuxcncStateText());
         m_dro->setStatus(m_lcnc->runnerStatus(programReady()));
-        updateRunState();
+        showHomed(s.homed); // (LinuxCNC's homing, not the simulated machine's; updates the run)
     }
 }
 

@@ -25,3 +25,19 @@ if(TARGET hexamill_linuxcnc)
                       LIBS hexamill::ui Qt6::Network LABELS "ui;linuxcnc" TIMEOUT 60)
     target_include_directories(tst_linuxcnc_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/linuxcnc)
 endif()
+# The same window on the real LinuxCNC (tests/linuxcnc/check_gui.py starts it headless on the
+# export and runs `tst_linuxcnc_gui realLinuxcnc`): connect, machine on, home, open, validate,
+# Cycle Start, Feed Hold, Resume, the end. Skipped without LinuxCNC (fails in CI).
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET tst_linuxcnc_gui AND Python3_FOUND)
+    add_test(NAME linuxcnc_gui
+             COMMAND ${CMAKE_COMMAND} -E env "HEXAMILL_ORACLE_REQUIRE=$ENV{CI}"
+                     ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/tests/linuxcnc/check_gui.py"
+                     --hexamill $<TARGET_FILE:hexamill>
+                     --gui-test $<TARGET_FILE:tst_linuxcnc_gui> --timeout 80
+                     --report "${CMAKE_CURRENT_BINARY_DIR}/linuxcnc_gui.json")
+    # 80 s for start-up and the run + at most ~75 s of forced shutdown: under 180 s.
+    set_tests_properties(linuxcnc_gui PROPERTIES
+                         LABELS "linuxcnc;slow;ui" TIMEOUT 180 SKIP_RETURN_CODE 77
+                         RESOURCE_LOCK linuxcnc)
+endif()

@@ -27,11 +27,13 @@
 #include <QFile>
 #include <QLabel>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <memory>
 
 using namespace hexamill;
@@ -110,6 +112,7 @@ private slots:
     void linuxcncErrorInDiagnostics();
     void dropShownAsDisconnected();
     void passwordsNeverInSettings();
+    void realLinuxcnc();
 };
 
 void TestLinuxcncGui::initTestCase()
@@ -148,7 +151,6 @@ void TestLinuxcncGui::connectsAndShowsLinuxcnc()
     QTRY_COMPARE(server.count(QStringLiteral("set machine on")), 1);
     QCOMPARE(server.count(QStringLiteral("set estop off")), 1);
     QTRY_VERIFY(w.linuxcnc()->machineStatus().state == MachineStatus::State::Idle);
-    maybeScreenshot(&w, "linuxcnc-connected");
     w.disconnectLinuxcnc();
     QCOMPARE(w.linuxcnc()->link(), LinuxcncBackend::Link::Offline);
     QCOMPARE(w.backend(), static_cast<MachineBackend *>(w.findChild<SimulationBackend *>()));
@@ -241,6 +243,11 @@ void TestLinuxcncGui::runControlsMapToRshCommands()
     QTRY_VERIFY(w.linuxcnc()->running());
     QTRY_VERIFY(w.charts()->sampleCount() >= 3);
     QTRY_COMPARE(w.lineLabelText(), QStringLiteral("Line 3"));
+    maybeScreenshot(&w, "linuxcnc-running");
+    // LinuxCNC's homing, not the simulated machine's, in the status bar.
+    const auto *homedLabel = w.findChild<QLabel *>(QStringLiteral("StatusHomed"));
+    QVERIFY(homedLabel);
+    QVERIFY(homedLabel->isHidden());
     w.runControls()->setFeedOverride(0.8);
     QTRY_COMPARE(server.count(QStringLiteral("set feed_override 80")), 1);
     QTRY_VERIFY(w.runControls()->feedHold()->isEnabled());
@@ -349,6 +356,67 @@ void TestLinuxcncGui::passwordsNeverInSettings()
     QCOMPARE(LinuxcncConnection(back).mapPath(QStringLiteral("/tmp/nc/a/b.nc")),
              QStringLiteral("/home/cnc/nc/a/b.nc"));
     QCOMPARE(back.mapPath(QStringLiteral("/tmp/ncx/b.nc")), QStringLiteral("/tmp/ncx/b.nc"));
+}
+
+/// On the real LinuxCNC that tests/linuxcnc/check_gui.py starts (HEXAMILL_LINUXCNC_PORT, the
+/// program in HEXAMILL_LINUXCNC_PROGRAM): the operator's whole flow. Skipped without it.
+void TestLinuxcncGui::realLinuxcnc()
+{
+    const int port = qEnvironmentVariableIntValue("HEXAMILL_LINUXCNC_PORT");
+    const QString program = qEnvironmentVariable("HEXAMILL_LINUXCNC_PROGRAM");
+    if (port <= 0 || program.isEmpty())
+        QSKIP("no LinuxCNC: run by tests/linuxcnc/check_gui.py (ctest -R linuxcnc_gui)");
+    Window win;
+    MainWindow &w = *win.w;
+    LinuxcncConnection c;
+    c.rsh.host = QStringLiteral("127.0.0.1");
+    c.rsh.port = quint16(port);
+    w.connectLinuxcnc(c);
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->link() == LinuxcncBackend::Link::Checking
+                                 || w.linuxcnc()->link() == LinuxcncBackend::Link::Ready,
+                             15000);
+    w.backend()->machineOn();
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().machineOn, 10000);
+    QString error;
+    QVERIFY2(w.backend()->homeAll(&error), qPrintable(error));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 20000);
+    QVERIFY(openAndValidate(w, program));
+    QTRY_VERIFY2_WITH_TIMEOUT(w.runControls()->cycleStart()->isEnabled(),
+                              qPrintable(w.notReadyReason()), 5000);
+    w.runControls()->cycleStart()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Running,
+                             10000);
+    QTest::qWait(1000);
+    w.runControls()->feedHold()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Paused,
+                             5000);
+    // Held: the joints stand still.
+    const auto held = w.linuxcnc()->lcncStatus().joints;
+    QTest::qWait(500);
+    for (int i = 0; i < 6; ++i)
+        QVERIFY(std::abs(w.linuxcnc()->lcncStatus().joints[std::size_t(i)] - held[std::size_t(i)])
+                < 1e-4);
+    QTRY_VERIFY(w.runControls()->resume()->isEnabled());
+    w.runControls()->resume()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Running,
+                             5000);
+    QSignalSpy ended(w.linuxcnc(), &LinuxcncBackend::runEnded);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.linuxcnc()->running(), 30000);
+    QCOMPARE(ended.size(), 1);
+    const auto metrics = ended[0][0].value<control::Metrics>();
+    qInfo("LinuxCNC ran the program in %.2f s; max |planned leg - joint| %.4f mm over %llu "
+          "polls",
+          metrics.cycleTimeS, metrics.overall.maxAbsErrorMm,
+          static_cast<unsigned long long>(metrics.samples));
+    QVERIFY(metrics.samples > 20);
+    QVERIFY(metrics.overall.maxAbsErrorMm < 0.05);
+    QCOMPARE(w.diagnosticsPanel()->model()->count(Severity::Error), 0);
+    // Back where it started, at home (the program returns to its start), as the DRO shows.
+    const Pose &home = defaultMachine().home;
+    QVERIFY(std::abs(w.linuxcnc()->lcncStatus().pose[0] - home.position.x()) < 1e-3);
+    QVERIFY(std::abs(w.linuxcnc()->lcncStatus().pose[2] - home.position.z()) < 1e-3);
+    QCOMPARE(w.dro()->axisText(2, true).toDouble(), std::round(home.position.z() * 1000) / 1000);
+    w.disconnectLinuxcnc();
 }
 
 QTEST_MAIN(TestLinuxcncGui)

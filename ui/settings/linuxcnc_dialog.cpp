@@ -64,7 +64,10 @@ LinuxcncDialog::LinuxcncDialog(PasswordStore *passwords, QWidget *parent)
     form->addRow(tr("&Connect password:"), m_connectPw);
     form->addRow(tr("&Enable password:"), m_enablePw);
     form->addRow(QString(), m_remember);
-    form->addRow(tr("&Local folder:"), localRow);
+    // (A row of a layout has no buddy of its own: the label gets the line edit.)
+    auto *localLabel = new QLabel(tr("&Local folder:"), this);
+    localLabel->setBuddy(m_local);
+    form->addRow(localLabel, localRow);
     form->addRow(tr("LinuxCNC &sees it as:"), m_remote);
 
     m_warning->setWordWrap(true);
