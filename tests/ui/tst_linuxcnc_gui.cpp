@@ -24,6 +24,7 @@
 
 #include <QAction>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QSettings>
@@ -386,6 +387,9 @@ void TestLinuxcncGui::realLinuxcnc()
     w.runControls()->cycleStart()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Running,
                              10000);
+    QElapsedTimer clock;
+    clock.start();
+    const int polls = w.linuxcnc()->lcnc().polls();
     QTest::qWait(1000);
     w.runControls()->feedHold()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Paused,
@@ -403,6 +407,9 @@ void TestLinuxcncGui::realLinuxcnc()
     QSignalSpy ended(w.linuxcnc(), &LinuxcncBackend::runEnded);
     QTRY_VERIFY_WITH_TIMEOUT(!w.linuxcnc()->running(), 30000);
     QCOMPARE(ended.size(), 1);
+    // (Reported, not asserted: on a loaded test machine a poll can take longer than 40 ms.)
+    qInfo("polled at %.1f Hz during the run",
+          (w.linuxcnc()->lcnc().polls() - polls) * 1000.0 / double(clock.elapsed()));
     const auto metrics = ended[0][0].value<control::Metrics>();
     qInfo("LinuxCNC ran the program in %.2f s; max |planned leg - joint| %.4f mm over %llu "
           "polls",
