@@ -1465,12 +1465,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Freigabepasswort:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Local folder:</source>
         <translation>&amp;Lokaler Ordner:</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>LinuxCNC &amp;sees it as:</source>
         <translation>LinuxCNC &amp;sieht ihn als:</translation>
     </message>
@@ -2584,7 +2584,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+239"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
     </message>
@@ -2945,7 +2945,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-169"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
     </message>
@@ -3028,8 +3028,9 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
     </message>
     <message>
         <location line="+3"/>
-        <source>feed hold</source>
-        <translation>Vorschubhalt</translation>
+        <source>held</source>
+        <comment>LinuxCNC paused: stopped on the path</comment>
+        <translation>angehalten</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3062,7 +3063,7 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
 %1</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>LinuxCNC error: %1</source>
         <translation>LinuxCNC-Fehler: %1</translation>
     </message>

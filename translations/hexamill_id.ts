@@ -1386,7 +1386,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+1"/>
         <source>LinuxCNC is not ready: connect and home it first</source>
-        <translation>LinuxCNC belum siap: sambungkan dan lakukan homing dahulu</translation>
+        <translation>LinuxCNC belum siap: sambungkan dan bawa ke posisi awal (home) dahulu</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1457,12 +1457,12 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Kata sandi &amp;aktifkan:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Local folder:</source>
         <translation>Folder &amp;lokal:</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>LinuxCNC &amp;sees it as:</source>
         <translation>LinuxCNC &amp;melihatnya sebagai:</translation>
     </message>
@@ -2575,7 +2575,7 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+239"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
     </message>
@@ -2583,7 +2583,7 @@ Klik ganda: tampilkan semua.</translation>
         <location line="+1"/>
         <location filename="../ui/main_window_linuxcnc.cpp" line="+2"/>
         <source>LinuxCNC is not homed: press Home all first</source>
-        <translation>LinuxCNC belum di-homing: tekan Home semua dahulu</translation>
+        <translation>LinuxCNC belum di posisi awal (home): tekan Ke posisi awal dahulu</translation>
     </message>
     <message>
         <location line="+17"/>
@@ -2931,7 +2931,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-169"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
     </message>
@@ -3014,8 +3014,9 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     </message>
     <message>
         <location line="+3"/>
-        <source>feed hold</source>
-        <translation>tahan pemakanan</translation>
+        <source>held</source>
+        <comment>LinuxCNC paused: stopped on the path</comment>
+        <translation>tertahan</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3025,7 +3026,7 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
     <message>
         <location line="+0"/>
         <source>not homed</source>
-        <translation>belum di-homing</translation>
+        <translation>belum di posisi awal</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -3048,9 +3049,9 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
 %1</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>LinuxCNC error: %1</source>
-        <translation>Galat LinuxCNC: %1</translation>
+        <translation>Kesalahan LinuxCNC: %1</translation>
     </message>
     <message>
         <location line="+20"/>

@@ -151,7 +151,7 @@ QString MainWindow::linuxcncStateText() const
         state = tr("running");
         break;
     case MachineStatus::State::Held:
-        state = tr("feed hold");
+        state = tr("held", "LinuxCNC paused: stopped on the path");
         break;
     default:
         state = s.homed ? tr("idle") : tr("not homed");
