@@ -61,5 +61,22 @@ set_target_properties(hexamill_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The batched IK kernel is written to be vectorised: give it the full optimiser in every build
 # type, without errno and FP-exception side effects (they block vectorising sqrt and the
 # selects) - not -ffast-math: the results stay IEEE and equal to the scalar path's.
-set_source_files_properties(kinematics/ik_batch.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=fast"
+# The scalar IK: without errno, sqrt is one instruction (no branch to the library for a
+# negative argument, which a sum of squares never is); the results are the same.
+set_source_files_properties(kinematics/inverse_kinematics.cpp PROPERTIES
+                            COMPILE_OPTIONS "-fno-math-errno" SKIP_UNITY_BUILD_INCLUSION ON)
+set(HEXAMILL_IK_FLAGS -O3 -fno-math-errno -fno-trapping-math -ffp-contract=fast)
+set_source_files_properties(kinematics/ik_batch.cpp PROPERTIES COMPILE_OPTIONS "${HEXAMILL_IK_FLAGS}"
                             SKIP_UNITY_BUILD_INCLUSION ON)
+# x86-64 with GCC or Clang: the AVX2 kernel (a target attribute in ik_batch.cpp) and the AVX-512
+# one, in a unit of its own compiled for AVX-512 (only its kernel function is reached, and only
+# after the run-time check in ik_batch.cpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_sources(hexamill_core PRIVATE kinematics/ik_batch_avx512.cpp)
+    set_source_files_properties(kinematics/ik_batch.cpp PROPERTIES
+                                COMPILE_DEFINITIONS HEXAMILL_IK_X86_KERNELS)
+    set_source_files_properties(kinematics/ik_batch_avx512.cpp PROPERTIES
+        COMPILE_OPTIONS "${HEXAMILL_IK_FLAGS};-mavx512f;-mavx512dq;-mavx512vl;-mfma;-mavx2;-mprefer-vector-width=512"
+        SKIP_UNITY_BUILD_INCLUSION ON)
+endif()

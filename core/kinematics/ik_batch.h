@@ -42,11 +42,16 @@ struct LegBatch
 };
 
 /// Leg lengths of every pose of the batch: the same equations as inverseKinematics(), several
-/// poses per SIMD register (vectorised sincos and sqrt), with AVX2+FMA chosen at run time when
-/// the CPU has it. `out` must be as large as `poses`.
+/// poses per SIMD register (vectorised sincos and sqrt), with AVX2+FMA or AVX-512 chosen at run
+/// time when the CPU has it. `out` must be as large as `poses`.
 void inverseKinematicsBatch(const LegGeometry &geometry, const PoseBatch &poses, LegBatch &out);
+/// The same with the kernel of `isaLevel` (ikBatchIsaLevel()'s numbering), or the best this CPU
+/// has below it: for tests that check every kernel against the scalar path.
+void inverseKinematicsBatch(const LegGeometry &geometry, const PoseBatch &poses, LegBatch &out,
+                            int isaLevel);
 
-/// Which kernel the batch uses on this CPU: 0 = baseline x86-64 (SSE2), 1 = AVX2 + FMA.
+/// Which kernel the batch uses on this CPU: 0 = baseline x86-64 (SSE2), 1 = AVX2 + FMA,
+/// 2 = AVX-512 (F, DQ, VL).
 int ikBatchIsaLevel();
 
 } // namespace hexamill

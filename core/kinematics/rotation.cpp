@@ -3,6 +3,7 @@
 #include "common/fastmath.h"
 #include "hexamill/common/units.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexamill {
@@ -25,12 +26,16 @@ using Double4 = double __attribute__((vector_size(32)));
 #define HEXAMILL_SINCOS_CLONES [[gnu::target_clones("avx2", "default")]]
 #endif
 
-/// The three sincos of a rotation in one go, four lanes wide (AVX2 when the CPU has it).
+/// The three sincos of a rotation in one go, four lanes wide (AVX2 when the CPU has it); the
+/// small angles of a milling machine need no range reduction (the same results, bit for bit).
 HEXAMILL_SINCOS_CLONES void sincos3(double a, double b, double c, double *s, double *co)
 {
     const Double4 x = {a, b, c, 0.0};
     Double4 vs, vc;
-    fastmath::sincosKernel(x, vs, vc);
+    if (std::max({std::abs(a), std::abs(b), std::abs(c)}) <= fastmath::kSinCosSmall)
+        fastmath::sincosSmallKernel(x, vs, vc);
+    else
+        fastmath::sincosKernel(x, vs, vc);
     for (int i = 0; i < 3; ++i) {
         s[i] = vs[i];
         co[i] = vc[i];

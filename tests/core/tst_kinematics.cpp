@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 
 using namespace hexamill;
 
@@ -86,6 +87,8 @@ private slots:
     void conditionNumberAtHome();
     void fastSinCosIsAccurate();
     void batchedIkEqualsScalar();
+    void smallAngleSinCosIsTheKernelBitForBit();
+    void ikIsRotationMatrixFormulaBitForBit();
 };
 
 void TestKinematics::rotationIsOrthonormal_data()
@@ -371,14 +374,80 @@ void TestKinematics::batchedIkEqualsScalar()
         poses.push_back(test::randomPose(rng, defaultMachine().home, 250.0, 45.0));
         batch.set(k, poses.back());
     }
-    LegBatch out(n);
-    inverseKinematicsBatch(g, batch, out);
-    for (std::size_t k = 0; k < n; ++k) {
-        const LegVector l = inverseKinematics(g, poses[k]);
-        for (int i = 0; i < 6; ++i)
-            QVERIFY(std::abs(out.length[i][k] - l[i]) < 1e-11);
+    // Every kernel this CPU can run (baseline, AVX2, AVX-512), not only the one chosen.
+    QVERIFY(ikBatchIsaLevel() >= 0 && ikBatchIsaLevel() <= 2);
+    for (int level = 0; level <= ikBatchIsaLevel(); ++level) {
+        LegBatch out(n);
+        inverseKinematicsBatch(g, batch, out, level);
+        double worst = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const LegVector l = inverseKinematics(g, poses[k]);
+            for (int i = 0; i < 6; ++i)
+                worst = std::max(worst, std::abs(out.length[i][k] - l[i]));
+        }
+        QVERIFY2(worst < 1e-11,
+                 qPrintable(QStringLiteral("ISA level %1: %2").arg(level).arg(worst)));
     }
-    QVERIFY(ikBatchIsaLevel() == 0 || ikBatchIsaLevel() == 1);
+    LegBatch chosen(n);
+    inverseKinematicsBatch(g, batch, chosen);
+    LegBatch best(n);
+    inverseKinematicsBatch(g, batch, best, ikBatchIsaLevel());
+    QVERIFY(chosen.length == best.length);
+}
+
+void TestKinematics::smallAngleSinCosIsTheKernelBitForBit()
+{
+    // The short path skips the range reduction: it must give the kernel's bits, up to the
+    // bound and for signed zeros, or the simulation's results would depend on the angle.
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(-fastmath::kSinCosSmall, fastmath::kSinCosSmall);
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              fastmath::kSinCosSmall,
+                              -fastmath::kSinCosSmall,
+                              std::nextafter(fastmath::kSinCosSmall, 0.0),
+                              1e-300,
+                              -1e-17};
+    for (int k = 0; k < 100000; ++k)
+        xs.push_back(u(rng));
+    for (double x : xs) {
+        double s1, c1, s2, c2;
+        fastmath::sincosKernel(x, s1, c1);
+        fastmath::sincosSmallKernel(x, s2, c2);
+        QVERIFY2(std::memcmp(&s1, &s2, sizeof s1) == 0 && std::memcmp(&c1, &c2, sizeof c1) == 0,
+                 qPrintable(QString::number(x, 'g', 17)));
+    }
+}
+
+void TestKinematics::ikIsRotationMatrixFormulaBitForBit()
+{
+    // inverseKinematics() inlines its rotation and sines: the lengths must stay those of
+    // ‖R t + P − b‖ with R = rotationMatrix() (small angles, large angles, outside the fast
+    // sincos range), as FK, validation and simulation results depend on them.
+    const LegGeometry g = legGeometry(defaultMachine());
+    std::mt19937_64 rng(22);
+    for (double spreadDeg : {10.0, 44.0, 170.0}) {
+        for (int k = 0; k < 2000; ++k) {
+            Pose p = test::randomPose(rng, defaultMachine().home, 200.0, spreadDeg);
+            if (k == 0)
+                p.angles.x() = 2e5; // the library's sine
+            LegFrame frame;
+            const LegVector l = inverseKinematics(g, p, &frame);
+            const Eigen::Matrix3d r = rotationMatrix(p.angles);
+            QVERIFY(frame.rotation == r);
+            for (int i = 0; i < kLegCount; ++i) {
+                const Eigen::Vector3d &t = g.platform[i];
+                const Eigen::Vector3d &b = g.base[i];
+                const double ax = r(0, 0) * t.x() + r(0, 1) * t.y() + r(0, 2) * t.z();
+                const double ay = r(1, 0) * t.x() + r(1, 1) * t.y() + r(1, 2) * t.z();
+                const double az = r(2, 0) * t.x() + r(2, 1) * t.y() + r(2, 2) * t.z();
+                const double lx = ax + p.position.x() - b.x();
+                const double ly = ay + p.position.y() - b.y();
+                const double lz = az + p.position.z() - b.z();
+                QVERIFY(l[i] == std::sqrt(lx * lx + ly * ly + lz * lz));
+            }
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestKinematics)
