@@ -616,6 +616,9 @@ public:
     }
 
 private:
+    friend bool linearPeriodInLanes(const LegPlant &legs, int substeps, LegState &state,
+                                    const double *strokeMin, const double *strokeMax);
+
     // The drive train's constants (MachineSimulation::DriveTrain), copied: read every step.
     const double m_invRegularisation, m_coulombNm, m_stribeckNm, m_invStribeckSq;
     const double m_currentMaxA, m_invGammaU0, m_supplyV;
@@ -703,6 +706,61 @@ HEXAMILL_PLANT_CLONES void plantPeriodStopping(int effects, const LegPlant &legs
     runPlantPeriod<false>(effects, legs, n, s, a, b, nullptr, nullptr);
 }
 
+/// Four legs in one vector (GCC's vector extension), for linearPeriodInLanes.
+using PlantLanes = double __attribute__((vector_size(32)));
+
+/// The period of the linear plant (no drive-train effects) tracking the legs' extremes, with the
+/// six legs in two vectors of four (legs 4 and 5 in the second, two idle lanes at rest): the
+/// generic loop compiled this case to scalar code that moved the state through general
+/// registers. Each lane does LegPlant::substep's operations for its leg in the same order (no
+/// FMA), so the results are the same bit for bit. Returns whether a leg left its stroke.
+HEXAMILL_PLANT_CLONES bool linearPeriodInLanes(const LegPlant &legs, int substeps, LegState &state,
+                                               const double *strokeMin, const double *strokeMax)
+{
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    // (Vectors by reference only: passed by value they would change the default clone's ABI.)
+    auto lanes = [](PlantLanes &out, const double *x, int h, double idle) {
+        out = h == 0 ? PlantLanes{x[0], x[1], x[2], x[3]} : PlantLanes{x[4], x[5], idle, idle};
+    };
+    PlantLanes cur[2], spd[2], len[2], u0[2], u1[2], u2[2], low[2], high[2], lo[2], hi[2];
+    for (int h = 0; h < 2; ++h) {
+        lanes(cur[h], state.cur, h, 0.0);
+        lanes(spd[h], state.spd, h, 0.0);
+        lanes(len[h], state.len, h, 0.0);
+        lanes(u0[h], legs.m_u0, h, 0.0);
+        lanes(u1[h], legs.m_u1, h, 0.0);
+        lanes(u2[h], legs.m_u2, h, 0.0);
+        lanes(lo[h], strokeMin, h, -kInf);
+        lanes(hi[h], strokeMax, h, kInf);
+        low[h] = high[h] = len[h];
+    }
+    const double p00 = legs.m_p00, p01 = legs.m_p01, p10 = legs.m_p10, p11 = legs.m_p11;
+    const double p20 = legs.m_p20, p21 = legs.m_p21;
+    for (int sub = 0; sub < substeps; ++sub) {
+        for (int h = 0; h < 2; ++h) {
+            const PlantLanes x0 = cur[h], x1 = spd[h];
+            cur[h] = p00 * x0 + p01 * x1 + u0[h];
+            spd[h] = p10 * x0 + p11 * x1 + u1[h];
+            len[h] = len[h] + (p20 * x0 + p21 * x1 + u2[h]);
+            // std::min and std::max's comparisons.
+            low[h] = len[h] < low[h] ? len[h] : low[h];
+            high[h] = high[h] < len[h] ? len[h] : high[h];
+        }
+    }
+    bool outside = false;
+    for (int h = 0; h < 2; ++h) {
+        const auto out = (low[h] < lo[h]) | (high[h] > hi[h]);
+        for (int k = 0; k < 4; ++k)
+            outside |= out[k] != 0;
+    }
+    for (int i = 0; i < kLegCount; ++i) {
+        state.cur[i] = cur[i / 4][i % 4];
+        state.spd[i] = spd[i / 4][i % 4];
+        state.len[i] = len[i / 4][i % 4];
+    }
+    return outside;
+}
+
 } // namespace
 
 HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
@@ -721,10 +779,14 @@ HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
         s.len[i] = m_length[i];
     }
     const LegState saved = s;
-    plantPeriodTracked(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax, lo, hi);
     bool outside = false;
-    for (int i = 0; i < kLegCount; ++i)
-        outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
+    if (effects == 0) {
+        outside = linearPeriodInLanes(legs, m_substeps, s, m_strokeMin, m_strokeMax);
+    } else {
+        plantPeriodTracked(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax, lo, hi);
+        for (int i = 0; i < kLegCount; ++i)
+            outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
+    }
     if (outside) {
         s = saved;
         plantPeriodStopping(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax);
