@@ -8,6 +8,81 @@
 
 namespace hexamill::motion {
 
+namespace {
+
+using JetLanes = double __attribute__((vector_size(32)));
+
+// The legs of legJet() also in an AVX2 version, chosen at load time. No FMA, so that every
+// operation rounds as in the default version. ThreadSanitizer crashes on the ifunc resolver
+// (see rotation.cpp): one generic version there.
+#if defined(__SANITIZE_THREAD__)
+#define HEXAMILL_JET_CLONES
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define HEXAMILL_JET_CLONES
+#endif
+#endif
+#ifndef HEXAMILL_JET_CLONES
+#define HEXAMILL_JET_CLONES [[gnu::target_clones("avx2", "default")]]
+#endif
+
+/// The six legs of legJet() in two vectors of four lanes (legs 4 and 5 in the second, its idle
+/// lanes a copy of leg 0), with the operations of the Eigen expressions they replace in their
+/// order (r·t as Eigen sums it, (arm + p) − b, the cross products' formula, (x² + y²) + z² ...):
+/// the same results bit for bit, for the six legs at once instead of one leg per loop turn.
+HEXAMILL_JET_CLONES void legJetLanes(const LegGeometry &g, const Eigen::Matrix3d &r,
+                                     const PoseJet &jet, const Eigen::Vector3d &w,
+                                     const Eigen::Vector3d &dw, LegJet &out)
+{
+    // Vectors by reference only: passed by value they would change the default clone's ABI.
+    auto lanes = [](JetLanes &v, int h, auto &&value) {
+        if (h == 0)
+            v = JetLanes{value(0), value(1), value(2), value(3)};
+        else
+            v = JetLanes{value(4), value(5), value(0), value(0)};
+    };
+    for (int h = 0; h < 2; ++h) {
+        JetLanes tx, ty, tz, bx, by, bz;
+        lanes(tx, h, [&](int i) { return g.platform[i].x(); });
+        lanes(ty, h, [&](int i) { return g.platform[i].y(); });
+        lanes(tz, h, [&](int i) { return g.platform[i].z(); });
+        lanes(bx, h, [&](int i) { return g.base[i].x(); });
+        lanes(by, h, [&](int i) { return g.base[i].y(); });
+        lanes(bz, h, [&](int i) { return g.base[i].z(); });
+        const JetLanes ax = r(0, 0) * tx + r(0, 1) * ty + r(0, 2) * tz;
+        const JetLanes ay = r(1, 0) * tx + r(1, 1) * ty + r(1, 2) * tz;
+        // (Eigen 3.4 sums the third row of a 3×3 product as r20 t0 + (r21 t1 + r22 t2).)
+        const JetLanes az = r(2, 0) * tx + (r(2, 1) * ty + r(2, 2) * tz);
+        const JetLanes lx = (ax + jet.p.x()) - bx, ly = (ay + jet.p.y()) - by,
+                       lz = (az + jet.p.z()) - bz;
+        // w × arm, then + ṗ
+        const JetLanes cx = w.y() * az - w.z() * ay, cy = w.z() * ax - w.x() * az,
+                       cz = w.x() * ay - w.y() * ax;
+        const JetLanes dx = cx + jet.dp.x(), dy = cy + jet.dp.y(), dz = cz + jet.dp.z();
+        // dw × arm + w × (w × arm) + p̈
+        const JetLanes ddx
+            = ((dw.y() * az - dw.z() * ay) + (w.y() * cz - w.z() * cy)) + jet.ddp.x();
+        const JetLanes ddy
+            = ((dw.z() * ax - dw.x() * az) + (w.z() * cx - w.x() * cz)) + jet.ddp.y();
+        const JetLanes ddz
+            = ((dw.x() * ay - dw.y() * ax) + (w.x() * cy - w.y() * cx)) + jet.ddp.z();
+        const JetLanes sq = (lx * lx + ly * ly) + lz * lz;
+        JetLanes l;
+        for (int k = 0; k < 4; ++k)
+            l[k] = std::sqrt(sq[k]);
+        const JetLanes dl = ((lx * dx + ly * dy) + lz * dz) / l;
+        const JetLanes ddl
+            = (((dx * dx + dy * dy) + dz * dz) + ((lx * ddx + ly * ddy) + lz * ddz) - dl * dl) / l;
+        for (int k = 0; k < 4 && 4 * h + k < kLegCount; ++k) {
+            out.l[4 * h + k] = l[k];
+            out.dl[4 * h + k] = dl[k];
+            out.ddl[4 * h + k] = ddl[k];
+        }
+    }
+}
+
+} // namespace
+
 LegJet legJet(const LegGeometry &g, const PoseJet &jet)
 {
     double sn[3], cs[3];
@@ -24,18 +99,7 @@ LegJet legJet(const LegGeometry &g, const PoseJet &jet)
     const Eigen::Vector3d dw = de * jet.dth + e * jet.ddth;
 
     LegJet out;
-    for (int i = 0; i < kLegCount; ++i) {
-        const Eigen::Vector3d arm = r * g.platform[i];
-        const Eigen::Vector3d leg = arm + jet.p - g.base[i];
-        const Eigen::Vector3d wxa = w.cross(arm);
-        const Eigen::Vector3d dleg = wxa + jet.dp;
-        const Eigen::Vector3d ddleg = dw.cross(arm) + w.cross(wxa) + jet.ddp;
-        const double l = leg.norm();
-        const double dl = leg.dot(dleg) / l;
-        out.l[i] = l;
-        out.dl[i] = dl;
-        out.ddl[i] = (dleg.squaredNorm() + leg.dot(ddleg) - dl * dl) / l;
-    }
+    legJetLanes(g, r, jet, w, dw, out);
     return out;
 }
 
