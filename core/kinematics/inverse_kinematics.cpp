@@ -73,18 +73,35 @@ HEXAMILL_IK_CLONES void legLengths(const LegGeometry &g, const Pose &pose, doubl
     const double r10 = sc * cb, r11 = sc * sb * sa + cc * ca, r12 = sc * sb * ca - cc * sa;
     const double r20 = -sb, r21 = cb * sa, r22 = cb * ca;
     const double px = pose.position.x(), py = pose.position.y(), pz = pose.position.z();
-    // Written out per component: this is the hot path of validation and simulation.
-    for (int i = 0; i < kLegCount; ++i) {
-        const Eigen::Vector3d &t = g.platform[i];
-        const Eigen::Vector3d &b = g.base[i];
-        const double ax = r00 * t.x() + r01 * t.y() + r02 * t.z();
-        const double ay = r10 * t.x() + r11 * t.y() + r12 * t.z();
-        const double az = r20 * t.x() + r21 * t.y() + r22 * t.z();
-        const double lx = ax + px - b.x(), ly = ay + py - b.y(), lz = az + pz - b.z();
-        lengths[i] = std::sqrt(lx * lx + ly * ly + lz * lz);
-        if (frame) {
-            frame->arm[i] = {ax, ay, az};
-            frame->leg[i] = {lx, ly, lz};
+    // The six legs in two vectors of four lanes (legs 4 and 5 in the second, its idle lanes a
+    // copy of leg 0), each lane with the scalar formula's operations in its order. Vectors by
+    // reference only: passed by value they would change the default clone's ABI.
+    auto lanes = [](IkLanes &v, int h, auto &&value) {
+        if (h == 0)
+            v = IkLanes{value(0), value(1), value(2), value(3)};
+        else
+            v = IkLanes{value(4), value(5), value(0), value(0)};
+    };
+    for (int h = 0; h < 2; ++h) {
+        IkLanes tx, ty, tz, bx, by, bz;
+        lanes(tx, h, [&](int i) { return g.platform[i].x(); });
+        lanes(ty, h, [&](int i) { return g.platform[i].y(); });
+        lanes(tz, h, [&](int i) { return g.platform[i].z(); });
+        lanes(bx, h, [&](int i) { return g.base[i].x(); });
+        lanes(by, h, [&](int i) { return g.base[i].y(); });
+        lanes(bz, h, [&](int i) { return g.base[i].z(); });
+        const IkLanes ax = r00 * tx + r01 * ty + r02 * tz;
+        const IkLanes ay = r10 * tx + r11 * ty + r12 * tz;
+        const IkLanes az = r20 * tx + r21 * ty + r22 * tz;
+        const IkLanes lx = ax + px - bx, ly = ay + py - by, lz = az + pz - bz;
+        const IkLanes sq = lx * lx + ly * ly + lz * lz;
+        for (int k = 0; k < 4 && 4 * h + k < kLegCount; ++k) {
+            const int i = 4 * h + k;
+            lengths[i] = std::sqrt(sq[k]);
+            if (frame) {
+                frame->arm[i] = {ax[k], ay[k], az[k]};
+                frame->leg[i] = {lx[k], ly[k], lz[k]};
+            }
         }
     }
     if (frame)
