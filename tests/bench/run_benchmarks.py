@@ -208,7 +208,7 @@ def summarise(results, gui):
         s["gui"] = gui
 
     target("IK scalar [ns/pose]", s["ik_scalar_ns_per_pose"], 40)
-    target("IK batched [ns/pose]", s["ik_batched_ns_per_pose"], 10)
+    target("IK batched [ns/pose]", s["ik_batched_ns_per_pose"], 8)
     target("FK warm [us]", s["fk_warm_us"], 1.0)
     target("FK warm iterations", s["fk_warm_iterations"], 3)
     target("FK cold, home start [us]", s["fk_cold_us"], 2.0)
