@@ -43,11 +43,61 @@ using IkLanes = double __attribute__((vector_size(32)));
 #define HEXAMILL_IK_CLONES [[gnu::target_clones("avx2", "default")]]
 #endif
 
+/// The lengths (and the leg vectors) one leg at a time: with the vectors (the Jacobian's
+/// callers) lanes would only be taken apart again. `r` is R row by row.
+[[gnu::always_inline]] inline void legsOneByOne(const LegGeometry &g, const double *r,
+                                                const Eigen::Vector3d &p, double *lengths,
+                                                LegFrame &frame)
+{
+    for (int i = 0; i < kLegCount; ++i) {
+        const Eigen::Vector3d &t = g.platform[i];
+        const Eigen::Vector3d &b = g.base[i];
+        const double ax = r[0] * t.x() + r[1] * t.y() + r[2] * t.z();
+        const double ay = r[3] * t.x() + r[4] * t.y() + r[5] * t.z();
+        const double az = r[6] * t.x() + r[7] * t.y() + r[8] * t.z();
+        const double lx = ax + p.x() - b.x(), ly = ay + p.y() - b.y(), lz = az + p.z() - b.z();
+        lengths[i] = std::sqrt(lx * lx + ly * ly + lz * lz);
+        frame.arm[i] = {ax, ay, az};
+        frame.leg[i] = {lx, ly, lz};
+    }
+    frame.rotation << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
+}
+
+/// The lengths with the six legs in two vectors of four lanes (legs 4 and 5 in the second, its
+/// idle lanes a copy of leg 0), each lane with legsOneByOne's operations in their order.
+[[gnu::always_inline]] inline void legsInLanes(const LegGeometry &g, const double *r,
+                                               const Eigen::Vector3d &p, double *lengths)
+{
+    // Vectors by reference only: passed by value they would change the default clone's ABI.
+    auto lanes = [](IkLanes &v, int h, auto &&value) {
+        if (h == 0)
+            v = IkLanes{value(0), value(1), value(2), value(3)};
+        else
+            v = IkLanes{value(4), value(5), value(0), value(0)};
+    };
+    for (int h = 0; h < 2; ++h) {
+        IkLanes tx, ty, tz, bx, by, bz;
+        lanes(tx, h, [&](int i) { return g.platform[i].x(); });
+        lanes(ty, h, [&](int i) { return g.platform[i].y(); });
+        lanes(tz, h, [&](int i) { return g.platform[i].z(); });
+        lanes(bx, h, [&](int i) { return g.base[i].x(); });
+        lanes(by, h, [&](int i) { return g.base[i].y(); });
+        lanes(bz, h, [&](int i) { return g.base[i].z(); });
+        const IkLanes ax = r[0] * tx + r[1] * ty + r[2] * tz;
+        const IkLanes ay = r[3] * tx + r[4] * ty + r[5] * tz;
+        const IkLanes az = r[6] * tx + r[7] * ty + r[8] * tz;
+        const IkLanes lx = ax + p.x() - bx, ly = ay + p.y() - by, lz = az + p.z() - bz;
+        const IkLanes sq = lx * lx + ly * ly + lz * lz;
+        for (int k = 0; k < 4 && 4 * h + k < kLegCount; ++k)
+            lengths[4 * h + k] = std::sqrt(sq[k]);
+    }
+}
+
 HEXAMILL_IK_CLONES void legLengths(const LegGeometry &g, const Pose &pose, double *lengths,
                                    LegFrame *frame)
 {
-    // sinCos3(): the fast kernel four lanes wide in range, the library outside.
-    // Angles of a milling machine are small: then the kernel needs no range reduction.
+    // sinCos3(): the fast kernel four lanes wide in range, the library outside. Angles of a
+    // milling machine are small: then the kernel needs no range reduction.
     double sn[3], cs[3];
     const double largest = pose.angles.cwiseAbs().maxCoeff();
     if (largest <= fastmath::kSinCosRange) {
@@ -69,43 +119,19 @@ HEXAMILL_IK_CLONES void legLengths(const LegGeometry &g, const Pose &pose, doubl
     }
     // rotationMatrix()'s entries, in its order of operations.
     const double sa = sn[0], ca = cs[0], sb = sn[1], cb = cs[1], sc = sn[2], cc = cs[2];
-    const double r00 = cc * cb, r01 = cc * sb * sa - sc * ca, r02 = cc * sb * ca + sc * sa;
-    const double r10 = sc * cb, r11 = sc * sb * sa + cc * ca, r12 = sc * sb * ca - cc * sa;
-    const double r20 = -sb, r21 = cb * sa, r22 = cb * ca;
-    const double px = pose.position.x(), py = pose.position.y(), pz = pose.position.z();
-    // The six legs in two vectors of four lanes (legs 4 and 5 in the second, its idle lanes a
-    // copy of leg 0), each lane with the scalar formula's operations in its order. Vectors by
-    // reference only: passed by value they would change the default clone's ABI.
-    auto lanes = [](IkLanes &v, int h, auto &&value) {
-        if (h == 0)
-            v = IkLanes{value(0), value(1), value(2), value(3)};
-        else
-            v = IkLanes{value(4), value(5), value(0), value(0)};
-    };
-    for (int h = 0; h < 2; ++h) {
-        IkLanes tx, ty, tz, bx, by, bz;
-        lanes(tx, h, [&](int i) { return g.platform[i].x(); });
-        lanes(ty, h, [&](int i) { return g.platform[i].y(); });
-        lanes(tz, h, [&](int i) { return g.platform[i].z(); });
-        lanes(bx, h, [&](int i) { return g.base[i].x(); });
-        lanes(by, h, [&](int i) { return g.base[i].y(); });
-        lanes(bz, h, [&](int i) { return g.base[i].z(); });
-        const IkLanes ax = r00 * tx + r01 * ty + r02 * tz;
-        const IkLanes ay = r10 * tx + r11 * ty + r12 * tz;
-        const IkLanes az = r20 * tx + r21 * ty + r22 * tz;
-        const IkLanes lx = ax + px - bx, ly = ay + py - by, lz = az + pz - bz;
-        const IkLanes sq = lx * lx + ly * ly + lz * lz;
-        for (int k = 0; k < 4 && 4 * h + k < kLegCount; ++k) {
-            const int i = 4 * h + k;
-            lengths[i] = std::sqrt(sq[k]);
-            if (frame) {
-                frame->arm[i] = {ax[k], ay[k], az[k]};
-                frame->leg[i] = {lx[k], ly[k], lz[k]};
-            }
-        }
-    }
+    const double r[9] = {cc * cb,
+                         cc * sb * sa - sc * ca,
+                         cc * sb * ca + sc * sa,
+                         sc * cb,
+                         sc * sb * sa + cc * ca,
+                         sc * sb * ca - cc * sa,
+                         -sb,
+                         cb * sa,
+                         cb * ca};
     if (frame)
-        frame->rotation << r00, r01, r02, r10, r11, r12, r20, r21, r22;
+        legsOneByOne(g, r, pose.position, lengths, *frame);
+    else
+        legsInLanes(g, r, pose.position, lengths);
 }
 
 } // namespace
