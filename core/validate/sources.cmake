@@ -3,6 +3,8 @@ set(HEXAMILL_VALIDATE_SOURCES
     validate/piece_check.cpp
     validate/placement.cpp
     validate/reach.cpp
+    validate/stock.cpp
+    validate/stock_comment.cpp
     validate/report_json.cpp
     validate/validator.cpp
     validate/worker_checks.cpp
