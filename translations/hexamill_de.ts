@@ -2027,7 +2027,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+685"/>
+        <location filename="../ui/main_window.cpp" line="+686"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2148,7 +2148,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Gehe zu Zeile…</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Programm</translation>
@@ -2180,6 +2180,16 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>S&amp;tock…</source>
+        <translation>Roh&amp;teil…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The raw part: from the program&apos;s (STOCK …) comment, its extents, or your numbers</source>
+        <translation>Das Rohteil: aus dem Kommentar (STOCK …) des Programms, aus seinen Ausmaßen oder aus Ihren Maßen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Run from &amp;Line…</source>
         <translation>Satz&amp;vorlauf…</translation>
     </message>
@@ -2204,7 +2214,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschinendatei &amp;laden…</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2254,6 +2264,11 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Show Stoc&amp;k</source>
+        <translation>Roh&amp;teil anzeigen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
@@ -2295,7 +2310,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-396"/>
+        <location filename="../ui/main_window.cpp" line="-397"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2333,7 +2348,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <location line="+15"/>
         <location line="+46"/>
         <location line="+172"/>
@@ -2420,7 +2435,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+28"/>
+        <location filename="../ui/main_window.cpp" line="+29"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -2733,7 +2748,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Unterstützte &amp;G-Codes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="-114"/>
+        <location filename="../ui/main_window_layout.cpp" line="-120"/>
         <source>Work O&amp;ffsets…</source>
         <translation>&amp;Nullpunktverschiebungen…</translation>
     </message>
@@ -2809,6 +2824,21 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+10"/>
         <source>Refused: the machine is not homed. Press Home all first.</source>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_stock.cpp" line="+41"/>
+        <source>Stock set for this program (not saved: not stored).</source>
+        <translation>Rohteil für dieses Programm gesetzt (nicht gespeichertes Programm: nicht hinterlegt).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock stored with %1.</source>
+        <translation>Rohteil mit %1 gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock from the program.</source>
+        <translation>Rohteil aus dem Programm.</translation>
     </message>
 </context>
 <context>
@@ -3287,6 +3317,99 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+4"/>
         <source>Open in the editor</source>
         <translation>Im Editor öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::StockDialog</name>
+    <message>
+        <location filename="../ui/settings/stock_dialog.cpp" line="+28"/>
+        <source>Stock</source>
+        <translation>Rohteil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>From the program: its (STOCK …) comment, else the extents of its cutting moves</source>
+        <translation>Aus dem Programm: sein Kommentar (STOCK …), sonst die Ausmaße seiner Schnittbewegungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These dimensions (work coordinates):</source>
+        <translation>Diese Maße (Werkstückkoordinaten):</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>X min</source>
+        <translation>X min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y min</source>
+        <translation>Y min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z min</source>
+        <translation>Z min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width (X)</source>
+        <translation>Breite (X)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length (Y)</source>
+        <translation>Länge (Y)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Height (Z)</source>
+        <translation>Höhe (Z)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Shown now: %1, %2 × %3 × %4 mm.</source>
+        <translation>Angezeigt: %1, %2 × %3 × %4 mm.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The program gives no stock (no cutting moves).</source>
+        <translation>Das Programm ergibt kein Rohteil (keine Schnittbewegungen).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>It sits %1 mm above the table: clamp it on a fixture that high.</source>
+        <translation>Es liegt %1 mm über dem Tisch: auf einer Vorrichtung dieser Höhe spannen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Z min is usually minus the height: CAM programs have Z0 on the top of the stock.</source>
+        <translation>Z min ist meist minus die Höhe: CAM-Programme haben Z0 auf der Oberseite des Rohteils.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>the program&apos;s STOCK comment</source>
+        <translation>der STOCK-Kommentar des Programms</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the extents of the cutting moves</source>
+        <translation>die Ausmaße der Schnittbewegungen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the operator&apos;s numbers</source>
+        <translation>die Maße des Bedieners</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>none</source>
+        <translation>keins</translation>
     </message>
 </context>
 <context>

@@ -2019,7 +2019,7 @@ Klik ganda: tampilkan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+685"/>
+        <location filename="../ui/main_window.cpp" line="+686"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2140,7 +2140,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>Pergi ke &amp;Baris…</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Program</translation>
@@ -2172,6 +2172,16 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>S&amp;tock…</source>
+        <translation>Bahan Ba&amp;ku…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The raw part: from the program&apos;s (STOCK …) comment, its extents, or your numbers</source>
+        <translation>Bahan baku benda kerja: dari komentar (STOCK …) program, dari batas gerakannya, atau dari angka Anda</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Run from &amp;Line…</source>
         <translation>Jalankan dari &amp;Baris…</translation>
     </message>
@@ -2196,7 +2206,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>&amp;Muat Berkas Mesin…</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>&amp;View</source>
         <translation>&amp;Tampilan</translation>
     </message>
@@ -2246,6 +2256,11 @@ Klik ganda: tampilkan semua.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Show Stoc&amp;k</source>
+        <translation>Tampilkan Bahan Ba&amp;ku</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>&amp;Preferences…</source>
         <translation>Pre&amp;ferensi…</translation>
     </message>
@@ -2287,7 +2302,7 @@ Klik ganda: tampilkan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-396"/>
+        <location filename="../ui/main_window.cpp" line="-397"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2325,7 +2340,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>%1 memiliki perubahan yang belum disimpan. Simpan?</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <location line="+15"/>
         <location line="+46"/>
         <location line="+172"/>
@@ -2411,7 +2426,7 @@ Klik ganda: tampilkan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+28"/>
+        <location filename="../ui/main_window.cpp" line="+29"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -2723,7 +2738,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Kode &amp;G yang Didukung</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="-114"/>
+        <location filename="../ui/main_window_layout.cpp" line="-120"/>
         <source>Work O&amp;ffsets…</source>
         <translation>O&amp;ffset Benda Kerja…</translation>
     </message>
@@ -2795,6 +2810,21 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+10"/>
         <source>Refused: the machine is not homed. Press Home all first.</source>
         <translation>Ditolak: mesin belum ke posisi awal (home). Tekan Semua ke posisi awal (home) dulu.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_stock.cpp" line="+41"/>
+        <source>Stock set for this program (not saved: not stored).</source>
+        <translation>Bahan baku diatur untuk program ini (program belum disimpan: tidak ikut disimpan).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock stored with %1.</source>
+        <translation>Bahan baku disimpan bersama %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock from the program.</source>
+        <translation>Bahan baku diambil dari program.</translation>
     </message>
 </context>
 <context>
@@ -3273,6 +3303,99 @@ Gunakan sebagai G54 untuk program ini? %3</numerusform>
         <location line="+4"/>
         <source>Open in the editor</source>
         <translation>Buka di editor</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::StockDialog</name>
+    <message>
+        <location filename="../ui/settings/stock_dialog.cpp" line="+28"/>
+        <source>Stock</source>
+        <translation>Bahan Baku</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>From the program: its (STOCK …) comment, else the extents of its cutting moves</source>
+        <translation>Dari program: komentar (STOCK …)-nya, jika tidak ada dari batas gerakan potongnya</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These dimensions (work coordinates):</source>
+        <translation>Ukuran berikut (koordinat benda kerja):</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>X min</source>
+        <translation>X min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y min</source>
+        <translation>Y min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z min</source>
+        <translation>Z min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width (X)</source>
+        <translation>Lebar (X)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length (Y)</source>
+        <translation>Panjang (Y)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Height (Z)</source>
+        <translation>Tinggi (Z)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Shown now: %1, %2 × %3 × %4 mm.</source>
+        <translation>Yang tampil sekarang: %1, %2 × %3 × %4 mm.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The program gives no stock (no cutting moves).</source>
+        <translation>Program tidak menghasilkan bahan baku (tidak ada gerakan potong).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>It sits %1 mm above the table: clamp it on a fixture that high.</source>
+        <translation>Letaknya %1 mm di atas meja: jepit di atas dudukan (fixture) setinggi itu.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Z min is usually minus the height: CAM programs have Z0 on the top of the stock.</source>
+        <translation>Z min biasanya sama dengan minus tinggi: program CAM menaruh Z0 di permukaan atas bahan baku.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>the program&apos;s STOCK comment</source>
+        <translation>komentar STOCK pada program</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the extents of the cutting moves</source>
+        <translation>batas gerakan potong</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the operator&apos;s numbers</source>
+        <translation>angka dari operator</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>none</source>
+        <translation>tidak ada</translation>
     </message>
 </context>
 <context>

@@ -15,6 +15,7 @@ add_library(hexamill_ui STATIC
     machine_readout.cpp machine_readout.h
     main_window.cpp main_window.h main_window_files.cpp main_window_layout.cpp
     main_window_manual.cpp main_window_offsets.cpp main_window_session.cpp
+    main_window_stock.cpp
     manual_control.cpp manual_control.h
     mdi_panel.cpp mdi_panel.h jog_panel.cpp jog_panel.h modal_state_bar.cpp modal_state_bar.h
     placement_controller.cpp placement_controller.h
@@ -36,6 +37,7 @@ add_library(hexamill_ui STATIC
     settings/machine_dialog.cpp settings/machine_dialog.h
     settings/preferences_dialog.cpp settings/preferences_dialog.h
     settings/tool_table.cpp settings/tool_table.h
+    settings/stock_dialog.cpp settings/stock_dialog.h
     settings/work_offsets_dialog.cpp settings/work_offsets_dialog.h
     ui.qrc
     ${HEXAMILL_UI_VIEW3D_SOURCES}

@@ -3,6 +3,7 @@
 #include "ui/background_task.h"
 
 #include <QElapsedTimer>
+#include <QFile>
 
 #include <algorithm>
 
@@ -55,20 +56,80 @@ void lowerBackgroundThreadPriority()
 
 namespace {
 
+/// The modal state of the program's first move (else its end state).
+const gcode::ModalState &firstMoveModal(const gcode::Program &program)
+{
+    for (std::size_t i = 0; i < program.commands.size(); ++i)
+        if (program.commands[i].isMotion())
+            return program.modalAt(i);
+    return program.endModal;
+}
+
 /// The work offset of the program's first move (else of its end state) into the result.
 void noteWorkOffset(const gcode::Program &program, AnalysisResult &result)
 {
-    const gcode::ModalState *modal = &program.endModal;
-    for (std::size_t i = 0; i < program.commands.size(); ++i)
-        if (program.commands[i].isMotion()) {
-            modal = &program.modalAt(i);
-            break;
-        }
+    const gcode::ModalState *modal = &firstMoveModal(program);
     for (std::size_t k = 0; k < 6; ++k)
         result.workOffset[k] = modal->workOrigin[k] + modal->localOffset[k];
     result.coordSystem = modal->coordSystem;
     result.g92 = std::any_of(modal->localOffset.begin(), modal->localOffset.end(),
                              [](double v) { return v != 0.0; });
+}
+
+/// The STOCK comment of the program's own file: from the editor's text, or the file mapped
+/// (a scan at memory speed; large programs are never copied).
+validate::StockComment readStockComment(const AnalysisInput &in, double mmPerUnit)
+{
+    const std::string name = in.fileName.toStdString();
+    if (!in.text.isNull())
+        return validate::findStockComment(
+            std::string_view(in.text.constData(), std::size_t(in.text.size())), name, mmPerUnit);
+    QFile file(in.filePath);
+    if (!file.open(QIODevice::ReadOnly) || file.size() == 0)
+        return {}; // (the parse has reported an unreadable file)
+    const uchar *mapped = file.map(0, file.size());
+    if (!mapped)
+        return {};
+    return validate::findStockComment(
+        std::string_view(reinterpret_cast<const char *>(mapped), std::size_t(file.size())), name,
+        mmPerUnit);
+}
+
+/// A warning into the report, in line order, counted in the summary.
+void addStockDiagnostic(validate::Report &report, Diagnostic d)
+{
+    auto at
+        = std::upper_bound(report.diagnostics.begin(), report.diagnostics.end(), d.line,
+                           [](std::uint32_t line, const Diagnostic &x) { return line < x.line; });
+    report.diagnostics.insert(at, std::move(d));
+    ++report.summary.warnings;
+}
+
+/// Chooses the stock (operator, comment, extents), places it, and warns where it sits badly.
+void noteStock(const AnalysisInput &in, const gcode::Program &program, AnalysisResult &result)
+{
+    const gcode::ModalState &modal = firstMoveModal(program);
+    result.stockFrame = validate::stockFrameOf(modal);
+    const validate::StockComment comment = readStockComment(in, modal.inch ? 25.4 : 1.0);
+    for (const Diagnostic &d : comment.diagnostics)
+        addStockDiagnostic(result.report, d);
+    std::uint32_t line = 0, column = 0;
+    if (in.operatorStock && in.operatorStock->valid()) {
+        result.stock = in.operatorStock;
+        result.stockSource = validate::StockSource::Operator;
+    } else if (comment.box) {
+        result.stock = comment.box;
+        result.stockSource = validate::StockSource::Comment;
+        line = comment.line;
+        column = comment.column;
+    } else if ((result.stock = validate::stockFromExtents(program, result.stockFrame, in.tools))) {
+        result.stockSource = validate::StockSource::Extents;
+    }
+    if (!result.stock)
+        return;
+    for (Diagnostic &d : validate::checkStock(*result.stock, result.stockFrame, result.workspace,
+                                              program.fileName, line, column))
+        addStockDiagnostic(result.report, std::move(d));
 }
 
 } // namespace
@@ -113,6 +174,7 @@ std::shared_ptr<AnalysisResult> AnalysisController::run(const AnalysisInput &in,
     wo.stepMm = 10.0;
     wo.toolOffset = in.machine.toolOffset;
     result->workspace = validate::computeWorkspace(in.machine, wo);
+    noteStock(in, *program, *result);
     progress(1.0);
     result->seconds = double(timer.nsecsElapsed()) * 1e-9;
     return result;

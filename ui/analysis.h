@@ -2,6 +2,7 @@
 
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/stock.h"
 #include "hexamill/validate/validator.h"
 #include "hexamill/validate/workspace.h"
 
@@ -32,6 +33,8 @@ struct AnalysisInput
     /// Where the machine stands (machine coordinates, mm and deg): the program starts there.
     /// Empty: at the machine's home.
     std::optional<gcode::Position> start;
+    /// The operator's stock for this program (work coordinates); empty: from the program.
+    std::optional<validate::StockBox> operatorStock;
 };
 
 /// The outcome: motion's trajectory (what a run executes and the 3D view draws), the
@@ -50,6 +53,12 @@ struct AnalysisResult
     gcode::Position workOffset{};
     int coordSystem = 0;
     bool g92 = false;
+    /// The stock: the operator's, else the program's STOCK comment, else its cutting moves'
+    /// extents (validate::stockFromExtents), in work coordinates, placed by `stockFrame` (the
+    /// frame of the first move). Problems with it are warnings in the report.
+    std::optional<validate::StockBox> stock;
+    validate::StockSource stockSource = validate::StockSource::None;
+    validate::StockFrame stockFrame;
 };
 
 /// Parses and validates programs in the background (QtConcurrent on the pure core functions,

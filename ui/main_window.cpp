@@ -344,6 +344,7 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
         m_editor->setDiagnostics(ownDiagnostics(r));
     m_view->setTrajectory(trajectory, r.pieceStrokeMargin);
     m_view->setWorkspace(result->workspace);
+    showStock(*result);
     if (m_fitPathOnLoad && trajectory) {
         // A newly opened program is shown framed (large paths are built in the background);
         // later re-validations after edits keep the operator's camera.

@@ -3,6 +3,7 @@
 #include "hexamill/control/runner.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"
+#include "hexamill/validate/stock.h"
 #include "ui/help/help_dialog.h"
 #include "ui/prompter.h"
 
@@ -12,6 +13,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -138,6 +140,9 @@ public:
     gcode::Position workOffset() const;
     /// Sets G54 (the Work Offsets page's first row).
     void setWorkOffset(const gcode::Position &offset);
+    /// The operator's stock for the open program (nullopt: from the program), stored with it;
+    /// the program is validated again (main_window_stock.cpp).
+    void setProgramStock(const std::optional<validate::StockBox> &stock);
 
     // Session and help (main_window_session.cpp).
     /// At start: offers to recover autosaved edits, else opens `files` or the last program.
@@ -260,6 +265,10 @@ private:
     /// Cycle Start, Step and Run from Line on a machine that is not homed: refused, with the
     /// reason in the status bar. True when refused.
     bool refuseUnhomed();
+    // The stock (main_window_stock.cpp).
+    void editStock();
+    void showStock(const AnalysisResult &result);
+    void clearStock();
     void editMachine();
     void editTools();
     void loadMachineFileDialog();

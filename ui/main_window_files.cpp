@@ -78,6 +78,7 @@ void MainWindow::forgetLastRun()
     // The path, the line and the times of the program before go at once, not when the new one
     // is validated: the simulation drops it (runReset shows the machine at rest, no line).
     m_view->setTrajectory(nullptr, {});
+    clearStock();
     m_sim->unload();
     m_session->setRunLoaded(false);
     useProgramOffsets();

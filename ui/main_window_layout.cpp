@@ -256,6 +256,7 @@ QAction *MainWindow::createProgramMenu()
     prog->addSeparator();
     QAction *placeAct
         = prog->addAction(menuIcon("place"), QString(), this, &MainWindow::placeProgram);
+    QAction *stockAct = prog->addAction(QString(), this, &MainWindow::editStock);
     QAction *fromLineAct = prog->addAction(
         QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), this, &MainWindow::runFromLine);
     addTranslated([=, this] {
@@ -267,6 +268,9 @@ QAction *MainWindow::createProgramMenu()
         placeAct->setText(tr("&Place on the Machine…"));
         placeAct->setStatusTip(tr("Find the work offset that puts every point in reach with the "
                                   "largest margin"));
+        stockAct->setText(tr("S&tock…"));
+        stockAct->setStatusTip(tr("The raw part: from the program's (STOCK …) comment, its "
+                                  "extents, or your numbers"));
         fromLineAct->setText(tr("Run from &Line…"));
     });
     return validateAct;
@@ -336,6 +340,11 @@ void MainWindow::createViewMenu()
     env->setCheckable(true);
     env->setChecked(true);
     connect(env, &QAction::toggled, m_view, &MachineView3D::setEnvelopeVisible);
+    QAction *stockAct = view->addAction(QString());
+    stockAct->setCheckable(true);
+    stockAct->setChecked(true);
+    stockAct->setObjectName(QStringLiteral("showStockAction"));
+    connect(stockAct, &QAction::toggled, m_view, &MachineView3D::setStockVisible);
     view->addSeparator();
     for (QAction *a : m_dockActions)
         view->addAction(a);
@@ -354,6 +363,7 @@ void MainWindow::createViewMenu()
         fitMachineAct->setText(tr("Zoom to &Machine"));
         ws->setText(tr("Show &Workspace"));
         env->setText(tr("Show Program &Envelope"));
+        stockAct->setText(tr("Show Stoc&k"));
         prefsAct->setText(tr("&Preferences…"));
         help->setTitle(tr("&Help"));
         aboutAct->setText(tr("&About HexaMill"));

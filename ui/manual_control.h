@@ -1,5 +1,6 @@
 #pragma once
 
+#include "hexamill/control/runner.h"
 #include "hexamill/control/simulation.h"
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"

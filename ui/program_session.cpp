@@ -177,8 +177,10 @@ bool ProgramSession::setProgram(const QString &path)
     const QString canonical = path.isEmpty() ? QString() : QFileInfo(path).canonicalFilePath();
     m_programPath = canonical.isEmpty() ? path : canonical;
     m_placement.reset();
+    m_stock.reset();
     if (m_programPath.isEmpty())
         return false;
+    loadProgramStock();
     const QVariant stored = QSettings().value(placementKey(m_machineFile, m_programPath));
     if (!stored.isValid())
         return false;
@@ -191,6 +193,45 @@ void ProgramSession::setProgramPlacement(const gcode::Position &offset)
     m_placement = offset;
     if (!m_programPath.isEmpty())
         QSettings().setValue(placementKey(m_machineFile, m_programPath), positionToList(offset));
+}
+
+QString ProgramSession::stockKey(const QString &programPath)
+{
+    // The stock belongs to the program (its work coordinates), not to a machine.
+    const QByteArray hash
+        = QCryptographicHash::hash(programPath.toUtf8(), QCryptographicHash::Sha1).toHex();
+    return QStringLiteral("program/stock/%1").arg(QString::fromLatin1(hash));
+}
+
+void ProgramSession::loadProgramStock()
+{
+    const QVariantList v = QSettings().value(stockKey(m_programPath)).toList();
+    if (v.size() != 6)
+        return;
+    validate::StockBox box;
+    for (int i = 0; i < 3; ++i) {
+        box.min[i] = v[i].toDouble();
+        box.max[i] = v[i + 3].toDouble();
+    }
+    if (box.valid()) // (a damaged entry is ignored)
+        m_stock = box;
+}
+
+void ProgramSession::setProgramStock(const std::optional<validate::StockBox> &stock)
+{
+    m_stock = stock && stock->valid() ? stock : std::nullopt;
+    if (m_programPath.isEmpty())
+        return;
+    if (!m_stock) {
+        QSettings().remove(stockKey(m_programPath));
+        return;
+    }
+    QVariantList v;
+    for (int i = 0; i < 3; ++i)
+        v << m_stock->min[i];
+    for (int i = 0; i < 3; ++i)
+        v << m_stock->max[i];
+    QSettings().setValue(stockKey(m_programPath), v);
 }
 
 bool ProgramSession::setTools(const gcode::ToolTable &tools, QString *error)
@@ -213,6 +254,7 @@ void ProgramSession::fillInput(AnalysisInput &input) const
     input.g92 = m_g92;
     input.tools = m_tools;
     input.strict = m_strict;
+    input.operatorStock = m_stock;
 }
 
 void ProgramSession::setResult(std::shared_ptr<const AnalysisResult> result)

@@ -4,6 +4,7 @@
 #include "hexamill/gcode/parser.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/trajectory.h"
+#include "hexamill/validate/stock.h"
 
 #include <QObject>
 #include <QString>
@@ -85,6 +86,16 @@ public:
     /// The settings key of a program's placement on a machine (for tests).
     static QString placementKey(const QString &machineFile, const QString &programPath);
 
+    // ---- The stock stored with a program (Program ▸ Stock…) ------------------------------
+    /// The operator's stock for the open program (work coordinates), if any; without it the
+    /// analysis takes the program's STOCK comment or its extents.
+    const std::optional<validate::StockBox> &programStock() const { return m_stock; }
+    /// Sets (nullopt: clears) the open program's stock, stored with the program on every
+    /// machine (an unsaved program: used, not stored).
+    void setProgramStock(const std::optional<validate::StockBox> &stock);
+    /// The settings key of a program's stock (for tests).
+    static QString stockKey(const QString &programPath);
+
     const gcode::ToolTable &tools() const { return m_tools; }
     /// Saves the tool table beside the machine and uses it; false with `error` set when it
     /// could not be saved (it is used all the same).
@@ -125,6 +136,7 @@ public:
 
 private:
     void loadMachineSettings(const QString &file);
+    void loadProgramStock();
 
     MachineModel m_machine;
     QString m_machineFile;
@@ -132,6 +144,7 @@ private:
     gcode::Position m_g92{};
     QString m_programPath; ///< canonical path of the open program (empty: none or unsaved)
     std::optional<gcode::Position> m_placement;
+    std::optional<validate::StockBox> m_stock;
     gcode::ToolTable m_tools;
     bool m_strict = false;
 

@@ -178,14 +178,17 @@ void TestStock::laterCommentsAreIgnored()
 void TestStock::commentUnits()
 {
     // The program's unit unless the comment names one.
-    auto box = validate::findStockComment("(STOCK W4 L4 H2)", "a.nc", 25.4).box;
-    QVERIFY(box);
-    QVERIFY(near(box->min, {0, 0, -50.8}));
-    QVERIFY(near(box->max, {101.6, 101.6, 0}));
-    box = validate::findStockComment("(STOCK W4 L4 H2 MM)", "a.nc", 25.4).box;
-    QVERIFY(box && near(box->size(), {4, 4, 2}));
-    box = validate::findStockComment("(STOCK IN X-1 W2 L2 H1)", "a.nc", 1.0).box;
-    QVERIFY(box && near(box->min, {-25.4, 0, -25.4}) && near(box->max, {25.4, 50.8, 0}));
+    const StockBox inch
+        = validate::findStockComment("(STOCK W4 L4 H2)", "a.nc", 25.4).box.value_or(StockBox{});
+    QVERIFY(near(inch.min, {0, 0, -50.8}));
+    QVERIFY(near(inch.max, {101.6, 101.6, 0}));
+    const StockBox mm
+        = validate::findStockComment("(STOCK W4 L4 H2 MM)", "a.nc", 25.4).box.value_or(StockBox{});
+    QVERIFY(near(mm.size(), {4, 4, 2}));
+    const StockBox in = validate::findStockComment("(STOCK IN X-1 W2 L2 H1)", "a.nc", 1.0)
+                            .box.value_or(StockBox{});
+    QVERIFY(near(in.min, {-25.4, 0, -25.4}));
+    QVERIFY(near(in.max, {25.4, 50.8, 0}));
 }
 
 void TestStock::otherCommentsAreNotStock()

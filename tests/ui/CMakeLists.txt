@@ -17,3 +17,6 @@ hexamill_add_test(tst_coords SOURCES tst_coords.cpp LIBS hexamill::ui LABELS ui 
 # The validation panel's plain words and "what to do" hints, on real validations.
 hexamill_add_test(tst_validation_panel SOURCES tst_validation_panel.cpp LIBS hexamill::ui
                   LABELS ui)
+# The stock in 3D (issue 16 item 10): entity transforms, the analysis's choice, the dialog.
+hexamill_add_test(tst_stock_view SOURCES tst_stock_view.cpp LIBS hexamill::ui LABELS ui view3d
+                  TIMEOUT 120)

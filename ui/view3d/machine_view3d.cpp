@@ -7,6 +7,7 @@
 #include "ui/view3d/path_entity.h"
 #include "ui/view3d/path_geometry.h"
 #include "ui/view3d/scene_nodes.h"
+#include "ui/view3d/stock_entity.h"
 #include "ui/view3d/workspace_entity.h"
 
 #include <QCoreApplication>
@@ -101,6 +102,8 @@ public:
     MachineScene *scene = nullptr;
     PathEntity *path = nullptr;
     WorkspaceEntity *workspace = nullptr;
+    StockEntity *stock = nullptr;
+    bool stockShown = true;
     OrbitCamera orbit;
 
     QPoint pressPos, lastPos;
@@ -176,6 +179,7 @@ void MachineView3D::Private::createScene()
     scene->setPose(pose);
     path = new PathEntity(xrayLayer, overlayLayer, root);
     workspace = new WorkspaceEntity(transparentLayer, root);
+    stock = new StockEntity(transparentLayer, root);
 
     window->setRootEntity(root);
     window->installEventFilter(this);
@@ -421,6 +425,25 @@ void MachineView3D::setEnvelopeVisible(bool visible)
     d->envelopeShown = visible;
     if (d->path)
         d->path->setEnvelopeVisible(visible);
+}
+
+void MachineView3D::setStock(const std::optional<validate::StockBox> &stock,
+                             const validate::StockFrame &frame)
+{
+    if (d->stock)
+        d->stock->setStock(stock, frame);
+}
+
+void MachineView3D::setStockVisible(bool visible)
+{
+    d->stockShown = visible;
+    if (d->stock)
+        d->stock->setShown(visible);
+}
+
+double MachineView3D::stockFixtureHeightMm() const
+{
+    return d->stock ? d->stock->fixtureHeightMm() : 0.0;
 }
 
 void MachineView3D::setWorkspaceStyle(WorkspaceStyle style)

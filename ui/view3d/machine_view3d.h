@@ -3,6 +3,7 @@
 #include "hexamill/control/simulation.h"
 #include "hexamill/machine/machine_model.h"
 #include "hexamill/motion/trajectory.h"
+#include "hexamill/validate/stock.h"
 #include "hexamill/validate/workspace.h"
 
 #include <QVector3D>
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace hexamill::ui {
@@ -72,6 +74,13 @@ public:
     void setWorkspace(const validate::Workspace &workspace);
     void setWorkspaceVisible(bool visible);
     void setEnvelopeVisible(bool visible);
+    /// The stock (work coordinates) where `frame` puts it, with its fixture on the table
+    /// (StockEntity); nullopt: none.
+    void setStock(const std::optional<validate::StockBox> &stock,
+                  const validate::StockFrame &frame);
+    void setStockVisible(bool visible);
+    /// The stock's fixture height from the table top [mm] (0: none or no scene).
+    double stockFixtureHeightMm() const;
 
     void setWorkspaceStyle(WorkspaceStyle style);
 

@@ -7,6 +7,7 @@ set(HEXAMILL_UI_VIEW3D_SOURCES
     view3d/path_entity.cpp view3d/path_entity.h
     view3d/path_geometry.cpp view3d/path_geometry.h
     view3d/scene_nodes.cpp view3d/scene_nodes.h
+    view3d/stock_entity.cpp view3d/stock_entity.h
     view3d/workspace_entity.cpp view3d/workspace_entity.h
     view3d/workspace_mesh.cpp view3d/workspace_mesh.h
 )
