@@ -2173,7 +2173,7 @@ Klik ganda: tampilkan semua.</translation>
     <message>
         <location line="+2"/>
         <source>S&amp;tock…</source>
-        <translation>Bahan Ba&amp;ku…</translation>
+        <translation>Ba&amp;han Baku…</translation>
     </message>
     <message>
         <location line="+1"/>
