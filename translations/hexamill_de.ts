@@ -2149,7 +2149,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+705"/>
+        <location filename="../ui/main_window.cpp" line="+729"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2270,7 +2270,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>&amp;Gehe zu Zeile…</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>&amp;Program</source>
         <comment>menu</comment>
         <translation>&amp;Programm</translation>
@@ -2301,7 +2301,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Nullpunktverschiebung suchen, bei der jeder Punkt mit der größten Hubreserve erreichbar ist</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Run from &amp;Line…</source>
         <translation>Satz&amp;vorlauf…</translation>
     </message>
@@ -2326,7 +2326,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschinendatei &amp;laden…</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+63"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2375,7 +2375,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Programm-&amp;Hüllquader anzeigen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
@@ -2417,7 +2417,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-409"/>
+        <location filename="../ui/main_window.cpp" line="-432"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2439,7 +2439,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+152"/>
+        <location line="+167"/>
         <location line="+60"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
@@ -2455,7 +2455,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 hat ungespeicherte Änderungen. Speichern?</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <location line="+15"/>
         <location line="+46"/>
         <location line="+172"/>
@@ -2542,12 +2542,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+28"/>
+        <location filename="../ui/main_window.cpp" line="+29"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+49"/>
         <source>no program is loaded</source>
         <translation>kein Programm geladen</translation>
     </message>
@@ -2867,7 +2867,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Unterstützte &amp;G-Codes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_layout.cpp" line="-117"/>
+        <location filename="../ui/main_window_layout.cpp" line="-123"/>
         <source>Work O&amp;ffsets…</source>
         <translation>&amp;Nullpunktverschiebungen…</translation>
     </message>
@@ -3081,6 +3081,36 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+3"/>
         <source>HexaMill refuses to send the program to LinuxCNC: %1</source>
         <translation>HexaMill verweigert das Senden des Programms an LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_layout.cpp" line="-25"/>
+        <source>S&amp;tock…</source>
+        <translation>Roh&amp;teil…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The raw part: from the program&apos;s (STOCK …) comment, its extents, or your numbers</source>
+        <translation>Das Rohteil: aus dem Kommentar (STOCK …) des Programms, aus seinen Ausmaßen oder aus Ihren Maßen</translation>
+    </message>
+    <message>
+        <location line="+97"/>
+        <source>Show Stoc&amp;k</source>
+        <translation>Roh&amp;teil anzeigen</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_stock.cpp" line="+41"/>
+        <source>Stock set for this program (not saved: not stored).</source>
+        <translation>Rohteil für dieses Programm gesetzt (nicht gespeichertes Programm: nicht hinterlegt).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock stored with %1.</source>
+        <translation>Rohteil mit %1 gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stock from the program.</source>
+        <translation>Rohteil aus dem Programm.</translation>
     </message>
 </context>
 <context>
@@ -3567,6 +3597,99 @@ Als G54 für dieses Programm verwenden? %3</numerusform>
         <location line="+4"/>
         <source>Open in the editor</source>
         <translation>Im Editor öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>hexamill::ui::StockDialog</name>
+    <message>
+        <location filename="../ui/settings/stock_dialog.cpp" line="+28"/>
+        <source>Stock</source>
+        <translation>Rohteil</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>From the program: its (STOCK …) comment, else the extents of its cutting moves</source>
+        <translation>Aus dem Programm: sein Kommentar (STOCK …), sonst die Ausmaße seiner Schnittbewegungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These dimensions (work coordinates):</source>
+        <translation>Diese Maße (Werkstückkoordinaten):</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>X min</source>
+        <translation>X min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y min</source>
+        <translation>Y min</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z min</source>
+        <translation>Z min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width (X)</source>
+        <translation>Breite (X)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length (Y)</source>
+        <translation>Länge (Y)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Height (Z)</source>
+        <translation>Höhe (Z)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Shown now: %1, %2 × %3 × %4 mm.</source>
+        <translation>Angezeigt: %1, %2 × %3 × %4 mm.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The program gives no stock (no cutting moves).</source>
+        <translation>Das Programm ergibt kein Rohteil (keine Schnittbewegungen).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>It sits %1 mm above the table: clamp it on a fixture that high.</source>
+        <translation>Es liegt %1 mm über dem Tisch: auf einer Vorrichtung dieser Höhe spannen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Z min is usually minus the height: CAM programs have Z0 on the top of the stock.</source>
+        <translation>Z min ist meist minus die Höhe: CAM-Programme haben Z0 auf der Oberseite des Rohteils.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>the program&apos;s STOCK comment</source>
+        <translation>der STOCK-Kommentar des Programms</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the extents of the cutting moves</source>
+        <translation>die Ausmaße der Schnittbewegungen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the operator&apos;s numbers</source>
+        <translation>die Maße des Bedieners</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>none</source>
+        <translation>keins</translation>
     </message>
 </context>
 <context>

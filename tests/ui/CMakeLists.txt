@@ -41,3 +41,6 @@ if(TARGET tst_linuxcnc_gui AND Python3_FOUND)
                          LABELS "linuxcnc;slow;ui" TIMEOUT 180 SKIP_RETURN_CODE 77
                          RESOURCE_LOCK linuxcnc)
 endif()
+# The stock in 3D (issue 16 item 10): entity transforms, the analysis's choice, the dialog.
+hexamill_add_test(tst_stock_view SOURCES tst_stock_view.cpp LIBS hexamill::ui LABELS ui view3d
+                  TIMEOUT 120)
