@@ -18,6 +18,8 @@ include(view3d.cmake)
 hexamill_add_benchmark(bench_kinematics SOURCES bench_kinematics.cpp)
 hexamill_add_benchmark(bench_simulate SOURCES bench_simulate.cpp)
 hexamill_add_benchmark(bench_validate SOURCES bench_validate.cpp program_generator.cpp)
+# Bytes per area of one validation (counts the heap: its own operator new).
+hexamill_add_benchmark(bench_memory SOURCES bench_memory.cpp program_generator.cpp)
 
 # The GUI end to end: drop a 10^6-line program on the main window; time to validation and to the
 # drawn path, worst event-loop gap (needs the ui library).

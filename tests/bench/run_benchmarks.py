@@ -106,7 +106,30 @@ def to_seconds(b, key="real_time"):
     return b[key] * scale
 
 
-def summarise(results, gui):
+def run_memory(bench_dir, sizes, env, failed):
+    """bench_memory per size (its own process each): bytes per area, heap peaks, peak RSS."""
+    exe = os.path.join(bench_dir, "bench_memory")
+    if not os.access(exe, os.X_OK):
+        failed.append("bench_memory: not built")
+        return {}
+    memory = {}
+    for lines in sizes:
+        print(f"run_benchmarks: bench_memory {lines} ...", file=sys.stderr, flush=True)
+        code, out, err, rss, wall = run_measured([exe, str(lines)], env)
+        try:
+            data = json.loads(out)
+        except json.JSONDecodeError:
+            data = None
+        if code != 0 or data is None:
+            failed.append(f"bench_memory {lines}: exit {code}: {err.strip()[-400:]}")
+            continue
+        data["peak_rss_MB"] = rss
+        data["wall_s"] = wall
+        memory[str(lines)] = data
+    return memory
+
+
+def summarise(results, gui, memory=None):
     """The figures the issue asks for, with their targets."""
     s = {}
     targets = []
@@ -204,6 +227,19 @@ def summarise(results, gui):
     s["path_geometry_MB"] = b and b.get("geometry_MB")
     for name, r in results.items():
         s.setdefault("peak_rss_MB", {})[name] = round(r.get("peak_rss_MB", 0), 1)
+    # Where a validation's memory goes (bench_memory): bytes per program line by area, and the
+    # peak beyond the program text (the file's bytes, which a validation from a file maps).
+    for lines, m in (memory or {}).items():
+        s.setdefault("memory", {})[lines] = {
+            "peak_rss_MB": round(m["peak_rss_MB"], 1),
+            "heap_peak_bytes_per_line_beyond_text": m["heap"]["validatePeakPerLine"],
+            "bytes_per_line": {a["area"]: a["bytesPerLine"] for a in m["areas"]},
+            "sizeof": m.get("sizeof"),
+        }
+    m1 = (memory or {}).get("1000000")
+    s["validate_1M_lines_heap_bytes_per_line"] = m1 and m1["heap"]["validatePeakPerLine"]
+    v10m = next((r for r in scaling if r["lines"] == 10000000 and "validate_s" in r), None)
+    s["validate_10M_lines_peak_rss_MB"] = v10m and v10m["validate_peak_rss_MB"]
     if gui:
         s["gui"] = gui
 
@@ -217,7 +253,10 @@ def summarise(results, gui):
     target("parse [MB/s]", s["parse_MB_per_s"], 300, "higher")
     target("language: 10^6-move while loop [s]", s["language_while_1M_moves_s"], 0.3)
     target("validate 10^6 lines [s]", s["validate_1M_lines_s"], 2.0)
-    target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 400)
+    target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 150)
+    target("validate 10^6 lines: peak heap per line beyond the file [B]",
+           s["validate_1M_lines_heap_bytes_per_line"], 150)
+    target("validate 10^7 lines peak RSS [MB]", s["validate_10M_lines_peak_rss_MB"], 1500)
     target("10^5 G81 holes: validation CPU per motion / plain G1",
            s["drill_per_motion_over_g1"], 2.0)
     target("10^5 G81 holes: validation CPU per hole / plain G1 move",
@@ -319,7 +358,8 @@ def main():
         else:
             gui[mode] = data
 
-    summary, targets = summarise(results, gui)
+    memory = run_memory(bench_dir, [1000000] + ([10000000] if args.huge else []), env, failed)
+    summary, targets = summarise(results, gui, memory)
     report = {
         "hexamill_benchmarks": 1,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
@@ -332,6 +372,7 @@ def main():
         "targets": targets,
         "failures": failed,
         "results": results,
+        "memory": memory,
     }
     text = json.dumps(report, indent=2)
     if args.out:
