@@ -32,7 +32,7 @@ Blend PathSampler::blend(const Piece &piece)
 {
     // Trajectory::blendCurve() with the segments from the cache.
     const BlendRef &ref = m_traj.blends()[piece.curve];
-    return makeCornerBlend(segment(ref.from), ref.trimFrom, segment(ref.to), ref.trimTo);
+    return makeCornerBlend(segment(ref.from), ref.trim, segment(ref.to()), ref.trim);
 }
 
 int PathSampler::segmentChords(const Curve &c, double du) const

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <sstream>
 
@@ -246,6 +247,9 @@ void TrajectoryBuilder::computeBlends()
     if (m_options.paperMode || m_segments.size() < 2)
         return;
     const std::size_t n = m_segments.size();
+    // trims[k]: how much the blend at the corner after segment k cuts from both segments (0:
+    // no blend there).
+    std::vector<double> trims(n - 1, 0.0);
     std::atomic<bool> cancel{false};
     parallelFor(n - 1, m_options.threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end && !cancel; ++k) {
@@ -270,9 +274,7 @@ void TrajectoryBuilder::computeBlends()
                 const double ratio
                     = std::max(dev.position / (0.85 * tol), dev.angle / (0.85 * angleTol));
                 if (ratio <= 1.0) {
-                    // Each junction writes only its own two trims (distinct fields).
-                    m_segments[k].trimEnd = d;
-                    m_segments[k + 1].trimStart = d;
+                    trims[k] = d; // each junction writes only its own element
                     break;
                 }
                 d *= std::clamp(0.95 / ratio, 0.05, 0.9);
@@ -282,15 +284,11 @@ void TrajectoryBuilder::computeBlends()
     auto &blends = m_traj->m_blends;
     std::size_t count = 0;
     for (std::size_t k = 0; k + 1 < n; ++k)
-        count += m_segments[k].trimEnd > 0.0;
+        count += trims[k] > 0.0;
     blends.reserve(count);
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-        if (!(m_segments[k].trimEnd > 0.0))
-            continue;
-        m_segments[k].blendAfter = std::int32_t(blends.size());
-        blends.push_back({std::uint32_t(k), std::uint32_t(k + 1), m_segments[k].trimEnd,
-                          m_segments[k + 1].trimStart});
-    }
+    for (std::size_t k = 0; k + 1 < n; ++k)
+        if (trims[k] > 0.0)
+            blends.push_back({std::uint32_t(k), trims[k]});
 }
 
 void TrajectoryBuilder::buildPieces()
@@ -301,22 +299,37 @@ void TrajectoryBuilder::buildPieces()
         return u1 - u0 > kMinParameterLength ? int(std::min(1000.0, std::ceil((u1 - u0) / maxLen)))
                                              : 0;
     };
+    // Each segment's parameter range without its blends' trims: blends are in segment order, at
+    // most one after each segment (blend b leads from segment blends[b].from into the next).
+    const std::vector<BlendRef> &blends = m_traj->m_blends;
+    auto forEachRange = [&](auto fn) {
+        std::size_t nextBlend = 0;
+        double trimStart = 0.0;
+        for (std::size_t k = 0; k < m_segments.size(); ++k) {
+            const bool blendAfter = nextBlend < blends.size() && blends[nextBlend].from == k;
+            const double trimEnd = blendAfter ? blends[nextBlend].trim : 0.0;
+            fn(k, trimStart, m_segments[k].length - trimEnd,
+               blendAfter ? std::ptrdiff_t(nextBlend) : std::ptrdiff_t(-1));
+            nextBlend += blendAfter;
+            trimStart = trimEnd;
+        }
+    };
     // The exact count first: the largest array of a plan is never grown (nor copied to
     // shrink it).
-    std::size_t count = m_traj->m_blends.size() + m_events.size();
-    for (const SegmentInfo &s : m_segments)
-        count += std::size_t(partsOf(s.trimStart, s.length - s.trimEnd));
+    std::size_t count = blends.size() + m_events.size();
+    forEachRange([&](std::size_t, double u0, double u1, std::ptrdiff_t) {
+        count += std::size_t(partsOf(u0, u1));
+    });
     pieces.reserve(count);
     std::size_t nextEvent = 0;
     auto flushEvents = [&](std::size_t segment) {
         while (nextEvent < m_events.size() && m_events[nextEvent].first <= segment)
             pieces.push_back(m_events[nextEvent++].second);
     };
-    for (std::size_t k = 0; k < m_segments.size(); ++k) {
+    forEachRange([&](std::size_t k, double u0, double u1, std::ptrdiff_t blend) {
         flushEvents(k);
         const SegmentInfo &s = m_segments[k];
         const std::uint32_t command = m_traj->m_segmentCommands[k];
-        const double u0 = s.trimStart, u1 = s.length - s.trimEnd;
         if (const int parts = partsOf(u0, u1); parts > 0) {
             for (int p = 0; p < parts; ++p) {
                 Piece piece;
@@ -326,28 +339,35 @@ void TrajectoryBuilder::buildPieces()
                 piece.tool = s.tool;
                 piece.u0 = u0 + (u1 - u0) * double(p) / parts;
                 piece.u1 = p + 1 == parts ? u1 : u0 + (u1 - u0) * double(p + 1) / parts;
+                storeFeed(piece, s.feed, s.feedKind);
                 pieces.push_back(piece);
             }
         }
-        if (s.blendAfter >= 0) {
+        if (blend >= 0) {
             Piece piece;
             piece.kind = PieceKind::Blend;
-            piece.curve = std::uint32_t(s.blendAfter);
+            piece.curve = std::uint32_t(blend);
             // The blend belongs to the line it leads into.
             piece.command = m_traj->m_segmentCommands[k + 1];
             piece.tool = s.tool;
             piece.u0 = 0.0;
             piece.u1 = 1.0;
+            // The slower of the two segments' feeds.
+            const SegmentInfo &b = m_segments[k + 1];
+            storeFeed(piece, std::min(s.feed, b.feed), s.feed <= b.feed ? s.feedKind : b.feedKind);
             pieces.push_back(piece);
         }
-    }
+    });
     flushEvents(std::numeric_limits<std::size_t>::max());
+    // Everything the bounds need is in the pieces now. (Swapped with empty vectors: `v = {}`
+    // would keep the capacity.)
+    std::vector<std::pair<std::uint32_t, Piece>>().swap(m_events);
+    std::vector<SegmentInfo>().swap(m_segments);
 }
 
 void TrajectoryBuilder::computeBounds()
 {
     auto &pieces = m_traj->m_pieces;
-    m_bounds.assign(pieces.size(), PieceBound{});
     // One checker per worker, made here on the planning thread (PlanOptions::checkerFor).
     std::vector<PieceChecker *> checkers(workerCount(pieces.size(), m_options.threads), nullptr);
     if (m_options.checkerFor)
@@ -357,9 +377,11 @@ void TrajectoryBuilder::computeBounds()
     std::atomic<bool> cancel{false};
     parallelForWorkers(
         pieces.size(), m_options.threads, [&](unsigned worker, std::size_t begin, std::size_t end) {
+            if (checkers[worker])
+                checkers[worker]->beginChunk(begin, end);
             for (std::size_t p = begin; p < end && !cancel; ++p) {
                 if (pieces[p].moves())
-                    m_bounds[p] = boundsFor(pieces[p], p, checkers[worker]);
+                    storeBound(pieces[p], boundsFor(pieces[p], p, checkers[worker]));
                 if (((p - begin) & 0x3FFF) == 0x3FFF) {
                     const std::size_t d = done.fetch_add(0x4000) + 0x4000;
                     if (begin == 0 && !progress(0.3 + 0.5 * double(d) / double(pieces.size())))
@@ -379,18 +401,35 @@ void TrajectoryBuilder::planPaperSpeeds()
         Piece &piece = pieces[p];
         if (!piece.moves())
             continue;
-        const double v = m_bounds[p].v;
+        const double v = boundOf(piece).v;
         Profile &pr = piece.profile;
-        pr.length = piece.u1 - piece.u0;
         pr.v0 = pr.vp = pr.v1 = v;
         pr.amax = pr.jmax = 0.0f;
-
-        pr.tCruise = pr.length / v;
+        pr.tCruise = (piece.u1 - piece.u0) / v;
     }
 }
 
-void TrajectoryBuilder::lookAhead(std::vector<double> &junction,
-                                  const std::vector<double> &kappa) const
+bool TrajectoryBuilder::connected(std::size_t p) const
+{
+    const auto &pieces = m_traj->m_pieces;
+    if (p + 1 >= pieces.size())
+        return false;
+    const Piece &a = pieces[p];
+    const Piece &b = pieces[p + 1];
+    return a.moves() && b.moves()
+           && ((a.kind == PieceKind::Segment && b.kind == PieceKind::Segment && a.curve == b.curve)
+               || a.kind == PieceKind::Blend || b.kind == PieceKind::Blend);
+}
+
+double TrajectoryBuilder::kappa(std::size_t p) const
+{
+    if (m_options.paperMode || !connected(p))
+        return 1.0;
+    const auto &pieces = m_traj->m_pieces;
+    return boundOf(pieces[p]).scale / boundOf(pieces[p + 1]).scale;
+}
+
+void TrajectoryBuilder::lookAhead(std::vector<double> &junction) const
 {
     const auto &pieces = m_traj->m_pieces;
     const std::size_t n = pieces.size();
@@ -399,8 +438,8 @@ void TrajectoryBuilder::lookAhead(std::vector<double> &junction,
     for (std::size_t p = n; p-- > 0;) {
         if (!pieces[p].moves())
             continue;
-        const PieceBound &b = m_bounds[p];
-        const double out = junction[p] / kappa[p];
+        const PieceBound b = boundOf(pieces[p]);
+        const double out = junction[p] / kappa(p);
         const double in = reachableVelocity(out, length(p), b.a, b.j, b.v);
         if (p > 0)
             junction[p - 1] = std::min(junction[p - 1], in);
@@ -409,26 +448,31 @@ void TrajectoryBuilder::lookAhead(std::vector<double> &junction,
     for (std::size_t p = 0; p < n; ++p) {
         if (!pieces[p].moves())
             continue;
-        const PieceBound &b = m_bounds[p];
+        const PieceBound b = boundOf(pieces[p]);
         const double in = p > 0 ? junction[p - 1] : 0.0;
         const double out = reachableVelocity(in, length(p), b.a, b.j, b.v);
-        junction[p] = std::min(junction[p], out * kappa[p]);
+        junction[p] = std::min(junction[p], out * kappa(p));
     }
 }
 
-void TrajectoryBuilder::planProfiles(const std::vector<double> &junction,
-                                     const std::vector<double> &kappa)
+void TrajectoryBuilder::planProfiles(const std::vector<double> &junction)
 {
     auto &pieces = m_traj->m_pieces;
+    // Each piece's end speed in its own units, in place of its scale (kappa(p) reads the next
+    // piece's scale, which a parallel neighbour would overwrite; in order, nothing is read
+    // after it is written).
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+        if (pieces[p].moves())
+            pieces[p].profile.v1 = junction[p] / kappa(p);
     std::atomic<bool> infeasible{false};
     parallelFor(pieces.size(), m_options.threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t p = begin; p < end; ++p) {
             Piece &piece = pieces[p];
             if (!piece.moves())
                 continue;
-            const PieceBound &b = m_bounds[p];
+            const PieceBound b = boundOf(piece);
             const double in = p > 0 ? junction[p - 1] : 0.0;
-            const double out = junction[p] / kappa[p];
+            const double out = piece.profile.v1;
             bool ok = true;
             piece.profile = planProfile(piece.u1 - piece.u0, in, out, b.v, b.a, b.j, &ok);
             if (!ok)
@@ -453,30 +497,23 @@ void TrajectoryBuilder::planSpeeds()
     const std::size_t n = pieces.size();
     if (n == 0)
         return;
-    // J[p]: speed at the junction after piece p, in units of piece p+1's parameter.
-    // kappa[p]: multiplies a speed in piece p's units at its end into piece p+1's units.
-    std::vector<double> junction(n, 0.0), kappa(n, 1.0);
+    // J[p]: speed at the junction after piece p, in units of piece p+1's parameter (kappa(p)
+    // converts from piece p's).
+    std::vector<double> junction(n, 0.0);
     for (std::size_t p = 0; p + 1 < n; ++p) {
-        const Piece &a = pieces[p];
-        const Piece &b = pieces[p + 1];
-        const bool connected = a.moves() && b.moves()
-                               && ((a.kind == PieceKind::Segment && b.kind == PieceKind::Segment
-                                    && a.curve == b.curve)
-                                   || a.kind == PieceKind::Blend || b.kind == PieceKind::Blend);
-        if (!connected || m_options.paperMode) {
+        if (!connected(p) || m_options.paperMode) {
             junction[p] = 0.0;
             continue;
         }
-        kappa[p] = m_bounds[p].scale / m_bounds[p + 1].scale;
-        junction[p] = std::min(m_bounds[p].v * kappa[p], m_bounds[p + 1].v);
+        junction[p] = std::min(boundOf(pieces[p]).v * kappa(p), boundOf(pieces[p + 1]).v);
     }
     junction[n - 1] = 0.0;
 
     if (m_options.paperMode) {
         planPaperSpeeds();
     } else {
-        lookAhead(junction, kappa);
-        planProfiles(junction, kappa);
+        lookAhead(junction);
+        planProfiles(junction);
     }
     double t = 0.0;
     for (Piece &piece : pieces) {

@@ -43,25 +43,21 @@ TrajectoryBuilder::PieceCurve TrajectoryBuilder::pieceCurve(const Piece &piece) 
     PieceCurve pc;
     pc.geometry = &m_traj->m_geometries[piece.tool];
     pc.segment = piece.kind == PieceKind::Segment;
+    // The feed and its kind, as buildPieces() stored them in the piece (storeFeed()).
+    pc.feed = piece.profile.tCruise;
+    pc.feedKind = piece.limit;
     if (pc.segment) {
-        const SegmentInfo &seg = m_segments[piece.curve];
         pc.curve = m_traj->segmentCurve(piece.curve);
         pc.bounds = pc.curve.bounds();
         pc.curveLength = pc.curve.length;
-        pc.feed = seg.feed;
-        pc.feedKind = seg.feedKind;
         return pc;
     }
     const BlendRef &ref = m_traj->m_blends[piece.curve];
     const Curve from = m_traj->segmentCurve(ref.from);
-    const Curve to = m_traj->segmentCurve(ref.to);
-    pc.blend = makeCornerBlend(from, ref.trimFrom, to, ref.trimTo);
-    pc.scale = blendScale(from, ref.trimFrom, to, ref.trimTo);
+    const Curve to = m_traj->segmentCurve(ref.to());
+    pc.blend = makeCornerBlend(from, ref.trim, to, ref.trim);
+    pc.scale = blendScale(from, ref.trim, to, ref.trim);
     pc.bounds = pc.blend.bounds();
-    const SegmentInfo &a = m_segments[ref.from];
-    const SegmentInfo &b = m_segments[ref.to];
-    pc.feed = std::min(a.feed, b.feed);
-    pc.feedKind = a.feed <= b.feed ? a.feedKind : b.feedKind;
     return pc;
 }
 

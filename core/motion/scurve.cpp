@@ -142,7 +142,6 @@ Profile planProfile(double length, double v0, double v1, double vmax, double ama
                     bool *feasible)
 {
     Profile p;
-    p.length = length;
     p.amax = floatBelow(amax);
     p.jmax = floatBelow(jmax);
     const double a = p.amax, j = p.jmax; // work with exactly what is stored
@@ -218,7 +217,7 @@ Profile planProfile(double length, double v0, double v1, double vmax, double ama
     return p;
 }
 
-ScalarState profileState(const Profile &p, double t)
+ScalarState profileState(const Profile &p, double length, double t)
 {
     if (t <= 0.0) {
         ScalarState st;
@@ -238,14 +237,14 @@ ScalarState profileState(const Profile &p, double t)
     const double tEnd = tAcc + p.tCruise + tDec;
     if (t >= tEnd) {
         ScalarState st;
-        st.s = p.length;
+        st.s = length;
         st.v = p.v1;
         return st;
     }
     ScalarState st = velocityChangeState(p.vp, p.v1, p.amax, p.jmax, t - tAcc - p.tCruise);
     // Distance of the deceleration measured back from the end keeps s(tEnd) = length.
     const double sDec = 0.5 * (p.vp + p.v1) * tDec;
-    st.s = p.length - sDec + st.s;
+    st.s = length - sDec + st.s;
     return st;
 }
 

@@ -56,7 +56,7 @@ Curve Trajectory::segmentCurve(std::size_t segment) const
 Blend Trajectory::blendCurve(std::size_t blend) const
 {
     const BlendRef &b = m_blends[blend];
-    return makeCornerBlend(segmentCurve(b.from), b.trimFrom, segmentCurve(b.to), b.trimTo);
+    return makeCornerBlend(segmentCurve(b.from), b.trim, segmentCurve(b.to()), b.trim);
 }
 
 std::size_t Trajectory::pieceAt(double t, std::size_t hint) const
@@ -147,7 +147,7 @@ void Trajectory::sample(double t, TrajectorySample &out, TrajectoryCursor &curso
         out.pathSpeed = 0.0;
         return;
     }
-    const ScalarState st = profileState(piece.profile, t - piece.t0);
+    const ScalarState st = profileState(piece.profile, piece.u1 - piece.u0, t - piece.t0);
     const double u = std::min(piece.u0 + st.s, piece.u1);
     const PoseJet jet = jetAt(piece, u, cursor);
     const LegJet legs = legJet(g, jet);

@@ -29,20 +29,24 @@ public:
     PlanResult run();
 
 private:
-    /// Per-segment data needed while planning (transient).
+    /// Per-segment data needed while planning (transient: freed once the pieces are made).
+    /// 32 bytes; a segment's blends (and how much they trim from it) are the BlendRefs whose
+    /// `from` it is or precedes.
     struct SegmentInfo
     {
         double length = 0.0;
         double feed = 0.0;      ///< parameter units per second
         double tolerance = 0.0; ///< blend tolerance at its end [mm], 0 = exact stop
-        double trimStart = 0.0, trimEnd = 0.0;
         LimitKind feedKind = LimitKind::Feed;
         std::uint16_t tool = 0;
         bool rotaryOnly = false;
-        bool breakBefore = true;      ///< no blend with the previous segment possible
-        std::int32_t blendAfter = -1; ///< index of the blend to the next segment
+        bool breakBefore = true; ///< no blend with the previous segment possible
     };
-    /// Per-piece planning bounds (transient).
+    /// Per-piece planning bounds (transient). Not kept in an array beside the pieces: while the
+    /// plan is made, a moving piece's own fields hold them (storeBound(), boundOf()), so that
+    /// the plan's peak memory has no second per-piece array. Before its bounds, a piece holds its
+    /// feed (storeFeed()); planProfiles() replaces all of it with the profile, and planSpeeds()
+    /// sets the start times last.
     struct PieceBound
     {
         double v = 0.0;         ///< speed bound
@@ -79,9 +83,39 @@ private:
     void planSpeeds();
     void planPaperSpeeds();
     /// Backward and forward passes: junction speeds every piece can reach and leave from.
-    void lookAhead(std::vector<double> &junction, const std::vector<double> &kappa) const;
+    void lookAhead(std::vector<double> &junction) const;
     /// The S-curve profile of every moving piece between its junction speeds (in parallel).
-    void planProfiles(const std::vector<double> &junction, const std::vector<double> &kappa);
+    void planProfiles(const std::vector<double> &junction);
+    /// Pieces p and p + 1 join without a stop (one segment's parts, or a blend and its
+    /// segments).
+    bool connected(std::size_t p) const;
+    /// Multiplies a speed in piece p's units at its end into piece p + 1's units (1 where they
+    /// do not join). Reads the bounds stored in the pieces: before planProfiles() only.
+    double kappa(std::size_t p) const;
+
+    /// The transient fields of a moving piece (see PieceBound): the feed [parameter units/s]
+    /// in profile.tCruise and its kind in limit, until computeBounds(); then the bound: v in
+    /// profile.vp, a and j in profile.amax and jmax, scale in profile.v1, headCruise in
+    /// overrideHeadroom and headAccel in t0.
+    static void storeFeed(Piece &piece, double feed, LimitKind kind)
+    {
+        piece.profile.tCruise = feed;
+        piece.limit = kind;
+    }
+    static void storeBound(Piece &piece, const PieceBound &b)
+    {
+        piece.profile.vp = b.v;
+        piece.profile.v1 = b.scale;
+        piece.profile.amax = b.a;
+        piece.profile.jmax = b.j;
+        piece.overrideHeadroom = b.headCruise;
+        piece.t0 = b.headAccel;
+    }
+    static PieceBound boundOf(const Piece &piece)
+    {
+        return {piece.profile.vp,   piece.profile.v1,       piece.profile.amax,
+                piece.profile.jmax, piece.overrideHeadroom, float(piece.t0)};
+    }
     bool progress(double fraction)
     {
         if (!m_options.progress)
@@ -108,7 +142,6 @@ private:
     std::vector<SegmentInfo> m_segments;
     /// Non-motion pieces to insert before segment k (k = segment count: after the last).
     std::vector<std::pair<std::uint32_t, Piece>> m_events;
-    std::vector<PieceBound> m_bounds;
     std::vector<Diagnostic> m_diagnostics;
     bool m_cancelled = false;
 };

@@ -96,12 +96,21 @@ struct PieceLines
 std::vector<float> pieceStrokeMargins(std::vector<std::unique_ptr<WorkerChecks>> &workers,
                                       const std::vector<motion::Piece> &pieces)
 {
-    std::vector<float> margins(pieces.size(), std::numeric_limits<float>::quiet_NaN());
+    constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> margins;
+    // The workers' chunks in order, each freed once copied (a single worker's is taken as is).
     for (const auto &worker : workers) {
-        for (const auto &[index, margin] : worker->partial().strokeMargins)
-            margins[index] = margin;
-        worker->partial().strokeMargins = {};
+        Partial &part = worker->partial();
+        if (margins.empty() && part.marginsBegin == 0) {
+            margins = std::move(part.strokeMargins);
+            margins.reserve(pieces.size());
+        } else {
+            margins.resize(std::max(margins.size(), part.marginsBegin), kNone);
+            margins.insert(margins.end(), part.strokeMargins.begin(), part.strokeMargins.end());
+        }
+        std::vector<float>().swap(part.strokeMargins); // freed (`= {}` keeps the capacity)
     }
+    margins.resize(pieces.size(), kNone);
     for (std::size_t p = 0; p < pieces.size(); ++p)
         if (!pieces[p].moves())
             margins[p] = p > 0 ? margins[p - 1] : 0.0f;
@@ -299,6 +308,7 @@ void finishDiagnostics(std::vector<Diagnostic> &diags, std::size_t maxPerCode,
                             std::to_string(count - maxPerCode) + " more '" + code
                                 + "' diagnostics not listed"});
     diags = std::move(kept);
+    diags.shrink_to_fit(); // reserved for all of them, capped to a few hundred per code
 }
 
 /// Envelope, angles and legs from the merged extremes; a program that does not move has

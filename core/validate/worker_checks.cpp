@@ -61,6 +61,12 @@ CheckLimits WorkerChecks::limitsFor(const motion::PieceVisit &visit) const
     return lim;
 }
 
+void WorkerChecks::beginChunk(std::size_t begin, std::size_t end)
+{
+    m_partial.marginsBegin = begin;
+    m_partial.strokeMargins.reserve(end - begin);
+}
+
 void WorkerChecks::checkPiece(const motion::PieceVisit &visit)
 {
     const CheckLimits lim = limitsFor(visit);
@@ -86,7 +92,10 @@ void WorkerChecks::record(std::uint32_t p, const PieceCheck &c, double feed)
 {
     Partial &part = m_partial;
     const CheckLimits &limits = m_context.limits;
-    part.strokeMargins.emplace_back(p, float(c.minMargin));
+    // Pieces of the chunk before p that do not move have no margin of their own.
+    part.strokeMargins.resize(std::max(part.strokeMargins.size(), p - part.marginsBegin),
+                              std::numeric_limits<float>::quiet_NaN());
+    part.strokeMargins.push_back(float(c.minMargin));
     part.envMin = part.envMin.cwiseMin(c.envelopeMin);
     part.envMax = part.envMax.cwiseMax(c.envelopeMax);
     part.angMin = part.angMin.cwiseMin(c.anglesMin);

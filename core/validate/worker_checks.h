@@ -44,7 +44,10 @@ struct Partial
     static constexpr double kInf = std::numeric_limits<double>::infinity();
 
     std::vector<Finding> findings;
-    std::vector<std::pair<std::uint32_t, float>> strokeMargins; ///< (piece, margin [mm])
+    /// Per piece from marginsBegin on (the worker's chunk): the smallest stroke margin [mm],
+    /// NaN on pieces that do not move. 4 bytes per piece, reserved for the chunk.
+    std::vector<float> strokeMargins;
+    std::size_t marginsBegin = 0;
     Eigen::Vector3d envMin = Eigen::Vector3d::Constant(kInf),
                     envMax = Eigen::Vector3d::Constant(-kInf);
     Eigen::Vector3d angMin = Eigen::Vector3d::Constant(kInf),
@@ -90,6 +93,7 @@ public:
     {}
 
     void checkPiece(const motion::PieceVisit &visit) override;
+    void beginChunk(std::size_t begin, std::size_t end) override;
     Partial &partial() { return m_partial; }
 
 private:

@@ -105,12 +105,12 @@ void TestScurve::profileMeetsItsBounds()
     QVERIFY(p.vp <= vmax);
     const double total = p.duration();
     QVERIFY(total > 0.0);
-    ScalarState prev = profileState(p, 0.0);
+    ScalarState prev = profileState(p, length, 0.0);
     QCOMPARE(prev.v, v0);
     const int n = 100000;
     for (int k = 1; k <= n; ++k) {
         const double t = total * k / n;
-        const ScalarState st = profileState(p, t);
+        const ScalarState st = profileState(p, length, t);
         QVERIFY(st.v <= vmax * (1 + 1e-12) && st.v >= -1e-12);
         QVERIFY(std::abs(st.a) <= amax * (1 + 1e-9));
         QVERIFY(std::abs(st.j) <= jmax * (1 + 1e-9));

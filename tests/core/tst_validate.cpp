@@ -72,6 +72,7 @@ private slots:
     void runFromLineErrors();
     void runFromLineRefusesInsideBlocks();
     void subroutineFileDiagnosticsNameTheirFile();
+    void strokeMarginsWhateverTheSplit();
 };
 
 void TestValidate::validProgram()
@@ -386,6 +387,46 @@ void TestValidate::subroutineFileDiagnosticsNameTheirFile()
     }
     // The summary names no file: its lines are the program's, the call's line here.
     QCOMPARE(v.report.summary.worstStrokeLine, std::uint32_t(4));
+}
+
+void TestValidate::strokeMarginsWhateverTheSplit()
+{
+    // 1200 blended moves with a dwell every 100 (pieces that do not move, in every worker's
+    // chunk): each worker keeps the margins of its own chunk, which the report joins. One
+    // thread and two give the same margin on every piece, and the dwells keep the margin of
+    // the piece before them.
+    std::string text = "G21 G90 G64 P0.05 F900\nG0 X0 Y0 Z400\n";
+    for (int i = 0; i < 1200; ++i) {
+        text += "G1 X" + std::to_string(20.0 * std::sin(0.05 * i)) + " Y"
+                + std::to_string(0.1 * (i % 300)) + " Z" + std::to_string(400 + (i % 7)) + "\n";
+        if (i % 100 == 99)
+            text += "G4 P0.01\n";
+    }
+    text += "M2\n";
+    validate::ValidateOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const auto [ta, a] = check(text, one);
+    const auto [tb, b] = check(text, two);
+    QVERIFY(ta && tb);
+    QVERIFY(ta->pieces().size() > 1024); // so that two workers take part
+    QCOMPARE(a.pieceStrokeMargin.size(), ta->pieces().size());
+    QCOMPARE(b.pieceStrokeMargin.size(), tb->pieces().size());
+    std::size_t dwells = 0;
+    for (std::size_t p = 0; p < ta->pieces().size(); ++p) {
+        QVERIFY(std::isfinite(a.pieceStrokeMargin[p]));
+        QCOMPARE(a.pieceStrokeMargin[p], b.pieceStrokeMargin[p]);
+        if (ta->pieces()[p].kind == motion::PieceKind::Dwell) {
+            ++dwells;
+            QCOMPARE(a.pieceStrokeMargin[p], a.pieceStrokeMargin[p - 1]);
+        }
+    }
+    QCOMPARE(dwells, std::size_t(12));
+    // The smallest margin of the summary is one of the pieces'.
+    const float smallest
+        = *std::min_element(a.pieceStrokeMargin.begin(), a.pieceStrokeMargin.end());
+    QVERIFY(std::abs(double(smallest) - a.summary.worstStrokeMarginMm) < 1e-3);
+    QCOMPARE(a.summary.cycleTimeS, b.summary.cycleTimeS);
 }
 
 QTEST_GUILESS_MAIN(TestValidate)

@@ -421,7 +421,7 @@ double PathGeometry::distanceAt(const motion::Trajectory &trajectory, double pla
     const double du = piece.u1 - piece.u0;
     if (du <= 0.0)
         return d0;
-    const double s = motion::profileState(piece.profile, plannedTime - piece.t0).s;
+    const double s = motion::profileState(piece.profile, du, plannedTime - piece.t0).s;
     return d0 + std::clamp(s / du, 0.0, 1.0) * (d1 - d0);
 }
 

@@ -51,6 +51,13 @@ public:
     /// One moving piece, just bounded. Called from the worker's own thread only, once for each
     /// moving piece of the worker's contiguous chunk, in increasing piece order.
     virtual void checkPiece(const PieceVisit &visit) = 0;
+    /// The worker's chunk of pieces [begin, end), before its first checkPiece() call (once;
+    /// lets a checker size what it keeps per piece).
+    virtual void beginChunk(std::size_t begin, std::size_t end)
+    {
+        (void) begin;
+        (void) end;
+    }
 
 protected:
     PieceChecker() = default;

@@ -29,10 +29,11 @@ double reachableVelocity(double v0, double distance, double amax, double jmax, d
 ScalarState velocityChangeState(double v0, double v1, double amax, double jmax, double t);
 
 /// One piece of the profile: accelerate from v0 to vp, cruise at vp, decelerate to v1 over
-/// `length`. Built by planProfile(); evaluated by profileState().
+/// the length it was planned for. Built by planProfile(); evaluated by profileState(). The
+/// length is not stored: a trajectory piece has it already (u1 − u0), and it keeps one profile
+/// per piece, millions of them.
 struct Profile
 {
-    double length = 0.0;
     double v0 = 0.0, vp = 0.0, v1 = 0.0;
     double tCruise = 0.0;
     /// Bounds of the profile (floats: a trajectory keeps one profile per piece, millions of
@@ -53,7 +54,7 @@ float floatBelow(double x);
 Profile planProfile(double length, double v0, double v1, double vmax, double amax, double jmax,
                     bool *feasible = nullptr);
 
-/// State at time t ∈ [0, duration] (clamped).
-ScalarState profileState(const Profile &profile, double t);
+/// State at time t ∈ [0, duration] (clamped) of `profile`, planned over `length`.
+ScalarState profileState(const Profile &profile, double length, double t);
 
 } // namespace hexamill::motion

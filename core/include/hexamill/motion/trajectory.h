@@ -65,12 +65,13 @@ enum class PieceKind : std::uint8_t {
 };
 
 /// One time slice of the trajectory: a jerk-limited profile along a curve parameter range.
+/// 88 bytes: a plan has one or two per program line, its largest array.
 struct Piece
 {
     double t0 = 0.0;           ///< start time [s]
     double u0 = 0.0, u1 = 0.0; ///< parameter range on the curve (segment: mm or deg; blend: 0..1)
-    Profile profile;           ///< along u − u0; duration() is the piece's duration
-    std::uint32_t curve = 0;   ///< segment index or blend index (by kind)
+    Profile profile;         ///< along u − u0, over u1 − u0; duration() is the piece's duration
+    std::uint32_t curve = 0; ///< segment index or blend index (by kind)
     std::uint32_t command = 0; ///< Program command index (source line/column)
     std::uint16_t tool = 0;    ///< index into Trajectory::toolOffsets()
     PieceKind kind = PieceKind::Segment;
@@ -83,13 +84,16 @@ struct Piece
     double t1() const { return t0 + profile.duration(); }
     bool moves() const { return kind == PieceKind::Segment || kind == PieceKind::Blend; }
 };
+static_assert(sizeof(Piece) == 88, "Piece must stay compact (one or two per program line)");
 
-/// A corner blend: the quintic from segment `from` (trimmed by trimFrom at its end) to
-/// segment `to` (trimmed by trimTo at its start).
+/// A corner blend: the quintic from segment `from` (trimmed by `trim` at its end) to the next
+/// segment (trimmed by `trim` at its start). 16 bytes: a plan has one per corner.
 struct BlendRef
 {
-    std::uint32_t from = 0, to = 0;
-    double trimFrom = 0.0, trimTo = 0.0;
+    std::uint32_t from = 0;
+    double trim = 0.0; ///< the same at both ends [parameter units of each segment]
+
+    std::uint32_t to() const { return from + 1; }
 };
 
 /// The planned state at one instant.
