@@ -123,7 +123,8 @@ def run_memory(bench_dir, sizes, env, failed):
         if code != 0 or data is None:
             failed.append(f"bench_memory {lines}: exit {code}: {err.strip()[-400:]}")
             continue
-        data["peak_rss_MB"] = rss
+        # Its own figure (getrusage at the end): wait4's counts the forked Python before exec.
+        data["peak_rss_MB"] = data.get("peakRssMB", rss)
         data["wall_s"] = wall
         memory[str(lines)] = data
     return memory
