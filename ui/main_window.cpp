@@ -295,9 +295,14 @@ void MainWindow::retranslate()
 void MainWindow::restoreSettings()
 {
     QSettings s;
-    const bool geometry = restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-    const bool state = restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-    screen_fit::fitFirstStart(this, screen()->availableGeometry(), !geometry, !state);
+    const QRect available = screen()->availableGeometry();
+    // A layout saved on a larger screen is not restored: its docks would not fit this one.
+    const bool fits
+        = screen_fit::savedLayoutFits(s.value(QStringLiteral("window/screen")).toSize(), available);
+    const bool geometry
+        = fits && restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    const bool state = fits && restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    screen_fit::fitFirstStart(this, available, !geometry, !state);
     m_session->restore();
     if (m_strictAction)
         m_strictAction->setChecked(m_session->strict());
@@ -311,6 +316,8 @@ void MainWindow::saveSettings()
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
+    // The screen the layout was made for (restoreSettings: not restored on a smaller one).
+    s.setValue(QStringLiteral("window/screen"), screen()->availableGeometry().size());
     s.setValue(QStringLiteral("machine/file"), m_session->machineFile());
 }
 

@@ -16,6 +16,9 @@ namespace {
 // the real frame is known.
 constexpr int kFrameWidth = 8, kFrameHeight = 36;
 
+// A saved screen this much larger still counts as this one: a task bar or a panel more or less.
+constexpr int kScreenSlack = 48;
+
 } // namespace
 
 QSize firstStartSize(const QRect &available)
@@ -96,6 +99,16 @@ void scrollDockContent(QDockWidget *dock)
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(content);
     dock->setWidget(scroll);
+}
+
+bool savedLayoutFits(const QSize &savedScreen, const QRect &available)
+{
+    // Saved before the screen was stored: trusted where the first start's layout would be the
+    // roomy one anyway, as it was before.
+    if (!savedScreen.isValid())
+        return available.width() >= kRoomyWidth && available.height() >= kRoomyHeight;
+    return savedScreen.width() <= available.width() + kScreenSlack
+           && savedScreen.height() <= available.height() + kScreenSlack;
 }
 
 void keepOnScreen(QWidget *window, const QRect &available)

@@ -44,6 +44,13 @@ WindowDocks docksOf(QMainWindow *window);
 /// does not fit this screen is shrunk onto it.
 void fitFirstStart(QMainWindow *window, const QRect &available, bool noGeometry, bool noState);
 
+/// Whether a window size and dock layout saved on a screen whose available area was
+/// `savedScreen` (device-independent pixels; invalid when not stored, before this was saved)
+/// still suit `available`. A layout from a larger screen or a smaller scale factor does not:
+/// shrinking the window keeps its docks' places and sizes, so the read-out or the charts end up
+/// clipped or off-screen; such a start takes the layout of a first start instead.
+bool savedLayoutFits(const QSize &savedScreen, const QRect &available);
+
 /// Shrinks and moves the window (frame included) into `available` when it does not lie there.
 void keepOnScreen(QWidget *window, const QRect &available);
 
