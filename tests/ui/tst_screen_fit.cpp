@@ -26,6 +26,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
 #include <QToolButton>
@@ -125,6 +126,9 @@ private slots:
     void savedLayoutFitsOnlyItsScreen();
     void savedLargeLayoutIsFitted_data();
     void savedLargeLayoutIsFitted();
+
+private:
+    QTemporaryDir m_settings;
 };
 
 void TestScreenFit::initTestCase()
@@ -132,6 +136,12 @@ void TestScreenFit::initTestCase()
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("HexaMillTest"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_screen_fit"));
+    // Settings of this process alone: ctest runs the screen sizes in parallel, and a saved
+    // large layout (savedLargeLayoutIsFitted) must not reach another size's window.
+    QVERIFY(m_settings.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settings.path());
+    QVERIFY2(QSettings().fileName().startsWith(m_settings.path()),
+             qPrintable(QSettings().fileName()));
     // As the application: "1 error", not "1 error(s)"; a translation where ctest asks for one.
     const QString language = qEnvironmentVariable("HEXAMILL_TEST_LANGUAGE", QStringLiteral("en"));
     QCOMPARE(installTranslations(language), language);
