@@ -2149,7 +2149,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+729"/>
+        <location filename="../ui/main_window.cpp" line="+743"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2402,7 +2402,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-205"/>
+        <location filename="../ui/main_window.cpp" line="-206"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -2417,7 +2417,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-432"/>
+        <location filename="../ui/main_window.cpp" line="-445"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2440,7 +2440,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+60"/>
+        <location line="+73"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
     </message>
@@ -2680,8 +2680,8 @@ Zum Quittieren Reset drücken.</translation>
         <translation>Platzierung wird gesucht…</translation>
     </message>
     <message>
-        <location line="+47"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+115"/>
+        <location line="+48"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
@@ -2877,7 +2877,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-376"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
@@ -2887,7 +2887,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-47"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung (Auf der Maschine platzieren); sie gilt, solange dieses Programm geöffnet ist, und eine Änderung von G54 wird mit ihm gespeichert.</translation>
     </message>
@@ -2897,7 +2897,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ist die mit %1 gespeicherte Platzierung: %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>The program is not saved: the offset is used, not stored.</source>
         <translation>Das Programm ist nicht gespeichert: die Nullpunktverschiebung wird verwendet, aber nicht gespeichert.</translation>
     </message>
@@ -2906,26 +2906,33 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <source>It is stored with %1 and comes back when you open it again; other programs keep the machine&apos;s G54.</source>
         <translation>Sie wird mit %1 gespeichert und ist beim erneuten Öffnen wieder da; andere Programme behalten das G54 der Maschine.</translation>
     </message>
+    <message>
+        <location line="+7"/>
+        <source>Validated there from where the machine stands: smallest stroke margin %1 mm (actuator %2, line %3).</source>
+        <translation>Dort geprüft, ausgehend von der aktuellen Maschinenposition: kleinste Hubreserve %1 mm (Aktor %2, Zeile %3).</translation>
+    </message>
     <message numerus="yes">
         <location line="+5"/>
-        <source>Work offset found: %1
-Smallest stroke margin %2 mm, checked at %n point(s).
-
-Use it as G54 for this program? %3</source>
-        <comment>%1 = the G10 line, %3 = where it is stored</comment>
+        <source>Validated there from where the machine stands, the program is not valid: %n error(s); the validation panel lists them after Yes.</source>
         <translation>
-            <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm, geprüft an %n Punkt.
-
-Als G54 für dieses Programm verwenden? %3</numerusform>
-            <numerusform>Nullpunktverschiebung gefunden: %1
-Kleinste Hubreserve %2 mm, geprüft an %n Punkten.
-
-Als G54 für dieses Programm verwenden? %3</numerusform>
+            <numerusform>Dort geprüft, ausgehend von der aktuellen Maschinenposition, ist das Programm nicht gültig: %n Fehler; die Prüfung listet ihn nach „Ja“ auf.</numerusform>
+            <numerusform>Dort geprüft, ausgehend von der aktuellen Maschinenposition, ist das Programm nicht gültig: %n Fehler; die Prüfung listet sie nach „Ja“ auf.</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>Work offset found: %1
+%2
+
+Use it as G54 for this program? %3</source>
+        <comment>%1 = the G10 line, %2 = its validation, %3 = where it is stored</comment>
+        <translation>Nullpunktverschiebung gefunden: %1
+%2
+
+Als G54 für dieses Programm verwenden? %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Placement not used: the work offsets are unchanged.</source>
         <translation>Platzierung nicht verwendet: die Nullpunktverschiebungen bleiben unverändert.</translation>
     </message>

@@ -89,7 +89,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+485"/>
+        <location filename="../ui/main_window.cpp" line="+498"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -97,21 +97,11 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window_offsets.cpp" line="+116"/>
-        <source>Work offset found: %1
-Smallest stroke margin %2 mm, checked at %n point(s).
-
-Use it as G54 for this program? %3</source>
-        <comment>%1 = the G10 line, %3 = where it is stored</comment>
+        <location filename="../ui/main_window_offsets.cpp" line="+125"/>
+        <source>Validated there from where the machine stands, the program is not valid: %n error(s); the validation panel lists them after Yes.</source>
         <translation>
-            <numerusform>Work offset found: %1
-Smallest stroke margin %2 mm, checked at %n point.
-
-Use it as G54 for this program? %3</numerusform>
-            <numerusform>Work offset found: %1
-Smallest stroke margin %2 mm, checked at %n points.
-
-Use it as G54 for this program? %3</numerusform>
+            <numerusform>Validated there from where the machine stands, the program is not valid: %n error; the validation panel lists it after Yes.</numerusform>
+            <numerusform>Validated there from where the machine stands, the program is not valid: %n errors; the validation panel lists them after Yes.</numerusform>
         </translation>
     </message>
 </context>

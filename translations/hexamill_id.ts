@@ -2141,7 +2141,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+729"/>
+        <location filename="../ui/main_window.cpp" line="+743"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2394,7 +2394,7 @@ Klik ganda: paskan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-205"/>
+        <location filename="../ui/main_window.cpp" line="-206"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -2409,7 +2409,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-432"/>
+        <location filename="../ui/main_window.cpp" line="-445"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2432,7 +2432,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+60"/>
+        <location line="+73"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -2670,8 +2670,8 @@ Tekan Reset untuk menghapusnya.</translation>
         <translation>Mencari penempatan…</translation>
     </message>
     <message>
-        <location line="+47"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+115"/>
+        <location line="+48"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
@@ -2867,7 +2867,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-375"/>
+        <location filename="../ui/main_window.cpp" line="-376"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
@@ -2877,7 +2877,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-47"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1 (Tempatkan di Mesin); berlaku selama program itu terbuka, dan perubahan G54 disimpan bersamanya.</translation>
     </message>
@@ -2887,7 +2887,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 adalah penempatan yang disimpan bersama %1: %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>The program is not saved: the offset is used, not stored.</source>
         <translation>Program belum disimpan: offset dipakai, tetapi tidak disimpan.</translation>
     </message>
@@ -2896,22 +2896,32 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <source>It is stored with %1 and comes back when you open it again; other programs keep the machine&apos;s G54.</source>
         <translation>Offset disimpan bersama %1 dan kembali saat program dibuka lagi; program lain tetap memakai G54 mesin.</translation>
     </message>
+    <message>
+        <location line="+7"/>
+        <source>Validated there from where the machine stands: smallest stroke margin %1 mm (actuator %2, line %3).</source>
+        <translation>Diperiksa di sana dari posisi mesin saat ini: sisa langkah terkecil %1 mm (aktuator %2, baris %3).</translation>
+    </message>
     <message numerus="yes">
         <location line="+5"/>
-        <source>Work offset found: %1
-Smallest stroke margin %2 mm, checked at %n point(s).
-
-Use it as G54 for this program? %3</source>
-        <comment>%1 = the G10 line, %3 = where it is stored</comment>
+        <source>Validated there from where the machine stands, the program is not valid: %n error(s); the validation panel lists them after Yes.</source>
         <translation>
-            <numerusform>Offset benda kerja ditemukan: %1
-Sisa langkah terkecil %2 mm, diperiksa pada %n titik.
-
-Gunakan sebagai G54 untuk program ini? %3</numerusform>
+            <numerusform>Diperiksa di sana dari posisi mesin saat ini, program tidak valid: %n kesalahan; panel pemeriksaan menampilkannya setelah Ya.</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>Work offset found: %1
+%2
+
+Use it as G54 for this program? %3</source>
+        <comment>%1 = the G10 line, %2 = its validation, %3 = where it is stored</comment>
+        <translation>Offset benda kerja ditemukan: %1
+%2
+
+Gunakan sebagai G54 untuk program ini? %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Placement not used: the work offsets are unchanged.</source>
         <translation>Penempatan tidak dipakai: offset benda kerja tidak berubah.</translation>
     </message>

@@ -332,6 +332,17 @@ void MainWindow::onTextChanged()
     updateRunState();
 }
 
+AnalysisInput MainWindow::analysisInput() const
+{
+    AnalysisInput in;
+    in.fileName
+        = m_document->filePath().isEmpty() ? m_document->displayName() : m_document->filePath();
+    in.subroutinePath = PreferencesDialog::subroutinePath();
+    m_session->fillInput(in);
+    in.start = m_manual->position(); // validated from where the machine stands
+    return in;
+}
+
 void MainWindow::startAnalysis()
 {
     m_revalidate.stop();
@@ -339,17 +350,12 @@ void MainWindow::startAnalysis()
         m_diagnostics->clear();
         return;
     }
-    AnalysisInput in;
-    in.fileName
-        = m_document->filePath().isEmpty() ? m_document->displayName() : m_document->filePath();
-    in.subroutinePath = PreferencesDialog::subroutinePath();
+    AnalysisInput in = analysisInput();
     // Straight from disk (memory-mapped, no copy) while the editor holds the file unchanged.
     if (!m_document->isModified() && !m_document->filePath().isEmpty())
         in.filePath = m_document->filePath();
     else
         in.text = m_document->utf8();
-    m_session->fillInput(in);
-    in.start = m_manual->position(); // validated from where the machine stands
     m_session->analysisRequested();
     m_analysis->analyse(in);
     m_progress->setValue(0);
@@ -710,7 +716,8 @@ void MainWindow::placeProgram()
     ProgramSource source;
     source.fileName = m_document->filePath().toStdString();
     source.subroutinePath = PreferencesDialog::subroutinePath();
-    m_placement->start(m_document->utf8(), m_session->machine(), m_session->tools(), source);
+    // Then validated at the offset found, as the analysis after Yes will validate it.
+    m_placement->start(m_document->utf8(), analysisInput(), source);
 }
 
 void MainWindow::connectBudget()
@@ -743,9 +750,9 @@ void MainWindow::onBudgetRequested()
     m_budgetRunner->start(machine, trajectory);
 }
 
-void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement)
+void MainWindow::onPlacementFinished(const std::shared_ptr<const PlacementProposal> &proposal)
 {
-    const validate::Placement &p = *placement;
+    const validate::Placement &p = proposal->placement;
     statusBar()->clearMessage();
     if (!p.found) {
         QStringList lines;
@@ -758,7 +765,7 @@ void MainWindow::onPlacementFinished(const std::shared_ptr<const validate::Place
                                                   .arg(obstacle, lines.join(QStringLiteral(", "))));
         return;
     }
-    proposePlacement(p);
+    proposePlacement(*proposal);
 }
 
 // ---- Dialogs ----------------------------------------------------------------------------

@@ -36,6 +36,7 @@ class AnalysisController;
 class Autosave;
 struct RecoveryData;
 class WelcomePage;
+struct AnalysisInput;
 struct AnalysisResult;
 class BudgetController;
 class BudgetPanel;
@@ -57,6 +58,7 @@ class ManualControl;
 class MdiPanel;
 class ModalStateBar;
 class PlacementController;
+struct PlacementProposal;
 class ProgramDocument;
 class ProgramEditor;
 class ProgramSession;
@@ -124,6 +126,10 @@ public:
     std::shared_ptr<const AnalysisResult> analysisResult() const;
     /// A valid program is analysed, unchanged since, and loaded into the simulation.
     bool programReady() const;
+    /// The analysis of the program in the editor as it is asked for now: its name and
+    /// subroutine folders, the session's machine, offsets and tools, from where the machine
+    /// stands (the text or file is added by the caller).
+    AnalysisInput analysisInput() const;
     /// A program runs, or a manual move (MDI, jog, home): nothing may load over it.
     bool machineBusy() const;
     /// Why Cycle Start is disabled (empty when it is not).
@@ -265,7 +271,7 @@ private:
     void runFromLine();
     void onRunFromLineFinished(const std::shared_ptr<const RunFromLineResult> &result);
     void placeProgram();
-    void onPlacementFinished(const std::shared_ptr<const validate::Placement> &placement);
+    void onPlacementFinished(const std::shared_ptr<const PlacementProposal> &proposal);
     /// The accuracy budget of the analysed program on the machine in use.
     void onBudgetRequested();
     void connectBudget();
@@ -277,7 +283,7 @@ private:
     /// The program just opened (or none): its stored placement becomes G54, and says so.
     void useProgramOffsets();
     /// Place found `offset`: asks, and on Yes stores it with the program and uses it.
-    void proposePlacement(const validate::Placement &placement);
+    void proposePlacement(const PlacementProposal &proposal);
     void showHomed(bool homed);
     /// Cycle Start, Step and Run from Line on a machine that is not homed: refused, with the
     /// reason in the status bar. True when refused.

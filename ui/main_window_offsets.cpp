@@ -9,6 +9,7 @@
 #include "ui/machine_readout.h"
 #include "ui/main_window.h"
 #include "ui/manual_control.h"
+#include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
 #include "ui/settings/work_offsets_dialog.h"
@@ -103,22 +104,33 @@ void MainWindow::useProgramOffsets()
     showWorkOffset();
 }
 
-void MainWindow::proposePlacement(const validate::Placement &p)
+void MainWindow::proposePlacement(const PlacementProposal &proposal)
 {
+    const validate::Placement &p = proposal.placement;
     const QString g10 = QString::fromStdString(validate::placementGcode(p.offset));
     const QString where = m_document->filePath().isEmpty()
                               ? tr("The program is not saved: the offset is used, not stored.")
                               : tr("It is stored with %1 and comes back when you open it again; "
                                    "other programs keep the machine's G54.")
                                     .arg(QFileInfo(m_document->filePath()).fileName());
+    // The validation's margin (the one the validation panel will show after Yes), not the
+    // search's own score over its sampled poses.
+    const QString checked
+        = proposal.valid
+              ? tr("Validated there from where the machine stands: smallest stroke margin %1 mm "
+                   "(actuator %2, line %3).")
+                    .arg(proposal.strokeMarginMm, 0, 'f', 2)
+                    .arg(proposal.strokeLeg + 1)
+                    .arg(proposal.strokeLine)
+              : tr("Validated there from where the machine stands, the program is not valid: "
+                   "%n error(s); the validation panel lists them after Yes.",
+                   "", int(proposal.errors));
     const QMessageBox::StandardButton answer
         = m_prompter->question(this, tr("Place program"),
-                               tr("Work offset found: %1\nSmallest stroke margin %2 mm, checked at "
-                                  "%n point(s).\n\nUse it as G54 for this program? %3",
-                                  "%1 = the G10 line, %3 = where it is stored", int(p.samples))
-                                   .arg(g10)
-                                   .arg(p.marginMm, 0, 'f', 2)
-                                   .arg(where));
+                               tr("Work offset found: %1\n%2\n\nUse it as G54 for this program? "
+                                  "%3",
+                                  "%1 = the G10 line, %2 = its validation, %3 = where it is stored")
+                                   .arg(g10, checked, where));
     if (answer != QMessageBox::Yes) {
         statusBar()->showMessage(tr("Placement not used: the work offsets are unchanged."), 6000);
         return;

@@ -44,13 +44,45 @@ std::shared_ptr<validate::Placement> PlacementController::run(
     return placement;
 }
 
-void PlacementController::start(const QByteArray &text, const MachineModel &machine,
-                                const gcode::ToolTable &tools, const ProgramSource &source)
+std::shared_ptr<PlacementProposal> PlacementController::propose(
+    const QByteArray &text, const AnalysisInput &check, const std::function<bool(double)> &progress,
+    const ProgramSource &source)
+{
+    // The search is most of the work; the validation of one offset the rest.
+    const std::shared_ptr<validate::Placement> placement = run(
+        text, check.machine, check.tools, [&](double f) { return progress(0.7 * f); }, source);
+    if (!placement)
+        return nullptr;
+    auto proposal = std::make_shared<PlacementProposal>();
+    proposal->placement = *placement;
+    if (placement->found) {
+        AnalysisInput in = check;
+        in.text = text;
+        in.filePath.clear();
+        in.workOffsets[0] = placement->offset; // what Yes applies: G54 of this program
+        const std::shared_ptr<AnalysisResult> validated
+            = AnalysisController::run(in, [&](double f) { return progress(0.7 + 0.3 * f); });
+        if (!validated)
+            return nullptr;
+        const validate::Summary &s = validated->report.summary;
+        proposal->checked = true;
+        proposal->valid = validated->report.valid();
+        proposal->errors = s.errors;
+        proposal->strokeMarginMm = s.worstStrokeMarginMm;
+        proposal->strokeLeg = s.worstStrokeLeg;
+        proposal->strokeLine = s.worstStrokeLine;
+    }
+    progress(1.0);
+    return proposal;
+}
+
+void PlacementController::start(const QByteArray &text, const AnalysisInput &check,
+                                const ProgramSource &source)
 {
     cancel();
-    m_watcher.setFuture(runInBackground<validate::Placement>(
-        [text, machine, tools, source](const std::function<bool(double)> &progress) {
-            return run(text, machine, tools, progress, source);
+    m_watcher.setFuture(runInBackground<PlacementProposal>(
+        [text, check, source](const std::function<bool(double)> &progress) {
+            return propose(text, check, progress, source);
         }));
 }
 

@@ -305,6 +305,19 @@ void TestCoords::placeProposesAndIsStoredWithTheProgram()
     QTRY_VERIFY_WITH_TIMEOUT(shownSpy.count() > 0, 60000);
     QVERIFY(analysed(w));
     QVERIFY2(w.analysisResult()->workOffset == placed, "validated with the placement");
+    // One margin by one definition (issue 16 item 7: Place said 112.59 mm, the validation then
+    // 10.17 mm): what the question named is what the validation at the placement shows.
+    const validate::Summary &summary = w.analysisResult()->report.summary;
+    const QString margin = QStringLiteral("%1 mm (actuator %2, line %3)")
+                               .arg(summary.worstStrokeMarginMm, 0, 'f', 2)
+                               .arg(summary.worstStrokeLeg + 1)
+                               .arg(summary.worstStrokeLine);
+    QVERIFY2(
+        cw.prompter->questions.back().contains(QStringLiteral("smallest stroke margin ") + margin),
+        qPrintable(cw.prompter->questions.back() + QStringLiteral(" / ") + margin));
+    QVERIFY2(w.diagnosticsPanel()->summaryText().contains(QStringLiteral("Smallest stroke margin: ")
+                                                          + margin),
+             qPrintable(w.diagnosticsPanel()->summaryText()));
     // Another program: the machine's own G54 (zero), not the placement.
     QVERIFY(w.openFile(other));
     QVERIFY(w.session()->workOffset() == gcode::Position{});

@@ -462,17 +462,28 @@ void TestMainWindow::placementAndRunFromLine()
     const QString path = kExamples + QStringLiteral("paper-square-reachable.nc");
     const QByteArray text = QByteArray::fromStdString(test::readFile(path.toStdString()));
     PlacementController placement;
-    std::shared_ptr<const validate::Placement> placed;
+    std::shared_ptr<const PlacementProposal> proposed;
     connect(&placement, &PlacementController::finished, this,
-            [&](const std::shared_ptr<const validate::Placement> &p) { placed = p; });
-    placement.start(text, defaultMachine(), {});
-    QTRY_VERIFY_WITH_TIMEOUT(placed != nullptr, 60000);
+            [&](const std::shared_ptr<const PlacementProposal> &p) { proposed = p; });
+    AnalysisInput check;
+    check.machine = defaultMachine();
+    placement.start(text, check);
+    QTRY_VERIFY_WITH_TIMEOUT(proposed != nullptr, 60000);
     QVERIFY(!placement.running());
+    const validate::Placement *placed = &proposed->placement;
     const auto direct
         = PlacementController::run(text, defaultMachine(), {}, [](double) { return true; });
     QCOMPARE(placed->found, direct->found);
     QVERIFY(placed->offset == direct->offset);
     QCOMPARE(placed->marginMm, direct->marginMm);
+    // And validated there as the analysis validates it with that G54.
+    check.text = text;
+    check.workOffsets[0] = direct->offset;
+    const auto analysed = AnalysisController::run(check, [](double) { return true; });
+    QVERIFY(proposed->checked);
+    QCOMPARE(proposed->valid, analysed->report.valid());
+    QCOMPARE(proposed->strokeMarginMm, analysed->report.summary.worstStrokeMarginMm);
+    QCOMPARE(proposed->strokeLine, analysed->report.summary.worstStrokeLine);
     // A cancelled parse gives nothing.
     QVERIFY(!PlacementController::run(text, defaultMachine(), {}, [](double) { return false; }));
 
