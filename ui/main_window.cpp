@@ -32,6 +32,7 @@
 #include "ui/settings/machine_dialog.h"
 #include "ui/settings/preferences_dialog.h"
 #include "ui/settings/tool_table.h"
+#include "ui/settings/work_offsets_dialog.h"
 #include "ui/simulation_backend.h"
 #include "ui/simulation_controller.h"
 #include "ui/view3d/machine_view3d.h"
@@ -819,6 +820,8 @@ void MainWindow::editPreferences()
     if (PreferencesDialog::subroutineFolders() != folders)
         startAnalysis();
     m_dro->setInches(PreferencesDialog::inches());
+    if (m_offsetsPage)
+        m_offsetsPage->setInches(PreferencesDialog::inches()); // (an open page's edits stay)
     m_sim->setBatchRate(PreferencesDialog::chartRateHz());
     // Every open window gets QEvent::LanguageChange and retranslates.
     if (PreferencesDialog::language() != language)

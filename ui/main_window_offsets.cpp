@@ -12,6 +12,7 @@
 #include "ui/placement_controller.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
+#include "ui/settings/preferences_dialog.h"
 #include "ui/settings/work_offsets_dialog.h"
 #include "ui/simulation_controller.h"
 
@@ -69,6 +70,7 @@ void MainWindow::fillWorkOffsetsPage()
         note = tr("G54 is the placement stored with %1 (Place on the Machine); it applies while "
                   "that program is open, and an edit of G54 is stored with it.")
                    .arg(m_document->displayName());
+    m_offsetsPage->setInches(PreferencesDialog::inches()); // in the read-out's unit
     m_offsetsPage->setOffsets(m_session->workOffsets(), m_session->g92(),
                               m_manual->modal().coordSystem, note);
     m_offsetsPage->setMachinePosition(m_manual->position());

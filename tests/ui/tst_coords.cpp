@@ -117,6 +117,7 @@ private slots:
     void distanceToGoFallsDuringARun();
     void editedG55MovesTheValidatedPath();
     void touchOffMakesTheWorkValueZero();
+    void workOffsetsPageInInches();
     void placeProposesAndIsStoredWithTheProgram();
     void unhomedCycleStartAndMdiAreRefused();
 };
@@ -260,6 +261,35 @@ void TestCoords::touchOffMakesTheWorkValueZero()
     QCOMPARE(w.session()->workOffsets()[1][1], -5.0);
     QVERIFY(mdi(w, QStringLiteral("G55")));
     QCOMPARE(w.dro()->axisText(1, false), QStringLiteral("0.000"));
+}
+
+void TestCoords::workOffsetsPageInInches()
+{
+    // With the read-out in inches the page shows and takes inches (it showed mm only); what
+    // it hands back stays mm, and a value nobody edited keeps its exact mm.
+    WorkOffsetsDialog page;
+    WorkOffsetsDialog::Table table{};
+    table[1] = {25.4, 10.0, -3.0, 0.0, 0.0, 30.0}; // G55
+    page.setOffsets(table, {}, 1, QString());
+    page.setMachinePosition({100.0, 0.0, 500.0, 0.0, 0.0, 0.0});
+    page.setInches(true);
+    QCOMPARE(page.field(1, 0)->value(), 1.0);
+    QCOMPARE(page.field(1, 0)->suffix(), QStringLiteral(" in"));
+    QCOMPARE(page.field(1, 5)->value(), 30.0); // degrees stay degrees
+    QCOMPARE(page.field(1, 5)->suffix(), QStringLiteral(" °"));
+    QCOMPARE(page.table()[1][1], 10.0); // not 0.3937 in back to 9.99998 mm
+    page.field(1, 1)->setValue(2.0);    // typed in inches
+    QCOMPARE(page.table()[1][1], 50.8);
+    QCOMPARE(page.table()[1][0], 25.4);
+    // Touch off "X = 1 in in G55" at machine X 100 mm: origin 100 - 25.4 = 74.6 mm.
+    QSignalSpy applied(&page, &WorkOffsetsDialog::applied);
+    page.touchOff(1, 0, 1.0);
+    QCOMPARE(applied.count(), 1);
+    QCOMPARE(page.table()[1][0], 100.0 - 25.4);
+    page.setInches(false);
+    QCOMPARE(page.field(1, 0)->value(), 74.6);
+    QCOMPARE(page.field(1, 0)->suffix(), QStringLiteral(" mm"));
+    QCOMPARE(page.field(1, 1)->value(), 50.8);
 }
 
 void TestCoords::placeProposesAndIsStoredWithTheProgram()

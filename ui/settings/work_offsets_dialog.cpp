@@ -12,27 +12,66 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <utility>
+
 namespace hexamill::ui {
 
 namespace {
 
 const char *const kOffsetAxes[6] = {"X", "Y", "Z", "A", "B", "C"}; // axis words: not translated
 
-/// A validated number with its unit: the spin box takes nothing else.
-QDoubleSpinBox *offsetField(int axis, QWidget *parent)
+constexpr double kMmPerInch = 25.4;
+
+/// A validated number (its unit set by setUnits): the spin box takes nothing else.
+QDoubleSpinBox *offsetField(QWidget *parent)
 {
     auto *s = new QDoubleSpinBox(parent);
-    const bool linear = axis < 3;
-    s->setRange(linear ? -10000.0 : -360.0, linear ? 10000.0 : 360.0);
-    s->setDecimals(3);
-    s->setSingleStep(linear ? 0.1 : 1.0);
-    s->setSuffix(linear ? QStringLiteral(" mm") : QStringLiteral(" °"));
     s->setAlignment(Qt::AlignRight);
     s->setAccelerated(true);
     return s;
 }
 
 } // namespace
+
+void WorkOffsetsDialog::setUnits(QDoubleSpinBox *f, int axis) const
+{
+    const bool linear = axis < 3;
+    const bool inch = linear && m_inches;
+    f->setRange(linear ? (inch ? -10000.0 / kMmPerInch : -10000.0) : -360.0,
+                linear ? (inch ? 10000.0 / kMmPerInch : 10000.0) : 360.0);
+    f->setDecimals(inch ? 4 : 3); // as the read-out shows them
+    f->setSingleStep(linear ? (inch ? 0.01 : 0.1) : 1.0);
+    f->setSuffix(linear ? (inch ? QStringLiteral(" in") : QStringLiteral(" mm"))
+                        : QStringLiteral(" °"));
+}
+
+double WorkOffsetsDialog::toMm(int axis, double shown) const
+{
+    return axis < 3 && m_inches ? shown * kMmPerInch : shown;
+}
+
+void WorkOffsetsDialog::setInches(bool inches)
+{
+    if (inches == m_inches)
+        return;
+    m_inches = inches;
+    showValues();
+    setMachinePosition(m_machine);
+}
+
+void WorkOffsetsDialog::showValues()
+{
+    const bool filling = std::exchange(m_filling, true);
+    for (int r = 0; r < kRows; ++r)
+        for (int a = 0; a < 6; ++a) {
+            QDoubleSpinBox *f = field(r, a);
+            setUnits(f, a);
+            const double mm = m_mm[std::size_t(r)][std::size_t(a)];
+            f->setValue(a < 3 && m_inches ? mm / kMmPerInch : mm);
+        }
+    setUnits(m_touchValue, m_touchAxis->currentIndex());
+    m_filling = filling;
+}
 
 QString WorkOffsetsDialog::rowName(int row)
 {
@@ -57,11 +96,14 @@ WorkOffsetsDialog::WorkOffsetsDialog(QWidget *parent)
         m_rowLabels[std::size_t(r)] = new QLabel(rowName(r), this);
         grid->addWidget(m_rowLabels[std::size_t(r)], r + 1, 0);
         for (int a = 0; a < 6; ++a) {
-            QDoubleSpinBox *f = offsetField(a, this);
+            QDoubleSpinBox *f = offsetField(this);
+            setUnits(f, a);
             f->setObjectName(QStringLiteral("%1%2").arg(rowName(r), QLatin1String(kOffsetAxes[a])));
-            connect(f, &QDoubleSpinBox::valueChanged, this, [this] {
-                if (!m_filling)
-                    setEdited(true);
+            connect(f, &QDoubleSpinBox::valueChanged, this, [this, r, a](double shown) {
+                if (m_filling)
+                    return;
+                m_mm[std::size_t(r)][std::size_t(a)] = toMm(a, shown);
+                setEdited(true);
             });
             m_fields[std::size_t(r)][std::size_t(a)] = f;
             grid->addWidget(f, r + 1, a + 1);
@@ -81,18 +123,16 @@ WorkOffsetsDialog::WorkOffsetsDialog(QWidget *parent)
     for (const char *a : kOffsetAxes)
         m_touchAxis->addItem(QLatin1String(a));
     m_touchIs = new QLabel(this);
-    m_touchValue = offsetField(0, this);
+    m_touchValue = offsetField(this);
+    setUnits(m_touchValue, 0);
     m_touchIn = new QLabel(this);
     m_touchSystem = new QComboBox(this);
     for (int r = 0; r < kRows; ++r)
         m_touchSystem->addItem(rowName(r));
     m_touchButton = new QPushButton(this);
     m_touchButton->setObjectName(QStringLiteral("TouchOff"));
-    connect(m_touchAxis, &QComboBox::currentIndexChanged, this, [this](int axis) {
-        const bool linear = axis < 3;
-        m_touchValue->setRange(linear ? -10000.0 : -360.0, linear ? 10000.0 : 360.0);
-        m_touchValue->setSuffix(linear ? QStringLiteral(" mm") : QStringLiteral(" °"));
-    });
+    connect(m_touchAxis, &QComboBox::currentIndexChanged, this,
+            [this](int axis) { setUnits(m_touchValue, axis); });
     connect(m_touchButton, &QPushButton::clicked, this, [this] {
         touchOff(m_touchSystem->currentIndex(), m_touchAxis->currentIndex(), m_touchValue->value());
     });
@@ -161,10 +201,10 @@ void WorkOffsetsDialog::setOffsets(const Table &table, const gcode::Position &g9
     m_shownTable = table;
     m_shownG92 = g92;
     m_active = active;
+    for (int r = 0; r < kRows; ++r)
+        m_mm[std::size_t(r)] = r == kG92Row ? g92 : table[std::size_t(r)];
+    showValues();
     for (int r = 0; r < kRows; ++r) {
-        const gcode::Position &p = r == kG92Row ? g92 : table[std::size_t(r)];
-        for (int a = 0; a < 6; ++a)
-            field(r, a)->setValue(p[std::size_t(a)]);
         // The system in use in bold, as AXIS marks it.
         m_rowLabels[std::size_t(r)]->setText(
             r == active ? QStringLiteral("<b>%1 ◀</b>").arg(rowName(r)) : rowName(r));
@@ -180,27 +220,26 @@ void WorkOffsetsDialog::setOffsets(const Table &table, const gcode::Position &g9
 WorkOffsetsDialog::Table WorkOffsetsDialog::table() const
 {
     Table t{};
-    for (int r = 0; r < 9; ++r)
-        for (int a = 0; a < 6; ++a)
-            t[std::size_t(r)][std::size_t(a)] = field(r, a)->value();
+    for (std::size_t r = 0; r < t.size(); ++r)
+        t[r] = m_mm[r];
     return t;
 }
 
 gcode::Position WorkOffsetsDialog::g92() const
 {
-    gcode::Position p{};
-    for (int a = 0; a < 6; ++a)
-        p[std::size_t(a)] = field(kG92Row, a)->value();
-    return p;
+    return m_mm[std::size_t(kG92Row)];
 }
 
 void WorkOffsetsDialog::setMachinePosition(const gcode::Position &position)
 {
     m_machine = position;
     QStringList parts;
-    for (int a = 0; a < 6; ++a)
+    for (int a = 0; a < 6; ++a) {
+        const double v = position[std::size_t(a)];
         parts << QStringLiteral("%1 %2").arg(QLatin1String(kOffsetAxes[a]),
-                                             formatFixed(position[std::size_t(a)], 3));
+                                             a < 3 && m_inches ? formatFixed(v / kMmPerInch, 4)
+                                                               : formatFixed(v, 3));
+    }
     m_position->setText(tr("Machine position: %1").arg(parts.join(QStringLiteral("  "))));
 }
 
@@ -210,14 +249,12 @@ void WorkOffsetsDialog::touchOff(int row, int axis, double value)
         return;
     const auto a = std::size_t(axis);
     const double machine = m_machine[a];
+    const double wanted = toMm(axis, value);
     // As LinuxCNC's touch-off (G10 L20): the work coordinate of the machine position becomes
     // `value` with the other offset of the sum kept.
-    double offset = 0.0;
-    if (row == kG92Row)
-        offset = machine - field(m_active, axis)->value() - value;
-    else
-        offset = machine - field(kG92Row, axis)->value() - value;
-    field(row, axis)->setValue(offset);
+    const std::size_t other = std::size_t(row == kG92Row ? m_active : kG92Row);
+    m_mm[std::size_t(row)][a] = machine - m_mm[other][a] - wanted;
+    showValues();
     setEdited(false);
     emit applied();
 }

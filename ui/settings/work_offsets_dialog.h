@@ -39,8 +39,12 @@ public:
     gcode::Position g92() const;
     /// Where the machine stands (machine coordinates), for Touch Off.
     void setMachinePosition(const gcode::Position &position);
-    /// Touch Off: axis `axis` (0 ... 5) of the machine position is `value` [mm, deg] in `row`
-    /// (0 ... 8 a system, kG92Row the G92 offset); then applied().
+    /// X Y Z shown and typed in inches (the read-out's preference); table(), g92() and
+    /// touchOff()'s machine side stay in mm. A value not edited keeps its exact mm.
+    void setInches(bool inches);
+    bool inches() const { return m_inches; }
+    /// Touch Off: axis `axis` (0 ... 5) of the machine position is `value` [mm or in as shown,
+    /// deg] in `row` (0 ... 8 a system, kG92Row the G92 offset); then applied().
     void touchOff(int row, int axis, double value);
 
     QDoubleSpinBox *field(int row, int axis) const
@@ -64,6 +68,9 @@ protected:
 private:
     void retranslate();
     void setEdited(bool edited);
+    void showValues(); ///< m_mm into the fields, in the shown unit
+    void setUnits(QDoubleSpinBox *field, int axis) const;
+    double toMm(int axis, double shown) const; ///< (A B C: degrees either way)
 
     std::array<std::array<QDoubleSpinBox *, 6>, kRows> m_fields{};
     std::array<QLabel *, kRows> m_rowLabels{};
@@ -76,6 +83,8 @@ private:
     gcode::Position m_shownG92{};
     int m_active = 0;
     bool m_filling = false;
+    bool m_inches = false;
+    std::array<gcode::Position, kRows> m_mm{}; ///< the values, mm and deg, as set or edited
 };
 
 } // namespace hexamill::ui
