@@ -317,6 +317,11 @@ void MainWindow::saveSettings()
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
+    const MachineView3D::Camera c = m_view->camera();
+    s.setValue(QStringLiteral("view/camera"),
+               QVariantList{c.azimuthDeg, c.elevationDeg, c.target.x(), c.target.y(), c.target.z(),
+                            c.distanceMm});
+    s.setValue(QStringLiteral("view/cameraProgram"), m_document->filePath());
     // The screen the layout was made for (restoreSettings: not restored on a smaller one).
     s.setValue(QStringLiteral("window/screen"), screen()->availableGeometry().size());
     s.setValue(QStringLiteral("machine/file"), m_session->machineFile());
@@ -385,7 +390,11 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
         // A newly opened program is shown framed (large paths are built in the background);
         // later re-validations after edits keep the operator's camera.
         m_fitPathOnLoad = false;
-        if (m_view->isPathReady())
+        if (const QList<double> c = std::exchange(m_startCamera, {}); c.size() == 6)
+            m_view->setCamera(float(c[0]), float(c[1]),
+                              QVector3D(float(c[2]), float(c[3]), float(c[4])),
+                              float(c[5])); // the view the operator left at the last close
+        else if (m_view->isPathReady())
             m_view->showProgram();
         else
             connect(m_view, &MachineView3D::pathReady, m_view, &MachineView3D::showProgram,

@@ -351,6 +351,9 @@ private:
     bool m_loading = false;       ///< the document is being replaced (not an edit)
     bool m_alarmShown = false;    ///< the alarm of this run was shown
     bool m_fitPathOnLoad = false; ///< frame the path in 3D once the opened file is analysed
+    /// The 3D camera saved at the last close, for the last program reopened at start (item 11:
+    /// "the view comes back"): azimuth, elevation, target x y z, distance; empty: frame it.
+    QList<double> m_startCamera;
     QTimer m_revalidate;
 
     QMenu *m_recentMenu = nullptr;

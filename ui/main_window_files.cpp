@@ -113,6 +113,7 @@ bool MainWindow::openFile(const QString &path)
     addRecent(m_document->filePath());
     m_session->textChanged();
     m_fitPathOnLoad = true;
+    m_startCamera.clear(); // a program opened by hand is framed
     startAnalysis();
     return true;
 }
@@ -133,6 +134,7 @@ bool MainWindow::openLarge(const QString &path)
     m_session->clearResult();
     m_session->textChanged();
     m_fitPathOnLoad = true;
+    m_startCamera.clear(); // a program opened by hand is framed
     startAnalysis();
     m_reader->read(m_document->filePath());
     return true;

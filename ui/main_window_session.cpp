@@ -22,6 +22,8 @@
 #include <QStatusBar>
 #include <QTextDocument>
 
+#include <cmath>
+
 namespace hexamill::ui {
 
 void MainWindow::createSessionParts()
@@ -60,9 +62,27 @@ void MainWindow::startSession(const QStringList &files)
         return;
     }
     // The last program comes back (if it is still there).
-    const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
-    if (!recent.isEmpty() && QFileInfo(recent.constFirst()).isFile())
-        openFile(recent.constFirst());
+    QSettings s;
+    const QStringList recent = s.value(QStringLiteral("files/recent")).toStringList();
+    if (recent.isEmpty() || !QFileInfo(recent.constFirst()).isFile())
+        return;
+    // And the 3D view as it was left, if it was left on this program (numbers checked: a
+    // damaged entry is ignored and the program framed as usual).
+    if (QFileInfo(s.value(QStringLiteral("view/cameraProgram")).toString())
+        == QFileInfo(recent.constFirst())) {
+        QList<double> camera;
+        for (const QVariant &v : s.value(QStringLiteral("view/camera")).toList()) {
+            bool ok = false;
+            const double x = v.toDouble(&ok);
+            if (ok && std::isfinite(x))
+                camera << x;
+        }
+        // (After openFile(), which forgets any camera: its analysis ends later, in the loop.)
+        if (openFile(recent.constFirst()) && camera.size() == 6 && camera[5] > 0.0)
+            m_startCamera = camera;
+        return;
+    }
+    openFile(recent.constFirst());
 }
 
 bool MainWindow::offerRecovery()

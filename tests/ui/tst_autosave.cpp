@@ -8,6 +8,7 @@
 #include "ui/autosave.h"
 #include "ui/main_window.h"
 #include "ui/program_document.h"
+#include "ui/view3d/machine_view3d.h"
 
 #include <QAction>
 #include <QApplication>
@@ -16,12 +17,14 @@
 #include <QLocale>
 #include <QProcess>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextCursor>
 #include <QTextDocument>
 #include <QThread>
+#include <QVector3D>
 
 #include <cstring>
 #include <iostream>
@@ -117,6 +120,7 @@ private slots:
     void damagedRecoveryFileIsReported();
     void liveInstanceIsNotOffered();
     void lastProgramReopensAtStart();
+    void viewComesBackAtStart();
     void largeProgramIsNeverAutosaved();
 };
 
@@ -341,6 +345,41 @@ void TestAutosave::lastProgramReopensAtStart()
     tw.window->startSession({});
     QCOMPARE(tw.window->document()->filePath(), QFileInfo(path).absoluteFilePath());
     QVERIFY(!tw.window->document()->isModified());
+}
+
+void TestAutosave::viewComesBackAtStart()
+{
+    // Issue 16 item 11: "at start, the last program, its offsets and the view come back". The
+    // camera left at the last close returns with that program, instead of a fresh framing.
+    QTemporaryDir dir;
+    const QString path = writeProgram(dir);
+    const auto analysed = [](MainWindow &w) {
+        QSignalSpy shown(&w, &MainWindow::analysisShown);
+        return shown.wait(60000);
+    };
+    {
+        Window tw;
+        QVERIFY(tw.window->openFile(path));
+        QVERIFY(analysed(*tw.window));
+        tw.window->view3d()->setCamera(37.0f, 12.5f, QVector3D(10.0f, -20.0f, 350.0f), 1234.0f);
+        QVERIFY(tw.window->close()); // saves the settings, as the application's close does
+    }
+    Window tw;
+    QSignalSpy shown(tw.window.get(), &MainWindow::analysisShown);
+    tw.window->startSession({});
+    QVERIFY(shown.wait(60000));
+    const MachineView3D::Camera c = tw.window->view3d()->camera();
+    QCOMPARE(c.azimuthDeg, 37.0f);
+    QCOMPARE(c.elevationDeg, 12.5f);
+    QCOMPARE(c.target, QVector3D(10.0f, -20.0f, 350.0f));
+    QCOMPARE(c.distanceMm, 1234.0f);
+    // A program opened by hand is framed as always, and a damaged entry is ignored.
+    QSettings().setValue(QStringLiteral("view/camera"), QVariantList{1, QStringLiteral("x")});
+    Window again;
+    QSignalSpy shownAgain(again.window.get(), &MainWindow::analysisShown);
+    again.window->startSession({});
+    QVERIFY(shownAgain.wait(60000));
+    QVERIFY(again.window->view3d()->camera().distanceMm != 1234.0f);
 }
 
 void TestAutosave::largeProgramIsNeverAutosaved()

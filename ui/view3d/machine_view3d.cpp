@@ -683,6 +683,11 @@ void MachineView3D::setCamera(float azimuthDeg, float elevationDeg, const QVecto
     d->applyCamera();
 }
 
+MachineView3D::Camera MachineView3D::camera() const
+{
+    return {d->orbit.azimuthDeg(), d->orbit.elevationDeg(), d->orbit.target(), d->orbit.distance()};
+}
+
 std::uint32_t MachineView3D::lineAt(const QPoint &pos) const
 {
     if (!d->container)

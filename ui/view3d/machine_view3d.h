@@ -92,6 +92,14 @@ public:
     /// Places the camera: looking at `target` [mm] from `distanceMm` away, in the direction
     /// azimuth (from +X towards +Y) and elevation (above the XY plane) [deg]. Z stays up.
     void setCamera(float azimuthDeg, float elevationDeg, const QVector3D &target, float distanceMm);
+    /// Where the camera is, as setCamera() takes it (kept with the settings, restored at start).
+    struct Camera
+    {
+        float azimuthDeg = 0.0f, elevationDeg = 0.0f;
+        QVector3D target;
+        float distanceMm = 0.0f;
+    };
+    Camera camera() const;
 
     /// The source line of the tool path drawn at `pos` (widget pixels, within a few pixels),
     /// 0 when there is none. What a click does before emitting linePicked().
