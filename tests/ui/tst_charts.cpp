@@ -8,12 +8,14 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <qcustomplot.h>
 
@@ -116,6 +118,7 @@ private slots:
     void valueAxisZoomKeepsFollowing();
     void clearEmpties();
     void metricsTable();
+    void tabLeavesTheMetricsTable();
     void exportPng();
     void exportCsv();
     void exportCsvFailsOnUnwritablePath();
@@ -381,6 +384,29 @@ void TestCharts::clearEmpties()
     // A new run starts at its own time.
     appendRun(panel, 0, 1'000, 33);
     QCOMPARE(panel.sampleCount(), std::size_t(1'000));
+}
+
+void TestCharts::tabLeavesTheMetricsTable()
+{
+    // Issue 16: "Tab is trapped in the metrics table" (it went from cell to cell).
+    QWidget window;
+    auto *layout = new QVBoxLayout(&window);
+    auto *panel = new ChartsPanel(&window);
+    auto *after = new QLineEdit(&window);
+    layout->addWidget(panel);
+    layout->addWidget(after);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QList<QTableWidget *> tables = panel->findChildren<QTableWidget *>();
+    QVERIFY(!tables.isEmpty());
+    for (QTableWidget *table : tables) {
+        window.activateWindow();
+        table->setFocus(Qt::TabFocusReason);
+        QTRY_VERIFY(table->hasFocus());
+        table->setCurrentCell(0, 0);
+        QTest::keyClick(table, Qt::Key_Tab);
+        QVERIFY2(!table->hasFocus(), qPrintable(table->objectName()));
+    }
 }
 
 void TestCharts::metricsTable()

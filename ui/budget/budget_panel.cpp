@@ -53,6 +53,7 @@ BudgetPanel::BudgetPanel(QWidget *parent)
 
     m_table = new QTableWidget(0, kColumns, this);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setTabKeyNavigation(false); // read-only: Tab goes on, the arrows move in it
     m_table->verticalHeader()->hide();
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     connect(m_table, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {

@@ -35,6 +35,9 @@ QWidget *ChartsPanel::Private::buildMetricsPage()
 
     for (QTableWidget *table : {actuatorTable, summaryTable}) {
         table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        // Read-only: Tab goes on to the next control (it was trapped in the table, moving from
+        // cell to cell); the arrows still move between cells.
+        table->setTabKeyNavigation(false);
         table->setSelectionMode(QAbstractItemView::ContiguousSelection);
         table->setAlternatingRowColors(true);
         table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
