@@ -84,14 +84,7 @@ def run(a, work, report):
         lc.shut_down(proc, rsh, before, env)
         log.close()
         report["runtime_s"] = round(time.monotonic() - start, 1)
-    left = lc.running_lcnc_pids()
-    if left:
-        print(f"FAIL: LinuxCNC processes left running: {left}")
-        ok = False
-    if not ok:
-        with open(os.path.join(work, "linuxcnc.log")) as f:
-            print("--- linuxcnc output ---\n" + f.read()[-4000:] + logs)
-    return ok
+    return lc.finished_cleanly(ok, work, logs)
 
 
 def main():

@@ -332,6 +332,19 @@ def script_logs(since):
     return text
 
 
+def finished_cleanly(ok, work, logs):
+    """The end of every real-LinuxCNC test: fails if a LinuxCNC process is left running, and
+    on failure prints the tail of LinuxCNC's output and the scripts' logs."""
+    left = running_lcnc_pids()
+    if left:
+        print(f"FAIL: LinuxCNC processes left running: {left}")
+        ok = False
+    if not ok:
+        with open(os.path.join(work, "linuxcnc.log")) as f:
+            print("--- linuxcnc output ---\n" + f.read()[-4000:] + logs)
+    return ok
+
+
 def run(a, work, report):
     port = free_port()
     cfg = os.path.join(work, "cfg")
@@ -380,14 +393,7 @@ def run(a, work, report):
         shut_down(proc, rsh, before, env)
         log.close()
         report["runtime_s"] = round(time.monotonic() - start, 1)
-    left = running_lcnc_pids()
-    if left:
-        print(f"FAIL: LinuxCNC processes left running: {left}")
-        ok = False
-    if not ok:
-        with open(os.path.join(work, "linuxcnc.log")) as f:
-            print("--- linuxcnc output ---\n" + f.read()[-4000:] + logs)
-    return ok
+    return finished_cleanly(ok, work, logs)
 
 
 def run_test(a, run, prefix, report):
