@@ -65,6 +65,12 @@ set_target_properties(hexamill_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # negative argument, which a sum of squares never is); the results are the same.
 set_source_files_properties(kinematics/inverse_kinematics.cpp PROPERTIES
                             COMPILE_OPTIONS "-fno-math-errno" SKIP_UNITY_BUILD_INCLUSION ON)
+# legRates()'s kernels (AVX-512F, AVX2, baseline, chosen at run time): no FMA contraction, so
+# that every lane rounds as the scalar loop does (the AVX-512 target would allow FMA), and no
+# errno, so that the lanes' sqrt is one instruction.
+set_source_files_properties(motion/leg_rates.cpp PROPERTIES
+                            COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off"
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 set(HEXAMILL_IK_FLAGS -O3 -fno-math-errno -fno-trapping-math -ffp-contract=fast)
 set_source_files_properties(kinematics/ik_batch.cpp PROPERTIES COMPILE_OPTIONS "${HEXAMILL_IK_FLAGS}"
                             SKIP_UNITY_BUILD_INCLUSION ON)

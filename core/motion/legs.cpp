@@ -2,6 +2,7 @@
 
 #include "hexamill/kinematics/rotation.h"
 #include "hexamill/machine/machine_model.h"
+#include "motion/leg_rates.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -103,7 +104,7 @@ LegJet legJet(const LegGeometry &g, const PoseJet &jet)
     return out;
 }
 
-void legRates(const LegGeometry &g, const PoseJet &jet, LegRates &out)
+void legRatesReference(const LegGeometry &g, const PoseJet &jet, LegRates &out)
 {
     Eigen::Matrix3d e;
     rotationAndEulerRate(jet.th, out.rotation, e);
@@ -115,7 +116,7 @@ void legRates(const LegGeometry &g, const PoseJet &jet, LegRates &out)
         const double l = leg.norm();
         out.l[i] = l;
         out.dl[i] = leg.dot(dleg) / l;
-        out.leg[i] = leg;
+        out.leg[std::size_t(i)] = leg;
     }
 }
 

@@ -3,6 +3,7 @@
 // the bounds mapped through the kinematics.
 
 #include "hexamill/motion/legs.h"
+#include "motion/leg_rates.h"
 #include "motion/trajectory_builder.h"
 
 #include <algorithm>
@@ -79,18 +80,21 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     double &maxSpeed = r.maxSpeed; // max |dp/du| on the samples
     LegCurvatureBounds &cb = r.curvature;
     const std::array<double, 3> &w = r.rotationBounds = rotationDerivativeBounds(jb);
-    for (;;) {
-        maxRate.setZero();
-        minLength.setConstant(std::numeric_limits<double>::infinity());
-        maxSpeed = 0.0;
-        samples.resize(std::size_t(intervals) + 1);
-        for (int k = 0; k <= intervals; ++k) {
+    const LegLanes lanes = legLanes(g); // once per piece, not per sample
+    maxRate.setZero();
+    minLength.setConstant(std::numeric_limits<double>::infinity());
+    maxSpeed = 0.0;
+    samples.resize(std::size_t(intervals) + 1);
+    for (int first = 0, step = 1;;) {
+        // Samples first, first + step, ... (every one at the start, the new odd ones after a
+        // refinement: the others are the previous samples, moved to their even places).
+        for (int k = first; k <= intervals; k += step) {
             PieceSample &s = samples[std::size_t(k)];
             s.u = k == intervals ? piece.u1 : piece.u0 + h * double(k) / intervals;
             const PoseJet jet = pc.jet(s.u);
             s.p = jet.p;
             s.th = jet.th;
-            legRates(g, jet, s.legs);
+            legRates(lanes, jet, s.legs);
             maxRate = maxRate.cwiseMax(s.legs.dl.cwiseAbs());
             minLength = minLength.cwiseMin(s.legs.l);
             maxSpeed = std::max(maxSpeed, jet.dp.norm());
@@ -128,7 +132,16 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
             maxSpeed += jb.dp[1] * 0.5 * spacing;
             break;
         }
+        // Twice as many intervals. Sample k moves to 2k: u0 + h·2k/2n rounds as u0 + h·k/n
+        // (both scaled by a power of two), and the maxima and minima over the samples do not
+        // depend on their order: the same samples and extremes, bit for bit, as when every
+        // sample was taken again.
+        samples.resize(std::size_t(2 * intervals) + 1);
+        for (int k = intervals; k > 0; --k)
+            samples[std::size_t(2 * k)] = samples[std::size_t(k)];
         intervals *= 2;
+        first = 1;
+        step = 2;
     }
     return r;
 }

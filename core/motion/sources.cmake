@@ -1,6 +1,7 @@
 set(HEXAMILL_MOTION_SOURCES
     motion/curve.cpp
     motion/legs.cpp
+    motion/leg_rates.cpp
     motion/scurve.cpp
     motion/segment.cpp
     motion/trajectory.cpp

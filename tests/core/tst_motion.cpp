@@ -9,6 +9,7 @@
 #include "hexamill/motion/planner.h"
 #include "hexamill/motion/segment.h"
 #include "hexamill/validate/validator.h"
+#include "motion/leg_rates.h"
 #include "testutil.h"
 
 #include <QDir>
@@ -18,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <random>
 
 using namespace hexamill;
 using namespace hexamill::motion;
@@ -189,6 +191,7 @@ private slots:
     void toolOffsetChangeWhileTilted();
     void inverseTimeFeed();
     void sampledRatesAreTheDerivative();
+    void legRatesKernelsEqualTheReference();
     void arcGeometry();
     void dwellAndStopPieces();
     void paperModeIgnoresLimits();
@@ -493,6 +496,65 @@ void TestMotion::sampledRatesAreTheDerivative()
         const LegVector fda = (sp.rate - sm.rate) / (2 * h);
         QVERIFY((fda - s.acceleration).cwiseAbs().maxCoeff() < 1e-1);
     }
+}
+
+void TestMotion::legRatesKernelsEqualTheReference()
+{
+    // Every legRates() kernel this CPU can run (baseline, AVX2, AVX-512F), not only the one
+    // chosen, against the one-leg-at-a-time Eigen loop, on random pose jets; each lane does its
+    // leg's operations in the loop's order without FMA, so they agree to the last bit here.
+    const MachineModel &m = defaultMachine();
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> d(-2.0, 2.0);
+    const std::array<LegGeometry, 2> geometries{legGeometry(m),
+                                                legGeometry(m, Eigen::Vector3d(3.0, -7.0, 95.0))};
+    QVERIFY(motion::legRatesIsaLevel() >= 0 && motion::legRatesIsaLevel() <= 2);
+    for (int level = 0; level <= motion::legRatesIsaLevel(); ++level) {
+        double worst = 0.0;
+        int differing = 0;
+        for (int k = 0; k < 2000; ++k) {
+            const LegGeometry &g = geometries[std::size_t(k % 2)];
+            const Pose pose = test::randomPose(rng, m.home, 200.0, 40.0);
+            motion::PoseJet jet;
+            jet.p = pose.position;
+            jet.th = pose.angles;
+            jet.dp = Eigen::Vector3d(d(rng), d(rng), d(rng));
+            jet.dth = 0.01 * Eigen::Vector3d(d(rng), d(rng), d(rng));
+            jet.ddp = jet.ddth = Eigen::Vector3d::Zero();
+            motion::LegRates ref, got;
+            motion::legRatesReference(g, jet, ref);
+            motion::legRates(motion::legLanes(g), jet, got, level);
+            double err = std::max({(got.l - ref.l).cwiseAbs().maxCoeff(),
+                                   (got.dl - ref.dl).cwiseAbs().maxCoeff(),
+                                   (got.rotation - ref.rotation).cwiseAbs().maxCoeff()});
+            double legErr = 0.0;
+            for (int i = 0; i < kLegCount; ++i)
+                legErr = std::max(
+                    legErr,
+                    (got.leg[std::size_t(i)] - ref.leg[std::size_t(i)]).cwiseAbs().maxCoeff());
+            err = std::max(err, legErr);
+            worst = std::max(worst, err);
+            differing += err != 0.0;
+        }
+        QVERIFY2(worst < 1e-11,
+                 qPrintable(QStringLiteral("ISA level %1: %2").arg(level).arg(worst)));
+        QVERIFY2(differing == 0, qPrintable(QStringLiteral("ISA level %1: %2 of 2000 not bit for "
+                                                           "bit the reference (worst %3)")
+                                                .arg(level)
+                                                .arg(differing)
+                                                .arg(worst)));
+    }
+    // The public entry (lanes made on the call) gives the chosen kernel's results.
+    motion::PoseJet jet;
+    jet.p = m.home.position;
+    jet.th = m.home.angles;
+    jet.dp = Eigen::Vector3d(1.0, 0.5, -0.25);
+    jet.dth = Eigen::Vector3d(0.001, -0.002, 0.003);
+    jet.ddp = jet.ddth = Eigen::Vector3d::Zero();
+    motion::LegRates a, b;
+    motion::legRates(geometries[0], jet, a);
+    motion::legRates(motion::legLanes(geometries[0]), jet, b, motion::legRatesIsaLevel());
+    QVERIFY(a.l == b.l && a.dl == b.dl && a.leg == b.leg);
 }
 
 void TestMotion::arcGeometry()
