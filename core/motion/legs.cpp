@@ -137,14 +137,20 @@ std::array<double, 3> rotationDerivativeBounds(const JetBounds &b)
         g[k] = {1.0, d1, d1 * d1 + d2, d1 * d1 * d1 + 3.0 * d1 * d2 + d3};
     }
     std::array<double, 3> out{};
-    const double factorial[4] = {1, 1, 2, 6};
+    // The multinomial coefficients n! / (a! (n−a−c)! c!), small integers, exact as doubles: the
+    // same values the factorials' quotient gave, without three divisions per term.
+    constexpr double multinomial[4][4][4] = {
+        {{1, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 1, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 2, 1, 0}, {2, 2, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 3, 3, 1}, {3, 6, 3, 0}, {3, 3, 0, 0}, {1, 0, 0, 0}},
+    };
     for (int n = 1; n <= 3; ++n) {
         double sum = 0.0;
         for (int a = 0; a <= n; ++a)
             for (int c = 0; a + c <= n; ++c) {
                 const int bb = n - a - c;
-                sum += factorial[n] / (factorial[a] * factorial[bb] * factorial[c]) * g[0][a]
-                       * g[1][bb] * g[2][c];
+                sum += multinomial[n][a][c] * g[0][a] * g[1][bb] * g[2][c];
             }
         out[n - 1] = sum;
     }

@@ -62,6 +62,14 @@ TrajectoryBuilder::PieceCurve TrajectoryBuilder::pieceCurve(const Piece &piece) 
     return pc;
 }
 
+namespace {
+
+/// How far a leg's length may bend away from the chord between a piece's two end samples,
+/// K2 h²/8, for them to be its only samples [mm].
+constexpr double kOneIntervalSlackMm = 1e-3;
+
+} // namespace
+
 TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
                                                              const PieceCurve &pc) const
 {
@@ -70,7 +78,9 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     const double feed = pc.feed;
     const double h = piece.u1 - piece.u0;
     const int maxIntervals = 64;
-    int intervals = 2;
+    // The ends first: a short piece is often bounded tightly enough by them alone (see the
+    // test below; ARCHITECTURE §5, "Fewer samples on short pieces").
+    int intervals = 1;
     thread_local std::vector<PieceSample> samples; // reused: no allocation per piece
     PieceRates r;
     r.samples = &samples;
@@ -126,7 +136,16 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
                 vSampled = std::min(vSampled, vmax / maxRate[i]);
             vBound = std::min(vBound, vmax / (maxRate[i] + cb.d3[i] * slackFactor));
         }
-        if (vBound >= 0.995 * vSampled || intervals >= maxIntervals || m_options.paperMode) {
+        // One interval only where the lengths' own slack between the samples, K2 h²/8, stays
+        // within kOneIntervalSlackMm: the checks' sampled extremes (the margins reported) are
+        // then within that of the true ones, as with the three samples taken before. Longer
+        // pieces take at least those three, the same samples as before, bit for bit.
+        double lengthSlack = 0.0;
+        for (int i = 0; i < kLegCount; ++i)
+            lengthSlack = std::max(lengthSlack, cb.d2[i] * slackFactor);
+        const bool fineEnough = intervals > 1 || lengthSlack <= kOneIntervalSlackMm;
+        if (fineEnough
+            && (vBound >= 0.995 * vSampled || intervals >= maxIntervals || m_options.paperMode)) {
             for (int i = 0; i < kLegCount; ++i)
                 maxRate[i] += cb.d3[i] * slackFactor;
             maxSpeed += jb.dp[1] * 0.5 * spacing;

@@ -192,6 +192,7 @@ private slots:
     void inverseTimeFeed();
     void sampledRatesAreTheDerivative();
     void legRatesKernelsEqualTheReference();
+    void shortPiecesTakeTheirEndsOnly();
     void arcGeometry();
     void dwellAndStopPieces();
     void paperModeIgnoresLimits();
@@ -555,6 +556,59 @@ void TestMotion::legRatesKernelsEqualTheReference()
     motion::legRates(geometries[0], jet, a);
     motion::legRates(motion::legLanes(geometries[0]), jet, b, motion::legRatesIsaLevel());
     QVERIFY(a.l == b.l && a.dl == b.dl && a.leg == b.leg);
+}
+
+void TestMotion::shortPiecesTakeTheirEndsOnly()
+{
+    // Short pieces are bounded from their two end samples alone when the lengths' bend between
+    // them, K2 h²/8, is within 1 µm; longer ones keep three or more. Either way the samples'
+    // extremes are within that bend of the true ones (dense IK along the piece), and the bound
+    // holds: the true extreme is never beyond the samples' by more than K2 h²/8.
+    struct Recorder : PieceChecker
+    {
+        int ends = 0, more = 0;
+        double worstBend = 0.0, worstExcess = 0.0;
+        void checkPiece(const PieceVisit &v) override
+        {
+            const std::size_t n = v.sampleCount;
+            (n == 2 ? ends : more) += 1;
+            const double spacing = (v.samples[n - 1].u - v.samples[0].u) / double(n - 1);
+            LegVector lo = v.samples[0].legs.l, hi = lo;
+            for (std::size_t k = 1; k < n; ++k) {
+                lo = lo.cwiseMin(v.samples[k].legs.l);
+                hi = hi.cwiseMax(v.samples[k].legs.l);
+            }
+            LegVector trueLo = lo, trueHi = hi;
+            for (int k = 0; k <= 400; ++k) {
+                const double u = v.samples[0].u + (v.samples[n - 1].u - v.samples[0].u) * k / 400.0;
+                const PoseJet j = (*v.jet)(u);
+                const LegVector l = inverseKinematics(*v.geometry, Pose{j.p, j.th});
+                trueLo = trueLo.cwiseMin(l);
+                trueHi = trueHi.cwiseMax(l);
+            }
+            for (int i = 0; i < kLegCount; ++i) {
+                const double bend = v.curvature->d2[i] * spacing * spacing / 8.0;
+                if (n == 2)
+                    worstBend = std::max(worstBend, bend);
+                const double off = std::max(lo[i] - trueLo[i], trueHi[i] - hi[i]);
+                worstExcess = std::max(worstExcess, off - bend);
+            }
+        }
+    };
+    std::string text = "G21 G90 G64 P0.01 F900\nG1 X0 Y0 Z380 A0 B0\n";
+    for (int k = 1; k <= 60; ++k)
+        text += "G1 X" + std::to_string(0.4 * k) + " Y" + std::to_string(0.1 * (k % 7)) + " A"
+                + std::to_string(0.02 * k) + "\n";
+    text += "G1 X120 Y40 B5\nM2\n";
+    Recorder rec;
+    PlanOptions o;
+    o.threads = 1;
+    o.checkerFor = [&](unsigned) -> PieceChecker & { return rec; };
+    QVERIFY(planTrajectory(parse(text), defaultMachine(), o).trajectory);
+    QVERIFY2(rec.ends > 60, qPrintable(QString::number(rec.ends)));
+    QVERIFY2(rec.more > 0, qPrintable(QString::number(rec.more))); // the long move, its blends
+    QVERIFY2(rec.worstBend <= 1e-3, qPrintable(QString::number(rec.worstBend)));
+    QVERIFY2(rec.worstExcess <= 1e-9, qPrintable(QString::number(rec.worstExcess)));
 }
 
 void TestMotion::arcGeometry()
