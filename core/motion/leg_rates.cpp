@@ -140,6 +140,7 @@ LegLanes legLanes(const LegGeometry &g)
         out.bx[k] = g.base[i].x();
         out.by[k] = g.base[i].y();
         out.bz[k] = g.base[i].z();
+        out.tNorm[k] = g.platform[i].norm();
     }
     return out;
 }

@@ -10,8 +10,15 @@ struct alignas(64) LegLanes
 {
     double tx[8], ty[8], tz[8]; ///< t_i, platform frame [mm]
     double bx[8], by[8], bz[8]; ///< b_i, machine frame [mm]
+    double tNorm[8];            ///< |t_i| [mm]
 };
 LegLanes legLanes(const LegGeometry &geometry);
+
+/// legCurvatureBounds() with the arms' lengths |t_i| of the lanes and
+/// rotationDerivativeBounds(bounds) given: the same values, without computing them again.
+LegCurvatureBounds legCurvatureBounds(const LegLanes &lanes, const JetBounds &bounds,
+                                      const std::array<double, 3> &rotationBounds,
+                                      const LegVector &minLength);
 
 /// legRates() from prepared lanes, with the best kernel this CPU has.
 void legRates(const LegLanes &lanes, const PoseJet &jet, LegRates &out);

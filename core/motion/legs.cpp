@@ -160,10 +160,15 @@ std::array<double, 3> rotationDerivativeBounds(const JetBounds &b)
 LegCurvatureBounds legCurvatureBounds(const LegGeometry &g, const JetBounds &b,
                                       const LegVector &minLength)
 {
-    const std::array<double, 3> w = rotationDerivativeBounds(b);
+    return legCurvatureBounds(legLanes(g), b, rotationDerivativeBounds(b), minLength);
+}
+
+LegCurvatureBounds legCurvatureBounds(const LegLanes &lanes, const JetBounds &b,
+                                      const std::array<double, 3> &w, const LegVector &minLength)
+{
     LegCurvatureBounds out;
     for (int i = 0; i < kLegCount; ++i) {
-        const double t = g.platform[i].norm();
+        const double t = lanes.tNorm[i];
         const double l1 = b.dp[0] + w[0] * t; // |L'|
         const double l2 = b.dp[1] + w[1] * t; // |L''|
         const double l3 = b.dp[2] + w[2] * t; // |L'''|

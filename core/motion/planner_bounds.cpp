@@ -91,6 +91,12 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     LegCurvatureBounds &cb = r.curvature;
     const std::array<double, 3> &w = r.rotationBounds = rotationDerivativeBounds(jb);
     const LegLanes lanes = legLanes(g); // once per piece, not per sample
+    // K2 (legCurvatureBounds) is at least |p''| + w2 |t_i|, whatever the lengths: where that
+    // alone bends a leg by more than kOneIntervalSlackMm over the piece, the test below would
+    // refine one interval to two. Start at two then, as it would have ended (the same bits).
+    for (int i = 0; i < kLegCount; ++i)
+        if ((jb.dp[1] + w[1] * lanes.tNorm[i]) * (h * h / 8.0) > kOneIntervalSlackMm)
+            intervals = 2;
     maxRate.setZero();
     minLength.setConstant(std::numeric_limits<double>::infinity());
     maxSpeed = 0.0;
@@ -112,8 +118,8 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
         const double spacing = h / intervals;
         LegVector lower;
         for (int i = 0; i < kLegCount; ++i)
-            lower[i] = minLength[i] - (jb.dp[0] + w[0] * g.platform[i].norm()) * 0.5 * spacing;
-        cb = legCurvatureBounds(g, jb, lower);
+            lower[i] = minLength[i] - (jb.dp[0] + w[0] * lanes.tNorm[i]) * 0.5 * spacing;
+        cb = legCurvatureBounds(lanes, jb, w, lower);
         // max |l'| ≤ max of the samples + K3 h²/8 (l' has |l'''| ≤ K3 between samples).
         // Sample more finely only while that slack lowers an actuator speed bound that decides
         // the piece's speed by more than 0.5 %: elsewhere a loose bound costs nothing.
