@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -240,18 +241,20 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
 
     // Unresolved checks per interval, subdivided depth first with an explicit stack; the
     // given samples' intervals go on it last first, so that they are taken in order.
-    thread_local std::vector<std::pair<Point, Point>> stack; // reused: no allocation per piece
-    thread_local std::vector<Point> initial;
-    initial.clear();
+    // The points in one array, the intervals as pairs of indices into it: no 400-byte copy of
+    // two points per interval pushed and popped.
+    thread_local std::vector<Point> points; // reused: no allocation per piece
+    thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;
+    points.clear();
     double spacing = 0.0;
     for (std::size_t k = 0; k < sampleCount; ++k) {
-        initial.push_back(fromSample(axes, samples[k], out));
+        points.push_back(fromSample(axes, samples[k], out));
         if (k > 0)
             spacing = std::max(spacing, samples[k].u - samples[k - 1].u);
     }
     stack.clear();
     for (std::size_t k = sampleCount - 1; k > 0; --k)
-        stack.emplace_back(initial[k - 1], initial[k]);
+        stack.emplace_back(std::uint32_t(k - 1), std::uint32_t(k));
     const double u1 = samples[sampleCount - 1].u;
     const IntervalBounds b
         = intervalBounds(g, bounds, lim, out.minLength, spacing, rotationBounds, curvature);
@@ -259,17 +262,20 @@ PieceCheck checkPiece(const LegGeometry &g, const JointAxes &axes,
     const double minWidth = std::max(1e-6, 1e-12 * std::abs(u1));
     constexpr int kMaxEvaluations = 4096;
     while (!stack.empty()) {
-        const auto [pa, pb] = stack.back();
+        const auto [ia, ib] = stack.back();
         stack.pop_back();
+        const Point &pa = points[ia], &pb = points[ib];
         if (!checkInterval(pa, pb, b, lim, out))
             continue;
         if (pb.u - pa.u <= minWidth || out.evaluations >= kMaxEvaluations) {
             markUnproven(pa, pb, b, lim, out);
             continue;
         }
-        const Point mid = fromSample(axes, sampleAt(g, jet, 0.5 * (pa.u + pb.u)), out);
-        stack.emplace_back(mid, pb);
-        stack.emplace_back(pa, mid);
+        const double mid = 0.5 * (pa.u + pb.u);
+        points.push_back(fromSample(axes, sampleAt(g, jet, mid), out)); // (pa, pb invalid now)
+        const auto im = std::uint32_t(points.size() - 1);
+        stack.emplace_back(im, ib);
+        stack.emplace_back(ia, im);
     }
 
     out.minMargin = std::numeric_limits<double>::infinity();
