@@ -79,7 +79,7 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     const double h = piece.u1 - piece.u0;
     const int maxIntervals = 64;
     // The ends first: a short piece is often bounded tightly enough by them alone (see the
-    // test below; ARCHITECTURE §5, "Fewer samples on short pieces").
+    // test below; ARCHITECTURE §5, "Bounds and samples").
     int intervals = 1;
     thread_local std::vector<PieceSample> samples; // reused: no allocation per piece
     PieceRates r;
