@@ -2,6 +2,7 @@
 
 #include "hexamill/kinematics/rotation.h"
 #include "hexamill/machine/machine_model.h"
+#include "motion/leg_rates.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -103,7 +104,7 @@ LegJet legJet(const LegGeometry &g, const PoseJet &jet)
     return out;
 }
 
-void legRates(const LegGeometry &g, const PoseJet &jet, LegRates &out)
+void legRatesReference(const LegGeometry &g, const PoseJet &jet, LegRates &out)
 {
     Eigen::Matrix3d e;
     rotationAndEulerRate(jet.th, out.rotation, e);
@@ -115,7 +116,7 @@ void legRates(const LegGeometry &g, const PoseJet &jet, LegRates &out)
         const double l = leg.norm();
         out.l[i] = l;
         out.dl[i] = leg.dot(dleg) / l;
-        out.leg[i] = leg;
+        out.leg[std::size_t(i)] = leg;
     }
 }
 
@@ -136,14 +137,20 @@ std::array<double, 3> rotationDerivativeBounds(const JetBounds &b)
         g[k] = {1.0, d1, d1 * d1 + d2, d1 * d1 * d1 + 3.0 * d1 * d2 + d3};
     }
     std::array<double, 3> out{};
-    const double factorial[4] = {1, 1, 2, 6};
+    // The multinomial coefficients n! / (a! (n−a−c)! c!), small integers, exact as doubles: the
+    // same values the factorials' quotient gave, without three divisions per term.
+    constexpr double multinomial[4][4][4] = {
+        {{1, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 1, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 2, 1, 0}, {2, 2, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}},
+        {{1, 3, 3, 1}, {3, 6, 3, 0}, {3, 3, 0, 0}, {1, 0, 0, 0}},
+    };
     for (int n = 1; n <= 3; ++n) {
         double sum = 0.0;
         for (int a = 0; a <= n; ++a)
             for (int c = 0; a + c <= n; ++c) {
                 const int bb = n - a - c;
-                sum += factorial[n] / (factorial[a] * factorial[bb] * factorial[c]) * g[0][a]
-                       * g[1][bb] * g[2][c];
+                sum += multinomial[n][a][c] * g[0][a] * g[1][bb] * g[2][c];
             }
         out[n - 1] = sum;
     }
@@ -153,10 +160,15 @@ std::array<double, 3> rotationDerivativeBounds(const JetBounds &b)
 LegCurvatureBounds legCurvatureBounds(const LegGeometry &g, const JetBounds &b,
                                       const LegVector &minLength)
 {
-    const std::array<double, 3> w = rotationDerivativeBounds(b);
+    return legCurvatureBounds(legLanes(g), b, rotationDerivativeBounds(b), minLength);
+}
+
+LegCurvatureBounds legCurvatureBounds(const LegLanes &lanes, const JetBounds &b,
+                                      const std::array<double, 3> &w, const LegVector &minLength)
+{
     LegCurvatureBounds out;
     for (int i = 0; i < kLegCount; ++i) {
-        const double t = g.platform[i].norm();
+        const double t = lanes.tNorm[i];
         const double l1 = b.dp[0] + w[0] * t; // |L'|
         const double l2 = b.dp[1] + w[1] * t; // |L''|
         const double l3 = b.dp[2] + w[2] * t; // |L'''|

@@ -3,6 +3,7 @@
 // the bounds mapped through the kinematics.
 
 #include "hexamill/motion/legs.h"
+#include "motion/leg_rates.h"
 #include "motion/trajectory_builder.h"
 
 #include <algorithm>
@@ -61,6 +62,14 @@ TrajectoryBuilder::PieceCurve TrajectoryBuilder::pieceCurve(const Piece &piece) 
     return pc;
 }
 
+namespace {
+
+/// How far a leg's length may bend away from the chord between a piece's two end samples,
+/// K2 h²/8, for them to be its only samples [mm].
+constexpr double kOneIntervalSlackMm = 1e-3;
+
+} // namespace
+
 TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
                                                              const PieceCurve &pc) const
 {
@@ -69,7 +78,9 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     const double feed = pc.feed;
     const double h = piece.u1 - piece.u0;
     const int maxIntervals = 64;
-    int intervals = 2;
+    // The ends first: a short piece is often bounded tightly enough by them alone (see the
+    // test below; ARCHITECTURE §5, "Bounds and samples").
+    int intervals = 1;
     thread_local std::vector<PieceSample> samples; // reused: no allocation per piece
     PieceRates r;
     r.samples = &samples;
@@ -79,18 +90,27 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
     double &maxSpeed = r.maxSpeed; // max |dp/du| on the samples
     LegCurvatureBounds &cb = r.curvature;
     const std::array<double, 3> &w = r.rotationBounds = rotationDerivativeBounds(jb);
-    for (;;) {
-        maxRate.setZero();
-        minLength.setConstant(std::numeric_limits<double>::infinity());
-        maxSpeed = 0.0;
-        samples.resize(std::size_t(intervals) + 1);
-        for (int k = 0; k <= intervals; ++k) {
+    const LegLanes lanes = legLanes(g); // once per piece, not per sample
+    // K2 (legCurvatureBounds) is at least |p''| + w2 |t_i|, whatever the lengths: where that
+    // alone bends a leg by more than kOneIntervalSlackMm over the piece, the test below would
+    // refine one interval to two. Start at two then, as it would have ended (the same bits).
+    for (int i = 0; i < kLegCount; ++i)
+        if ((jb.dp[1] + w[1] * lanes.tNorm[i]) * (h * h / 8.0) > kOneIntervalSlackMm)
+            intervals = 2;
+    maxRate.setZero();
+    minLength.setConstant(std::numeric_limits<double>::infinity());
+    maxSpeed = 0.0;
+    samples.resize(std::size_t(intervals) + 1);
+    for (int first = 0, step = 1;;) {
+        // Samples first, first + step, ... (every one at the start, the new odd ones after a
+        // refinement: the others are the previous samples, moved to their even places).
+        for (int k = first; k <= intervals; k += step) {
             PieceSample &s = samples[std::size_t(k)];
             s.u = k == intervals ? piece.u1 : piece.u0 + h * double(k) / intervals;
             const PoseJet jet = pc.jet(s.u);
             s.p = jet.p;
             s.th = jet.th;
-            legRates(g, jet, s.legs);
+            legRates(lanes, jet, s.legs);
             maxRate = maxRate.cwiseMax(s.legs.dl.cwiseAbs());
             minLength = minLength.cwiseMin(s.legs.l);
             maxSpeed = std::max(maxSpeed, jet.dp.norm());
@@ -98,8 +118,8 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
         const double spacing = h / intervals;
         LegVector lower;
         for (int i = 0; i < kLegCount; ++i)
-            lower[i] = minLength[i] - (jb.dp[0] + w[0] * g.platform[i].norm()) * 0.5 * spacing;
-        cb = legCurvatureBounds(g, jb, lower);
+            lower[i] = minLength[i] - (jb.dp[0] + w[0] * lanes.tNorm[i]) * 0.5 * spacing;
+        cb = legCurvatureBounds(lanes, jb, w, lower);
         // max |l'| ≤ max of the samples + K3 h²/8 (l' has |l'''| ≤ K3 between samples).
         // Sample more finely only while that slack lowers an actuator speed bound that decides
         // the piece's speed by more than 0.5 %: elsewhere a loose bound costs nothing.
@@ -122,13 +142,31 @@ TrajectoryBuilder::PieceRates TrajectoryBuilder::sampleRates(const Piece &piece,
                 vSampled = std::min(vSampled, vmax / maxRate[i]);
             vBound = std::min(vBound, vmax / (maxRate[i] + cb.d3[i] * slackFactor));
         }
-        if (vBound >= 0.995 * vSampled || intervals >= maxIntervals || m_options.paperMode) {
+        // One interval only where the lengths' own slack between the samples, K2 h²/8, stays
+        // within kOneIntervalSlackMm: the checks' sampled extremes (the margins reported) are
+        // then within that of the true ones, as with the three samples taken before. Longer
+        // pieces take at least those three, the same samples as before, bit for bit.
+        double lengthSlack = 0.0;
+        for (int i = 0; i < kLegCount; ++i)
+            lengthSlack = std::max(lengthSlack, cb.d2[i] * slackFactor);
+        const bool fineEnough = intervals > 1 || lengthSlack <= kOneIntervalSlackMm;
+        if (fineEnough
+            && (vBound >= 0.995 * vSampled || intervals >= maxIntervals || m_options.paperMode)) {
             for (int i = 0; i < kLegCount; ++i)
                 maxRate[i] += cb.d3[i] * slackFactor;
             maxSpeed += jb.dp[1] * 0.5 * spacing;
             break;
         }
+        // Twice as many intervals. Sample k moves to 2k: u0 + h·2k/2n rounds as u0 + h·k/n
+        // (both scaled by a power of two), and the maxima and minima over the samples do not
+        // depend on their order: the same samples and extremes, bit for bit, as when every
+        // sample was taken again.
+        samples.resize(std::size_t(2 * intervals) + 1);
+        for (int k = intervals; k > 0; --k)
+            samples[std::size_t(2 * k)] = samples[std::size_t(k)];
         intervals *= 2;
+        first = 1;
+        step = 2;
     }
     return r;
 }

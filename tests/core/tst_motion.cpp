@@ -9,6 +9,7 @@
 #include "hexamill/motion/planner.h"
 #include "hexamill/motion/segment.h"
 #include "hexamill/validate/validator.h"
+#include "motion/leg_rates.h"
 #include "testutil.h"
 
 #include <QDir>
@@ -18,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <random>
 
 using namespace hexamill;
 using namespace hexamill::motion;
@@ -189,6 +191,8 @@ private slots:
     void toolOffsetChangeWhileTilted();
     void inverseTimeFeed();
     void sampledRatesAreTheDerivative();
+    void legRatesKernelsEqualTheReference();
+    void shortPiecesTakeTheirEndsOnly();
     void arcGeometry();
     void dwellAndStopPieces();
     void paperModeIgnoresLimits();
@@ -493,6 +497,118 @@ void TestMotion::sampledRatesAreTheDerivative()
         const LegVector fda = (sp.rate - sm.rate) / (2 * h);
         QVERIFY((fda - s.acceleration).cwiseAbs().maxCoeff() < 1e-1);
     }
+}
+
+void TestMotion::legRatesKernelsEqualTheReference()
+{
+    // Every legRates() kernel this CPU can run (baseline, AVX2, AVX-512F), not only the one
+    // chosen, against the one-leg-at-a-time Eigen loop, on random pose jets; each lane does its
+    // leg's operations in the loop's order without FMA, so they agree to the last bit here.
+    const MachineModel &m = defaultMachine();
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> d(-2.0, 2.0);
+    const std::array<LegGeometry, 2> geometries{legGeometry(m),
+                                                legGeometry(m, Eigen::Vector3d(3.0, -7.0, 95.0))};
+    QVERIFY(motion::legRatesIsaLevel() >= 0 && motion::legRatesIsaLevel() <= 2);
+    for (int level = 0; level <= motion::legRatesIsaLevel(); ++level) {
+        double worst = 0.0;
+        int differing = 0;
+        for (int k = 0; k < 2000; ++k) {
+            const LegGeometry &g = geometries[std::size_t(k % 2)];
+            const Pose pose = test::randomPose(rng, m.home, 200.0, 40.0);
+            motion::PoseJet jet;
+            jet.p = pose.position;
+            jet.th = pose.angles;
+            jet.dp = Eigen::Vector3d(d(rng), d(rng), d(rng));
+            jet.dth = 0.01 * Eigen::Vector3d(d(rng), d(rng), d(rng));
+            jet.ddp = jet.ddth = Eigen::Vector3d::Zero();
+            motion::LegRates ref, got;
+            motion::legRatesReference(g, jet, ref);
+            motion::legRates(motion::legLanes(g), jet, got, level);
+            double err = std::max({(got.l - ref.l).cwiseAbs().maxCoeff(),
+                                   (got.dl - ref.dl).cwiseAbs().maxCoeff(),
+                                   (got.rotation - ref.rotation).cwiseAbs().maxCoeff()});
+            double legErr = 0.0;
+            for (int i = 0; i < kLegCount; ++i)
+                legErr = std::max(
+                    legErr,
+                    (got.leg[std::size_t(i)] - ref.leg[std::size_t(i)]).cwiseAbs().maxCoeff());
+            err = std::max(err, legErr);
+            worst = std::max(worst, err);
+            differing += err != 0.0;
+        }
+        QVERIFY2(worst < 1e-11,
+                 qPrintable(QStringLiteral("ISA level %1: %2").arg(level).arg(worst)));
+        QVERIFY2(differing == 0, qPrintable(QStringLiteral("ISA level %1: %2 of 2000 not bit for "
+                                                           "bit the reference (worst %3)")
+                                                .arg(level)
+                                                .arg(differing)
+                                                .arg(worst)));
+    }
+    // The public entry (lanes made on the call) gives the chosen kernel's results.
+    motion::PoseJet jet;
+    jet.p = m.home.position;
+    jet.th = m.home.angles;
+    jet.dp = Eigen::Vector3d(1.0, 0.5, -0.25);
+    jet.dth = Eigen::Vector3d(0.001, -0.002, 0.003);
+    jet.ddp = jet.ddth = Eigen::Vector3d::Zero();
+    motion::LegRates a, b;
+    motion::legRates(geometries[0], jet, a);
+    motion::legRates(motion::legLanes(geometries[0]), jet, b, motion::legRatesIsaLevel());
+    QVERIFY(a.l == b.l && a.dl == b.dl && a.leg == b.leg);
+}
+
+void TestMotion::shortPiecesTakeTheirEndsOnly()
+{
+    // Short pieces are bounded from their two end samples alone when the lengths' bend between
+    // them, K2 h²/8, is within 1 µm; longer ones keep three or more. Either way the samples'
+    // extremes are within that bend of the true ones (dense IK along the piece), and the bound
+    // holds: the true extreme is never beyond the samples' by more than K2 h²/8.
+    struct Recorder : PieceChecker
+    {
+        int ends = 0, more = 0;
+        double worstBend = 0.0, worstExcess = 0.0;
+        void checkPiece(const PieceVisit &v) override
+        {
+            const std::size_t n = v.sampleCount;
+            (n == 2 ? ends : more) += 1;
+            const double spacing = (v.samples[n - 1].u - v.samples[0].u) / double(n - 1);
+            LegVector lo = v.samples[0].legs.l, hi = lo;
+            for (std::size_t k = 1; k < n; ++k) {
+                lo = lo.cwiseMin(v.samples[k].legs.l);
+                hi = hi.cwiseMax(v.samples[k].legs.l);
+            }
+            LegVector trueLo = lo, trueHi = hi;
+            for (int k = 0; k <= 400; ++k) {
+                const double u = v.samples[0].u + (v.samples[n - 1].u - v.samples[0].u) * k / 400.0;
+                const PoseJet j = (*v.jet)(u);
+                const LegVector l = inverseKinematics(*v.geometry, Pose{j.p, j.th});
+                trueLo = trueLo.cwiseMin(l);
+                trueHi = trueHi.cwiseMax(l);
+            }
+            for (int i = 0; i < kLegCount; ++i) {
+                const double bend = v.curvature->d2[i] * spacing * spacing / 8.0;
+                if (n == 2)
+                    worstBend = std::max(worstBend, bend);
+                const double off = std::max(lo[i] - trueLo[i], trueHi[i] - hi[i]);
+                worstExcess = std::max(worstExcess, off - bend);
+            }
+        }
+    };
+    std::string text = "G21 G90 G64 P0.01 F900\nG1 X0 Y0 Z380 A0 B0\n";
+    for (int k = 1; k <= 60; ++k)
+        text += "G1 X" + std::to_string(0.4 * k) + " Y" + std::to_string(0.1 * (k % 7)) + " A"
+                + std::to_string(0.02 * k) + "\n";
+    text += "G1 X120 Y40 B5\nM2\n";
+    Recorder rec;
+    PlanOptions o;
+    o.threads = 1;
+    o.checkerFor = [&](unsigned) -> PieceChecker & { return rec; };
+    QVERIFY(planTrajectory(parse(text), defaultMachine(), o).trajectory);
+    QVERIFY2(rec.ends > 60, qPrintable(QString::number(rec.ends)));
+    QVERIFY2(rec.more > 0, qPrintable(QString::number(rec.more))); // the long move, its blends
+    QVERIFY2(rec.worstBend <= 1e-3, qPrintable(QString::number(rec.worstBend)));
+    QVERIFY2(rec.worstExcess <= 1e-9, qPrintable(QString::number(rec.worstExcess)));
 }
 
 void TestMotion::arcGeometry()
