@@ -69,11 +69,17 @@ MachineSimulation::MachineSimulation(const MachineModel &machine,
 {
     const ControllerParameters &c = m_machine.control;
     m_period = c.controlPeriodS;
-    m_substeps = std::max(1, c.plantSubsteps);
-    m_drive = discretize(DriveSystem::fromDrive(m_machine.drive), m_period / m_substeps);
+    m_referenceSubsteps = std::max(1, c.plantSubsteps);
+    const DriveSystem system = DriveSystem::fromDrive(m_machine.drive);
+    m_referenceDrive = discretize(system, m_period / m_referenceSubsteps);
+    m_periodDrive = discretize(system, m_period);
+    initialiseDriveTrain();
+    m_drive = m_substeps == m_referenceSubsteps ? m_referenceDrive
+                                                : discretize(system, m_period / m_substeps);
+    m_train.invGammaU0 = 1.0 / m_drive.gammaU[0];
+    initialiseReachBound(system);
     m_sensor = LegSensor(m_machine.sensor, m_machine.actuators, m_period);
     m_load = StaticLoad(m_machine);
-    initialiseDriveTrain();
     for (int i = 0; i < kLegCount; ++i) {
         m_strokeMin[i] = m_machine.actuators[i].strokeMinMm;
         m_strokeMax[i] = m_machine.actuators[i].strokeMaxMm;
@@ -97,17 +103,56 @@ void MachineSimulation::initialiseDriveTrain()
     t.stribeckNm = std::max(0.0, d.staticFrictionNm - d.coulombFrictionNm);
     t.invStribeckSq = 1.0 / (d.stribeckSpeedRadPerS * d.stribeckSpeedRadPerS);
     // The friction acts like a damper of slope τ_max/ω_ε at rest; an explicit plant step stays
-    // well inside its stability limit with slope · h / J ≤ 1/4.
+    // well inside its stability limit with slope · h / J ≤ 1/4. The model (ω_ε) is set by the
+    // machine file's plant rate, h_ref = T / plantSubsteps, and stays whatever step is taken.
     const double peak = t.coulombNm + t.stribeckNm;
-    const double h = m_drive.stepS;
-    t.invRegularisation = 1.0 / std::max(0.02, 4.0 * peak * h / d.motor.inertiaKgM2);
+    const double J = d.motor.inertiaKgM2;
+    const double regularisation = std::max(0.02, 4.0 * peak * m_referenceDrive.stepS / J);
+    t.invRegularisation = 1.0 / regularisation;
     t.currentLimit = d.currentLimitA > 0.0;
     t.currentMaxA = d.currentLimitA;
     t.supplyV = d.supplyVoltageV;
-    t.invGammaU0 = 1.0 / m_drive.gammaU[0];
     t.backlash = d.backlashMm > 0.0;
     t.gapLo.setConstant(-0.5 * d.backlashMm);
     t.gapHi.setConstant(0.5 * d.backlashMm);
+    // Plant steps per period (ARCHITECTURE.md §5, "Plant steps"). The linear part of a step is
+    // exact (zero-order hold), whatever its length; the non-linear terms are held over a step.
+    // The friction's stability bound slope · h / J ≤ 1/4 allows h ≤ J ω_ε / (4 τ_max): take
+    // the fewest steps of at most that length. Without friction the current limit and the dead
+    // band set no such bound: keep the machine file's steps.
+    m_substeps = m_referenceSubsteps;
+    if (t.friction && !m_options.referencePlant) {
+        const double hMax = J * regularisation / (4.0 * peak);
+        const double n = std::ceil(m_period / hMax * (1.0 - 1e-12));
+        m_substeps = std::clamp(int(n), 1, m_referenceSubsteps);
+    }
+}
+
+void MachineSimulation::initialiseReachBound(const DriveSystem &system)
+{
+    // The linear leg's travel over a period, bounded from its state at the start: with the
+    // voltage V and the load τ held, x = (i, ω) tends to x_ss = −A⁻¹(b V + e τ), and
+    // x(t) − x_ss = e^{At}(x₀ − x_ss). In the norm ‖(i, ω)‖ = max(s |i|, |ω|),
+    // ‖e^{At}‖ ≤ e^{μ t} with μ the logarithmic norm of A there (the largest of
+    // a₀₀ + |a₀₁| s and a₁₁ + |a₁₀| / s), so over the period |ω(t)| ≤ |ω_ss| + G ‖x₀ − x_ss‖
+    // with G = e^{max(μ, 0) T}, and the leg moves at most r T that. s balances the two rows.
+    const double a00 = system.a(0, 0), a01 = system.a(0, 1), a10 = system.a(1, 0);
+    const double a11 = system.a(1, 1);
+    const double det = a00 * a11 - a01 * a10;
+    ReachBound &r = m_reach;
+    // x_ss = −A⁻¹ (b V + e τ), A⁻¹ = [[a11, −a01], [−a10, a00]] / det; b = (b0, 0), e = (0, e1).
+    r.ssCurrentPerV = -(a11 * system.b[0]) / det;
+    r.ssSpeedPerV = -(-a10 * system.b[0]) / det;
+    r.ssCurrentPerNm = -(-a01 * system.e[1]) / det;
+    r.ssSpeedPerNm = -(a00 * system.e[1]) / det;
+    // |a01| s² + (a00 − a11) s − |a10| = 0 makes the rows equal.
+    const double p = std::abs(a01), q = a00 - a11, c = std::abs(a10);
+    const double s = p > 0.0 ? (-q + std::sqrt(q * q + 4.0 * p * c)) / (2.0 * p) : 1.0;
+    r.currentScale = s > 0.0 && std::isfinite(s) ? s : 1.0;
+    const double mu = std::max(a00 + p * r.currentScale, a11 + c / r.currentScale);
+    // 1.001: the bound is computed in floating point; keep it on the safe side.
+    r.growth = 1.001 * std::exp(std::max(mu, 0.0) * m_period);
+    r.mmPerRadPerS = 1.001 * m_machine.drive.screwLeadMmPerRad * m_period;
 }
 
 void MachineSimulation::initialise()
@@ -765,31 +810,58 @@ HEXAMILL_PLANT_CLONES bool linearPeriodInLanes(const LegPlant &legs, int substep
 
 HEXAMILL_PHASE int MachineSimulation::plant(const LegVector &voltage)
 {
-    // Run the period without branching per step, keeping each leg's extremes; only when a leg
-    // left its stroke somewhere in it, redo the period step by step to stop at that step.
-    const LegPlant legs(m_drive, m_train, voltage, m_loadTorque);
     const DriveTrain &t = m_train;
     const int effects = (t.friction ? 1 : 0) | (t.currentLimit ? 2 : 0) | (t.backlash ? 4 : 0);
     LegState s;
-    double lo[kLegCount], hi[kLegCount];
     for (int i = 0; i < kLegCount; ++i) {
         s.cur[i] = m_current[i];
         s.spd[i] = m_speed[i];
         s.nut[i] = m_nut[i];
         s.len[i] = m_length[i];
     }
+    // The linear drive: the period in one exact step, unless the bound on a leg's travel over
+    // it reaches an end stop; then the reference steps below find the step that leaves it.
+    if (effects == 0 && !m_options.referencePlant) {
+        const ReachBound &r = m_reach;
+        bool near = false;
+        for (int i = 0; i < kLegCount; ++i) {
+            const double v = voltage[i], tau = m_loadTorque[i];
+            const double iss = r.ssCurrentPerV * v + r.ssCurrentPerNm * tau;
+            const double wss = r.ssSpeedPerV * v + r.ssSpeedPerNm * tau;
+            const double dev
+                = std::max(r.currentScale * std::abs(s.cur[i] - iss), std::abs(s.spd[i] - wss));
+            const double reach = r.mmPerRadPerS * (std::abs(wss) + r.growth * dev);
+            near |= !(s.len[i] - reach > m_strokeMin[i]) | !(s.len[i] + reach < m_strokeMax[i]);
+        }
+        if (!near) {
+            const LegPlant period(m_periodDrive, m_train, voltage, m_loadTorque);
+            period.substep(s);
+            for (int i = 0; i < kLegCount; ++i) {
+                m_current[i] = s.cur[i];
+                m_speed[i] = s.spd[i];
+                m_length[i] = s.len[i];
+            }
+            return -1;
+        }
+    }
+    // Run the period without branching per step, keeping each leg's extremes; only when a leg
+    // left its stroke somewhere in it, redo the period step by step to stop at that step.
+    const bool linear = effects == 0;
+    const LegPlant legs(linear ? m_referenceDrive : m_drive, m_train, voltage, m_loadTorque);
+    const int steps = linear ? m_referenceSubsteps : m_substeps;
+    double lo[kLegCount], hi[kLegCount];
     const LegState saved = s;
     bool outside = false;
-    if (effects == 0) {
-        outside = linearPeriodInLanes(legs, m_substeps, s, m_strokeMin, m_strokeMax);
+    if (linear) {
+        outside = linearPeriodInLanes(legs, steps, s, m_strokeMin, m_strokeMax);
     } else {
-        plantPeriodTracked(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax, lo, hi);
+        plantPeriodTracked(effects, legs, steps, s, m_strokeMin, m_strokeMax, lo, hi);
         for (int i = 0; i < kLegCount; ++i)
             outside |= (lo[i] < m_strokeMin[i]) | (hi[i] > m_strokeMax[i]);
     }
     if (outside) {
         s = saved;
-        plantPeriodStopping(effects, legs, m_substeps, s, m_strokeMin, m_strokeMax);
+        plantPeriodStopping(effects, legs, steps, s, m_strokeMin, m_strokeMax);
     }
     for (int i = 0; i < kLegCount; ++i) {
         m_current[i] = s.cur[i];

@@ -41,13 +41,15 @@ std::shared_ptr<const motion::Trajectory> planExample(const std::string &name,
     return planText(test::readFile(HEXAMILL_SOURCE_DIR "/resources/examples/" + name), m);
 }
 
-/// Runs to the end, recording every sample.
+/// Runs to the end, recording every sample (with the reference plant steps if asked).
 std::vector<ControlSample> run(const MachineModel &m,
-                               const std::shared_ptr<const motion::Trajectory> &traj)
+                               const std::shared_ptr<const motion::Trajectory> &traj,
+                               bool referencePlant = false)
 {
     SimulationOptions o;
     o.holdAtProgramStops = false;
     o.followingErrorLimitMm = 0.0;
+    o.referencePlant = referencePlant;
     MachineSimulation sim(m, traj, o);
     sim.start();
     std::vector<ControlSample> out;
@@ -124,6 +126,9 @@ private slots:
     void currentLimitHoldsTheCurrent();
     void realisticProfileStillTracks();
     void budgetRunsEachEffectAlone();
+    void plantStepsMatchTheReference_data();
+    void plantStepsMatchTheReference();
+    void plantStepsStopAtTheSameEndStop();
 };
 
 void TestDrive::idealProfileIsTheDefaultMachine()
@@ -366,6 +371,7 @@ void TestDrive::noiseStreamIsSeededAndNormal()
     QVERIFY(std::abs(sum / n) < 0.01);
     QVERIFY(std::abs(sumSq / n - 1.0) < 0.01);
     QVERIFY(std::abs(beyond3 / n - 0.0027) < 0.0005); // the normal's tails
+
 }
 
 void TestDrive::frictionStribeckCurveIsFelt()
@@ -447,6 +453,99 @@ void TestDrive::budgetRunsEachEffectAlone()
         QVERIFY2(hasEffect(r, Effect(e))
                      == (Effect(e) != Effect::Calibration && Effect(e) != Effect::LoadTorque),
                  effectName(Effect(e)));
+}
+
+void TestDrive::plantStepsMatchTheReference_data()
+{
+    // ARCHITECTURE.md §5, "Plant steps": the linear drive's one exact step per period is the
+    // reference's ten to rounding (measured: 7e-12 mm); the non-linear drive's fewer steps (six
+    // for the realistic friction) hold friction, the current limit and the dead band over longer
+    // steps, which moves the legs by 2e-5 mm at most. The bounds are the tolerance argued there;
+    // they fail for a period 1e-9 too long (2e-10 mm) and for two steps instead of six (8e-5 mm).
+    QTest::addColumn<QString>("program");
+    QTest::addColumn<bool>("realistic");
+    QTest::addColumn<bool>("sensor");
+    QTest::addColumn<int>("steps");
+    QTest::addColumn<double>("legBoundMm");
+    QTest::addColumn<double>("tipBoundMm");
+    // The tip's bound is the FK's tolerance (1e-9 mm per leg) through the Jacobian, not the
+    // plant's. With the sensor the loop is chaotic at the ADC's step: the samples part like
+    // another noise seed's, so only the RMS tip error is compared (within 3 %).
+    QTest::newRow("ideal square") << "paper-square-reachable.nc" << false << false << 10 << 1e-10
+                                  << 1e-8;
+    QTest::newRow("ideal five-axis")
+        << "five-axis-tilt.nc" << false << false << 10 << 1e-10 << 1e-8;
+    QTest::newRow("drive train square")
+        << "paper-square-reachable.nc" << true << false << 6 << 5e-5 << 5e-5;
+    QTest::newRow("drive train five-axis")
+        << "five-axis-tilt.nc" << true << false << 6 << 5e-5 << 5e-5;
+    QTest::newRow("realistic square")
+        << "paper-square-reachable.nc" << true << true << 6 << 0.0 << 0.0;
+}
+
+void TestDrive::plantStepsMatchTheReference()
+{
+    QFETCH(QString, program);
+    QFETCH(bool, realistic);
+    QFETCH(bool, sensor);
+    QFETCH(int, steps);
+    QFETCH(double, legBoundMm);
+    QFETCH(double, tipBoundMm);
+    MachineModel m = defaultMachine();
+    if (realistic)
+        applyFidelityProfile(m, FidelityProfile::Realistic);
+    if (!sensor) // the drive train and the load alone: the sensor's ADC would amplify any change
+        m.sensor = SensorParameters{};
+    const auto traj = planExample(program.toStdString(), m);
+    {
+        SimulationOptions o, r;
+        r.referencePlant = true;
+        QCOMPARE(MachineSimulation(m, traj, o).plantSteps(), steps);
+        QCOMPARE(MachineSimulation(m, traj, r).plantSteps(), 10);
+    }
+    const auto fast = run(m, traj), reference = run(m, traj, true);
+    QCOMPARE(fast.size(), reference.size());
+    if (sensor) {
+        const auto rms = [](const std::vector<ControlSample> &samples) {
+            double sum = 0.0;
+            for (const ControlSample &s : samples)
+                sum += s.tipErrorMm * s.tipErrorMm;
+            return std::sqrt(sum / double(samples.size()));
+        };
+        const double a = rms(fast), b = rms(reference);
+        qInfo("RMS tip error %.5f mm, reference %.5f mm", a, b);
+        QVERIFY2(std::abs(a - b) <= 0.03 * b, qPrintable(QString::number(a / b)));
+        return;
+    }
+    double leg = 0.0, tip = 0.0;
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+        leg = std::max(leg,
+                       (fast[k].lengthActual - reference[k].lengthActual).cwiseAbs().maxCoeff());
+        tip = std::max(tip, std::abs(fast[k].tipErrorMm - reference[k].tipErrorMm));
+    }
+    qInfo("%s: legs differ by at most %.3g mm, the tool tip's error by %.3g mm",
+          qPrintable(program), leg, tip);
+    QVERIFY2(leg <= legBoundMm, qPrintable(QString::number(leg)));
+    QVERIFY2(tip <= tipBoundMm, qPrintable(QString::number(tip)));
+    QVERIFY(leg > 0.0); // it is another scheme (else this test would test nothing)
+}
+
+void TestDrive::plantStepsStopAtTheSameEndStop()
+{
+    // Near an end stop the linear drive's one step gives way to the reference steps: the same
+    // alarm at the same step as the reference.
+    MachineModel m = defaultMachine();
+    const auto traj = planText("G0 X0 Y0 Z200\nM2\n", m);
+    SimulationOptions o, r;
+    o.followingErrorLimitMm = r.followingErrorLimitMm = 0.0;
+    r.referencePlant = true;
+    MachineSimulation fast(m, traj, o), reference(m, traj, r);
+    fast.runToEnd();
+    reference.runToEnd();
+    QCOMPARE(fast.state(), MachineState::Alarm);
+    QCOMPARE(fast.alarm().code, std::string("end-stop"));
+    QCOMPARE(fast.stepCount(), reference.stepCount());
+    QCOMPARE(fast.alarm().actuator, reference.alarm().actuator);
 }
 
 QTEST_GUILESS_MAIN(TestDrive)

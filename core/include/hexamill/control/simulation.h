@@ -29,6 +29,11 @@ struct SimulationOptions
     /// How long to keep simulating after the trajectory's end, so the final settling is in
     /// the metrics [s].
     double settleTimeS = 0.1;
+    /// Step the plant exactly `plantSubsteps` times per period, whatever the drive: the
+    /// reference scheme the faster default is tested against (ARCHITECTURE.md §5, "Plant steps").
+    /// By default a linear drive takes the period in one exact step, and a non-linear one takes
+    /// as few steps as its friction's stability bound allows (at most `plantSubsteps`).
+    bool referencePlant = false;
 };
 
 enum class MachineState : std::uint8_t {
@@ -136,6 +141,9 @@ public:
     const motion::Trajectory &trajectory() const { return *m_traj; }
     double controlPeriodS() const { return m_period; }
     std::uint64_t stepCount() const { return m_steps; }
+    /// Plant steps per control period with the drive train's non-linear effects (the linear
+    /// drive takes one exact step per period unless a leg is near an end stop).
+    int plantSteps() const { return m_substeps; }
 
 private:
     struct SetPoint;
@@ -171,6 +179,7 @@ private:
     /// The plant steps of one period; with `lo`/`hi` it tracks each leg's extremes, without
     /// them it stops after the first step that leaves a stroke.
     void initialiseDriveTrain();
+    void initialiseReachBound(const DriveSystem &system);
     void initialiseLoad(const Pose &start);
     int stopAtEndStops();
     /// Advance: τ and k to the end of the period, then the program stops, block ends and the
@@ -195,12 +204,24 @@ private:
     MachineModel m_machine;
     std::shared_ptr<const motion::Trajectory> m_traj;
     SimulationOptions m_options;
-    DiscreteDrive m_drive;
+    DiscreteDrive m_drive; ///< one plant step of the non-linear drive (m_substeps a period)
+    DiscreteDrive m_referenceDrive; ///< one of plantSubsteps steps a period
+    DiscreteDrive m_periodDrive;    ///< the whole period (the linear drive)
+    /// Bound on a linear leg's travel over a period (see linearReach() in simulation.cpp).
+    struct ReachBound
+    {
+        double ssCurrentPerV = 0.0, ssCurrentPerNm = 0.0; ///< steady current per volt, per N·m
+        double ssSpeedPerV = 0.0, ssSpeedPerNm = 0.0;     ///< steady speed per volt, per N·m
+        double currentScale = 1.0; ///< weight of the current in the ∞-norm [rad/s per A]
+        double growth = 1.0;       ///< sup over the period of ‖e^{At}‖ in that norm
+        double mmPerRadPerS = 0.0; ///< lead × period: travel per rad/s held for a period
+    } m_reach;
     DriveTrain m_train;
     LegSensor m_sensor;
     StaticLoad m_load;
     double m_period = 1e-3;
-    int m_substeps = 10;
+    int m_substeps = 10;          ///< plant steps per period with the non-linear drive
+    int m_referenceSubsteps = 10; ///< plantSubsteps
     double m_followingLimit = 0.0;
     double m_strokeMin[6] = {}, m_strokeMax[6] = {};
     double m_kRateMax = 1.0; ///< |dk/dt| limit of the feed scale [1/s]
