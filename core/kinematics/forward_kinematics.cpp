@@ -95,6 +95,9 @@ FkResult forwardKinematics(const LegGeometry &geometry, const LegVector &lengths
 namespace {
 /// Leg-length changes that differ from the predicted ones by less are not corrected for [mm].
 constexpr double kJitterMm = 1e-6;
+/// Shorter chord secants are not used to update J⁻¹: the lengths (~600 mm) carry ~1e-13 mm of
+/// rounding, which would reach H relative to the secant [mm].
+constexpr double kSecantMm = 1e-8;
 } // namespace
 
 void FkTracker::reset(const Pose &pose)
@@ -162,11 +165,21 @@ FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
         else
             jitter.setZero();
         double previous = std::numeric_limits<double>::infinity();
+        Vector6d step, fPrevious;
         for (int it = 0; it < 4; ++it) {
             const Vector6d f = inverseKinematics(geometry, Pose::fromVector(q)) - lengths;
             const double residual = f.cwiseAbs().maxCoeff();
             if (it == 0) // c = l(q + q̇) − l − Δl = f₀ + Δl_now − Δl − (what q was corrected for)
                 m_nextCurvature = f + (lengths - m_lengths) - m_legDelta - jitter;
+            else {
+                // The chord step and the change of the residual it made are a secant too:
+                // Broyden's update along it corrects H in the jitter's direction, which the
+                // motion's secant (accept()) never visits.
+                const Vector6d y = f - fPrevious;
+                const double yy = y.squaredNorm();
+                if (yy > kSecantMm * kSecantMm)
+                    m_inverse += (step - m_inverse * y) * (y.transpose() / yy);
+            }
             if (residual <= options.toleranceMm) {
                 accept(q, lengths, true);
                 result.pose = m_pose;
@@ -179,7 +192,9 @@ FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
             if (!(residual < 0.25 * previous) && it > 0)
                 break;
             previous = residual;
-            q -= m_inverse * f;
+            step = -(m_inverse * f);
+            fPrevious = f;
+            q += step;
         }
     }
     // Full Newton from the last pose, then keep its Jacobian's inverse for the next calls.

@@ -46,7 +46,8 @@ FkResult forwardKinematics(const MachineModel &machine, const LegVector &lengths
                            const FkOptions &options = {});
 
 /// Forward kinematics for tracking a pose that moves a little between calls (a control loop):
-/// Newton's chord method, reusing the inverted Jacobian of an earlier solve for as long as it
+/// Newton's chord method, reusing the inverted Jacobian of an earlier solve (kept up to date with
+/// Broyden's update along the motion's secant and each chord step's) for as long as it
 /// converges fast, and falling back to forwardKinematics() when it does not. Same answer and
 /// tolerance as forwardKinematics(), at a fraction of the cost per sample.
 class FkTracker
