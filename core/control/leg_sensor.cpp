@@ -14,11 +14,6 @@ std::uint64_t splitMix64(std::uint64_t &x)
     return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t x, int k)
-{
-    return (x << k) | (x >> (64 - k));
-}
-
 /// 1 − e^{−2π f T}: the step response of a first-order lag sampled every T (1 when f = 0).
 double firstOrderAlpha(double cutoffHz, double periodS)
 {
@@ -31,36 +26,62 @@ void NormalNoise::reset(std::uint64_t seed)
 {
     for (std::uint64_t &s : m_s)
         s = splitMix64(seed);
-    m_haveSpare = false;
 }
 
-std::uint64_t NormalNoise::bits()
+namespace {
+// Marsaglia and Tsang (2000), 128 layers: r is where the base layer's tail starts and v the area
+// of every layer under f(x) = e^{−x²/2} (the normal density without its 1/√(2π)).
+constexpr double kZigR = 3.442619855899;
+constexpr double kZigV = 9.91256303526217e-3;
+} // namespace
+
+NormalNoise::Ziggurat NormalNoise::makeZiggurat()
 {
-    const std::uint64_t result = rotl(m_s[1] * 5, 7) * 9;
-    const std::uint64_t t = m_s[1] << 17;
-    m_s[2] ^= m_s[0];
-    m_s[3] ^= m_s[1];
-    m_s[1] ^= m_s[2];
-    m_s[0] ^= m_s[3];
-    m_s[2] ^= t;
-    m_s[3] = rotl(m_s[3], 45);
-    return result;
+    // Layer i ≥ 1 is the rectangle [0, x[i]] × [f(x[i]), f(x[i+1])] of area v: x[i+1] follows
+    // from x[i] (f(x[i+1]) − f(x[i])) = v. Below |x| < x[i+1] it lies under the curve. The base
+    // layer, [0, r] × [0, f(r)] and the tail beyond r, also of area v, is drawn as a rectangle of
+    // width x[0] = v / f(r): beyond r means the tail. With these r and v, x[128] = 0.
+    Ziggurat z{};
+    double f = std::exp(-0.5 * kZigR * kZigR);
+    z.x[0] = kZigV / f;
+    z.x[1] = kZigR;
+    for (int i = 2; i < 128; ++i) {
+        z.x[i] = std::sqrt(-2.0 * std::log(kZigV / z.x[i - 1] + f));
+        f = std::exp(-0.5 * z.x[i] * z.x[i]);
+    }
+    z.x[128] = 0.0;
+    for (int i = 0; i < 128; ++i)
+        z.ratio[i] = z.x[i + 1] / z.x[i];
+    return z;
 }
 
-double NormalNoise::pair()
+double NormalNoise::edge(int layer, double u)
 {
-    // Marsaglia's polar method: a point uniform in the unit disc gives two deviates for one
-    // logarithm and one square root (no sine or cosine).
-    double u, v, s;
-    do {
-        u = double(bits() >> 11) * 0x1.0p-52 - 1.0;
-        v = double(bits() >> 11) * 0x1.0p-52 - 1.0;
-        s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double f = std::sqrt(-2.0 * std::log(s) / s);
-    m_spare = v * f;
-    m_haveSpare = true;
-    return u * f;
+    const Ziggurat &z = ziggurat();
+    for (;;) {
+        if (layer == 0) {
+            // The tail beyond r: x = r − ln(U₁)/r, accepted when −2 ln U₂ ≥ (x − r)².
+            double a, b;
+            do {
+                a = -std::log(uniform()) / kZigR;
+                b = -std::log(uniform());
+            } while (2.0 * b < a * a);
+            return u < 0.0 ? -(kZigR + a) : kZigR + a;
+        }
+        // The wedge between the rectangle and the curve: accept x with probability
+        // (f(x) − f(x[i])) / (f(x[i+1]) − f(x[i])), written relative to f(x).
+        const double x = u * z.x[layer];
+        const double f0 = std::exp(-0.5 * (z.x[layer] * z.x[layer] - x * x));
+        const double f1 = std::exp(-0.5 * (z.x[layer + 1] * z.x[layer + 1] - x * x));
+        if (f1 + uniform() * (f0 - f1) < 1.0)
+            return x;
+        // Rejected: a new draw, the fast path first.
+        const std::uint64_t b = bits();
+        layer = int(b & 127u);
+        u = double(b >> 11) * 0x1.0p-52 - 1.0;
+        if (std::abs(u) < z.ratio[layer])
+            return u * z.x[layer];
+    }
 }
 
 LegSensor::LegSensor(const SensorParameters &p, const std::array<ActuatorLimits, 6> &actuators,

@@ -372,6 +372,24 @@ void TestDrive::noiseStreamIsSeededAndNormal()
     QVERIFY(std::abs(sumSq / n - 1.0) < 0.01);
     QVERIFY(std::abs(beyond3 / n - 0.0027) < 0.0005); // the normal's tails
 
+    // The ziggurat's shape: the counts in half-σ bins from −4σ to 4σ (and the two tails) against
+    // the normal's, each within 4.5 standard deviations of its binomial count (a wedge test
+    // that always accepts, or a tail drawn from the wrong side, fails it).
+    NormalNoise z(11);
+    const int m = 2000000;
+    std::vector<int> bins(18, 0);
+    for (int k = 0; k < m; ++k) {
+        const double x = z.next();
+        bins[std::size_t(std::clamp(int(std::floor(2.0 * x)) + 9, 0, 17))] += 1;
+    }
+    const auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+    for (int b = 0; b < 18; ++b) {
+        const double lo = b == 0 ? -INFINITY : 0.5 * (b - 9), hi = b == 17 ? INFINITY : lo + 0.5;
+        const double p = cdf(b == 0 ? -4.0 : hi) - cdf(b == 0 ? -INFINITY : lo);
+        const double expected = p * m, sd = std::sqrt(m * p * (1.0 - p));
+        QVERIFY2(std::abs(bins[std::size_t(b)] - expected) < 4.5 * sd,
+                 qPrintable(QString("bin %1: %2, expected %3").arg(b).arg(bins[b]).arg(expected)));
+    }
 }
 
 void TestDrive::frictionStribeckCurveIsFelt()

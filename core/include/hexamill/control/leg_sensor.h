@@ -10,7 +10,10 @@
 namespace hexamill::control {
 
 /// Standard normal deviates, deterministic per seed: xoshiro256** (Blackman and Vigna) and
-/// Marsaglia's polar method, two deviates per accepted pair of uniforms.
+/// Marsaglia and Tsang's ziggurat with 128 layers (as improved by Doornik, 2005: the layer and
+/// the uniform come from separate bits of one draw). Nearly 99 % of the deviates cost one draw,
+/// a table look-up, a multiply and a compare; the rest take the wedge test (two exponentials)
+/// or the tail beyond r = 3.4426 (Marsaglia's tail method, two logarithms per try).
 class NormalNoise
 {
 public:
@@ -18,20 +21,49 @@ public:
     void reset(std::uint64_t seed);
     double next()
     {
-        if (m_haveSpare) {
-            m_haveSpare = false;
-            return m_spare;
-        }
-        return pair();
+        const std::uint64_t b = bits();
+        const int layer = int(b & 127u);
+        const double u = double(b >> 11) * 0x1.0p-52 - 1.0; // [−1, 1), 2⁻⁵² apart
+        const Ziggurat &z = ziggurat();
+        if (std::abs(u) < z.ratio[layer])
+            return u * z.x[layer]; // inside the layer's rectangle
+        return edge(layer, u);
+    }
+
+    /// Layer edges x[0..128] (x[0] = v / f(r): the base layer's rectangle of area v, x[1] = r,
+    /// x[128] = 0) and ratio[i] = x[i+1] / x[i], computed once.
+    struct Ziggurat
+    {
+        double x[129];
+        double ratio[128];
+    };
+    static const Ziggurat &ziggurat()
+    {
+        static const Ziggurat z = makeZiggurat();
+        return z;
     }
 
 private:
-    std::uint64_t bits();
-    double pair();
+    static Ziggurat makeZiggurat();
+    std::uint64_t bits()
+    {
+        const auto rotl = [](std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); };
+        const std::uint64_t result = rotl(m_s[1] * 5, 7) * 9;
+        const std::uint64_t t = m_s[1] << 17;
+        m_s[2] ^= m_s[0];
+        m_s[3] ^= m_s[1];
+        m_s[1] ^= m_s[2];
+        m_s[0] ^= m_s[3];
+        m_s[2] ^= t;
+        m_s[3] = rotl(m_s[3], 45);
+        return result;
+    }
+    /// A uniform deviate in (0, 1).
+    double uniform() { return (double(bits() >> 11) + 0.5) * 0x1.0p-53; }
+    /// The draw fell outside its layer's rectangle: the wedge or the tail, else a new draw.
+    double edge(int layer, double u);
 
     std::uint64_t m_s[4] = {};
-    double m_spare = 0.0;
-    bool m_haveSpare = false;
 };
 
 /// The six linear potentiometers as the controller reads them, once per control period:
