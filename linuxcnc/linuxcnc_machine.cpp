@@ -1,5 +1,6 @@
 #include "linuxcnc/linuxcnc_machine.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -87,6 +88,17 @@ void LinuxcncMachine::command(const QString &what, Done done)
 void LinuxcncMachine::setFeedOverride(double percent, Done done)
 {
     command(QStringLiteral("feed_override %1").arg(qRound(percent)), std::move(done));
+}
+
+void LinuxcncMachine::jogIncrement(int axis, double distance, double speedPerMin, Done done)
+{
+    static const char kAxes[] = "XYZABC";
+    // linuxcncrsh: the sign of the speed is the direction, the increment is positive.
+    command(QStringLiteral("jog_incr %1 %2 %3")
+                .arg(QLatin1Char(kAxes[std::clamp(axis, 0, 5)]))
+                .arg(distance < 0 ? -speedPerMin : speedPerMin, 0, 'f', 3)
+                .arg(std::abs(distance), 0, 'f', 6),
+            std::move(done));
 }
 
 void LinuxcncMachine::poll()

@@ -94,6 +94,15 @@ public:
     void resume(Done done) { command(QStringLiteral("resume"), std::move(done)); }
     void abort(Done done) { command(QStringLiteral("abort"), std::move(done)); }
     void setFeedOverride(double percent, Done done);
+    /// `set teleop_enable on|off`: jogs move X Y Z A B C (world) instead of joints.
+    void teleop(bool on, Done done)
+    {
+        command(on ? QStringLiteral("teleop_enable on") : QStringLiteral("teleop_enable off"),
+                std::move(done));
+    }
+    /// `set jog_incr AXIS SPEED INCR`: one increment of axis 0 ... 5 (X Y Z A B C, teleop) by
+    /// |distance| [mm or deg] at `speed` [per minute], in the direction of distance's sign.
+    void jogIncrement(int axis, double distance, double speedPerMin, Done done);
 
     /// Reads LinuxCNC's queued messages (`get error`, `get operator_text`,
     /// `get operator_display`, each until "OK", at most 20) into linuxcncMessage(), then `done`.

@@ -46,6 +46,7 @@ add_library(hexamill_ui STATIC
     ui.qrc
     ${HEXAMILL_UI_VIEW3D_SOURCES}
     ${HEXAMILL_UI_CHARTS_SOURCES}
+    main_window_linuxcnc_manual.cpp # (last: the unity batches before it stay as they were)
 )
 add_library(hexamill::ui ALIAS hexamill_ui)
 target_include_directories(hexamill_ui PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -13,6 +13,7 @@
 #include <QLocale>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QStandardItemModel>
 #include <QTextEdit>
 
 #include <algorithm>
@@ -125,6 +126,7 @@ void JogPanel::retranslate()
     fillSteps(m_angular, kAngularSteps.data(), kAngularSteps.size(), QStringLiteral("°"));
     m_linear->setCurrentIndex(std::max(0, linear));
     m_angular->setCurrentIndex(std::max(0, angular));
+    applyContinuous();
     m_linearLabel->setText(tr("X Y Z step", "jog increment of the linear axes"));
     m_angularLabel->setText(tr("A B C step", "jog increment of the rotary axes"));
     m_speedLabel->setText(tr("Jog speed"));
@@ -193,6 +195,34 @@ void JogPanel::setAvailable(bool available, const QString &reason)
     setToolTip(available ? QString() : reason);
 }
 
+void JogPanel::setHomeAvailable(bool available, const QString &reason)
+{
+    m_home->setEnabled(available);
+    m_home->setToolTip(available ? tr("Move every axis to the machine's home position (Ctrl+Home)")
+                                 : reason);
+}
+
+void JogPanel::setContinuousAllowed(bool allowed, const QString &reason)
+{
+    m_continuousAllowed = allowed;
+    m_continuousReason = reason;
+    applyContinuous();
+}
+
+void JogPanel::applyContinuous()
+{
+    for (QComboBox *box : {m_linear, m_angular}) {
+        auto *model = qobject_cast<QStandardItemModel *>(box->model());
+        if (QStandardItem *item = model ? model->item(0) : nullptr) {
+            item->setEnabled(m_continuousAllowed);
+            item->setToolTip(m_continuousAllowed ? QString() : m_continuousReason);
+        }
+        box->setToolTip(m_continuousAllowed ? QString() : m_continuousReason);
+        if (!m_continuousAllowed && box->currentIndex() == 0)
+            box->setCurrentIndex(1);
+    }
+}
+
 void JogPanel::setHomed(bool homed)
 {
     m_isHomed = homed;
@@ -258,6 +288,8 @@ bool JogPanel::handleKey(QKeyEvent *event, bool press)
         return true;
     }
     if (press && event->key() == Qt::Key_C && !mods) {
+        if (!m_continuousAllowed)
+            return true;
         m_linear->setCurrentIndex(0);
         m_angular->setCurrentIndex(0);
         return true;

@@ -36,6 +36,15 @@ public:
     double angularSpeed() const; ///< [deg/min]
     void setAvailable(bool available, const QString &reason = {});
     void setHomed(bool homed);
+    /// Home all on its own (after setAvailable): LinuxCNC homes while jogging is not possible.
+    void setHomeAvailable(bool available, const QString &reason = {});
+    /// Continuous jogging offered or not (LinuxCNC: only increments), and why not: the
+    /// "Continuous" entries are disabled with `reason` as their tool tip, the C key does nothing,
+    /// and a continuous choice becomes the smallest increment.
+    void setContinuousAllowed(bool allowed, const QString &reason = {});
+    bool continuousAllowed() const { return m_continuousAllowed; }
+    QComboBox *linearIncrementBox() const { return m_linear; }
+    QComboBox *angularIncrementBox() const { return m_angular; }
     QPushButton *button(int axis, int sign) const;
     QPushButton *homeButton() const { return m_home; }
     QString homedText() const; ///< for tests
@@ -61,6 +70,7 @@ private:
     void retranslate();
     bool keysActive() const;
     bool handleKey(QKeyEvent *event, bool press);
+    void applyContinuous();
 
     std::array<QPushButton *, 12> m_buttons{}; ///< axis * 2 + (sign > 0)
     QComboBox *m_linear, *m_angular;
@@ -70,6 +80,8 @@ private:
     QWidget *m_window = nullptr;
     std::vector<QPointer<QWidget>> m_excluded;
     bool m_available = true, m_isHomed = false;
+    bool m_continuousAllowed = true;
+    QString m_continuousReason;
     int m_keyAxis = -1; ///< the axis a held key jogs
 };
 

@@ -33,6 +33,8 @@ LinuxcncBackend::LinuxcncBackend(QObject *parent)
     });
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linkDown, this, [this](const QString &reason) {
         m_runStarted = false;
+        // An MDI command or a jog in progress is not sent again; LinuxCNC may still finish it.
+        endManual(false, tr("the link to LinuxCNC dropped: %1").arg(reason));
         setLink(Link::Offline);
         emit message(true, tr("LinuxCNC disconnected: %1").arg(reason));
     });
@@ -59,6 +61,7 @@ void LinuxcncBackend::disconnectFrom()
         return;
     m_lcnc.disconnectFromServer();
     m_runStarted = false;
+    endManual(false, tr("disconnected from LinuxCNC"));
     setLink(Link::Offline);
 }
 
@@ -151,6 +154,8 @@ void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
 {
     if (m_link == Link::Checking && s.allHomed())
         check(s);
+    if (m_manual != Manual::None && m_manualSent)
+        trackManual(s);
     const control::ControlSample sample = toSample(s);
     if (m_runStarted) {
         ++m_runPolls;
@@ -218,6 +223,144 @@ control::RunnerStatus LinuxcncBackend::runnerStatus(bool loaded) const
         st.state = control::MachineState::Idle;
     }
     return st;
+}
+
+QString LinuxcncBackend::manualRefusal() const
+{
+    const LinuxcncStatus &l = m_lcnc.status();
+    switch (m_link) {
+    case Link::Offline:
+    case Link::Connecting:
+        return tr("LinuxCNC is not connected.");
+    case Link::Refused:
+        return tr("LinuxCNC's configuration does not match the machine file.");
+    case Link::Checking:
+        return tr("LinuxCNC is not homed: press Home all first.");
+    case Link::Ready:
+        break;
+    }
+    if (l.estop)
+        return tr("LinuxCNC is in E-stop: Machine ▸ LinuxCNC: Estop Reset and Machine On.");
+    if (!l.machineOn)
+        return tr("LinuxCNC's machine is off: Machine ▸ LinuxCNC: Estop Reset and Machine On.");
+    // (An MDI command makes LinuxCNC's program_status RUNNING too: it is named first.)
+    if (m_manual != Manual::None)
+        return tr("LinuxCNC is still running the last manual command.");
+    if (m_runStarted || l.program == ProgramStatus::Running || l.program == ProgramStatus::Paused)
+        return tr("Not while a program runs or is held on LinuxCNC.");
+    return {};
+}
+
+bool LinuxcncBackend::sendMdi(const QString &line, bool moves, const std::array<double, 6> &target,
+                              QString *error)
+{
+    const QString why = manualRefusal();
+    if (!why.isEmpty() || line.contains(QLatin1Char('\n'))) {
+        if (error)
+            *error = why.isEmpty() ? tr("One line at a time.") : why;
+        return false;
+    }
+    m_manual = Manual::Mdi;
+    m_manualSent = false;
+    m_manualMoves = moves;
+    m_manualTarget = target;
+    m_lcnc.setMode(QStringLiteral("mdi"), [this, line](bool ok, const QString &reply) {
+        if (refusedManual(ok, reply, QStringLiteral("mode mdi")))
+            return;
+        // Sent once, never again (a drop ends it: see linkDown).
+        m_lcnc.mdi(line, [this, line](bool ok2, const QString &reply2) {
+            if (refusedManual(ok2, reply2, QStringLiteral("mdi ") + line))
+                return;
+            manualSent();
+        });
+    });
+    return true;
+}
+
+bool LinuxcncBackend::refusedManual(bool ok, const QString &reply, const QString &what)
+{
+    if (!ok)
+        endManual(false, reply.isEmpty() ? tr("the link to LinuxCNC dropped")
+                                         : tr("LinuxCNC refused 'set %1': %2").arg(what, reply));
+    return !ok;
+}
+
+void LinuxcncBackend::manualSent()
+{
+    m_manualSent = true;
+    m_manualSeenRunning = false;
+    m_manualPolls = 0;
+    m_manualStill = 0;
+    m_manualLastPose = m_lcnc.status().pose;
+}
+
+bool LinuxcncBackend::sendJog(int axis, double distance, double speedPerMin, QString *error)
+{
+    const QString why = manualRefusal();
+    if (!why.isEmpty() || axis < 0 || axis > 5 || !(std::abs(distance) > 0.0)
+        || !(speedPerMin > 0.0)) {
+        if (error)
+            *error = why.isEmpty() ? tr("No such jog.") : why;
+        return false;
+    }
+    m_manual = Manual::Jog;
+    m_manualSent = false;
+    m_manualMoves = true;
+    m_manualTarget = m_lcnc.status().pose;
+    m_manualTarget[std::size_t(axis)] += distance;
+    m_lcnc.setMode(QStringLiteral("manual"), [=, this](bool ok, const QString &reply) {
+        if (refusedManual(ok, reply, QStringLiteral("mode manual")))
+            return;
+        m_lcnc.teleop(true, [=, this](bool ok2, const QString &reply2) {
+            if (refusedManual(ok2, reply2, QStringLiteral("teleop_enable on")))
+                return;
+            m_lcnc.jogIncrement(axis, distance, speedPerMin,
+                                [this](bool ok3, const QString &reply3) {
+                                    if (!refusedManual(ok3, reply3, QStringLiteral("jog_incr")))
+                                        manualSent();
+                                });
+        });
+    });
+    return true;
+}
+
+void LinuxcncBackend::trackManual(const LinuxcncStatus &s)
+{
+    ++m_manualPolls;
+    double moved = 0.0, off = 0.0;
+    for (std::size_t k = 0; k < 6; ++k) {
+        moved = std::max(moved, std::abs(s.pose[k] - m_manualLastPose[k]));
+        off = std::max(off, std::abs(s.pose[k] - m_manualTarget[k]));
+    }
+    m_manualLastPose = s.pose;
+    m_manualStill = moved < 1e-6 ? m_manualStill + 1 : 0;
+    const bool busy = s.program == ProgramStatus::Running || s.program == ProgramStatus::Paused;
+    m_manualSeenRunning = m_manualSeenRunning || busy || moved >= 1e-6;
+    if (busy)
+        return;
+    // The poll after the acknowledgement is the first to see the command (LinuxCNC answers
+    // in order): idle there means done for a line without motion. A move is done at its
+    // target, or once LinuxCNC has stood still for 0.2 s (it stopped short: its own limit,
+    // an abort, an error, which comes as its message).
+    const bool arrived = off < 1e-4;
+    if (!m_manualMoves) {
+        if (m_manualPolls >= 1)
+            endManual(true, {});
+        return;
+    }
+    if (arrived && (m_manual == Manual::Jog || m_manualSeenRunning || m_manualPolls >= 2))
+        endManual(true, {});
+    else if (m_manualStill >= 5 && (m_manualSeenRunning || m_manualPolls >= 25))
+        endManual(false, tr("LinuxCNC stopped %1 from the target").arg(off, 0, 'f', 3));
+}
+
+void LinuxcncBackend::endManual(bool ok, const QString &message)
+{
+    if (m_manual == Manual::None)
+        return;
+    m_manual = Manual::None;
+    m_manualSent = false;
+    emit manualFinished(ok, message);
 }
 
 void LinuxcncBackend::cycleStart()

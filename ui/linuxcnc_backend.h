@@ -72,6 +72,23 @@ public:
     /// The run controls' view of LinuxCNC (`loaded`: a program may be started).
     control::RunnerStatus runnerStatus(bool loaded) const;
 
+    /// A manual command on LinuxCNC (issue 18): an MDI line or an incremental jog.
+    enum class Manual { None, Mdi, Jog };
+    Manual manualRunning() const { return m_manual; }
+    /// Why LinuxCNC takes no MDI command or jog now (empty: it does): not Ready (not homed,
+    /// refused configuration), estop, machine off, a program or another manual command runs.
+    QString manualRefusal() const;
+    /// Sends one MDI line HexaMill has validated from LinuxCNC's pose: `set mode mdi`, then
+    /// `set mdi LINE`. manualFinished() once LinuxCNC's interpreter is idle again (and, for a
+    /// move, it stands at `target`, X Y Z [mm] A B C [deg], or has stopped). False with `error`
+    /// when refused at once (manualRefusal()); nothing is sent then.
+    bool sendMdi(const QString &line, bool moves, const std::array<double, 6> &target,
+                 QString *error);
+    /// One incremental jog in world coordinates, already shortened to HexaMill's limits:
+    /// `set mode manual`, `set teleop_enable on`, `set jog_incr AXIS SPEED INCR`.
+    /// manualFinished() once LinuxCNC stands at the end of it, or has stopped.
+    bool sendJog(int axis, double distance, double speedPerMin, QString *error);
+
     void cycleStart() override;
     void feedHold() override;
     void resume() override;
@@ -88,11 +105,19 @@ signals:
     void sampleReady(const hexamill::control::ControlSample &sample);
     /// LinuxCNC went idle after a run: the following error over it (linuxcncMetrics).
     void runEnded(const hexamill::control::Metrics &metrics);
+    /// The MDI command or jog sendMdi()/sendJog() sent has ended: `ok` false when LinuxCNC
+    /// refused it (a NAK), the link dropped or LinuxCNC stopped short of the target.
+    void manualFinished(bool ok, const QString &message);
 
 private:
     void setLink(Link link);
     void onStatus(const linuxcnc::LinuxcncStatus &s);
     void check(const linuxcnc::LinuxcncStatus &s);
+    void trackManual(const linuxcnc::LinuxcncStatus &s);
+    void endManual(bool ok, const QString &message);
+    /// A NAK or a drop of one of a manual command's `set`s ends it (true); false on an ACK.
+    bool refusedManual(bool ok, const QString &reply, const QString &what);
+    void manualSent();
     control::ControlSample toSample(const linuxcnc::LinuxcncStatus &s);
     /// One `set`; a NAK is reported as message() naming it, then `then` runs only on an ACK.
     void send(const QString &what, const std::function<void(linuxcnc::LinuxcncMachine::Done)> &cmd,
@@ -112,6 +137,14 @@ private:
     control::ControlSample m_last;
     double m_lastPollS = 0.0;
     bool m_haveLast = false;
+    Manual m_manual = Manual::None;
+    bool m_manualSent = false;  ///< its last `set` was acknowledged
+    bool m_manualMoves = false; ///< an MDI line with motion (or a jog)
+    bool m_manualSeenRunning = false;
+    int m_manualPolls = 0; ///< polls since the acknowledgement
+    int m_manualStill = 0; ///< of them, polls in a row where LinuxCNC did not move
+    std::array<double, 6> m_manualTarget{};
+    std::array<double, 6> m_manualLastPose{};
 };
 
 } // namespace hexamill::ui

@@ -55,6 +55,7 @@ struct LineIndexedText;
 class MachineReadout;
 class MachineView3D;
 class ManualControl;
+struct ManualMove;
 class MdiPanel;
 class ModalStateBar;
 class PlacementController;
@@ -229,6 +230,12 @@ private:
     void homeAll();
     void onManualFinished(const QString &message);
     void updateManualState(const control::RunnerStatus &status);
+    // MDI and jog on LinuxCNC (main_window_linuxcnc_manual.cpp).
+    void connectLinuxcncManual();
+    void runMdiOnLinuxcnc(const QString &command);
+    void jogOnLinuxcnc(int axis, int sign);
+    void onLinuxcncManualFinished(bool ok, const QString &message);
+    void updateManualStateLinuxcnc();
     void showLiveValues(const std::vector<control::ControlSample> &samples);
     /// The analysed program starts where the machine stands (else it is validated again).
     bool resultStartsHere() const;
@@ -335,7 +342,10 @@ private:
     LinuxcncBackend *m_lcnc = nullptr;
     PasswordStore *m_passwords = nullptr;
     QAction *m_connectAct = nullptr, *m_disconnectAct = nullptr, *m_machineOnAct = nullptr;
-    int m_lcncShownKey = -1; ///< the LinuxCNC state last shown (updateRunState on a change)
+    std::shared_ptr<const ManualMove> m_lcncMove; ///< the MDI line LinuxCNC runs (null: none)
+    QString m_lcncManualText; ///< that line, or why the jog LinuxCNC runs was shortened
+    QString m_lcncManualKey;  ///< the manual state last shown for LinuxCNC
+    int m_lcncShownKey = -1;  ///< the LinuxCNC state last shown (updateRunState on a change)
     AnalysisController *m_analysis = nullptr;
     LargeFileReader *m_reader = nullptr;
     PlacementController *m_placement = nullptr;

@@ -84,6 +84,7 @@ void MainWindow::connectManual()
     m_modalBar->setModal(m_manual->modal(), -1.0, false);
 
     connect(m_mdi, &MdiPanel::commandEntered, this, &MainWindow::runMdi);
+    connectLinuxcncManual();
     connect(m_jog, &JogPanel::jogPressed, this, &MainWindow::onJogPressed);
     connect(m_jog, &JogPanel::jogReleased, this, &MainWindow::onJogReleased);
     connect(m_jog, &JogPanel::homeRequested, this, &MainWindow::homeAll);
@@ -113,6 +114,10 @@ void MainWindow::connectManual()
 
 void MainWindow::runMdi(const QString &command)
 {
+    if (linuxcncConnected()) {
+        runMdiOnLinuxcnc(command); // never the simulated machine while connected
+        return;
+    }
     QString error;
     int column = 0;
     if (!m_manual->runMdi(command, &error, &column)) {
@@ -125,6 +130,10 @@ void MainWindow::runMdi(const QString &command)
 
 void MainWindow::onJogPressed(int axis, int sign)
 {
+    if (linuxcncConnected()) {
+        jogOnLinuxcnc(axis, sign);
+        return;
+    }
     const double step = m_jog->increment(axis);
     QString error;
     if (!m_manual->jog(axis, sign * (step > 0.0 ? step : 1.0), step == 0.0, &error))
@@ -134,6 +143,8 @@ void MainWindow::onJogPressed(int axis, int sign)
 
 void MainWindow::onJogReleased(int axis)
 {
+    if (linuxcncConnected())
+        return; // (LinuxCNC jogs by increments: each one ends by itself)
     if (m_jog->increment(axis) == 0.0)
         m_manual->jogStop();
 }
@@ -162,6 +173,10 @@ void MainWindow::updateManualState(const control::RunnerStatus &st)
     // MDI and jog while the machine stands: not while a program runs or holds, nor in alarm.
     // During a manual move the MDI line stays editable (the next command may be typed; Enter
     // is refused until the machine stands), so it keeps the keyboard focus.
+    if (linuxcncConnected()) {
+        updateManualStateLinuxcnc();
+        return;
+    }
     const bool alarm = st.loaded && st.state == control::MachineState::Alarm;
     const bool manual = m_manual->running() != ManualControl::Kind::None;
     const bool program = runnerBusy(st) && !manual;
@@ -169,6 +184,7 @@ void MainWindow::updateManualState(const control::RunnerStatus &st)
                                  : tr("Not while the machine moves or a program is held.");
     m_mdi->setAvailable(!(program || alarm), program || alarm ? reason : QString());
     m_jog->setAvailable(!(program || alarm || manual), reason);
+    m_jog->setHomeAvailable(!(program || alarm || manual), reason);
     if (!manual && !runnerBusy(st))
         m_modalBar->setActualFeed(-1.0);
 }

@@ -90,14 +90,15 @@ ManualMove ManualControl::parseAndValidate(const std::string &text, const QStrin
     return validateWith(text, name, m_modal, m_feed);
 }
 
-ManualMove ManualControl::validateWith(const std::string &text, const QString &name,
-                                       const gcode::ModalState &modal, double feed) const
+ManualMove ManualControl::validateFrom(const std::string &text, const QString &name,
+                                       const gcode::ModalState &modal, double feed,
+                                       const Pose &from) const
 {
     const MachineModel &machine = m_session->machine();
     gcode::ParseOptions po = validate::parseOptionsFor(machine);
     po.workOffsets = m_session->workOffsets();
     po.tools = m_session->tools();
-    po.start = position();
+    po.start = motion::toPosition(from);
     po.modal = modal;
     po.modal.localOffset = m_session->g92(); // the Work Offsets page's G92 (MDI G92 too)
     po.feedMmPerMin = feed;
@@ -133,7 +134,25 @@ ManualMove ManualControl::buildMdi(const QString &line) const
     return parseAndValidate(line.toStdString(), tr("MDI"));
 }
 
+ManualMove ManualControl::buildMdiFrom(const QString &line, const Pose &from) const
+{
+    return validateFrom(line.toStdString(), tr("MDI"), m_modal, m_feed, from);
+}
+
+void ManualControl::adoptModal(const ManualMove &move)
+{
+    m_modal = move.endModal;
+    m_feed = move.endFeedMmPerMin;
+    keepG92();
+}
+
 ManualMove ManualControl::buildJog(int axis, double distance, QString *limitNote) const
+{
+    return buildJogFrom(axis, distance, m_pose, limitNote);
+}
+
+ManualMove ManualControl::buildJogFrom(int axis, double distance, const Pose &from,
+                                       QString *limitNote) const
 {
     ManualMove move;
     if (axis < 0 || axis > 5 || !std::isfinite(distance) || distance == 0.0) {
@@ -146,7 +165,7 @@ ManualMove ManualControl::buildJog(int axis, double distance, QString *limitNote
     const double wanted = rotary ? degToRad(std::abs(distance)) : std::abs(distance);
     const MachineModel &machine = m_session->machine();
     const Eigen::Vector3d tool = machine.toolOffset + Eigen::Vector3d(0, 0, m_modal.toolLengthMm);
-    const validate::Reach reach = validate::reachAlong(machine, tool, m_pose, direction, wanted);
+    const validate::Reach reach = validate::reachAlong(machine, tool, from, direction, wanted);
     const QString limit = limitText(reach.stop);
     double go = reach.distance;
     if ((rotary ? radToDeg(go) : go) < kSmallestJog) {
@@ -168,12 +187,14 @@ ManualMove ManualControl::buildJog(int axis, double distance, QString *limitNote
     // The rigorous check of the whole move may still find a limit the stepped search passed
     // over: then shorter.
     for (int attempt = 0; attempt < 8; ++attempt) {
-        const Pose target = Pose::fromVector(m_pose.toVector() + go * direction);
-        move = validateWith(
+        const Pose target = Pose::fromVector(from.toVector() + go * direction);
+        move = validateFrom(
             machineMove(motion::toPosition(target), "G1", rotary ? m_jogAngular : m_jogLinear),
-            tr("Jog"), modal, 0.0);
-        if (move.trajectory)
+            tr("Jog"), modal, 0.0, from);
+        if (move.trajectory) {
+            move.jogDistance = (distance > 0 ? 1.0 : -1.0) * (rotary ? radToDeg(go) : go);
             break;
+        }
         go *= 0.8;
     }
     move.endModal = m_modal; // a jog changes no modal state

@@ -29,6 +29,8 @@ struct ManualMove
     int errorColumn = 0;                                  ///< MDI: column of the error (1-based)
     gcode::ModalState endModal;                           ///< the modal state after it
     double endFeedMmPerMin = 0.0;
+    /// A jog: how far it goes along its axis after the limits [mm or deg], with its sign.
+    double jogDistance = 0.0;
 };
 
 /// Where the simulated machine stands and the manual operations on it: MDI, jog and Home all.
@@ -63,6 +65,14 @@ public:
     /// `limitNote` says which limit shortened it (empty: none).
     ManualMove buildJog(int axis, double distance, QString *limitNote = nullptr) const;
     ManualMove buildHome() const;
+    /// As buildMdi and buildJog, from `from` instead of where the simulated machine stands:
+    /// a command for LinuxCNC, validated from LinuxCNC's pose (issue 18).
+    ManualMove buildMdiFrom(const QString &line, const Pose &from) const;
+    ManualMove buildJogFrom(int axis, double distance, const Pose &from,
+                            QString *limitNote = nullptr) const;
+    /// An MDI command another machine (LinuxCNC) ran: its modal state (and G92) carries over
+    /// to the next command, as after one the simulation ran.
+    void adoptModal(const ManualMove &move);
 
     /// Runs a command: false with `error` (and the column) when it is refused.
     bool runMdi(const QString &line, QString *error = nullptr, int *column = nullptr);
@@ -101,7 +111,12 @@ signals:
 private:
     ManualMove parseAndValidate(const std::string &text, const QString &name) const;
     ManualMove validateWith(const std::string &text, const QString &name,
-                            const gcode::ModalState &modal, double feed) const;
+                            const gcode::ModalState &modal, double feed) const
+    {
+        return validateFrom(text, name, modal, feed, m_pose);
+    }
+    ManualMove validateFrom(const std::string &text, const QString &name,
+                            const gcode::ModalState &modal, double feed, const Pose &from) const;
     /// A program ran to its end (or stopped at `lastCommand`): its state carries over to MDI.
     void programEnded(const gcode::Program &program, std::uint32_t lastCommand, bool aborted);
     bool start(ManualMove move, Kind kind, QString *error);

@@ -114,6 +114,12 @@ void MdiPanel::clearMessage()
     m_message->setStyleSheet({});
 }
 
+void MdiPanel::showNote(const QString &text)
+{
+    m_message->setText(text);
+    m_message->setStyleSheet({});
+}
+
 QString MdiPanel::message() const
 {
     return m_message->text();

@@ -27,6 +27,8 @@ public:
     /// A command was refused: the reason, and the cursor at `column` (1-based; 0: none).
     void refused(const QString &reason, int column);
     void clearMessage();
+    /// A note that is not an error (LinuxCNC running the command, then done).
+    void showNote(const QString &text);
     QString message() const; ///< for tests
     /// MDI is possible (the machine stands, no program runs) or not, and why.
     void setAvailable(bool available, const QString &reason = {});

@@ -70,6 +70,7 @@ void RunControls::retranslate()
     setTexts(m_reset, tr("R&eset"),
              tr("Clear an alarm or end a held program; the machine stays where it is"));
     updateStartTip();
+    applySimulationOnly();
     if (!m_override)
         return;
     m_feedLabel->setText(tr("Feed", "toolbar label of the feed override slider"));
@@ -79,6 +80,36 @@ void RunControls::retranslate()
     const int fastest = m_speed->findData(0.0);
     if (fastest >= 0)
         m_speed->setItemText(fastest, tr("As fast as possible", "simulation speed"));
+    applySimulationOnly();
+}
+
+void RunControls::setSimulationOnly(const QString &reason)
+{
+    if (reason == m_simulationOnly)
+        return;
+    const bool was = !m_simulationOnly.isEmpty();
+    m_simulationOnly = reason;
+    if (was && reason.isEmpty()) {
+        retranslate(); // the usual tool tips back
+        if (m_speed)
+            m_speed->setEnabled(true);
+    }
+    applySimulationOnly();
+}
+
+void RunControls::applySimulationOnly()
+{
+    if (m_simulationOnly.isEmpty())
+        return;
+    for (QAction *a : {m_single, m_step, m_reset}) {
+        a->setEnabled(false);
+        a->setToolTip(m_simulationOnly);
+        a->setStatusTip(m_simulationOnly);
+    }
+    if (m_speed) {
+        m_speed->setEnabled(false);
+        m_speed->setToolTip(m_simulationOnly);
+    }
 }
 
 void RunControls::updateStartTip()
@@ -181,6 +212,7 @@ void RunControls::update(const control::RunnerStatus &st, bool ready, const QStr
     m_stop->setEnabled(moving || held || s == MachineState::Stopping);
     m_reset->setEnabled(st.loaded && (alarm || finished || s == MachineState::Held || idle));
     m_single->setEnabled(!alarm);
+    applySimulationOnly();
 }
 
 } // namespace hexamill::ui

@@ -47,6 +47,10 @@ public:
     double speed() const;
     void setSpeed(double factor);
     QString disabledReason() const { return m_reason; }
+    /// While connected to LinuxCNC, Single Block, Step, Reset and the simulation speed belong
+    /// to the simulation: disabled, with `reason` as their tool tip (empty: as before).
+    void setSimulationOnly(const QString &reason);
+    QComboBox *speedBox() const { return m_speed; }
 
     /// Sets the texts in the current language (the main window calls it on a language
     /// change; the reason given to update() is the caller's to retranslate).
@@ -59,6 +63,7 @@ signals:
 private:
     static QString startTip();
     void updateStartTip();
+    void applySimulationOnly();
 
     QAction *m_start, *m_hold, *m_resume, *m_single, *m_step, *m_stop, *m_reset;
     QSlider *m_override = nullptr;
@@ -66,6 +71,7 @@ private:
     QLabel *m_feedLabel = nullptr, *m_speedLabel = nullptr;
     QComboBox *m_speed = nullptr;
     QString m_reason;
+    QString m_simulationOnly;
     QWidget *m_parent;
 };
 

@@ -14,6 +14,8 @@
 #include <QTimer>
 
 #include <array>
+#include <cmath>
+#include <optional>
 
 class FakeRshServer : public QObject
 {
@@ -52,6 +54,9 @@ public:
     std::array<double, 6> joints{};
     std::array<double, 6> pose{0, 0, 500, 0, 0, 0};
     bool homed = true;
+    int mdiPolls = 3; ///< `get program_status` answers RUNNING this many times after `set mdi`
+    /// Where an MDI command takes the fake (X Y Z A B C); unset: it stays where it is.
+    std::optional<std::array<double, 6>> mdiPose;
 
     QStringList received; ///< every request line, in order (passwords too: it is a test)
     int connections = 0;
@@ -196,7 +201,10 @@ private:
         if (w[1] == "program_status") {
             if (m_running > 0)
                 --m_running;
-            return m_running > 0 ? "PROGRAM_STATUS RUNNING\r\n" : "PROGRAM_STATUS IDLE\r\n";
+            if (m_mdiRunning > 0)
+                --m_mdiRunning;
+            return m_running > 0 || m_mdiRunning > 0 ? "PROGRAM_STATUS RUNNING\r\n"
+                                                     : "PROGRAM_STATUS IDLE\r\n";
         }
         if (w[1] == "program")
             return "PROGRAM " + (m_program.isEmpty() ? QByteArray("NONE") : m_program) + "\r\n";
@@ -238,14 +246,35 @@ private:
             m_mode = arg.toUpper();
         else if (what == "home")
             homed = true;
-        else if (what == "open")
+        else if (what == "teleop_enable")
+            m_teleop = arg == "on";
+        else if (what == "mdi") {
+            // As LinuxCNC: only in MDI mode, and not while something runs.
+            if (m_mode != "MDI" || m_running > 0 || m_mdiRunning > 0)
+                return setReply(what, false);
+            m_mdiRunning = mdiPolls + 1;
+            if (mdiPose)
+                pose = *mdiPose;
+        } else if (what == "jog_incr") {
+            // "jog_incr X SPEED INCR", world coordinates: only in manual mode with teleop on.
+            const int axis = QByteArrayLiteral("xyzabc").indexOf(arg);
+            bool okSpeed = false, okIncr = false;
+            const double speed = w.value(3).toDouble(&okSpeed);
+            const double incr = w.value(4).toDouble(&okIncr);
+            if (m_mode != "MANUAL" || !m_teleop || arg.size() != 1 || axis < 0 || !okSpeed
+                || !okIncr || incr <= 0 || speed == 0)
+                return setReply(what, false);
+            pose[std::size_t(axis)] += std::copysign(incr, speed);
+        } else if (what == "open")
             m_program = line.mid(9);
         else if (what == "run") {
             if (m_program.isEmpty() || m_running > 0)
                 return setReply(what, false);
             m_running = runPolls + 1;
-        } else if (what == "abort")
+        } else if (what == "abort") {
             m_running = 0;
+            m_mdiRunning = 0;
+        }
         return setReply(what, true);
     }
 
@@ -256,8 +285,9 @@ private:
     QByteArray m_trigger;
     bool m_hung = false;
     bool m_echo = true, m_verbose = false, m_helloOk = false, m_enabled = false;
-    bool m_estop = true, m_machineOn = false, m_pendingError = false;
+    bool m_estop = true, m_machineOn = false, m_pendingError = false, m_teleop = false;
     QByteArray m_mode = "MANUAL";
     QByteArray m_program;
     int m_running = 0;
+    int m_mdiRunning = 0; ///< polls an MDI command still "runs"
 };

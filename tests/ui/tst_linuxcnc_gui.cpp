@@ -14,8 +14,11 @@
 #include "ui/diagnostics/diagnostics_model.h"
 #include "ui/diagnostics/diagnostics_panel.h"
 #include "ui/dro_panel.h"
+#include "ui/jog_panel.h"
 #include "ui/linuxcnc_backend.h"
 #include "ui/main_window.h"
+#include "ui/manual_control.h"
+#include "ui/mdi_panel.h"
 #include "ui/password_store.h"
 #include "ui/run_controls.h"
 #include "ui/settings/linuxcnc_dialog.h"
@@ -23,12 +26,16 @@
 #include "ui/simulation_controller.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStandardItemModel>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -90,6 +97,45 @@ bool openAndValidate(MainWindow &w, const QString &path)
 /// A valid move near home (the workspace around home is small).
 const QByteArray kValidProgram = "G91 G1 X1 F600\nG90\nM2\n";
 
+/// The requests that change something (`set ...`) after the login, in order.
+QStringList setsAfterLogin(const FakeRshServer &server)
+{
+    QStringList out;
+    for (const QString &r : server.received)
+        if (r.startsWith(QStringLiteral("set ")) && !r.startsWith(QStringLiteral("set echo"))
+            && !r.startsWith(QStringLiteral("set verbose"))
+            && !r.startsWith(QStringLiteral("set enable")))
+            out << r;
+    return out;
+}
+
+/// Connected to the fake, estop off and machine on, its configuration Ready.
+bool connectReady(MainWindow &w, FakeRshServer &server)
+{
+    w.connectLinuxcnc(connectionTo(server));
+    if (!QTest::qWaitFor([&] { return w.linuxcnc()->link() == LinuxcncBackend::Link::Ready; },
+                         5000))
+        return false;
+    w.backend()->machineOn();
+    return QTest::qWaitFor(
+        [&] { return w.linuxcnc()->manualRefusal().isEmpty() && w.mdi()->line()->isEnabled(); },
+        3000);
+}
+
+/// Types `command` into the MDI line and presses Enter.
+void enterMdi(MainWindow &w, const QString &command)
+{
+    w.mdi()->line()->setText(command);
+    QTest::keyClick(w.mdi()->line(), Qt::Key_Return);
+}
+
+std::array<double, 6> homePose()
+{
+    const Pose &h = defaultMachine().home;
+    return {h.position.x(),         h.position.y(),         h.position.z(),
+            radToDeg(h.angles.x()), radToDeg(h.angles.y()), radToDeg(h.angles.z())};
+}
+
 void maybeScreenshot(QWidget *widget, const char *name)
 {
     const QString dir = qEnvironmentVariable("HEXAMILL_SCREENSHOT_DIR");
@@ -113,6 +159,10 @@ private slots:
     void linuxcncErrorInDiagnostics();
     void dropShownAsDisconnected();
     void passwordsNeverInSettings();
+    void mdiRunsOnLinuxcnc();
+    void mdiRefusedSendsNothing();
+    void jogRunsOnLinuxcnc();
+    void simulationOnlyControlsDisabled();
     void realLinuxcnc();
 };
 
@@ -359,6 +409,219 @@ void TestLinuxcncGui::passwordsNeverInSettings()
     QCOMPARE(back.mapPath(QStringLiteral("/tmp/ncx/b.nc")), QStringLiteral("/tmp/ncx/b.nc"));
 }
 
+/// MDI while connected goes to LinuxCNC (`set mode mdi`, `set mdi LINE`), validated from
+/// LinuxCNC's pose; the simulated machine does not move. The panel shows it running, then
+/// done once LinuxCNC is idle again; a modal-only line (G91) carries over to the next one.
+void TestLinuxcncGui::mdiRunsOnLinuxcnc()
+{
+    FakeRshServer server;
+    matchHome(server);
+    server.mdiPolls = 6;
+    Window win;
+    MainWindow &w = *win.w;
+    const Pose simBefore = w.manual()->pose();
+    QVERIFY(connectReady(w, server));
+    std::array<double, 6> target = homePose();
+    target[0] += 1.0;
+    server.mdiPose = target;
+    const qsizetype before = setsAfterLogin(server).size();
+    enterMdi(w, QStringLiteral("G1 X1 F600"));
+    QTRY_COMPARE(server.count(QStringLiteral("set mdi")), 1);
+    QCOMPARE(setsAfterLogin(server).mid(before),
+             (QStringList{QStringLiteral("set mode mdi"), QStringLiteral("set mdi G1 X1 F600")}));
+    QVERIFY2(w.mdi()->message().contains(QStringLiteral("Running on LinuxCNC")),
+             qPrintable(w.mdi()->message()));
+    QCOMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::Mdi);
+    // While it runs, another command is refused and not sent.
+    enterMdi(w, QStringLiteral("G1 X0"));
+    QVERIFY2(w.mdi()->message().contains(QStringLiteral("still running")),
+             qPrintable(w.mdi()->message()));
+    QTRY_VERIFY_WITH_TIMEOUT(w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC")),
+                             3000);
+    QCOMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::None);
+    QCOMPARE(server.count(QStringLiteral("set mdi")), 1);
+    QCOMPARE(w.mdi()->history().constLast(), QStringLiteral("G1 X1 F600"));
+    // A modal-only line goes too, and what it sets is used to validate the next one: from
+    // X1 in G91, "G1 X-1" ends at X0, not at X-1.
+    enterMdi(w, QStringLiteral("G91"));
+    QTRY_COMPARE(server.count(QStringLiteral("set mdi G91")), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC")),
+                             3000);
+    QVERIFY(w.manual()->modal().incremental);
+    server.mdiPose = homePose();
+    enterMdi(w, QStringLiteral("G1 X-1"));
+    QTRY_COMPARE(server.count(QStringLiteral("set mdi G1 X-1")), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(w.mdi()->message() == QStringLiteral("Done on LinuxCNC: G1 X-1"),
+                             3000);
+    // The simulated machine never moved, nor ran anything.
+    QVERIFY(!w.simulation()->busy());
+    QVERIFY((w.manual()->pose().toVector() - simBefore.toVector()).norm() < 1e-12);
+    QCOMPARE(w.diagnosticsPanel()->model()->count(Severity::Error), 0);
+}
+
+/// An MDI line HexaMill refuses (out of reach from LinuxCNC's pose, a syntax error, LinuxCNC
+/// not homed, a program running on LinuxCNC) sends nothing to LinuxCNC.
+void TestLinuxcncGui::mdiRefusedSendsNothing()
+{
+    FakeRshServer server;
+    matchHome(server);
+    server.runPolls = 100000;
+    Window win;
+    MainWindow &w = *win.w;
+    QVERIFY(connectReady(w, server));
+    enterMdi(w, QStringLiteral("G0 X900"));
+    QTRY_VERIFY(!w.mdi()->message().isEmpty());
+    QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Column ")),
+             qPrintable(w.mdi()->message()));
+    enterMdi(w, QStringLiteral("G1 X1 Q"));
+    QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Column ")),
+             qPrintable(w.mdi()->message()));
+    // Validated from LinuxCNC's pose, not the simulated machine's: 1 mm is in reach from
+    // home, but not from where LinuxCNC stands now (far down in Z).
+    server.pose[2] -= 400.0;
+    QTest::qWait(150);
+    enterMdi(w, QStringLiteral("G91 G1 X1 F600"));
+    QVERIFY2(!w.mdi()->message().isEmpty() && !w.mdi()->message().contains("LinuxCNC"),
+             qPrintable(w.mdi()->message()));
+    server.pose = homePose();
+    QTRY_COMPARE(w.linuxcnc()->lcncStatus().pose[2], homePose()[2]);
+    // A program runs on LinuxCNC: MDI is refused.
+    QTemporaryDir dir;
+    QVERIFY(openAndValidate(w, writeProgram(dir, QStringLiteral("ok.nc"), kValidProgram)));
+    QTRY_VERIFY(w.runControls()->cycleStart()->isEnabled());
+    w.runControls()->cycleStart()->trigger();
+    QTRY_VERIFY2(w.linuxcnc()->lcncStatus().program == linuxcnc::ProgramStatus::Running,
+                 qPrintable(w.statusBar()->currentMessage() + QLatin1Char('|')
+                            + setsAfterLogin(server).join(QLatin1Char('|'))));
+    QTRY_VERIFY(!w.mdi()->line()->isEnabled());
+    QVERIFY2(w.mdi()->toolTip().contains(QStringLiteral("program")),
+             qPrintable(w.mdi()->toolTip()));
+    emit w.mdi()->commandEntered(QStringLiteral("G1 X0.5 F600")); // (even if sent anyway)
+    QVERIFY(w.mdi()->message().contains(QStringLiteral("program")));
+    emit w.runControls()->stop()->triggered();
+    QTRY_VERIFY(!w.linuxcnc()->running());
+    // Not homed: refused, saying so.
+    server.homed = false;
+    w.disconnectLinuxcnc();
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Checking, 5000);
+    QTRY_VERIFY(!w.mdi()->line()->isEnabled());
+    QVERIFY2(w.mdi()->toolTip().contains(QStringLiteral("not homed")),
+             qPrintable(w.mdi()->toolTip()));
+    emit w.mdi()->commandEntered(QStringLiteral("G1 X0.5 F600"));
+    QVERIFY(w.mdi()->message().contains(QStringLiteral("not homed")));
+    QTest::qWait(100);
+    QCOMPARE(server.count(QStringLiteral("set mdi")), 0);
+    QCOMPARE(server.count(QStringLiteral("set mode mdi")), 0);
+    QVERIFY(!w.simulation()->busy());
+}
+
+/// A jog while connected is LinuxCNC's world jog by one increment (teleop), shortened first
+/// to HexaMill's limits; continuous jogging is not offered.
+void TestLinuxcncGui::jogRunsOnLinuxcnc()
+{
+    FakeRshServer server;
+    matchHome(server);
+    Window win;
+    MainWindow &w = *win.w;
+    const Pose simBefore = w.manual()->pose();
+    JogPanel *jog = w.jog();
+    jog->setLinearIncrement(0.0); // continuous before connecting
+    QVERIFY(connectReady(w, server));
+    // No continuous jog: the entries are disabled, with the reason.
+    for (QComboBox *box : {jog->linearIncrementBox(), jog->angularIncrementBox()}) {
+        QVERIFY(box->currentData().toDouble() > 0.0);
+        const auto *item = qobject_cast<QStandardItemModel *>(box->model())->item(0);
+        QVERIFY(!item->isEnabled());
+        QVERIFY2(item->toolTip().contains(QStringLiteral("LinuxCNC")), qPrintable(item->toolTip()));
+    }
+    jog->setLinearIncrement(1.0);
+    jog->setAngularIncrement(1.0);
+    const double x0 = server.pose[0];
+    const qsizetype before = setsAfterLogin(server).size();
+    QTest::mouseClick(jog->button(0, 1), Qt::LeftButton);
+    QTRY_COMPARE(server.count(QStringLiteral("set jog_incr")), 1);
+    QCOMPARE(setsAfterLogin(server).mid(before),
+             (QStringList{QStringLiteral("set mode manual"), QStringLiteral("set teleop_enable on"),
+                          QStringLiteral("set jog_incr X 600.000 1.000000")}));
+    QTRY_COMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::None);
+    QCOMPARE(server.pose[0], x0 + 1.0);
+    // A negative rotary jog: the speed carries the sign.
+    QTest::mouseClick(jog->button(4, -1), Qt::LeftButton);
+    QTRY_COMPARE(server.count(QStringLiteral("set jog_incr B -600.000 1.000000")), 1);
+    QTRY_COMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::None);
+    // 10 mm up runs into a limit near home: shortened by HexaMill before it is sent.
+    jog->setLinearIncrement(10.0);
+    QTest::mouseClick(jog->button(2, 1), Qt::LeftButton);
+    QTRY_COMPARE(server.count(QStringLiteral("set jog_incr Z")), 1);
+    const QString z = server.received.filter(QStringLiteral("set jog_incr Z")).constFirst();
+    const double incr = z.split(QLatin1Char(' ')).constLast().toDouble();
+    QVERIFY2(incr > 0.0 && incr < 10.0, qPrintable(z));
+    QTRY_COMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::None);
+    QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("stopped short")),
+             qPrintable(w.statusBar()->currentMessage()));
+    // At the limit now: refused, nothing sent.
+    QTest::qWait(100);
+    QTest::mouseClick(jog->button(2, 1), Qt::LeftButton);
+    QTest::qWait(200);
+    QCOMPARE(server.count(QStringLiteral("set jog_incr Z")), 1);
+    QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("cannot move further")),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(!w.simulation()->busy());
+    QVERIFY((w.manual()->pose().toVector() - simBefore.toVector()).norm() < 1e-12);
+    // Back to the simulation: continuous jog again.
+    w.disconnectLinuxcnc();
+    QVERIFY(qobject_cast<QStandardItemModel *>(jog->linearIncrementBox()->model())
+                ->item(0)
+                ->isEnabled());
+}
+
+/// While connected, what only the simulation does (single block, step, reset, its speed) is
+/// disabled and says why; MDI and jog say why they wait (not homed) while Home all works.
+void TestLinuxcncGui::simulationOnlyControlsDisabled()
+{
+    FakeRshServer server;
+    matchHome(server);
+    server.homed = false;
+    Window win;
+    MainWindow &w = *win.w;
+    RunControls *run = w.runControls();
+    const QString resetTip = run->reset()->toolTip();
+    w.connectLinuxcnc(connectionTo(server));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Checking, 5000);
+    for (QAction *a : {run->singleBlock(), run->step(), run->reset()}) {
+        QVERIFY2(!a->isEnabled(), qPrintable(a->text()));
+        QVERIFY2(a->toolTip().contains(QStringLiteral("LinuxCNC")), qPrintable(a->toolTip()));
+    }
+    if (QComboBox *speed = run->speedBox()) {
+        QVERIFY(!speed->isEnabled());
+        QVERIFY(speed->toolTip().contains(QStringLiteral("LinuxCNC")));
+    }
+    // Not homed: no MDI, no jog (LinuxCNC's world jog needs a homed machine), with the reason.
+    QTRY_VERIFY(!w.jog()->button(0, 1)->isEnabled());
+    QVERIFY(!w.mdi()->line()->isEnabled());
+    QVERIFY2(w.jog()->toolTip().contains(QStringLiteral("not homed")),
+             qPrintable(w.jog()->toolTip()));
+    QVERIFY(w.jog()->homedText().contains(QStringLiteral("NOT HOMED")));
+    // Machine on: Home all is available (it goes to LinuxCNC); the jog still waits.
+    w.backend()->machineOn();
+    QTRY_VERIFY(w.jog()->homeButton()->isEnabled());
+    QVERIFY(!w.jog()->button(0, 1)->isEnabled());
+    QTest::mouseClick(w.jog()->homeButton(), Qt::LeftButton);
+    QTRY_COMPARE(server.count(QStringLiteral("set home -1")), 1);
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Ready, 3000);
+    QTRY_VERIFY(w.jog()->button(0, 1)->isEnabled());
+    QVERIFY(w.mdi()->line()->isEnabled());
+    QCOMPARE(w.jog()->homedText(), QStringLiteral("Homed"));
+    QVERIFY(!w.simulation()->busy());
+    // Disconnected: the simulation's controls come back with their own tips.
+    w.disconnectLinuxcnc();
+    QCOMPARE(run->reset()->toolTip(), resetTip);
+    if (QComboBox *speed = run->speedBox())
+        QVERIFY(speed->isEnabled());
+    QVERIFY(run->singleBlock()->isEnabled());
+}
+
 /// On the real LinuxCNC that tests/linuxcnc/check_gui.py starts (HEXAMILL_LINUXCNC_PORT, the
 /// program in HEXAMILL_LINUXCNC_PROGRAM): the operator's whole flow. Skipped without it.
 void TestLinuxcncGui::realLinuxcnc()
@@ -423,6 +686,68 @@ void TestLinuxcncGui::realLinuxcnc()
     QVERIFY(std::abs(w.linuxcnc()->lcncStatus().pose[0] - home.position.x()) < 1e-3);
     QVERIFY(std::abs(w.linuxcnc()->lcncStatus().pose[2] - home.position.z()) < 1e-3);
     QCOMPARE(w.dro()->axisText(2, true).toDouble(), std::round(home.position.z() * 1000) / 1000);
+
+    // MDI through LinuxCNC, a tilted pose too: each line validated from LinuxCNC's pose, then
+    // LinuxCNC's joints at the end against HexaMill's IK of the commanded pose (≤ 1e-3 mm).
+    const auto worstAgainstIk = [&](const std::array<double, 6> &p) {
+        const auto &st = w.linuxcnc()->lcncStatus();
+        const LegVector l = inverseKinematics(
+            defaultMachine(),
+            Pose{{p[0], p[1], p[2]}, {degToRad(p[3]), degToRad(p[4]), degToRad(p[5])}});
+        double worst = 0.0;
+        for (int i = 0; i < 6; ++i) {
+            worst = std::max(worst, std::abs(st.joints[std::size_t(i)] - l[i]));
+            worst = std::max(worst, std::abs(st.pose[std::size_t(i)] - p[std::size_t(i)]));
+        }
+        return worst;
+    };
+    const auto h = homePose();
+    struct MdiCase
+    {
+        QString line;
+        std::array<double, 6> pose;
+    };
+    const MdiCase cases[] = {
+        {QStringLiteral("G90 G1 X1 Y-1 F300"), {1, -1, h[2], 0, 0, 0}},
+        {QStringLiteral("G1 Z%1 A0.5 B-0.4").arg(h[2] - 1.0), {1, -1, h[2] - 1.0, 0.5, -0.4, 0}},
+        {QStringLiteral("G21 G55"), {1, -1, h[2] - 1.0, 0.5, -0.4, 0}}, // modal only
+        {QStringLiteral("G54 G0 X0 Y0 Z%1 A0 B0 C0").arg(h[2]), h},
+    };
+    for (const MdiCase &c : cases) {
+        QTRY_VERIFY_WITH_TIMEOUT(w.mdi()->line()->isEnabled(), 5000);
+        enterMdi(w, c.line);
+        QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Running on LinuxCNC")),
+                 qPrintable(c.line + QStringLiteral(": ") + w.mdi()->message()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->manualRunning() == LinuxcncBackend::Manual::None,
+                                 30000);
+        QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC")),
+                 qPrintable(c.line + QStringLiteral(": ") + w.mdi()->message()));
+        QTest::qWait(100); // (the next poll)
+        const double worst = worstAgainstIk(c.pose);
+        qInfo("MDI '%s': |LinuxCNC - IK of the target| %.2e mm", qPrintable(c.line), worst);
+        QVERIFY(worst <= 1e-3);
+    }
+    // A jog: LinuxCNC's world jog by one increment (teleop), then its joints against the IK.
+    w.jog()->setLinearIncrement(1.0);
+    w.jog()->setAngularIncrement(1.0);
+    const struct
+    {
+        int axis, sign;
+    } jogs[] = {{0, 1}, {3, -1}, {3, 1}, {0, -1}};
+    std::array<double, 6> at = h;
+    for (const auto &j : jogs) {
+        QTRY_VERIFY_WITH_TIMEOUT(w.jog()->button(j.axis, j.sign)->isEnabled(), 5000);
+        QTest::mouseClick(w.jog()->button(j.axis, j.sign), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->manualRunning() != LinuxcncBackend::Manual::Jog,
+                                 20000);
+        QTest::qWait(100);
+        at[std::size_t(j.axis)] += j.sign * 1.0;
+        const double worst = worstAgainstIk(at);
+        qInfo("jog axis %d by %+d: |LinuxCNC - IK of the target| %.2e mm (%s)", j.axis, j.sign,
+              worst, qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(worst <= 1e-3);
+    }
+    QCOMPARE(w.diagnosticsPanel()->model()->count(Severity::Error), 0);
     w.disconnectLinuxcnc();
 }
 
