@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Simulation läuft… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -509,7 +509,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Hinweise ein- oder ausblenden</translation>
     </message>
@@ -1245,13 +1245,13 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::JogPanel</name>
     <message>
-        <location filename="../ui/jog_panel.cpp" line="+42"/>
+        <location filename="../ui/jog_panel.cpp" line="+43"/>
         <source>Continuous</source>
         <comment>jog mode</comment>
         <translation>Kontinuierlich</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+87"/>
         <source>X Y Z step</source>
         <comment>jog increment of the linear axes</comment>
         <translation>Schrittmaß X Y Z</translation>
@@ -1274,11 +1274,12 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+67"/>
         <source>Move every axis to the machine&apos;s home position (Ctrl+Home)</source>
         <translation>Alle Achsen in die Grundstellung der Maschine fahren (Strg+Pos1)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-65"/>
         <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
         <translation>Tasten (wenn weder der Editor noch die MDI-Zeile den Fokus hat): ←/→ X, ↓/↑ Y, Bild↓/Bild↑ Z, [ ] A, ; &apos; B, , . C; I Schrittmaß, C kontinuierlich, Strg+Pos1 alle referenzieren.</translation>
     </message>
@@ -1300,7 +1301,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>negativ</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+86"/>
         <source>Homed</source>
         <translation>Referenziert</translation>
     </message>
@@ -1377,16 +1378,27 @@ Doppelklick: alles einpassen.</translation>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
         <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <source>the link to LinuxCNC dropped: %1</source>
+        <translation>die Verbindung zu LinuxCNC ist abgebrochen: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>LinuxCNC disconnected: %1</source>
         <translation>LinuxCNC getrennt: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+25"/>
+        <source>disconnected from LinuxCNC</source>
+        <translation>von LinuxCNC getrennt</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <location line="+195"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-180"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill verweigert den Lauf auf LinuxCNC: %1</translation>
@@ -1407,7 +1419,62 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+98"/>
+        <source>LinuxCNC is not connected.</source>
+        <translation>LinuxCNC ist nicht verbunden.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s configuration does not match the machine file.</source>
+        <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC is not homed: press Home all first.</source>
+        <translation>LinuxCNC ist nicht referenziert: bitte zuerst „Alle referenzieren“.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>LinuxCNC is in E-stop: Machine ▸ LinuxCNC: Estop Reset and Machine On.</source>
+        <translation>LinuxCNC ist im Not-Aus: Maschine ▸ LinuxCNC: Not-Aus quittieren und Maschine ein.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s machine is off: Machine ▸ LinuxCNC: Estop Reset and Machine On.</source>
+        <translation>Die Maschine von LinuxCNC ist aus: Maschine ▸ LinuxCNC: Not-Aus quittieren und Maschine ein.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC is still running the last manual command.</source>
+        <translation>LinuxCNC führt noch den letzten Handbefehl aus.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not while a program runs or is held on LinuxCNC.</source>
+        <translation>Nicht, solange auf LinuxCNC ein Programm läuft oder angehalten ist.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>One line at a time.</source>
+        <translation>Eine Zeile nach der anderen.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>the link to LinuxCNC dropped</source>
+        <translation>die Verbindung zu LinuxCNC ist abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>No such jog.</source>
+        <translation>Diese Tippbewegung gibt es nicht.</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>LinuxCNC stopped %1 from the target</source>
+        <translation>LinuxCNC hielt %1 vor dem Ziel an</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC ist nicht verbunden</translation>
     </message>
@@ -2149,7 +2216,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+753"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2417,7 +2484,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-454"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2440,7 +2507,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
     </message>
@@ -2457,13 +2524,13 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
@@ -2473,12 +2540,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Langes Programm: Syntaxhervorhebung ist aus</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -2542,7 +2609,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+33"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -2681,7 +2748,7 @@ Zum Quittieren Reset drücken.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
@@ -2720,7 +2787,7 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Gehe zu Zeile</translation>
     </message>
@@ -2782,17 +2849,19 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Aktive Codes</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+67"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+122"/>
+        <location line="+18"/>
         <source>Jog: %1</source>
         <translation>Tippen: %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Home all: %1</source>
         <translation>Referenzieren: %1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+27"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Die Maschine ist im Alarmzustand: Drücken Sie zuerst Reset.</translation>
     </message>
@@ -2802,13 +2871,15 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Nicht während die Maschine fährt oder ein Programm angehalten ist.</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+59"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-43"/>
         <source>MDI</source>
         <comment>manual data input running</comment>
         <translation>MDI</translation>
     </message>
     <message>
         <location line="+3"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+21"/>
         <source>Jogging</source>
         <translation>Tippbetrieb</translation>
     </message>
@@ -2818,12 +2889,12 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Referenzfahrt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Das Programm ist zu groß für die automatische Sicherung: Bitte speichern Sie es selbst (Strg+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
@@ -2877,7 +2948,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-378"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
@@ -2887,12 +2958,12 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung (Auf der Maschine platzieren); sie gilt, solange dieses Programm geöffnet ist, und eine Änderung von G54 wird mit ihm gespeichert.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung: %2</translation>
     </message>
@@ -3119,6 +3190,46 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <source>Stock from the program.</source>
         <translation>Rohteil aus dem Programm.</translation>
     </message>
+    <message>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-64"/>
+        <source>The simulation&apos;s: not available while connected to LinuxCNC, which runs the program whole</source>
+        <translation>Gehört zur Simulation: nicht verfügbar, solange LinuxCNC verbunden ist, das das Programm als Ganzes ausführt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not while connected to LinuxCNC: a continuous jog could not be stopped for sure when the link drops; LinuxCNC jogs by increments</source>
+        <translation>Nicht, solange LinuxCNC verbunden ist: eine Dauer-Tippbewegung ließe sich bei einem Verbindungsabbruch nicht sicher stoppen; LinuxCNC tippt in Schritten</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Running on LinuxCNC: %1</source>
+        <translation>Läuft auf LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>LinuxCNC jogs by increments only: choose a step.</source>
+        <translation>LinuxCNC tippt nur in Schritten: bitte eine Schrittweite wählen.</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Done on LinuxCNC: %1</source>
+        <translation>Auf LinuxCNC erledigt: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>MDI on LinuxCNC: %1</source>
+        <translation>MDI auf LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jog %1.</source>
+        <translation>Tippen %1.</translation>
+    </message>
 </context>
 <context>
     <name>hexamill::ui::ManualControl</name>
@@ -3158,12 +3269,13 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>keiner Grenze</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+67"/>
+        <location line="+5"/>
         <source>MDI</source>
         <translation>MDI</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+20"/>
         <source>No such jog.</source>
         <translation>Diese Tippbewegung gibt es nicht.</translation>
     </message>
@@ -3183,7 +3295,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Tippen</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Home</source>
         <translation>Referenzfahrt</translation>
     </message>
@@ -3214,7 +3326,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Tippen %1.</translation>
     </message>
     <message>
-        <location line="-279"/>
+        <location line="-300"/>
         <source>The machine is not homed: press Home all first.</source>
         <translation>Die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“.</translation>
     </message>
@@ -3534,7 +3646,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Alarm quittieren oder ein angehaltenes Programm beenden; die Maschine bleibt, wo sie steht</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Feed</source>
         <comment>toolbar label of the feed override slider</comment>
         <translation>Vorschub</translation>
@@ -3562,7 +3674,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>So schnell wie möglich</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+36"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
@@ -3923,7 +4035,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Nullpunktverschiebungen</translation>
     </message>
@@ -3971,7 +4083,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Zurück zu den verwendeten Nullpunktverschiebungen</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Maschinenposition: %1</translation>
     </message>

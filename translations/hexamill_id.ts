@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Menyimulasikan… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -508,7 +508,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Tampilkan atau sembunyikan catatan</translation>
     </message>
@@ -1237,13 +1237,13 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::JogPanel</name>
     <message>
-        <location filename="../ui/jog_panel.cpp" line="+42"/>
+        <location filename="../ui/jog_panel.cpp" line="+43"/>
         <source>Continuous</source>
         <comment>jog mode</comment>
         <translation>Kontinu</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+87"/>
         <source>X Y Z step</source>
         <comment>jog increment of the linear axes</comment>
         <translation>Inkremen X Y Z</translation>
@@ -1266,11 +1266,12 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <location line="+67"/>
         <source>Move every axis to the machine&apos;s home position (Ctrl+Home)</source>
         <translation>Gerakkan semua sumbu ke posisi awal (home) mesin (Ctrl+Home)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-65"/>
         <source>Keys (when the editor and the MDI line do not have the focus): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I step, C continuous, Ctrl+Home Home all.</source>
         <translation>Tombol (saat fokus tidak di editor maupun baris MDI): ←/→ X, ↓/↑ Y, PgDn/PgUp Z, [ ] A, ; &apos; B, , . C; I inkremen, C kontinu, Ctrl+Home ke posisi awal (home).</translation>
     </message>
@@ -1292,7 +1293,7 @@ Klik ganda: paskan semua.</translation>
         <translation>negatif</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+86"/>
         <source>Homed</source>
         <translation>Di posisi awal</translation>
     </message>
@@ -1369,16 +1370,27 @@ Klik ganda: paskan semua.</translation>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
         <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <source>the link to LinuxCNC dropped: %1</source>
+        <translation>tautan ke LinuxCNC terputus: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>LinuxCNC disconnected: %1</source>
         <translation>LinuxCNC terputus: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+25"/>
+        <source>disconnected from LinuxCNC</source>
+        <translation>terputus dari LinuxCNC</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <location line="+195"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-180"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill menolak berjalan di LinuxCNC: %1</translation>
@@ -1399,7 +1411,62 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC membuka &apos;%1&apos;, bukan %2</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+98"/>
+        <source>LinuxCNC is not connected.</source>
+        <translation>LinuxCNC tidak terhubung.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s configuration does not match the machine file.</source>
+        <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC is not homed: press Home all first.</source>
+        <translation>LinuxCNC belum di-home: tekan Home semua terlebih dahulu.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>LinuxCNC is in E-stop: Machine ▸ LinuxCNC: Estop Reset and Machine On.</source>
+        <translation>LinuxCNC dalam E-stop: Mesin ▸ LinuxCNC: Reset E-stop dan Mesin Nyala.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s machine is off: Machine ▸ LinuxCNC: Estop Reset and Machine On.</source>
+        <translation>Mesin LinuxCNC mati: Mesin ▸ LinuxCNC: Reset E-stop dan Mesin Nyala.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC is still running the last manual command.</source>
+        <translation>LinuxCNC masih menjalankan perintah manual terakhir.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not while a program runs or is held on LinuxCNC.</source>
+        <translation>Tidak selama program berjalan atau ditahan di LinuxCNC.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>One line at a time.</source>
+        <translation>Satu baris setiap kali.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>the link to LinuxCNC dropped</source>
+        <translation>tautan ke LinuxCNC terputus</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>No such jog.</source>
+        <translation>Jog tersebut tidak ada.</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>LinuxCNC stopped %1 from the target</source>
+        <translation>LinuxCNC berhenti %1 dari target</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC tidak tersambung</translation>
     </message>
@@ -2141,7 +2208,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+753"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2409,7 +2476,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-454"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2432,7 +2499,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -2449,13 +2516,13 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
@@ -2465,12 +2532,12 @@ Klik ganda: paskan semua.</translation>
         <translation>Program panjang: pewarnaan sintaks dimatikan</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -2533,7 +2600,7 @@ Klik ganda: paskan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+33"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -2671,7 +2738,7 @@ Tekan Reset untuk menghapusnya.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
@@ -2710,7 +2777,7 @@ Baris di luar jangkauan: %2</translation>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Pergi ke baris</translation>
     </message>
@@ -2772,17 +2839,19 @@ Baris di luar jangkauan: %2</translation>
         <translation>Kode aktif</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+67"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+122"/>
+        <location line="+18"/>
         <source>Jog: %1</source>
         <translation>Jog: %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Home all: %1</source>
         <translation>Ke posisi awal: %1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+27"/>
         <source>The machine is in alarm: press Reset first.</source>
         <translation>Mesin dalam alarm: tekan Reset dulu.</translation>
     </message>
@@ -2792,13 +2861,15 @@ Baris di luar jangkauan: %2</translation>
         <translation>Tidak bisa selama mesin bergerak atau program sedang ditahan.</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+59"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-43"/>
         <source>MDI</source>
         <comment>manual data input running</comment>
         <translation>MDI</translation>
     </message>
     <message>
         <location line="+3"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+21"/>
         <source>Jogging</source>
         <translation>Jog berjalan</translation>
     </message>
@@ -2808,12 +2879,12 @@ Baris di luar jangkauan: %2</translation>
         <translation>Menuju posisi awal</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Program terlalu besar untuk disimpan otomatis: simpan sendiri (Ctrl+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Pulihkan Perubahan yang Belum Disimpan</translation>
@@ -2867,7 +2938,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-378"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
@@ -2877,12 +2948,12 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1 (Tempatkan di Mesin); berlaku selama program itu terbuka, dan perubahan G54 disimpan bersamanya.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1: %2</translation>
     </message>
@@ -3108,6 +3179,46 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <source>Stock from the program.</source>
         <translation>Bahan baku diambil dari program.</translation>
     </message>
+    <message>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-64"/>
+        <source>The simulation&apos;s: not available while connected to LinuxCNC, which runs the program whole</source>
+        <translation>Milik simulasi: tidak tersedia selama terhubung ke LinuxCNC, yang menjalankan program secara utuh</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not while connected to LinuxCNC: a continuous jog could not be stopped for sure when the link drops; LinuxCNC jogs by increments</source>
+        <translation>Tidak selama terhubung ke LinuxCNC: jog kontinu tidak dapat dihentikan dengan pasti bila tautan terputus; LinuxCNC melakukan jog per langkah</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Running on LinuxCNC: %1</source>
+        <translation>Berjalan di LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>LinuxCNC jogs by increments only: choose a step.</source>
+        <translation>LinuxCNC hanya melakukan jog per langkah: pilih satu langkah.</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Done on LinuxCNC: %1</source>
+        <translation>Selesai di LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>MDI on LinuxCNC: %1</source>
+        <translation>MDI di LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jog %1.</source>
+        <translation>Jog %1.</translation>
+    </message>
 </context>
 <context>
     <name>hexamill::ui::ManualControl</name>
@@ -3147,12 +3258,13 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>tanpa batas</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+67"/>
+        <location line="+5"/>
         <source>MDI</source>
         <translation>MDI</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+20"/>
         <source>No such jog.</source>
         <translation>Jog ini tidak ada.</translation>
     </message>
@@ -3172,7 +3284,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Jog</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>Home</source>
         <translation>Posisi awal (home)</translation>
     </message>
@@ -3203,7 +3315,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Jog %1.</translation>
     </message>
     <message>
-        <location line="-279"/>
+        <location line="-300"/>
         <source>The machine is not homed: press Home all first.</source>
         <translation>Mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu.</translation>
     </message>
@@ -3523,7 +3635,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Hapus alarm atau akhiri program yang ditahan; mesin tetap di posisinya</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Feed</source>
         <comment>toolbar label of the feed override slider</comment>
         <translation>Pemakanan</translation>
@@ -3551,7 +3663,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Secepat mungkin</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+36"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
@@ -3908,7 +4020,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Offset Benda Kerja</translation>
     </message>
@@ -3956,7 +4068,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Kembali ke offset yang sedang dipakai</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Posisi mesin: %1</translation>
     </message>
