@@ -3,7 +3,9 @@
 headless as check_linuxcnc.py does (linuxcncrsh on a free port, uspace, RTAPI_UID and a HOME
 of its own as root), then runs the GUI test `tst_linuxcnc_gui realLinuxcnc` offscreen against
 it: connect, Estop Reset and Machine On, Home all, the consistency check, open → validate →
-Cycle Start → Feed Hold → Resume → the end, with no LinuxCNC error.
+Cycle Start → Feed Hold → Resume → the end, with no LinuxCNC error; then MDI lines through
+LinuxCNC (moves, a tilted pose, a modal-only line) and world jogs by one increment, each
+checked against HexaMill's IK of the target (≤ 1e-3 mm).
 
   check_gui.py --hexamill BIN --gui-test BIN [--timeout S] [--report FILE.json]
 

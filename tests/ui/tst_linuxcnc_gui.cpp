@@ -2,7 +2,8 @@
 // tests/linuxcnc, offscreen: connect, the consistency refusal, an invalid program never
 // sent, Cycle Start / Feed Hold / Resume / Stop / feed override as their rsh commands, the
 // DRO and the charts fed by LinuxCNC's polls, LinuxCNC's errors in the diagnostics panel, a
-// dropped link shown as disconnected, and the passwords never in QSettings.
+// dropped link shown as disconnected, the passwords never in QSettings, and MDI and jog sent
+// to LinuxCNC (validated from its pose first) with the simulation-only controls disabled.
 
 #include "fake_rsh_server.h"
 #include "hexamill/common/units.h"
@@ -162,6 +163,7 @@ private slots:
     void mdiRunsOnLinuxcnc();
     void mdiRefusedSendsNothing();
     void jogRunsOnLinuxcnc();
+    void dropDuringMdiNotResent();
     void simulationOnlyControlsDisabled();
     void realLinuxcnc();
 };
@@ -574,6 +576,29 @@ void TestLinuxcncGui::jogRunsOnLinuxcnc()
     QVERIFY(qobject_cast<QStandardItemModel *>(jog->linearIncrementBox()->model())
                 ->item(0)
                 ->isEnabled());
+}
+
+/// The link drops as `set mdi` arrives: the panel says so, the line is not sent again, not
+/// even after reconnecting, and the simulated machine does not take over.
+void TestLinuxcncGui::dropDuringMdiNotResent()
+{
+    FakeRshServer server;
+    matchHome(server);
+    Window win;
+    MainWindow &w = *win.w;
+    QVERIFY(connectReady(w, server));
+    server.setFault(FakeRshServer::Fault::Close, "set mdi");
+    enterMdi(w, QStringLiteral("G1 X1 F600"));
+    QTRY_COMPARE_WITH_TIMEOUT(w.linuxcnc()->link(), LinuxcncBackend::Link::Offline, 1000);
+    QCOMPARE(w.linuxcnc()->manualRunning(), LinuxcncBackend::Manual::None);
+    QVERIFY2(w.mdi()->message().contains(QStringLiteral("dropped")),
+             qPrintable(w.mdi()->message()));
+    server.setFault(FakeRshServer::Fault::None);
+    QVERIFY(connectReady(w, server));
+    QTest::qWait(300);
+    QCOMPARE(server.count(QStringLiteral("set mdi")), 1);
+    QCOMPARE(server.connections, 2);
+    QVERIFY(!w.simulation()->busy());
 }
 
 /// While connected, what only the simulation does (single block, step, reset, its speed) is
