@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Simulation läuft… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -509,7 +509,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Hinweise ein- oder ausblenden</translation>
     </message>
@@ -2121,7 +2121,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+26"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>3D-Ansicht nicht verfügbar: durch HEXAMILL_NO_3D=1 abgeschaltet</translation>
     </message>
@@ -2141,15 +2141,20 @@ Doppelklick: alles einpassen.</translation>
         <translation>3D-Ansicht nicht verfügbar: Der OpenGL-Kontext kann nicht aktiviert werden</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+49"/>
         <source>3D view unavailable: no GUI application</source>
         <translation>3D-Ansicht nicht verfügbar: keine GUI-Anwendung</translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/machine_view3d.cpp" line="+221"/>
+        <source>Software OpenGL (%1): the tool path is drawn simplified and one pixel thin; while the view moves, coarser and without the workspace.</source>
+        <translation>Software-OpenGL (%1): Die Werkzeugbahn wird vereinfacht und ein Pixel dünn gezeichnet; während sich die Ansicht bewegt, gröber und ohne Arbeitsraum.</translation>
     </message>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+754"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2417,7 +2422,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-455"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2440,7 +2445,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
     </message>
@@ -2457,13 +2462,13 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
@@ -2473,12 +2478,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Langes Programm: Syntaxhervorhebung ist aus</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -2542,7 +2547,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+34"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -2681,7 +2686,7 @@ Zum Quittieren Reset drücken.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
@@ -2720,7 +2725,7 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Gehe zu Zeile</translation>
     </message>
@@ -2818,12 +2823,12 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Referenzfahrt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Das Programm ist zu groß für die automatische Sicherung: Bitte speichern Sie es selbst (Strg+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
@@ -2877,7 +2882,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-378"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
@@ -2887,12 +2892,12 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung (Auf der Maschine platzieren); sie gilt, solange dieses Programm geöffnet ist, und eine Änderung von G54 wird mit ihm gespeichert.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung: %2</translation>
     </message>
@@ -3923,7 +3928,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Nullpunktverschiebungen</translation>
     </message>
@@ -3971,7 +3976,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Zurück zu den verwendeten Nullpunktverschiebungen</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Maschinenposition: %1</translation>
     </message>

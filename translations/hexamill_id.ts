@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Menyimulasikan… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -508,7 +508,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Tampilkan atau sembunyikan catatan</translation>
     </message>
@@ -2113,7 +2113,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+26"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>Tampilan 3D tidak tersedia: dinonaktifkan oleh HEXAMILL_NO_3D=1</translation>
     </message>
@@ -2133,15 +2133,20 @@ Klik ganda: paskan semua.</translation>
         <translation>Tampilan 3D tidak tersedia: konteks OpenGL tidak dapat diaktifkan</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+49"/>
         <source>3D view unavailable: no GUI application</source>
         <translation>Tampilan 3D tidak tersedia: tidak ada aplikasi GUI</translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/machine_view3d.cpp" line="+221"/>
+        <source>Software OpenGL (%1): the tool path is drawn simplified and one pixel thin; while the view moves, coarser and without the workspace.</source>
+        <translation>OpenGL perangkat lunak (%1): lintasan pahat digambar disederhanakan dan setipis satu piksel; saat tampilan bergerak, lebih kasar dan tanpa ruang kerja.</translation>
     </message>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+754"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2409,7 +2414,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-455"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2432,7 +2437,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+167"/>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -2449,13 +2454,13 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
@@ -2465,12 +2470,12 @@ Klik ganda: paskan semua.</translation>
         <translation>Program panjang: pewarnaan sintaks dimatikan</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -2533,7 +2538,7 @@ Klik ganda: paskan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+34"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -2671,7 +2676,7 @@ Tekan Reset untuk menghapusnya.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
@@ -2710,7 +2715,7 @@ Baris di luar jangkauan: %2</translation>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Pergi ke baris</translation>
     </message>
@@ -2808,12 +2813,12 @@ Baris di luar jangkauan: %2</translation>
         <translation>Menuju posisi awal</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Program terlalu besar untuk disimpan otomatis: simpan sendiri (Ctrl+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Pulihkan Perubahan yang Belum Disimpan</translation>
@@ -2867,7 +2872,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-378"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
@@ -2877,12 +2882,12 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1 (Tempatkan di Mesin); berlaku selama program itu terbuka, dan perubahan G54 disimpan bersamanya.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1: %2</translation>
     </message>
@@ -3908,7 +3913,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Offset Benda Kerja</translation>
     </message>
@@ -3956,7 +3961,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Kembali ke offset yang sedang dipakai</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Posisi mesin: %1</translation>
     </message>

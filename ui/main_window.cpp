@@ -384,7 +384,8 @@ void MainWindow::onAnalysisFinished(const std::shared_ptr<const AnalysisResult> 
     else
         m_editor->setDiagnostics(ownDiagnostics(r));
     m_view->setTrajectory(trajectory, r.pieceStrokeMargin);
-    m_view->setWorkspace(result->workspace);
+    // The result's grid itself (~1.6 M points), not a copy: it is meshed in the background.
+    m_view->setWorkspace(std::shared_ptr<const validate::Workspace>(result, &result->workspace));
     showStock(*result);
     if (m_fitPathOnLoad && trajectory) {
         // A newly opened program is shown framed (large paths are built in the background);

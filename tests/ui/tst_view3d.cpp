@@ -117,6 +117,7 @@ private slots:
     void pickingFindsTheLine();
     void pathEntityUsesTheBuffers();
     void pathEntityDrawsALevel();
+    void pathEntityPassLimits();
 
     // Workspace and camera.
     void workspaceHull();
@@ -124,6 +125,7 @@ private slots:
 
     // The widget offscreen.
     void placeholderOffscreen();
+    void softwareRenderersAreRecognised();
     void settersAreSafeWithoutScene();
 
 private:
@@ -709,6 +711,39 @@ void TestView3D::pathEntityDrawsALevel()
     QCOMPARE(entity->buffer(PathBufferKind::Feed)->data(), floatBytes(geometry->feeds.data));
 }
 
+void TestView3D::pathEntityPassLimits()
+{
+    // A software rasteriser draws each pass of every vertex on the GUI thread: with limits
+    // below what is drawn, the feeds are drawn once and the x-ray pass is off.
+    Qt3DCore::QEntity root;
+    auto *entity
+        = new PathEntity(new Qt3DRender::QLayer(&root), new Qt3DRender::QLayer(&root), &root);
+    auto geometry
+        = std::make_shared<const PathGeometry>(buildPathGeometry(*m_example, m_exampleMargins));
+    entity->setGeometry(geometry);
+    const std::size_t feeds = geometry->feeds.vertexCount();
+    const std::size_t drawn = entity->drawnVertexCount();
+    QVERIFY(feeds > 2);
+    QCOMPARE(entity->feedThickeningPasses(), 2);
+    QVERIFY(entity->xrayEnabled());
+    entity->setPassLimits(feeds - 1, drawn - 1);
+    QCOMPARE(entity->feedThickeningPasses(), 0);
+    QVERIFY(!entity->xrayEnabled());
+    // Only the passes change; the buffers stay.
+    QCOMPARE(entity->renderer(PathBufferKind::Feed)->vertexCount(), int(feeds));
+    const auto enabledPasses = [&] {
+        int n = 0;
+        for (Qt3DCore::QEntity *e : entity->findChildren<Qt3DCore::QEntity *>())
+            n += e->isEnabled() && e->components().contains(entity->renderer(PathBufferKind::Feed));
+        return n;
+    };
+    QCOMPARE(enabledPasses(), 1);
+    entity->setPassLimits(feeds, drawn);
+    QCOMPARE(entity->feedThickeningPasses(), 2);
+    QVERIFY(entity->xrayEnabled());
+    QCOMPARE(enabledPasses(), 4); // three feed passes and the x-ray pass
+}
+
 void TestView3D::workspaceHull()
 {
     validate::WorkspaceOptions options;
@@ -829,6 +864,23 @@ void TestView3D::placeholderOffscreen()
     QVERIFY(label->isVisible());
     QVERIFY(label->text().contains(QStringLiteral("3D view unavailable")));
     QVERIFY(label->text().contains(QStringLiteral("offscreen")));
+}
+
+void TestView3D::softwareRenderersAreRecognised()
+{
+    // GL_RENDERER strings as Mesa, SwiftShader and drivers report them.
+    QVERIFY(isSoftwareRenderer(QStringLiteral("llvmpipe (LLVM 15.0.6, 256 bits)")));
+    QVERIFY(isSoftwareRenderer(QStringLiteral("softpipe")));
+    QVERIFY(isSoftwareRenderer(QStringLiteral("Software Rasterizer (swrast)")));
+    QVERIFY(isSoftwareRenderer(QStringLiteral("Google SwiftShader")));
+    QVERIFY(!isSoftwareRenderer(QStringLiteral("Mesa Intel(R) UHD Graphics 620 (KBL GT2)")));
+    QVERIFY(!isSoftwareRenderer(QStringLiteral("NVIDIA GeForce GTX 1650/PCIe/SSE2")));
+    QVERIFY(!isSoftwareRenderer(QStringLiteral("AMD Radeon RX 6600 (radeonsi, navi23, LLVM 15)")));
+    QVERIFY(!isSoftwareRenderer(QString()));
+    // Offscreen there is no OpenGL, so no software rendering either (unless forced).
+    if (qEnvironmentVariableIsEmpty("HEXAMILL_SOFTWARE_GL"))
+        QVERIFY(!softwareOpenGL());
+    QVERIFY(openGLRenderer().isEmpty());
 }
 
 void TestView3D::settersAreSafeWithoutScene()

@@ -394,6 +394,31 @@ void TestView3DRender::hugePathIsDrawnAtALevel()
           shown.toleranceMm, shown.errorPx());
     QVERIFY(shown.errorPx() <= 1.0);
     QVERIFY(shown.drawnVertices < 1500);
+
+    // Mesa's llvmpipe draws here: while the operator turns the view, a coarser level (a
+    // quarter of the cap) is drawn; when the camera rests, the level drawn at rest is back.
+    QVERIFY(view.softwareRendering() || !qEnvironmentVariableIsEmpty("HEXAMILL_SOFTWARE_GL"));
+    if (!view.softwareRendering())
+        return;
+    view.setCamera(-112.0f, 24.0f, QVector3D(0.0f, 0.0f, 400.0f), 600.0f);
+    QTRY_VERIFY_WITH_TIMEOUT(view.pathDisplay().capped, 10000);
+    const std::size_t atRest = view.pathDisplay().drawnVertices;
+    QVERIFY(atRest > 375);
+    QWindow *scene = nullptr;
+    for (QWindow *w : QGuiApplication::allWindows())
+        if (w->inherits("Qt3DExtras::Qt3DWindow"))
+            scene = w;
+    QVERIFY(scene);
+    const QPoint centre(scene->width() / 2, scene->height() / 2);
+    QTest::mousePress(scene, Qt::LeftButton, {}, centre);
+    for (int i = 1; i <= 10; ++i)
+        QTest::mouseMove(scene, centre + QPoint(3 * i, 0), 5);
+    shown = view.pathDisplay();
+    qInfo("moving: %zu of %zu vertices (at rest %zu)", shown.drawnVertices, shown.fullVertices,
+          atRest);
+    QVERIFY(shown.drawnVertices <= 375);
+    QTest::mouseRelease(scene, Qt::LeftButton, {}, centre + QPoint(30, 0));
+    QTRY_VERIFY_WITH_TIMEOUT(view.pathDisplay().drawnVertices > 375, 5000);
 }
 
 QTEST_MAIN(TestView3DRender)

@@ -3,6 +3,7 @@
 #include <QGuiApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 
 #include <optional>
 
@@ -17,6 +18,7 @@ struct ProbeResult
 };
 
 std::optional<ProbeResult> g_probe;
+QString g_renderer; ///< GL_RENDERER of the probe's context
 
 ProbeResult probe()
 {
@@ -40,6 +42,9 @@ ProbeResult probe()
         return {false, QT_TRANSLATE_NOOP(
                            "hexamill::ui::MachineView3D",
                            "3D view unavailable: the OpenGL context cannot be made current")};
+    const auto *name
+        = reinterpret_cast<const char *>(context.functions()->glGetString(GL_RENDERER));
+    g_renderer = QString::fromLatin1(name ? name : "");
     context.doneCurrent();
     return {true, ""};
 }
@@ -54,6 +59,29 @@ bool openGLAvailable()
         g_probe = probe();
     }
     return g_probe->available;
+}
+
+QString openGLRenderer()
+{
+    openGLAvailable();
+    return g_renderer;
+}
+
+bool isSoftwareRenderer(const QString &renderer)
+{
+    // Mesa's llvmpipe, softpipe and swrast, Google's SwiftShader, Microsoft's GDI renderer.
+    for (const char *name : {"llvmpipe", "softpipe", "swrast", "SwiftShader", "GDI Generic"})
+        if (renderer.contains(QLatin1String(name), Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
+bool softwareOpenGL()
+{
+    const QByteArray forced = qgetenv("HEXAMILL_SOFTWARE_GL");
+    if (forced == "0" || forced == "1")
+        return forced == "1";
+    return openGLAvailable() && isSoftwareRenderer(g_renderer);
 }
 
 const char *openGLUnavailableReason()

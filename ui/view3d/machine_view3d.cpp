@@ -16,6 +16,7 @@
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QSurfaceFormat>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -50,7 +51,15 @@ struct BuiltPath
 {
     std::shared_ptr<const PathGeometry> geometry;
     std::shared_ptr<const PathLod> lod;
-    std::shared_ptr<const PathLevel> level;
+    std::shared_ptr<const PathLevel> level;  ///< null: the whole path is drawn
+    std::shared_ptr<const PathLevel> motion; ///< drawn while the camera moves (or null)
+};
+
+/// How much is drawn: the vertex caps of the levels and the limits of the extra passes.
+struct DrawBudget
+{
+    std::size_t maxVertices = kLodDefaultMaxVertices; ///< the level drawn at rest
+    std::size_t motionVertices = 0;                   ///< the level drawn while moving; 0: none
 };
 
 namespace {
@@ -59,6 +68,14 @@ namespace {
 constexpr std::size_t kSyncBuildPieces = 50'000;
 /// Quiet time after a camera change before the level of detail is checked [ms].
 constexpr int kLodDebounceMs = 120;
+/// With a software rasteriser (softwareOpenGL()): the most vertices drawn at rest and while
+/// the camera moves, and the most drawn with the feeds' extra passes and the x-ray pass.
+/// Every frame is drawn on the GUI thread (Qt 6's Qt3D renders synchronously after its jobs);
+/// under Mesa's llvmpipe on 2 cores a pass costs ~1.5 µs per vertex, the machine ~30 ms.
+constexpr std::size_t kSoftwareMaxVertices = 30'000;
+constexpr std::size_t kSoftwareMotionVertices = 8'000;
+constexpr std::size_t kSoftwareThickFeedVertices = 4'000;
+constexpr std::size_t kSoftwareXrayVertices = 4'000;
 /// Mouse travel below which a press-release is a click, not a drag [px].
 constexpr int kClickSlopPx = 4;
 /// How near the cursor a path point must be to be picked [px].
@@ -72,20 +89,45 @@ QString translatedUnavailableReason()
     return QCoreApplication::translate("hexamill::ui::MachineView3D", openGLUnavailableReason());
 }
 
-/// `geometry` as it is drawn: whole up to `maxVertices`, else at the level `view` asks for.
+std::size_t vertexCount(const PathGeometry &g)
+{
+    return g.rapids.vertexCount() + g.feeds.vertexCount();
+}
+
+/// Whether `geometry` needs a level-of-detail index with `budget`.
+bool needsLevels(const PathGeometry &g, const DrawBudget &budget)
+{
+    const std::size_t n = vertexCount(g);
+    return n > budget.maxVertices || (budget.motionVertices > 0 && n > budget.motionVertices);
+}
+
+/// The levels of `geometry` for a request: the one drawn at rest (null when the whole path
+/// fits the budget) and the one drawn while moving (null without a motion budget).
+void buildLevels(const PathGeometry &g, const PathLod &lod, double requestMm,
+                 const DrawBudget &budget, BuiltPath &out)
+{
+    out.level = vertexCount(g) > budget.maxVertices ? std::make_shared<const PathLevel>(
+                    buildPathLevel(g, lod.rapids, lod.feeds, requestMm, budget.maxVertices))
+                                                    : nullptr;
+    out.motion = budget.motionVertices > 0 && vertexCount(g) > budget.motionVertices
+                     ? std::make_shared<const PathLevel>(
+                         buildPathLevel(g, lod.rapids, lod.feeds, requestMm, budget.motionVertices))
+                     : nullptr;
+}
+
+/// `geometry` as it is drawn: whole within the budget, else at the level `view` asks for.
 /// The heavy part of a huge path (off the GUI thread).
 BuiltPath withLevelOfDetail(std::shared_ptr<const PathGeometry> geometry, const LodView &view,
-                            std::size_t maxVertices)
+                            const DrawBudget &budget)
 {
-    BuiltPath out{std::move(geometry), nullptr, nullptr};
+    BuiltPath out{std::move(geometry), nullptr, nullptr, nullptr};
     const PathGeometry &g = *out.geometry;
-    if (g.rapids.vertexCount() + g.feeds.vertexCount() <= maxVertices)
+    if (!needsLevels(g, budget))
         return out;
     auto lod = std::make_shared<PathLod>();
     lod->rapids = buildPathLodIndex(g.rapids);
     lod->feeds = buildPathLodIndex(g.feeds);
-    out.level = std::make_shared<const PathLevel>(
-        buildPathLevel(g, lod->rapids, lod->feeds, lodRequest(g, view), maxVertices));
+    buildLevels(g, *lod, lodRequest(g, view), budget, out);
     out.lod = std::move(lod);
     return out;
 }
@@ -110,6 +152,9 @@ public:
     void showPath(const BuiltPath &built);
     LodView lodView() const;
     void checkLevel();
+    void cameraMoving();
+    void cameraResting();
+    DrawBudget budget() const;
     void updateToolOffset(std::size_t piece);
     bool eventFilter(QObject *watched, QEvent *event) override;
     std::uint32_t pick(const QPoint &pos) const;
@@ -128,13 +173,20 @@ public:
     /// The level-of-detail index of a huge path (null: drawn whole), the level being rebuilt
     /// and whether the view changed again meanwhile.
     std::shared_ptr<const PathLod> lod;
-    QFutureWatcher<std::shared_ptr<const PathLevel>> *levelWatcher = nullptr;
+    /// The levels drawn at rest (null: the whole path) and while the camera moves (null:
+    /// none), and whether the latter is drawn now.
+    std::shared_ptr<const PathLevel> restLevel, motionLevel;
+    bool moving = false;
+    QFutureWatcher<BuiltPath> *levelWatcher = nullptr;
     bool levelPending = false;
     QTimer *lodTimer = nullptr;
+    /// A software rasteriser draws (softwareOpenGL()): less is drawn, see DrawBudget.
+    bool software = false;
     std::size_t maxDrawn = kLodDefaultMaxVertices;
+    QLabel *softwareNote = nullptr;
     /// The workspace shown (its mesh is rebuilt only when it changes) and the build of a
     /// large one's mesh off the GUI thread.
-    std::optional<validate::Workspace> shownWorkspace;
+    std::shared_ptr<const validate::Workspace> shownWorkspace;
     int workspaceGeneration = 0;
 
     QLabel *placeholder = nullptr;
@@ -162,7 +214,19 @@ MachineView3D::MachineView3D(QWidget *parent)
     layout->setContentsMargins(0, 0, 0, 0);
     if (openGLAvailable()) {
         d->createScene();
-        layout->addWidget(d->container);
+        layout->addWidget(d->container, 1);
+        if (d->software) {
+            // The operator should know why the path looks thin and simplified.
+            d->softwareNote = new QLabel(
+                tr("Software OpenGL (%1): the tool path is drawn simplified and one pixel thin; "
+                   "while the view moves, coarser and without the workspace.")
+                    .arg(openGLRenderer().section(QLatin1Char(' '), 0, 0)),
+                this);
+            d->softwareNote->setObjectName(QStringLiteral("view3dSoftwareNote"));
+            d->softwareNote->setWordWrap(true);
+            d->softwareNote->setContentsMargins(6, 2, 6, 2);
+            layout->addWidget(d->softwareNote);
+        }
     } else {
         // The reason is marked with QT_TRANSLATE_NOOP in glprobe.cpp; changeEvent() retranslates.
         d->placeholder = new QLabel(translatedUnavailableReason(), this);
@@ -209,6 +273,16 @@ void MachineView3D::Private::createScene()
     const bool openGLRenderer = qgetenv("QT3D_RENDERER") == "opengl";
     window = new Qt3DExtras::Qt3DWindow(nullptr, openGLRenderer ? Qt3DRender::API::OpenGL
                                                                 : Qt3DRender::API::RHI);
+    software = softwareOpenGL();
+    if (software) {
+        // Qt3DWindow asks for 4x multisampling (for its window and, as the default format,
+        // for the context Qt3D creates): a software rasteriser pays for every sample.
+        QSurfaceFormat format = window->format();
+        format.setSamples(0);
+        window->setFormat(format);
+        QSurfaceFormat::setDefaultFormat(format);
+        maxDrawn = kSoftwareMaxVertices;
+    }
     root = new Qt3DCore::QEntity;
     transparentLayer = new Qt3DRender::QLayer(root);
     xrayLayer = new Qt3DRender::QLayer(root);
@@ -223,6 +297,8 @@ void MachineView3D::Private::createScene()
     scene = new MachineScene(machine, root);
     scene->setPose(pose);
     path = new PathEntity(xrayLayer, overlayLayer, root);
+    if (software)
+        path->setPassLimits(kSoftwareThickFeedVertices, kSoftwareXrayVertices);
     workspace = new WorkspaceEntity(transparentLayer, root);
     stock = new StockEntity(transparentLayer, root);
 
@@ -235,7 +311,7 @@ void MachineView3D::Private::createScene()
     lodTimer = new QTimer(this);
     lodTimer->setSingleShot(true);
     lodTimer->setInterval(kLodDebounceMs);
-    connect(lodTimer, &QTimer::timeout, this, [this] { checkLevel(); });
+    connect(lodTimer, &QTimer::timeout, this, [this] { cameraResting(); });
 
     orbit.setAngles(-112.0f, 24.0f);
     const auto [lo, hi] = scene->bounds();
@@ -306,7 +382,7 @@ void MachineView3D::Private::applyCamera()
     path->setDashLength(std::max(1.5f, orbit.distance() * 0.004f));
     if (!size.isEmpty())
         path->setViewportSize(size);
-    if (lod)
+    if (lod || moving)
         lodTimer->start(); // (restarted by every move of a drag: checked when it pauses)
 }
 
@@ -342,24 +418,24 @@ void MachineView3D::Private::buildPath()
         return;
     }
     const LodView view = lodView();
+    const DrawBudget b = budget();
     if (trajectory->pieces().size() <= kSyncBuildPieces) {
         auto built = std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins));
-        if (built->rapids.vertexCount() + built->feeds.vertexCount() <= maxDrawn) {
-            showPath({std::move(built), nullptr, nullptr});
+        if (!needsLevels(*built, b)) {
+            showPath({std::move(built), nullptr, nullptr, nullptr});
             return;
         }
         // Few pieces but many chords: only the level of detail goes to the background.
-        startBuild([built, view, cap = maxDrawn] {
+        startBuild([built, view, b] {
             lowerBackgroundThreadPriority();
-            return withLevelOfDetail(built, view, cap);
+            return withLevelOfDetail(built, view, b);
         });
         return;
     }
-    startBuild([trajectory = trajectory, margins = margins, view, cap = maxDrawn] {
+    startBuild([trajectory = trajectory, margins = margins, view, b] {
         lowerBackgroundThreadPriority();
         return withLevelOfDetail(
-            std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins)), view,
-            cap);
+            std::make_shared<const PathGeometry>(buildPathGeometry(*trajectory, margins)), view, b);
     });
 }
 
@@ -377,6 +453,11 @@ void MachineView3D::Private::dropBuilds()
         levelWatcher = nullptr;
     }
     levelPending = false;
+    if (moving && workspace)
+        workspace->setShown(workspaceShown);
+    moving = false;
+    restLevel.reset();
+    motionLevel.reset();
     if (lodTimer)
         lodTimer->stop();
 }
@@ -400,6 +481,9 @@ void MachineView3D::Private::showPath(const BuiltPath &built)
 {
     geometry = built.geometry;
     lod = built.lod;
+    restLevel = built.level;
+    motionLevel = built.motion;
+    moving = false;
     path->setGeometry(geometry, built.level);
     path->setHighlightedLine(highlighted);
     path->setExecutedDistance(-1.0);
@@ -424,19 +508,66 @@ LodView MachineView3D::Private::lodView() const
     return v;
 }
 
+DrawBudget MachineView3D::Private::budget() const
+{
+    DrawBudget b;
+    b.maxVertices = maxDrawn;
+    if (software)
+        b.motionVertices = std::min(kSoftwareMotionVertices, maxDrawn / 4);
+    return b;
+}
+
+void MachineView3D::Private::cameraMoving()
+{
+    // A software rasteriser: while the operator turns the view, a coarser level of the path
+    // and no workspace (its translucent hull of ~10^5 triangles costs more than the rest of
+    // the scene), so that each frame blocks the GUI thread for less. cameraResting() brings
+    // both back.
+    if (!software || moving || !path)
+        return;
+    moving = true;
+    if (motionLevel)
+        path->setLevel(motionLevel);
+    workspace->setShown(false);
+}
+
+void MachineView3D::Private::cameraResting()
+{
+    if (moving && pressButton != Qt::NoButton) {
+        // Still dragging, only slower than the debounce (a software frame can take longer):
+        // the level drawn at rest comes back at the release, not between two moves.
+        lodTimer->start();
+        return;
+    }
+    if (moving) {
+        moving = false;
+        if (motionLevel)
+            path->setLevel(restLevel);
+        workspace->setShown(workspaceShown);
+    }
+    checkLevel();
+}
+
 void MachineView3D::Private::checkLevel()
 {
-    if (!lod || !geometry || !path->level())
+    if (!lod || !geometry)
         return;
     if (levelWatcher) {
         levelPending = true; // checked again when the running build is in
         return;
     }
+    const DrawBudget b = budget();
     const double request = lodRequest(*geometry, lodView());
-    const double wanted = lodTolerance(lod->rapids, lod->feeds, request, maxDrawn);
-    if (!lodLevelStale(path->level()->toleranceMm, wanted))
+    // The level that decides: the one drawn at rest, else (the whole path drawn at rest) the
+    // one drawn while moving.
+    const PathLevel *decides = restLevel ? restLevel.get() : motionLevel.get();
+    if (!decides)
         return;
-    levelWatcher = new QFutureWatcher<std::shared_ptr<const PathLevel>>(q);
+    const double wanted = lodTolerance(lod->rapids, lod->feeds, request,
+                                       restLevel ? b.maxVertices : b.motionVertices);
+    if (!lodLevelStale(decides->toleranceMm, wanted))
+        return;
+    levelWatcher = new QFutureWatcher<BuiltPath>(q);
     const int id = generation;
     connect(levelWatcher, &QFutureWatcherBase::finished, q, [this, id, w = levelWatcher] {
         w->deleteLater();
@@ -444,19 +575,22 @@ void MachineView3D::Private::checkLevel()
             levelWatcher = nullptr;
         if (id != generation)
             return;
-        path->setLevel(w->result());
+        const BuiltPath built = w->result();
+        restLevel = built.level;
+        motionLevel = built.motion;
+        path->setLevel(moving && motionLevel ? motionLevel : restLevel);
         emit q->pathLevelChanged();
         if (levelPending) {
             levelPending = false;
             checkLevel();
         }
     });
-    levelWatcher->setFuture(QtConcurrent::run(
-        [g = geometry, lod = lod, request, cap = maxDrawn]() -> std::shared_ptr<const PathLevel> {
-            lowerBackgroundThreadPriority();
-            return std::make_shared<const PathLevel>(
-                buildPathLevel(*g, lod->rapids, lod->feeds, request, cap));
-        }));
+    levelWatcher->setFuture(QtConcurrent::run([g = geometry, lod = lod, request, b]() -> BuiltPath {
+        lowerBackgroundThreadPriority();
+        BuiltPath out{g, lod, nullptr, nullptr};
+        buildLevels(*g, *lod, request, b, out);
+        return out;
+    }));
 }
 
 void MachineView3D::setMaxDrawnVertices(std::size_t vertices)
@@ -464,6 +598,11 @@ void MachineView3D::setMaxDrawnVertices(std::size_t vertices)
     d->maxDrawn = std::max<std::size_t>(vertices, 16);
     if (d->trajectory)
         d->buildPath();
+}
+
+bool MachineView3D::softwareRendering() const
+{
+    return d->software;
 }
 
 MachineView3D::PathDisplay MachineView3D::pathDisplay() const
@@ -540,20 +679,29 @@ void MachineView3D::setHighlightedLine(std::uint32_t line)
 
 void MachineView3D::setWorkspace(const validate::Workspace &workspace)
 {
-    if (!d->workspace)
+    if (d->workspace)
+        setWorkspace(std::make_shared<const validate::Workspace>(workspace));
+}
+
+void MachineView3D::setWorkspace(std::shared_ptr<const validate::Workspace> workspace)
+{
+    if (!d->workspace || !workspace)
         return;
     // Every analysis brings the machine's workspace along; it changes with the machine only.
     const auto &shown = d->shownWorkspace;
-    if (shown && shown->nx == workspace.nx && shown->ny == workspace.ny && shown->nz == workspace.nz
-        && shown->stepMm == workspace.stepMm && shown->origin == workspace.origin
-        && shown->margin == workspace.margin)
+    if (shown
+        && (shown == workspace
+            || (shown->nx == workspace->nx && shown->ny == workspace->ny
+                && shown->nz == workspace->nz && shown->stepMm == workspace->stepMm
+                && shown->origin == workspace->origin && shown->margin == workspace->margin)))
         return;
+    // Held, not copied: the analysis's grid has ~1.6 M points (two copies cost the GUI thread
+    // ~0.3 s as the result came in).
     d->shownWorkspace = workspace;
     const int job = ++d->workspaceGeneration;
-    // A small grid is meshed at once (tests and screenshots see it immediately); a large one
-    // (the analysis's grid: ~10^5 points, a few hundred ms) in the background.
-    if (workspace.margin.size() <= 20000) {
-        d->workspace->setWorkspace(workspace);
+    // A tiny grid is meshed at once; a larger one in the background.
+    if (workspace->margin.size() <= 2000) {
+        d->workspace->setWorkspace(*workspace);
         return;
     }
     auto *watcher = new QFutureWatcher<std::shared_ptr<const WorkspaceMesh>>(this);
@@ -564,14 +712,14 @@ void MachineView3D::setWorkspace(const validate::Workspace &workspace)
     });
     watcher->setFuture(QtConcurrent::run([workspace]() -> std::shared_ptr<const WorkspaceMesh> {
         lowerBackgroundThreadPriority();
-        return std::make_shared<const WorkspaceMesh>(buildWorkspaceMesh(workspace));
+        return std::make_shared<const WorkspaceMesh>(buildWorkspaceMesh(*workspace));
     }));
 }
 
 void MachineView3D::setWorkspaceVisible(bool visible)
 {
     d->workspaceShown = visible;
-    if (d->workspace)
+    if (d->workspace && !d->moving)
         d->workspace->setShown(visible);
 }
 
@@ -735,6 +883,7 @@ bool MachineView3D::Private::eventFilter(QObject *watched, QEvent *event)
             orbit.pan(float(delta.x()), float(delta.y()), float(window->height()));
         else
             orbit.orbit(float(delta.x()), float(delta.y()));
+        cameraMoving();
         applyCamera();
         return true;
     }
@@ -747,6 +896,8 @@ bool MachineView3D::Private::eventFilter(QObject *watched, QEvent *event)
         }
         dragging = false;
         pressButton = Qt::NoButton;
+        if (moving)
+            lodTimer->start(); // the level drawn at rest after the debounce
         return true;
     }
     case QEvent::MouseButtonDblClick: {
@@ -758,6 +909,7 @@ bool MachineView3D::Private::eventFilter(QObject *watched, QEvent *event)
     case QEvent::Wheel: {
         auto *e = static_cast<QWheelEvent *>(event);
         orbit.zoom(float(e->angleDelta().y()) / 120.0f);
+        cameraMoving();
         applyCamera();
         return true;
     }

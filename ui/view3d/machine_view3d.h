@@ -72,6 +72,9 @@ public:
     /// Highlights the path of a source line (0 = none).
     void setHighlightedLine(std::uint32_t line);
     void setWorkspace(const validate::Workspace &workspace);
+    /// The same without a copy (the analysis result's grid: ~1.6 M points); it is meshed in
+    /// the background.
+    void setWorkspace(std::shared_ptr<const validate::Workspace> workspace);
     void setWorkspaceVisible(bool visible);
     void setEnvelopeVisible(bool visible);
     /// The stock (work coordinates) where `frame` puts it, with its fixture on the table
@@ -121,8 +124,11 @@ public:
         double errorPx() const { return pixelMm > 0.0 ? toleranceMm / pixelMm : 0.0; }
     };
     PathDisplay pathDisplay() const;
+    /// Whether a software rasteriser draws the view (softwareOpenGL(): less is drawn).
+    bool softwareRendering() const;
     /// The most vertices drawn: a larger path is drawn at a level of detail (default
-    /// kLodDefaultMaxVertices, 200,000). Rebuilds the path shown.
+    /// kLodDefaultMaxVertices, 200,000; 60,000 with a software rasteriser, which also draws a
+    /// level of at most 12,000 while the camera moves). Rebuilds the path shown.
     void setMaxDrawnVertices(std::size_t vertices);
 
 signals:

@@ -43,6 +43,8 @@ PathEntity::PathEntity(Qt3DRender::QLayer *xray, Qt3DRender::QLayer *overlay,
     : Qt3DCore::QEntity(parent)
     , m_xrayLayer(xray)
     , m_overlay(overlay)
+    , m_thickFeedLimit(kThickFeedVertexLimit)
+    , m_xrayLimit(kXrayVertexLimit)
 {
     m_feedOffsets = {QPoint(0, 0), QPoint(1, 0), QPoint(0, 1)};
     m_highlightOffsets = {QPoint(0, 0), QPoint(1, 0), QPoint(-1, 0), QPoint(0, 1), QPoint(0, -1)};
@@ -127,11 +129,20 @@ void PathEntity::upload(Layer &layer, const PathBuffer &data)
     layer.buffer->setData(floatBytes(data.data));
     setVertexCount(layer.geometry, n);
     layer.renderer->setVertexCount(int(n));
-    for (std::size_t i = 0; i < layer.entities.size(); ++i) {
-        const bool thick = i == 0 || m_thickPasses > 0;
-        layer.entities[i]->setEnabled(n > 0 && thick);
+}
+
+void PathEntity::updatePasses()
+{
+    m_thickPasses = std::size_t(m_feeds.renderer->vertexCount()) > m_thickFeedLimit ? 0 : 2;
+    m_xray = m_drawn <= m_xrayLimit;
+    for (Layer *layer : {&m_rapids, &m_feeds}) {
+        const bool any = layer->renderer->vertexCount() > 0;
+        for (std::size_t i = 0; i < layer->entities.size(); ++i) {
+            const bool thick = i == 0 || m_thickPasses > 0;
+            layer->entities[i]->setEnabled(any && thick);
+        }
+        layer->xray->setEnabled(any && m_xray);
     }
-    layer.xray->setEnabled(n > 0 && m_xray);
 }
 
 void PathEntity::setGeometry(std::shared_ptr<const PathGeometry> geometry,
@@ -160,10 +171,18 @@ void PathEntity::uploadDrawn()
         = m_level ? m_level->feeds.buffer : (m_geometry ? m_geometry->feeds : none);
     // The extra passes follow what is drawn: a level brings them back on a huge path.
     m_drawn = rapids.vertexCount() + feeds.vertexCount();
-    m_thickPasses = feeds.vertexCount() > kThickFeedVertexLimit ? 0 : 2;
-    m_xray = m_drawn <= kXrayVertexLimit;
     upload(m_rapids, rapids);
     upload(m_feeds, feeds);
+    updatePasses();
+}
+
+void PathEntity::setPassLimits(std::size_t thickFeedVertices, std::size_t xrayVertices)
+{
+    if (thickFeedVertices == m_thickFeedLimit && xrayVertices == m_xrayLimit)
+        return;
+    m_thickFeedLimit = thickFeedVertices;
+    m_xrayLimit = xrayVertices;
+    updatePasses();
 }
 
 void PathEntity::buildEnvelope()

@@ -88,6 +88,10 @@ public:
     int feedThickeningPasses() const { return m_thickPasses; }
     /// Whether the dim x-ray pass is drawn (off on huge paths).
     bool xrayEnabled() const { return m_xray; }
+    /// The most feed vertices drawn with the extra passes, and the most vertices drawn with
+    /// the x-ray pass (both drawn vertices; defaults: 3M and 4M). A software rasteriser gets
+    /// lower limits: each pass draws every vertex again.
+    void setPassLimits(std::size_t thickFeedVertices, std::size_t xrayVertices);
 
 private:
     struct Layer
@@ -107,6 +111,7 @@ private:
     void buildLayer(Layer &layer, bool rapid);
     void upload(Layer &layer, const PathBuffer &data);
     void uploadDrawn();
+    void updatePasses();
     void updateHighlight();
     void highlightRange(Layer &layer, PathBufferKind kind, VertexRange range);
     void updateOffsets();
@@ -127,6 +132,7 @@ private:
     QSize m_viewport{1280, 800};
     int m_thickPasses = 2;
     bool m_xray = true;
+    std::size_t m_thickFeedLimit, m_xrayLimit;
     bool m_envelopeVisible = true;
     Qt3DCore::QEntity *m_envelope = nullptr;
     Qt3DRender::QGeometryRenderer *m_envelopeRenderer = nullptr;
