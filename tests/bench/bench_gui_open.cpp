@@ -18,6 +18,7 @@
 #include "program_generator.h"
 #include "ui/main_window.h"
 #include "ui/prompter.h"
+#include "ui/view3d/gl_probe.h"
 #include "ui/view3d/machine_view3d.h"
 
 #include <QApplication>
@@ -362,6 +363,9 @@ int main(int argc, char **argv)
     out[QStringLiteral("lines")] = double(lines);
     out[QStringLiteral("platform")] = QGuiApplication::platformName();
     out[QStringLiteral("view3d")] = has3d;
+    // Mesa's llvmpipe under xvfb: the view draws less (MachineView3D::softwareRendering()).
+    out[QStringLiteral("gl_renderer")] = ui::openGLRenderer();
+    out[QStringLiteral("software_rendering")] = has3d && view->softwareRendering();
     out[QStringLiteral("completed")] = ok;
     out[QStringLiteral("runs")] = runs;
     out[QStringLiteral("peak_rss_MB")] = peakRssMb();

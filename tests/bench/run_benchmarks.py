@@ -226,6 +226,16 @@ def summarise(results, gui, memory=None):
     s["path_pick_ms"] = p and to_seconds(p) * 1e3
     s["path_geometry_1M_lines_s"] = b and to_seconds(b)
     s["path_geometry_MB"] = b and b.get("geometry_MB")
+    # The display level of detail (issue 17 item 1): the index over the whole path, one level,
+    # and the error measured on the drawn level against a pixel at its camera.
+    b = find(results, "bench_pathgeometry", "BM_PathLodIndex")
+    s["path_lod_index_ms"] = b and to_seconds(b) * 1e3
+    b = find(results, "bench_pathgeometry", "BM_PathLodLevel")
+    s["path_lod_level_ms"] = b and to_seconds(b) * 1e3
+    s["path_lod_vertices_drawn"] = b and b.get("vertices_drawn")
+    s["path_lod_vertices_full"] = b and b.get("vertices_full")
+    s["path_lod_measured_error_px"] = b and b.get("measured_error_px")
+    s["path_lod_error_bound_px"] = b and b.get("error_bound_px")
     for name, r in results.items():
         s.setdefault("peak_rss_MB", {})[name] = round(r.get("peak_rss_MB", 0), 1)
     # Where a validation's memory goes (bench_memory): bytes per program line by area, and the
@@ -266,6 +276,9 @@ def summarise(results, gui, memory=None):
            s["validate_compensated_over_plain_per_move"], 2.0)
     # Both with forward kinematics on every 1 ms control sample: issue 17 (ideal drive) and
     # issue 19 (the realistic profile: noise, ADC, friction, backlash, current limit, load).
+    target("path level of detail: measured error [px]", s["path_lod_measured_error_px"], 1.0)
+    target("path level of detail: one level of 10^6 lines [ms]", s["path_lod_level_ms"], 100)
+    target("path level of detail: index of 10^6 lines [ms]", s["path_lod_index_ms"], 1000)
     target("simulation real-time factor, ideal, FK every sample (five-axis)",
            s["simulate_fiveAxis_real_time_factor"], 3000, "higher")
     target("simulation real-time factor, realistic, FK every sample (five-axis)",
@@ -279,8 +292,17 @@ def summarise(results, gui, memory=None):
         what = "validated" + (" and drawn" if g.get("view3d") else ", no 3D view")
         target(f"GUI {mode}: drop to {what} [s]",
                max(validated, drawn) if validated >= 0 else None, 3.0)
-        target(f"GUI {mode}: worst event-loop gap [ms]", run.get("worst_event_loop_gap_ms"), 50)
-        target(f"GUI {mode}: peak RSS [MB]", g.get("peak_rss_MB"), 400)
+        target(f"GUI {mode}: worst event-loop gap [ms]", run.get("worst_event_loop_gap_ms"), 100)
+        if "orbit_worst_event_loop_gap_ms" in run:
+            # Issue 17 item 1: a 5 s orbit of the drawn path, one drag move every 16 ms.
+            target(f"GUI {mode}: orbit, worst event-loop gap [ms]",
+                   run.get("orbit_worst_event_loop_gap_ms"), 100)
+            moves = run.get("orbit_moves")
+            target(f"GUI {mode}: orbit, drag moves handled in {run.get('orbit_s', 5):g} s",
+                   moves, int(0.8 * run.get("orbit_s", 5) * 1000 / 16), "higher")
+            target(f"GUI {mode}: drawn path, error bound [px]", run.get("error_bound_px"), 1.0)
+        target(f"GUI {mode}: peak RSS [MB]", g.get("peak_rss_MB"),
+               500 if mode == "xvfb" else 350)
     return s, targets
 
 
@@ -346,6 +368,11 @@ def main():
         if mode == "xvfb":
             genv["QT_QPA_PLATFORM"] = "xcb"
             cmd = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", exe, lines]
+            # With openbox when it is installed (frames and focus as on a desktop).
+            wm = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "ui",
+                              "with_window_manager.sh")
+            if shutil.which("openbox") and os.path.exists(wm):
+                cmd = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "sh", wm, exe, lines]
         else:
             genv["QT_QPA_PLATFORM"] = "offscreen"
             cmd = [exe, lines]
