@@ -2188,7 +2188,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+26"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>3D-Ansicht nicht verfügbar: durch HEXAMILL_NO_3D=1 abgeschaltet</translation>
     </message>
@@ -2208,15 +2208,20 @@ Doppelklick: alles einpassen.</translation>
         <translation>3D-Ansicht nicht verfügbar: Der OpenGL-Kontext kann nicht aktiviert werden</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+49"/>
         <source>3D view unavailable: no GUI application</source>
         <translation>3D-Ansicht nicht verfügbar: keine GUI-Anwendung</translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/machine_view3d.cpp" line="+221"/>
+        <source>Software OpenGL (%1): the tool path is drawn simplified and one pixel thin; while the view moves, coarser and without the workspace.</source>
+        <translation>Software-OpenGL (%1): Die Werkzeugbahn wird vereinfacht und ein Pixel dünn gezeichnet; während sich die Ansicht bewegt, gröber und ohne Arbeitsraum.</translation>
     </message>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+753"/>
+        <location filename="../ui/main_window.cpp" line="+754"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2484,7 +2489,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-454"/>
+        <location filename="../ui/main_window.cpp" line="-455"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2609,7 +2614,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+33"/>
+        <location filename="../ui/main_window.cpp" line="+34"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>

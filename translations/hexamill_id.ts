@@ -2180,7 +2180,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MachineView3D</name>
     <message>
-        <location filename="../ui/view3d/gl_probe.cpp" line="+24"/>
+        <location filename="../ui/view3d/gl_probe.cpp" line="+26"/>
         <source>3D view unavailable: disabled by HEXAMILL_NO_3D=1</source>
         <translation>Tampilan 3D tidak tersedia: dinonaktifkan oleh HEXAMILL_NO_3D=1</translation>
     </message>
@@ -2200,15 +2200,20 @@ Klik ganda: paskan semua.</translation>
         <translation>Tampilan 3D tidak tersedia: konteks OpenGL tidak dapat diaktifkan</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+49"/>
         <source>3D view unavailable: no GUI application</source>
         <translation>Tampilan 3D tidak tersedia: tidak ada aplikasi GUI</translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/machine_view3d.cpp" line="+221"/>
+        <source>Software OpenGL (%1): the tool path is drawn simplified and one pixel thin; while the view moves, coarser and without the workspace.</source>
+        <translation>OpenGL perangkat lunak (%1): lintasan pahat digambar disederhanakan dan setipis satu piksel; saat tampilan bergerak, lebih kasar dan tanpa ruang kerja.</translation>
     </message>
 </context>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+753"/>
+        <location filename="../ui/main_window.cpp" line="+754"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2476,7 +2481,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-454"/>
+        <location filename="../ui/main_window.cpp" line="-455"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2600,7 +2605,7 @@ Klik ganda: paskan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+33"/>
+        <location filename="../ui/main_window.cpp" line="+34"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
