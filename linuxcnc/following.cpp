@@ -12,6 +12,7 @@ PlannedLegPath::PlannedLegPath(const motion::Trajectory &trajectory, double step
 {
     motion::TrajectoryCursor cursor;
     const double end = trajectory.duration();
+    m_durationS = end;
     const auto count = static_cast<std::size_t>(std::ceil(end / stepS)) + 1;
     m_samples.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -60,7 +61,7 @@ PlannedLegPath::Match PlannedLegPath::nearest(int line, const LegVector &joints)
     }
     // Refine on the chords to the neighbouring samples (in time, whatever their line).
     const motion::TrajectorySample &s = m_samples[bestIndex];
-    best = Match{s.length, s.rate, s.pose.position, true};
+    best = Match{s.length, s.rate, s.pose.position, s.time, true};
     for (int side : {-1, 1}) {
         const std::int64_t j = std::int64_t(bestIndex) + side;
         if (j < 0 || j >= std::int64_t(m_samples.size()))
@@ -74,6 +75,7 @@ PlannedLegPath::Match PlannedLegPath::nearest(int line, const LegVector &joints)
             best.length = onChord;
             best.rate = s.rate + f * (n.rate - s.rate);
             best.tip = s.pose.position + f * (n.pose.position - s.pose.position);
+            best.timeS = s.time + f * (n.time - s.time);
         }
     }
     return best;

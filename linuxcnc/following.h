@@ -42,13 +42,17 @@ public:
         LegVector length;    ///< the nearest planned leg lengths [mm]
         LegVector rate;      ///< planned leg rates there [mm/s]
         Eigen::Vector3d tip; ///< planned tool tip there [mm]
+        double timeS = 0.0;  ///< HexaMill's planned time there [s]
         bool found = false;
     };
     /// The nearest planned point to `joints` on `line` and its neighbouring motion lines.
     Match nearest(int line, const LegVector &joints) const;
+    /// HexaMill's planned duration of the whole program [s].
+    double durationS() const { return m_durationS; }
 
 private:
     std::vector<motion::TrajectorySample> m_samples;
+    double m_durationS = 0.0;
     std::vector<int> m_motionLines;                     ///< sorted
     std::map<int, std::vector<std::uint32_t>> m_byLine; ///< line -> sample indices, in time
 };

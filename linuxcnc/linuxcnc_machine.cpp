@@ -52,6 +52,8 @@ LinuxcncMachine::LinuxcncMachine(QObject *parent)
         stopPolling();
         emit linkDown(reason);
     });
+    m_pollTimer.setSingleShot(true);
+    m_pollTimer.setTimerType(Qt::PreciseTimer); // (a coarse timer fires up to 5 % late)
     connect(&m_pollTimer, &QTimer::timeout, this, &LinuxcncMachine::poll);
 }
 
@@ -65,8 +67,8 @@ void LinuxcncMachine::startPolling(int intervalMs)
 {
     m_polling = true;
     m_polls = 0;
+    m_intervalMs = std::max(1, intervalMs);
     m_clock.start();
-    m_pollTimer.start(std::max(1, intervalMs));
     poll();
 }
 
@@ -94,6 +96,7 @@ void LinuxcncMachine::poll()
     if (!m_polling || m_pollInFlight || m_client.state() != RshClient::State::Ready)
         return;
     m_pollInFlight = true;
+    const double startS = clockS();
     // Filled in place; LinuxCNC answers in order, so the last reply completes one snapshot.
     auto next = std::make_shared<LinuxcncStatus>(m_status);
     auto bad = [this](const RshReply &r, const char *what) {
@@ -135,14 +138,20 @@ void LinuxcncMachine::poll()
                  [next](const RshReply &r) { next->program = parseProgramStatus(r); });
     m_client.get(QStringLiteral("error"), [this](const RshReply &r) { message(r, true); });
     m_client.get(QStringLiteral("operator_text"), [this](const RshReply &r) { message(r, false); });
-    m_client.get(QStringLiteral("operator_display"), [this, next](const RshReply &r) {
+    m_client.get(QStringLiteral("operator_display"), [this, next, startS](const RshReply &r) {
         m_pollInFlight = false;
         if (r.reply.isEmpty())
             return; // the link dropped during this poll: no snapshot
         message(r, false);
-        next->pollTimeS = double(m_clock.nsecsElapsed()) * 1e-9;
+        next->pollTimeS = clockS();
         m_status = *next;
         ++m_polls;
+        // The next poll intervalMs after this one started: at once when this one took longer
+        // (a fixed timer would skip a whole interval then: 40 ms polls taking 41 ms gave
+        // 12.5 Hz, not 24).
+        if (m_polling)
+            m_pollTimer.start(
+                std::max(0, m_intervalMs - int(std::lround((next->pollTimeS - startS) * 1e3))));
         emit statusUpdated(m_status);
     });
 }

@@ -70,6 +70,11 @@ public:
     void stopPolling();
     /// Polls performed since startPolling().
     int polls() const { return m_polls; }
+    /// Now on the clock of LinuxcncStatus::pollTimeS [s] (0 before startPolling()).
+    double clockS() const
+    {
+        return m_clock.isValid() ? double(m_clock.nsecsElapsed()) * 1e-9 : 0.0;
+    }
 
     // Commands (each one `set`; `done` gets its ACK or NAK, or ok = false on a drop).
     void estopOff(Done done) { command(QStringLiteral("estop off"), std::move(done)); }
@@ -120,6 +125,7 @@ private:
     QElapsedTimer m_clock;
     bool m_polling = false;
     bool m_pollInFlight = false;
+    int m_intervalMs = 40;
     int m_polls = 0;
 };
 

@@ -5,6 +5,12 @@
 #include <algorithm>
 #include <utility>
 
+#ifdef __linux__
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
+#endif
+
 namespace hexamill::linuxcnc {
 
 namespace {
@@ -12,6 +18,24 @@ namespace {
 // A link that has not connected within this long counts as down (a remote host that drops
 // the SYN would otherwise keep the caller waiting for the OS timeout, minutes).
 constexpr int kMinConnectTimeoutMs = 3000;
+
+/// Asks the kernel to acknowledge the next segments at once instead of delaying the ACK.
+/// linuxcncrsh writes each reply on its own and leaves Nagle on, so with the poll's requests
+/// sent together it would hold replies 2 to 11 until our delayed ACK of the first: measured
+/// 44 ms per poll on localhost, against 0.2–0.3 ms with this (and 0.4 ms one at a time).
+/// Linux only (TCP_QUICKACK); the flag lapses, so it is set again after every send and read.
+void quickAck(QTcpSocket *socket)
+{
+#ifdef __linux__
+    const qintptr fd = socket->socketDescriptor();
+    if (fd < 0)
+        return;
+    int one = 1;
+    ::setsockopt(int(fd), IPPROTO_TCP, TCP_QUICKACK, &one, sizeof one);
+#else
+    Q_UNUSED(socket);
+#endif
+}
 
 bool isControlByte(char c)
 {
@@ -99,6 +123,9 @@ void RshClient::disconnectFromServer()
 void RshClient::login()
 {
     m_replyTimer.stop();
+    // Our requests go out at once (a batch is one write anyway; a `set` behind it is not held
+    // for the ACK of the batch).
+    m_socket->setSocketOption(QAbstractSocket::LowDelayOption, 1);
     Request hello;
     hello.text = "hello " + m_settings.connectPassword.toUtf8() + ' '
                  + m_settings.clientName.toUtf8() + " 1.0";
@@ -180,10 +207,14 @@ void RshClient::enqueue(Request request)
 
 void RshClient::sendNext()
 {
-    while (!m_queue.empty() && !m_queue.front().sent
-           && m_socket->state() == QAbstractSocket::ConnectedState) {
-        Request &r = m_queue.front();
-        r.sent = true;
+    while (m_sent < m_queue.size() && m_socket->state() == QAbstractSocket::ConnectedState) {
+        // During the login one at a time (its echoes and the reply-less `set echo off` are
+        // told apart by order); then up to pipelineDepth ahead.
+        if (m_sent > 0
+            && (m_state != State::Ready
+                || m_sent >= std::size_t(std::max(1, m_settings.pipelineDepth))))
+            return;
+        Request &r = m_queue[m_sent];
         m_socket->write(r.text + "\r\n");
         emit traffic(true, QString::fromUtf8(r.secret ? r.shown : r.text));
         m_sentEchoes.append(r.text.toUpper());
@@ -192,14 +223,27 @@ void RshClient::sendNext()
         if (r.secret)
             m_secretLines.append(r.text.toUpper());
         if (r.expectsReply) {
-            m_replyTimer.start(r.login ? m_settings.loginTimeoutMs : m_settings.replyTimeoutMs);
-            return;
+            if (++m_sent == 1)
+                timeFront();
+            quickAck(m_socket);
+            continue;
         }
+        // (Only in the login, at the front: nothing is out before it.)
         Request done = std::move(r);
         m_queue.pop_front();
         if (done.done)
             done.done(RshReply{true, {}});
     }
+}
+
+void RshClient::timeFront()
+{
+    if (m_sent == 0) {
+        m_replyTimer.stop();
+        return;
+    }
+    const Request &r = m_queue.front();
+    m_replyTimer.start(r.login ? m_settings.loginTimeoutMs : m_settings.replyTimeoutMs);
 }
 
 void RshClient::onReadyRead()
@@ -209,6 +253,8 @@ void RshClient::onReadyRead()
         const qint64 n = m_socket->read(chunk, sizeof chunk);
         if (n <= 0)
             return;
+        if (m_sent > 1)
+            quickAck(m_socket); // more replies to come (see quickAck)
         for (qint64 i = 0; i < n && m_state != State::Disconnected; ++i) {
             const char c = chunk[i];
             if (c == '\r' || c == '\n') {
@@ -252,7 +298,7 @@ void RshClient::onLine(const QByteArray &raw)
     const bool isEcho = m_sentEchoes.contains(upper);
     if (!isEcho || m_queue.empty() || !m_queue.front().skipEcho)
         emit traffic(false, shown(line));
-    if (m_queue.empty() || !m_queue.front().sent) {
+    if (m_sent == 0) {
         fail(tr("unexpected line from linuxcncrsh: '%1'").arg(shown(line)));
         return;
     }
@@ -265,9 +311,10 @@ void RshClient::onLine(const QByteArray &raw)
                  .arg(shown(line), QString::fromUtf8(r.secret ? r.shown : r.text)));
         return;
     }
-    m_replyTimer.stop();
     Request done = std::move(r);
     m_queue.pop_front();
+    --m_sent;
+    timeFront(); // the next one sent ahead: from this reply on
     if (done.done)
         done.done(RshReply{ok, QString::fromUtf8(line)});
     if (m_state != State::Disconnected)
@@ -309,6 +356,7 @@ void RshClient::finishQueue()
 {
     std::deque<Request> dropped;
     dropped.swap(m_queue);
+    m_sent = 0;
     for (Request &r : dropped)
         if (r.done)
             r.done(RshReply{});

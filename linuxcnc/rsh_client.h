@@ -27,6 +27,11 @@ struct RshSettings
     /// requests only once its task is up (seen: over 1 s for `set enable`).
     int loginTimeoutMs = 10000;
     int maxLineBytes = 4096; ///< a longer reply line is a protocol error
+    /// Requests sent before the replies to the earlier ones came (once logged in; the login
+    /// goes one at a time, its echoes are told apart by order). linuxcncrsh reads its socket
+    /// line by line and answers in order, so a poll's requests go out together and cost one
+    /// round trip instead of one each. 1: one at a time.
+    int pipelineDepth = 16;
 };
 
 /// The outcome of one request: `ok` false for a NAK (`reply` holds it) or when the link went
@@ -40,11 +45,13 @@ struct RshReply
 };
 
 /// A linuxcncrsh client, fully asynchronous on the thread it lives on (no blocking waits):
-/// connects, logs in (hello, echo off, verbose on, enable) and sends one request at a time,
-/// matching each reply line to it. Lines may end in any mix of CR and LF (linuxcncrsh ends
+/// connects, logs in (hello, echo off, verbose on, enable) one request at a time, then sends
+/// up to pipelineDepth requests ahead of their replies, matching each reply line in order to
+/// the oldest request not answered yet. Lines may end in any mix of CR and LF (linuxcncrsh ends
 /// `set` replies in "\n\r"); empty lines are skipped.
 ///
-/// Faults end the link, never retry: a reply slower than replyTimeoutMs, a line over
+/// Faults end the link, never retry: a reply slower than replyTimeoutMs (counted from the
+/// request, or from the reply before it when it was sent ahead), a line over
 /// maxLineBytes (memory stays bounded by it), a line that answers no request or has control
 /// bytes, or the socket closing. Then every queued request is answered with ok = false and
 /// dropped, and linkDown() is emitted once. Nothing is ever sent again until the caller calls
@@ -107,11 +114,12 @@ private:
         QByteArray shown;         ///< the text with the password as "*****"
         bool login = false;       ///< times out after loginTimeoutMs
         Callback done;
-        bool sent = false;
     };
 
     void enqueue(Request request);
     void sendNext();
+    /// The reply timer for the oldest request not answered (stopped when none is out).
+    void timeFront();
     void onReadyRead();
     void onLine(const QByteArray &line);
     bool matches(const Request &request, const QByteArray &upper, bool &ok) const;
@@ -125,7 +133,8 @@ private:
     QTcpSocket *m_socket = nullptr;
     RshSettings m_settings;
     State m_state = State::Disconnected;
-    std::deque<Request> m_queue;
+    std::deque<Request> m_queue; ///< the first m_sent were sent (in order), the rest wait
+    std::size_t m_sent = 0;
     QByteArray m_partial;         ///< the line being received (≤ maxLineBytes)
     QByteArrayList m_sentEchoes;  ///< the last lines sent (upper case): their echoes
     QByteArrayList m_secretLines; ///< lines sent with a password (upper case)

@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Simulation läuft… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -509,7 +509,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Hinweise ein- oder ausblenden</translation>
     </message>
@@ -1376,12 +1376,12 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
         <source>LinuxCNC disconnected: %1</source>
         <translation>LinuxCNC getrennt: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+56"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
@@ -1407,7 +1407,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+182"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC ist nicht verbunden</translation>
     </message>
@@ -2149,7 +2149,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+765"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2402,7 +2402,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-206"/>
+        <location filename="../ui/main_window.cpp" line="-214"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -2417,7 +2417,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-458"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2439,8 +2439,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+167"/>
-        <location line="+73"/>
+        <location line="+170"/>
+        <location line="+79"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
     </message>
@@ -2457,13 +2457,13 @@ Doppelklick: alles einpassen.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Ein Programm läuft. Stoppen Sie es, bevor Sie ein anderes öffnen.</translation>
     </message>
@@ -2473,12 +2473,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Langes Programm: Syntaxhervorhebung ist aus</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln Zeile, schreibgeschützt angezeigt (Programme über %2 MB werden hier nicht bearbeitet, damit sie sich sofort öffnen).</numerusform>
@@ -2542,7 +2542,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>HexaMill öffnet G-Code-Programme (.nc, .ngc, .gcode, .tap, .cnc); %1 ist keines.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+33"/>
         <source>Validated in %1 s</source>
         <translation>Geprüft in %1 s</translation>
     </message>
@@ -2584,7 +2584,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
     </message>
@@ -2613,12 +2613,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+62"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
@@ -2630,7 +2630,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 / noch %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -2681,7 +2681,7 @@ Zum Quittieren Reset drücken.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Programm platzieren</translation>
     </message>
@@ -2720,7 +2720,7 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Werkzeugtabelle</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Gehe zu Zeile</translation>
     </message>
@@ -2818,12 +2818,12 @@ Nicht erreichbare Zeilen: %2</translation>
         <translation>Referenzfahrt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Das Programm ist zu groß für die automatische Sicherung: Bitte speichern Sie es selbst (Strg+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
@@ -2877,7 +2877,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-386"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
@@ -2887,12 +2887,12 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>Die Nullpunktverschiebung, mit der das Programm geprüft und ausgeführt wird (Maschine ▸ Nullpunktverschiebungen…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung (Auf der Maschine platzieren); sie gilt, solange dieses Programm geöffnet ist, und eine Änderung von G54 wird mit ihm gespeichert.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 ist die mit %1 gespeicherte Platzierung: %2</translation>
     </message>
@@ -2952,7 +2952,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
     </message>
@@ -2968,6 +2968,16 @@ Als G54 für dieses Programm verwenden? %3</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>LinuxCNC: Chec&amp;k the Configuration Again</source>
+        <translation>LinuxCNC: &amp;Konfiguration erneut prüfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Compare LinuxCNC&apos;s joints with the machine file again (after a refusal), without reconnecting</source>
+        <translation>Die Gelenke von LinuxCNC erneut mit der Maschinendatei vergleichen (nach einer Ablehnung), ohne neu zu verbinden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Disconnect from LinuxCNC</source>
         <translation>Verbindung zu LinuxCNC &amp;beenden</translation>
     </message>
@@ -2983,33 +2993,38 @@ Als G54 für dieses Programm verwenden? %3</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+72"/>
+        <location line="+101"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-71"/>
+        <location line="-100"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Vor dem Verbinden mit LinuxCNC die Simulation stoppen.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>the built-in machine</source>
         <translation>die eingebaute Maschine</translation>
     </message>
     <message>
         <location line="+8"/>
+        <source>LinuxCNC&apos;s configuration is checked again once it is homed</source>
+        <translation>Die Konfiguration von LinuxCNC wird erneut geprüft, sobald es referenziert ist</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Disconnected from LinuxCNC</source>
         <translation>Von LinuxCNC getrennt</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: getrennt</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: verbinde…</translation>
     </message>
@@ -3056,7 +3071,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>LinuxCNC %1: %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>LinuxCNC %1 matches the machine file: programs run on it</source>
         <translation>LinuxCNC %1 passt zur Maschinendatei: Programme laufen darauf</translation>
     </message>
@@ -3070,14 +3085,14 @@ Als G54 für dieses Programm verwenden? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+79"/>
         <source>LinuxCNC error: %1</source>
         <translation>LinuxCNC-Fehler: %1</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
-        <translation>das Programm wurde von der Stelle aus geprüft, an der die simulierte Maschine steht, und LinuxCNC steht woanders: zuerst dorthin fahren</translation>
+        <location line="+23"/>
+        <source>LinuxCNC stands elsewhere than where the program was validated from; it is validated again from there once LinuxCNC stands still</source>
+        <translation>LinuxCNC steht woanders als dort, von wo das Programm geprüft wurde; es wird von dort erneut geprüft, sobald LinuxCNC stillsteht</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3923,7 +3938,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Nullpunktverschiebungen</translation>
     </message>
@@ -3971,7 +3986,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Zurück zu den verwendeten Nullpunktverschiebungen</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Maschinenposition: %1</translation>
     </message>

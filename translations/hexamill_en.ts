@@ -16,7 +16,7 @@
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+111"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+112"/>
         <source>%n note(s)</source>
         <translation>
             <numerusform>%n note</numerusform>
@@ -81,7 +81,7 @@
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/main_window_files.cpp" line="+164"/>
+        <location filename="../ui/main_window_files.cpp" line="+166"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln line, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</numerusform>
@@ -89,7 +89,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="+498"/>
+        <location filename="../ui/main_window.cpp" line="+512"/>
         <source>&lt;span style=&apos;color:#c03030&apos;&gt;%n error(s)&lt;/span&gt;</source>
         <translation>
             <numerusform>&lt;span style=&apos;color:#c03030&apos;&gt;%n error&lt;/span&gt;</numerusform>
@@ -97,7 +97,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window_offsets.cpp" line="+125"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+127"/>
         <source>Validated there from where the machine stands, the program is not valid: %n error(s); the validation panel lists them after Yes.</source>
         <translation>
             <numerusform>Validated there from where the machine stands, the program is not valid: %n error; the validation panel lists it after Yes.</numerusform>

@@ -37,7 +37,7 @@
 <context>
     <name>hexamill::ui::BudgetPanel</name>
     <message>
-        <location filename="../ui/budget/budget_panel.cpp" line="+85"/>
+        <location filename="../ui/budget/budget_panel.cpp" line="+86"/>
         <source>Simulating… %1 %</source>
         <translation>Menyimulasikan… %1 %</translation>
     </message>
@@ -98,7 +98,7 @@
 <context>
     <name>hexamill::ui::ChartsPanel</name>
     <message>
-        <location filename="../ui/charts/chart_metrics.cpp" line="+67"/>
+        <location filename="../ui/charts/chart_metrics.cpp" line="+70"/>
         <location line="+42"/>
         <source>—</source>
         <comment>metrics table: no value yet</comment>
@@ -508,7 +508,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::DiagnosticsPanel</name>
     <message>
-        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+90"/>
+        <location filename="../ui/diagnostics/diagnostics_panel.cpp" line="+91"/>
         <source>Show or hide notes</source>
         <translation>Tampilkan atau sembunyikan catatan</translation>
     </message>
@@ -1368,12 +1368,12 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
         <source>LinuxCNC disconnected: %1</source>
         <translation>LinuxCNC terputus: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+56"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
@@ -1399,7 +1399,7 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC membuka &apos;%1&apos;, bukan %2</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+182"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC tidak tersambung</translation>
     </message>
@@ -2141,7 +2141,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+743"/>
+        <location filename="../ui/main_window.cpp" line="+765"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2394,7 +2394,7 @@ Klik ganda: paskan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-206"/>
+        <location filename="../ui/main_window.cpp" line="-214"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -2409,7 +2409,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-445"/>
+        <location filename="../ui/main_window.cpp" line="-458"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2431,8 +2431,8 @@ Klik ganda: paskan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+167"/>
-        <location line="+73"/>
+        <location line="+170"/>
+        <location line="+79"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -2449,13 +2449,13 @@ Klik ganda: paskan semua.</translation>
     <message>
         <location line="+42"/>
         <location line="+15"/>
-        <location line="+46"/>
+        <location line="+48"/>
         <location line="+172"/>
         <source>Open</source>
         <translation>Buka</translation>
     </message>
     <message>
-        <location line="-232"/>
+        <location line="-234"/>
         <source>A program is running. Stop it before opening another.</source>
         <translation>Sebuah program sedang berjalan. Hentikan dulu sebelum membuka yang lain.</translation>
     </message>
@@ -2465,12 +2465,12 @@ Klik ganda: paskan semua.</translation>
         <translation>Program panjang: pewarnaan sintaks dimatikan</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Reading %1…</source>
         <translation>Membaca %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: %Ln lines, shown read-only (programs over %2 MB are not edited here, so that opening them stays instant).</source>
         <translation>
             <numerusform>%1: %Ln baris, ditampilkan hanya-baca (program di atas %2 MB tidak disunting di sini agar tetap terbuka seketika).</numerusform>
@@ -2533,7 +2533,7 @@ Klik ganda: paskan semua.</translation>
         <translation>HexaMill membuka program G-code (.nc, .ngc, .gcode, .tap, .cnc); %1 bukan program G-code.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="+29"/>
+        <location filename="../ui/main_window.cpp" line="+33"/>
         <source>Validated in %1 s</source>
         <translation>Divalidasi dalam %1 s</translation>
     </message>
@@ -2575,7 +2575,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
     </message>
@@ -2603,12 +2603,12 @@ Klik ganda: paskan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+62"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
@@ -2620,7 +2620,7 @@ Klik ganda: paskan semua.</translation>
         <translation>%1 / sisa %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -2671,7 +2671,7 @@ Tekan Reset untuk menghapusnya.</translation>
     </message>
     <message>
         <location line="+48"/>
-        <location filename="../ui/main_window_offsets.cpp" line="+129"/>
+        <location filename="../ui/main_window_offsets.cpp" line="+131"/>
         <source>Place program</source>
         <translation>Tempatkan program</translation>
     </message>
@@ -2710,7 +2710,7 @@ Baris di luar jangkauan: %2</translation>
         <translation>Tabel pahat</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Go to line</source>
         <translation>Pergi ke baris</translation>
     </message>
@@ -2808,12 +2808,12 @@ Baris di luar jangkauan: %2</translation>
         <translation>Menuju posisi awal</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_session.cpp" line="+32"/>
+        <location filename="../ui/main_window_session.cpp" line="+34"/>
         <source>The program is too large to autosave: save it yourself (Ctrl+S).</source>
         <translation>Program terlalu besar untuk disimpan otomatis: simpan sendiri (Ctrl+S).</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+66"/>
         <location line="+8"/>
         <source>Recover Unsaved Changes</source>
         <translation>Pulihkan Perubahan yang Belum Disimpan</translation>
@@ -2867,7 +2867,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-376"/>
+        <location filename="../ui/main_window.cpp" line="-386"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
@@ -2877,12 +2877,12 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>Offset benda kerja yang dipakai untuk memvalidasi dan menjalankan program (Mesin ▸ Offset Benda Kerja…)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_offsets.cpp" line="-60"/>
+        <location filename="../ui/main_window_offsets.cpp" line="-61"/>
         <source>G54 is the placement stored with %1 (Place on the Machine); it applies while that program is open, and an edit of G54 is stored with it.</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1 (Tempatkan di Mesin); berlaku selama program itu terbuka, dan perubahan G54 disimpan bersamanya.</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>G54 is the placement stored with %1: %2</source>
         <translation>G54 adalah penempatan yang disimpan bersama %1: %2</translation>
     </message>
@@ -2941,7 +2941,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Ditolak: mesin belum di posisi awal (home). Tekan “Ke posisi awal” dulu.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
     </message>
@@ -2957,6 +2957,16 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>LinuxCNC: Chec&amp;k the Configuration Again</source>
+        <translation>LinuxCNC: Periksa &amp;Konfigurasi Lagi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Compare LinuxCNC&apos;s joints with the machine file again (after a refusal), without reconnecting</source>
+        <translation>Bandingkan lagi sendi LinuxCNC dengan berkas mesin (setelah penolakan), tanpa menyambung ulang</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Disconnect from LinuxCNC</source>
         <translation>Putuskan &amp;dari LinuxCNC</translation>
     </message>
@@ -2972,33 +2982,38 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+72"/>
+        <location line="+101"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-71"/>
+        <location line="-100"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Hentikan simulasi sebelum menyambung ke LinuxCNC.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>the built-in machine</source>
         <translation>mesin bawaan</translation>
     </message>
     <message>
         <location line="+8"/>
+        <source>LinuxCNC&apos;s configuration is checked again once it is homed</source>
+        <translation>Konfigurasi LinuxCNC diperiksa lagi setelah di-home</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Disconnected from LinuxCNC</source>
         <translation>Terputus dari LinuxCNC</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: terputus</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: menyambung…</translation>
     </message>
@@ -3045,7 +3060,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>LinuxCNC %1: %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>LinuxCNC %1 matches the machine file: programs run on it</source>
         <translation>LinuxCNC %1 cocok dengan berkas mesin: program berjalan di sana</translation>
     </message>
@@ -3059,14 +3074,14 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+79"/>
         <source>LinuxCNC error: %1</source>
         <translation>Kesalahan LinuxCNC: %1</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
-        <translation>program divalidasi dari posisi mesin simulasi, dan LinuxCNC berada di tempat lain: pindahkan ke sana dahulu</translation>
+        <location line="+23"/>
+        <source>LinuxCNC stands elsewhere than where the program was validated from; it is validated again from there once LinuxCNC stands still</source>
+        <translation>LinuxCNC berada di tempat lain daripada tempat program divalidasi; program divalidasi lagi dari sana setelah LinuxCNC diam</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3908,7 +3923,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 <context>
     <name>hexamill::ui::WorkOffsetsDialog</name>
     <message>
-        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+128"/>
+        <location filename="../ui/settings/work_offsets_dialog.cpp" line="+168"/>
         <source>Work Offsets</source>
         <translation>Offset Benda Kerja</translation>
     </message>
@@ -3956,7 +3971,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Kembali ke offset yang sedang dipakai</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+63"/>
         <source>Machine position: %1</source>
         <translation>Posisi mesin: %1</translation>
     </message>

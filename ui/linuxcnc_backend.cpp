@@ -6,6 +6,9 @@
 
 #include <QDir>
 
+#include <algorithm>
+#include <cmath>
+
 namespace hexamill::ui {
 
 using linuxcnc::LinuxcncStatus;
@@ -29,7 +32,7 @@ LinuxcncBackend::LinuxcncBackend(QObject *parent)
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::ready, this, [this] {
         setLink(Link::Checking);
         // Messages LinuxCNC queued before HexaMill came are shown, then the polls start.
-        m_lcnc.drainMessages([this] { m_lcnc.startPolling(40); });
+        m_lcnc.drainMessages([this] { m_lcnc.startPolling(kPollIntervalMs); });
     });
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linkDown, this, [this](const QString &reason) {
         m_runStarted = false;
@@ -38,6 +41,11 @@ LinuxcncBackend::LinuxcncBackend(QObject *parent)
     });
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::statusUpdated, this, &LinuxcncBackend::onStatus);
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linuxcncMessage, this, &LinuxcncBackend::message);
+    // A LinuxCNC error during a run ends it unfinished (LinuxCNC aborts the program).
+    connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linuxcncMessage, this, [this](bool error) {
+        if (error && m_runStarted)
+            m_runAborted = true;
+    });
 }
 
 void LinuxcncBackend::connectTo(const LinuxcncConnection &connection, const MachineModel &machine,
@@ -49,6 +57,8 @@ void LinuxcncBackend::connectTo(const LinuxcncConnection &connection, const Mach
     m_machineName = machineName.toStdString();
     m_refusal.clear();
     m_haveLast = false;
+    m_runEnded = false;
+    m_stillPolls = 0;
     setLink(Link::Connecting);
     m_lcnc.connectToServer(connection.rsh);
 }
@@ -140,7 +150,10 @@ void LinuxcncBackend::startProgram(const QString &localFile,
                                 m_runStarted = true;
                                 m_seenRunning = false;
                                 m_runPolls = 0;
-                                m_runStartS = m_lcnc.status().pollTimeS;
+                                m_runStartS = m_lcnc.clockS();
+                                m_runEnded = m_runAborted = false;
+                                m_elapsedS = m_plannedS = m_heldS = 0.0;
+                                m_holdStartS = -1.0;
                             });
                     });
                 });
@@ -151,15 +164,27 @@ void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
 {
     if (m_link == Link::Checking && s.allHomed())
         check(s);
+    double moved = 0.0;
+    for (std::size_t k = 0; k < 6; ++k)
+        moved = std::max(moved, std::abs(s.pose[k] - m_restPose[k]));
+    // (Counted only while LinuxCNC is idle: the end of a run is not yet a rest.)
+    m_stillPolls = moved <= kRestToleranceMm && s.program == ProgramStatus::Idle && !m_runStarted
+                       ? m_stillPolls + 1
+                       : 0;
+    m_restPose = s.pose;
     const control::ControlSample sample = toSample(s);
     if (m_runStarted) {
         ++m_runPolls;
+        trackTimes(s, sample.plannedTime);
         if (s.program == ProgramStatus::Running || s.program == ProgramStatus::Paused) {
             m_seenRunning = true;
             if (s.programLine > 0)
                 m_run.push_back({sample.time, s.programLine, s.joints, s.pose});
         } else if (s.program == ProgramStatus::Idle && (m_seenRunning || m_runPolls > 25)) {
             m_runStarted = false;
+            m_runEnded = true;
+            if (!m_runAborted && m_plan)
+                m_plannedS = m_plan->durationS();
             emit runEnded(linuxcnc::linuxcncMetrics(m_machine, *m_plan, m_run, sample.time));
         }
     }
@@ -169,11 +194,47 @@ void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
     emit sampleReady(sample);
 }
 
+void LinuxcncBackend::trackTimes(const LinuxcncStatus &s, double plannedS)
+{
+    // A hold counts from the first poll that saw it paused to the first that did not.
+    const bool paused = s.program == ProgramStatus::Paused;
+    if (paused && m_holdStartS < 0.0)
+        m_holdStartS = s.pollTimeS;
+    else if (!paused && m_holdStartS >= 0.0) {
+        m_heldS += s.pollTimeS - m_holdStartS;
+        m_holdStartS = -1.0;
+    }
+    const double now = m_holdStartS >= 0.0 ? m_holdStartS : s.pollTimeS;
+    m_elapsedS = std::max(0.0, now - m_runStartS - m_heldS);
+    m_plannedS = std::max(m_plannedS, plannedS);
+}
+
+bool LinuxcncBackend::atRest() const
+{
+    const LinuxcncStatus &s = m_lcnc.status();
+    return (m_link == Link::Checking || m_link == Link::Ready || m_link == Link::Refused)
+           && s.allHomed() && s.program == ProgramStatus::Idle && !m_runStarted
+           && m_stillPolls >= kRestPolls;
+}
+
+void LinuxcncBackend::checkAgain(const MachineModel &machine, const QString &machineName)
+{
+    m_machine = machine;
+    m_machineName = machineName.toStdString();
+    if (m_link != Link::Ready && m_link != Link::Refused)
+        return; // (Offline, Connecting: nothing to check; Checking: checked when homed)
+    m_refusal.clear();
+    setLink(Link::Checking);
+    const LinuxcncStatus &s = m_lcnc.status();
+    if (s.allHomed())
+        check(s);
+}
+
 control::ControlSample LinuxcncBackend::toSample(const LinuxcncStatus &s)
 {
     control::ControlSample c;
     c.time = s.pollTimeS - (m_runStarted ? m_runStartS : 0.0);
-    c.plannedTime = c.time;
+    c.plannedTime = m_plannedS;
     c.line = std::uint32_t(std::max(0, s.programLine));
     c.state = runnerStatus(true).state;
     c.feedScale = c.state == control::MachineState::Running ? 1.0 : 0.0;
@@ -195,6 +256,7 @@ control::ControlSample LinuxcncBackend::toSample(const LinuxcncStatus &s)
             c.rateDesired = match.rate;
             c.poseDesired.position = match.tip;
             c.tipErrorMm = (match.tip - c.poseActual.position).norm();
+            c.plannedTime = match.timeS;
         }
     }
     const double dt = s.pollTimeS - m_lastPollS;
@@ -215,7 +277,14 @@ control::RunnerStatus LinuxcncBackend::runnerStatus(bool loaded) const
         st.state = control::MachineState::Held;
         break;
     default:
-        st.state = control::MachineState::Idle;
+        st.state = m_runEnded ? control::MachineState::Finished : control::MachineState::Idle;
+        st.aborted = m_runEnded && m_runAborted;
+    }
+    if (m_runStarted || m_runEnded) {
+        st.duration = m_plan ? m_plan->durationS() : 0.0;
+        st.plannedTime = std::min(m_plannedS, st.duration);
+        st.time = st.plannedTime;
+        st.metrics.cycleTimeS = m_elapsedS;
     }
     return st;
 }
@@ -238,6 +307,8 @@ void LinuxcncBackend::resume()
 
 void LinuxcncBackend::stop()
 {
+    if (m_runStarted)
+        m_runAborted = true;
     send(QStringLiteral("abort"), [this](auto d) { m_lcnc.abort(d); });
 }
 

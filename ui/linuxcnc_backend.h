@@ -69,8 +69,29 @@ public:
     void startProgram(const QString &localFile, std::shared_ptr<const motion::Trajectory> plan);
     /// A program was sent and LinuxCNC has not finished it yet.
     bool running() const { return m_runStarted; }
-    /// The run controls' view of LinuxCNC (`loaded`: a program may be started).
+    /// The run controls' view of LinuxCNC (`loaded`: a program may be started). Its times
+    /// are the run's: metrics.cycleTimeS the elapsed time by the wall clock since `set run`
+    /// was acknowledged, without the polls LinuxCNC reported paused (feed hold); duration
+    /// HexaMill's planned duration and plannedTime HexaMill's planned time at the point of
+    /// its plan nearest to LinuxCNC's joints on the line it reports (remaining = duration -
+    /// plannedTime). After a run it is Finished (aborted after Stop or a LinuxCNC error)
+    /// until the next one starts.
     control::RunnerStatus runnerStatus(bool loaded) const;
+    /// LinuxCNC stands still where a program would start: connected and homed, no program
+    /// running or held (neither ours nor another client's), and its pose unchanged (within
+    /// kRestToleranceMm) over the last kRestPolls polls, all of them idle.
+    bool atRest() const;
+    /// LinuxCNC's pose (X Y Z mm, A B C deg) as a program start.
+    const std::array<double, 6> &pose() const { return m_lcnc.status().pose; }
+    /// 28.6 Hz aimed at, so that a GUI thread busy drawing between polls still polls at
+    /// ≥ 20 Hz (issue 18; `hexamill run` polls every 40 ms, with nothing else to do).
+    static constexpr int kPollIntervalMs = 35;
+    static constexpr int kRestPolls = 3;
+    static constexpr double kRestToleranceMm = 1e-4; ///< (and degrees)
+    /// Checks LinuxCNC's configuration again (after a refusal: a LinuxCNC restarted on
+    /// another export, or another machine file here) at its next homed poll; `machine` the
+    /// machine file to check it against now.
+    void checkAgain(const MachineModel &machine, const QString &machineName);
 
     void cycleStart() override;
     void feedHold() override;
@@ -98,6 +119,9 @@ private:
     void send(const QString &what, const std::function<void(linuxcnc::LinuxcncMachine::Done)> &cmd,
               std::function<void()> then = {});
 
+    /// Keeps the run's elapsed and planned time (runnerStatus) from a poll.
+    void trackTimes(const linuxcnc::LinuxcncStatus &s, double plannedS);
+
     linuxcnc::LinuxcncMachine m_lcnc;
     LinuxcncConnection m_connection;
     MachineModel m_machine;
@@ -109,6 +133,13 @@ private:
     bool m_runStarted = false, m_seenRunning = false;
     int m_runPolls = 0;
     double m_runStartS = 0.0;
+    // The run's times (runnerStatus): on LinuxcncMachine's clock.
+    bool m_runEnded = false, m_runAborted = false;
+    double m_elapsedS = 0.0, m_plannedS = 0.0, m_heldS = 0.0;
+    double m_holdStartS = -1.0; ///< when the current hold was first polled (< 0: none)
+    // At rest (atRest): the pose of the last poll and how many polls it has not moved.
+    std::array<double, 6> m_restPose{};
+    int m_stillPolls = 0;
     control::ControlSample m_last;
     double m_lastPollS = 0.0;
     bool m_haveLast = false;

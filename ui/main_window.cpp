@@ -217,9 +217,12 @@ void MainWindow::connectWorkers()
     connect(m_sim, &SimulationController::statusChanged, this, &MainWindow::onStatus);
     connect(m_sim, &SimulationController::runReset, this, [this] {
         // Every display shows where the machine stands: it keeps its position (it does not
-        // jump to the program's start or home).
+        // jump to the program's start or home). While LinuxCNC is connected they show it (a
+        // program validated again after its run is loaded here too: the charts of that run
+        // stay).
         showRestFrame();
-        m_readout->showAtRest(m_session->machine(), m_manual->pose());
+        if (!linuxcncConnected())
+            m_readout->showAtRest(m_session->machine(), m_manual->pose());
         setExecutingLine(0);
         m_shownLine = 0;
         m_shownFile.clear();
@@ -284,7 +287,7 @@ void MainWindow::retranslate()
     m_run->retranslate();
     rebuildRecentMenu();
     updateTitle();
-    if (m_statusShown)
+    if (m_statusShown && !linuxcncConnected())
         updateStatusLabels(m_sim->status());
     if (m_lineShown)
         m_lineLabel->setText(lineLabelText());
@@ -345,7 +348,7 @@ AnalysisInput MainWindow::analysisInput() const
         = m_document->filePath().isEmpty() ? m_document->displayName() : m_document->filePath();
     in.subroutinePath = PreferencesDialog::subroutinePath();
     m_session->fillInput(in);
-    in.start = m_manual->position(); // validated from where the machine stands
+    in.start = validationStart(); // validated from where the machine stands
     return in;
 }
 
@@ -357,6 +360,7 @@ void MainWindow::startAnalysis()
         return;
     }
     AnalysisInput in = analysisInput();
+    m_validatedFrom = in.start;
     // Straight from disk (memory-mapped, no copy) while the editor holds the file unchanged.
     if (!m_document->isModified() && !m_document->filePath().isEmpty())
         in.filePath = m_document->filePath();
@@ -555,6 +559,8 @@ bool MainWindow::setMachine(const MachineModel &machine, const QString &file)
     m_view->setMachine(machine);
     m_sim->unload(); // (all displays to the new machine's home, through runReset)
     rebuildRecentMenu();
+    // A connected LinuxCNC is checked against the new machine file.
+    m_lcnc->checkAgain(machine, linuxcncMachineName());
     startAnalysis();
     return true;
 }
@@ -627,25 +633,31 @@ void MainWindow::updateStatusLabels(const control::RunnerStatus &st)
     // The banner's words (runStateText), and for a run ended by Stop where it ended instead
     // of a cycle time: it did not finish.
     m_stateLabel->setText(runStateText(st.state, st.aborted, st.frozen));
+    m_timeLabel->setText(timeLabelText(st));
+}
+
+QString MainWindow::timeLabelText(const control::RunnerStatus &st) const
+{
     if (!st.loaded)
-        m_timeLabel->clear();
-    else if (st.state == control::MachineState::Finished && st.aborted)
-        m_timeLabel->setText(
-            tr("stopped at line %1 after %2, not finished", "status bar: a program ended by Stop")
-                .arg(m_shownLine)
-                .arg(formatDuration(st.metrics.cycleTimeS)));
-    else
-        m_timeLabel->setText(tr("%1 / %2 left", "status bar: elapsed / remaining time")
-                                 .arg(formatDuration(st.metrics.cycleTimeS))
-                                 .arg(formatDuration(std::max(0.0, st.duration - st.plannedTime))));
+        return {};
+    if (st.state == control::MachineState::Finished && st.aborted)
+        return tr("stopped at line %1 after %2, not finished",
+                  "status bar: a program ended by Stop")
+            .arg(m_shownLine)
+            .arg(formatDuration(st.metrics.cycleTimeS));
+    return tr("%1 / %2 left", "status bar: elapsed / remaining time")
+        .arg(formatDuration(st.metrics.cycleTimeS))
+        .arg(formatDuration(std::max(0.0, st.duration - st.plannedTime)));
 }
 
 void MainWindow::onStatus(const control::RunnerStatus &st)
 {
     m_manual->onStatus(st);
     updateManualState(st);
-    m_dro->setStatus(st);
-    updateStatusLabels(st);
+    if (!linuxcncConnected()) { // (else the read-out and the status bar show LinuxCNC's run)
+        m_dro->setStatus(st);
+        updateStatusLabels(st);
+    }
     if (st.state == control::MachineState::Finished && st.metrics.samples > 0)
         m_charts->setMetrics(st.metrics, true, !st.aborted);
     if (st.state == control::MachineState::Alarm && st.alarm.active && !m_alarmShown)

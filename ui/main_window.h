@@ -309,6 +309,19 @@ private:
     void onLinuxcncSample(const control::ControlSample &sample);
     void onMachineMessage(bool error, const QString &text);
     QString linuxcncStateText() const;
+    /// The machine file's name in LinuxCNC's refusals.
+    QString linuxcncMachineName() const;
+    /// Where a program is validated from: LinuxCNC's pose while it is connected and homed,
+    /// else where the simulated machine stands.
+    gcode::Position validationStart() const;
+    /// Validates the program again unless it was last validated from `here` (within
+    /// kStartToleranceMm): LinuxCNC came to rest elsewhere, or the link ended.
+    void revalidateFrom(const gcode::Position &here);
+    /// LinuxCNC's run times on the read-out, the status bar and the progress bar.
+    void showLinuxcncRun(const control::ControlSample &sample);
+    void checkLinuxcncAgain();
+    /// The status bar's "elapsed / remaining" (empty when nothing is loaded).
+    QString timeLabelText(const control::RunnerStatus &status) const;
 
     std::unique_ptr<Prompter> m_prompter;
     ProgramSession *m_session = nullptr;
@@ -335,7 +348,11 @@ private:
     LinuxcncBackend *m_lcnc = nullptr;
     PasswordStore *m_passwords = nullptr;
     QAction *m_connectAct = nullptr, *m_disconnectAct = nullptr, *m_machineOnAct = nullptr;
+    QAction *m_recheckAct = nullptr;
     int m_lcncShownKey = -1; ///< the LinuxCNC state last shown (updateRunState on a change)
+    std::optional<QString> m_lcncShownTimes; ///< LinuxCNC's run times last shown (none: redo)
+    /// The start of the last validation asked for (analysisInput().start).
+    std::optional<gcode::Position> m_validatedFrom;
     AnalysisController *m_analysis = nullptr;
     LargeFileReader *m_reader = nullptr;
     PlacementController *m_placement = nullptr;

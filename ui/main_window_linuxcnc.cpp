@@ -11,6 +11,7 @@
 #include "ui/machine_readout.h"
 #include "ui/main_window.h"
 #include "ui/manual_control.h"
+#include "ui/modal_state_bar.h"
 #include "ui/password_store.h"
 #include "ui/program_document.h"
 #include "ui/program_session.h"
@@ -33,13 +34,14 @@ namespace hexamill::ui {
 
 namespace {
 
-/// Whether LinuxCNC's pose (mm, deg) is the pose the program was validated from: a program is
+/// How far (mm, deg) a machine may stand from a program's validated start: a program is
 /// validated from where the machine stands, and a start elsewhere is another path.
-bool standsWhereValidated(const Pose &validatedFrom, const std::array<double, 6> &lcncPose)
+constexpr double kStartToleranceMm = 0.001;
+
+bool samePosition(const gcode::Position &a, const gcode::Position &b)
 {
-    for (int k = 0; k < 3; ++k)
-        if (std::abs(validatedFrom.position[k] - lcncPose[std::size_t(k)]) > 0.001
-            || std::abs(radToDeg(validatedFrom.angles[k]) - lcncPose[std::size_t(k + 3)]) > 0.001)
+    for (std::size_t k = 0; k < a.size(); ++k)
+        if (std::abs(a[k] - b[k]) > kStartToleranceMm)
             return false;
     return true;
 }
@@ -63,14 +65,20 @@ void MainWindow::createLinuxcncActions(QMenu *machine)
     m_connectAct = machine->addAction(QString(), this, &MainWindow::showLinuxcncDialog);
     m_connectAct->setObjectName(QStringLiteral("ConnectLinuxcnc"));
     m_machineOnAct = machine->addAction(QString(), this, [this] { backend()->machineOn(); });
+    m_recheckAct = machine->addAction(QString(), this, &MainWindow::checkLinuxcncAgain);
+    m_recheckAct->setObjectName(QStringLiteral("CheckLinuxcncAgain"));
     m_disconnectAct = machine->addAction(QString(), this, &MainWindow::disconnectLinuxcnc);
     m_machineOnAct->setEnabled(false);
+    m_recheckAct->setEnabled(false);
     m_disconnectAct->setEnabled(false);
     addTranslated([this] {
         m_connectAct->setText(tr("Connect to Linux&CNC…"));
         m_connectAct->setStatusTip(
             tr("Run programs on a real machine: LinuxCNC moves, HexaMill validates"));
         m_machineOnAct->setText(tr("LinuxCNC: Estop Reset and &Machine On"));
+        m_recheckAct->setText(tr("LinuxCNC: Chec&k the Configuration Again"));
+        m_recheckAct->setStatusTip(tr("Compare LinuxCNC's joints with the machine file again "
+                                      "(after a refusal), without reconnecting"));
         m_disconnectAct->setText(tr("&Disconnect from LinuxCNC"));
         if (m_stateLabel && linuxcncConnected())
             m_stateLabel->setText(linuxcncStateText());
@@ -111,10 +119,38 @@ void MainWindow::connectLinuxcnc(const LinuxcncConnection &connection)
     }
     m_diagnostics->clearMachineMessages();
     m_lcncShownKey = -1;
-    const QString machineName = m_session->machineFile().isEmpty()
-                                    ? tr("the built-in machine")
-                                    : QFileInfo(m_session->machineFile()).fileName();
-    m_lcnc->connectTo(connection, m_session->machine(), machineName);
+    m_lcncShownTimes.reset();
+    m_lcnc->connectTo(connection, m_session->machine(), linuxcncMachineName());
+}
+
+QString MainWindow::linuxcncMachineName() const
+{
+    return m_session->machineFile().isEmpty() ? tr("the built-in machine")
+                                              : QFileInfo(m_session->machineFile()).fileName();
+}
+
+void MainWindow::checkLinuxcncAgain()
+{
+    m_lcnc->checkAgain(m_session->machine(), linuxcncMachineName());
+    if (m_lcnc->link() == LinuxcncBackend::Link::Checking)
+        statusBar()->showMessage(tr("LinuxCNC's configuration is checked again once it is homed"),
+                                 6000);
+}
+
+gcode::Position MainWindow::validationStart() const
+{
+    if (linuxcncConnected() && m_lcnc->lcnc().polls() > 0 && m_lcnc->lcncStatus().allHomed())
+        return m_lcnc->pose();
+    return m_manual->position();
+}
+
+void MainWindow::revalidateFrom(const gcode::Position &here)
+{
+    if (m_loading || (m_document->textDocument()->isEmpty() && m_document->filePath().isEmpty()))
+        return; // no program
+    if (m_validatedFrom && samePosition(*m_validatedFrom, here))
+        return;
+    startAnalysis();
 }
 
 void MainWindow::disconnectLinuxcnc()
@@ -165,6 +201,7 @@ void MainWindow::onLinuxcncLink()
     const Link link = m_lcnc->link();
     m_disconnectAct->setEnabled(link != Link::Offline);
     m_machineOnAct->setEnabled(link == Link::Checking || link == Link::Ready);
+    m_recheckAct->setEnabled(link == Link::Refused || link == Link::Ready);
     m_stateLabel->setText(linuxcncStateText());
     m_lcncShownKey = -1;
     switch (link) {
@@ -185,9 +222,14 @@ void MainWindow::onLinuxcncLink()
         break;
     case Link::Offline:
         statusBar()->showMessage(tr("LinuxCNC %1: disconnected").arg(m_lcnc->where()), 8000);
-        // The displays return to the simulated machine, where it stands.
+        // The displays return to the simulated machine, where it stands, and the program is
+        // validated from there again.
         m_readout->showAtRest(m_session->machine(), m_manual->pose());
         showHomed(m_manual->homed());
+        m_dro->setStatus(m_sim->status());
+        m_timeLabel->setText(timeLabelText(m_sim->status()));
+        m_modalBar->setProgress(0, 0, -1.0);
+        revalidateFrom(m_manual->position());
         break;
     default:
         break;
@@ -208,13 +250,44 @@ void MainWindow::onLinuxcncSample(const control::ControlSample &sample)
     }
     // The labels and the run controls only when LinuxCNC's state changes (25 polls a second).
     const MachineStatus s = m_lcnc->machineStatus();
-    const int key = int(s.state) * 4 + int(s.homed) * 2 + int(m_lcnc->running());
+    // (With the program's own state: the machine's hides it in estop or machine off.)
+    int key = int(s.state);
+    key = key * 4 + int(m_lcnc->lcncStatus().program);
+    key = key * 4 + int(s.homed) * 2 + int(m_lcnc->running());
+    key = key * 2 + int(sample.state == control::MachineState::Finished);
     if (key != m_lcncShownKey) {
         m_lcncShownKey = key;
+        m_lcncShownTimes.reset();
         m_stateLabel->setText(linuxcncStateText());
-        m_dro->setStatus(m_lcnc->runnerStatus(programReady()));
         showHomed(s.homed); // (LinuxCNC's homing, not the simulated machine's; updates the run)
     }
+    showLinuxcncRun(sample);
+    // LinuxCNC came to rest somewhere else (after a run, an MDI command or a jog, or at the
+    // first homed poll): the program is validated from there, as after a simulated move.
+    // Never while a program runs, and only once per place it stops at.
+    if (m_lcnc->atRest())
+        revalidateFrom(m_lcnc->pose());
+}
+
+void MainWindow::showLinuxcncRun(const control::ControlSample &sample)
+{
+    // The times as the simulated run shows them: in the read-out's run box, the status bar
+    // and the progress bar; only when their text changes (tenths of a second).
+    const bool ended = sample.state == control::MachineState::Finished;
+    control::RunnerStatus st = m_lcnc->runnerStatus(true);
+    st.loaded = programReady() || m_lcnc->running() || ended;
+    const QString times = timeLabelText(st);
+    if (times == m_lcncShownTimes)
+        return;
+    m_lcncShownTimes = times;
+    m_dro->setStatus(st);
+    m_timeLabel->setText(times);
+    const auto &result = m_session->result();
+    if (m_lcnc->running() && result && result->report.program && st.duration > 0.0)
+        m_modalBar->setProgress(sample.line, result->report.program->lineCount,
+                                st.plannedTime / st.duration);
+    else
+        m_modalBar->setProgress(0, 0, -1.0);
 }
 
 void MainWindow::onMachineMessage(bool error, const QString &text)
@@ -240,9 +313,12 @@ void MainWindow::cycleStartOnLinuxcnc()
         refusal = tr("LinuxCNC's configuration does not match the machine file");
     else if (m_lcnc->link() != LinuxcncBackend::Link::Ready)
         refusal = tr("LinuxCNC is not homed: press Home all first");
-    else if (!standsWhereValidated(m_manual->pose(), st.pose))
-        refusal = tr("the program was validated from where the simulated machine stands, and "
-                     "LinuxCNC stands elsewhere: move it there first");
+    else if (const auto &result = m_session->result();
+             !result || !result->report.program
+             || !samePosition(result->report.program->start, st.pose))
+        // (Validated again from there once LinuxCNC stands still: onLinuxcncSample.)
+        refusal = tr("LinuxCNC stands elsewhere than where the program was validated from; it "
+                     "is validated again from there once LinuxCNC stands still");
     else if (m_document->filePath().isEmpty() || m_document->isModified())
         refusal = tr("save the program first: LinuxCNC reads it from its file");
     if (!refusal.isEmpty()) {

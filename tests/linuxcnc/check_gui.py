@@ -3,7 +3,10 @@
 headless as check_linuxcnc.py does (linuxcncrsh on a free port, uspace, RTAPI_UID and a HOME
 of its own as root), then runs the GUI test `tst_linuxcnc_gui realLinuxcnc` offscreen against
 it: connect, Estop Reset and Machine On, Home all, the consistency check, open → validate →
-Cycle Start → Feed Hold → Resume → the end, with no LinuxCNC error.
+Cycle Start → Feed Hold → Resume → the end, with no LinuxCNC error; then, since the program
+ends 1 mm away from its start, it is validated again from where LinuxCNC stands and run a
+second time to the end. The window must poll LinuxCNC at ≥ 20 Hz over the two runs (the
+rate and the load average are printed and in the report).
 
   check_gui.py --hexamill BIN --gui-test BIN [--timeout S] [--report FILE.json]
 
@@ -14,6 +17,7 @@ processes is left.
 
 import argparse
 import os
+import re
 import socket
 import subprocess
 import sys
@@ -22,9 +26,13 @@ import time
 import check_linuxcnc as lc
 from check_run import login
 
-# A short program from the home pose (the workspace near home is a few mm wide): ~8 s at
-# F30, long enough to hold and resume it.
-PROGRAM = "G91\nG1 X2 F30\nG1 X-2\nG90\nM2\n"
+# A short program from the home pose (the workspace near home is a few mm wide): ~6 s at
+# F30, long enough to hold and resume it. It ends PROGRAM_DX mm in X from its start, so the
+# second run starts where the first ended.
+PROGRAM = "G91\nG1 X2 F30\nG1 X-1\nG90\nM2\n"
+PROGRAM_DX = 1.0
+# The window's poll rate over the runs (issue 18: the DRO, legs, line and state at ≥ 20 Hz).
+MIN_POLL_HZ = 20.0
 
 
 def wait_for_port(port, deadline):
@@ -63,7 +71,8 @@ def run(a, work, report):
     try:
         wait_for_port(port, deadline)
         test_env = dict(os.environ, QT_QPA_PLATFORM="offscreen",
-                        HEXAMILL_LINUXCNC_PORT=str(port), HEXAMILL_LINUXCNC_PROGRAM=program)
+                        HEXAMILL_LINUXCNC_PORT=str(port), HEXAMILL_LINUXCNC_PROGRAM=program,
+                        HEXAMILL_LINUXCNC_PROGRAM_DX=str(PROGRAM_DX))
         t = time.monotonic()
         r = subprocess.run([a.gui_test, "realLinuxcnc"], env=test_env, capture_output=True,
                            text=True, timeout=max(10, deadline - time.monotonic()))
@@ -72,6 +81,17 @@ def run(a, work, report):
         print(r.stdout[-4000:] + r.stderr[-2000:])
         if r.returncode != 0 or "SKIP" in r.stdout:
             raise RuntimeError(f"tst_linuxcnc_gui realLinuxcnc exited {r.returncode}")
+        rate = re.search(r"polled at ([0-9.]+) Hz during the runs", r.stdout)
+        load = os.getloadavg()
+        report["load_average"] = [round(x, 2) for x in load]
+        if not rate:
+            raise RuntimeError("the GUI test did not report its poll rate")
+        report["poll_hz"] = float(rate.group(1))
+        print(f"poll rate {report['poll_hz']} Hz (need >= {MIN_POLL_HZ}), "
+              f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+        if report["poll_hz"] < MIN_POLL_HZ:
+            raise RuntimeError(f"the window polled LinuxCNC at {report['poll_hz']} Hz, "
+                               f"under {MIN_POLL_HZ} Hz")
         ok = True
     except (RuntimeError, OSError, subprocess.TimeoutExpired) as e:
         print(f"FAIL: {e}")

@@ -52,6 +52,10 @@ public:
     std::array<double, 6> joints{};
     std::array<double, 6> pose{0, 0, 500, 0, 0, 0};
     bool homed = true;
+    /// Where a program leaves the machine: at the end of a run (not at abort) the joints and
+    /// pose become these, when `moveAtRunEnd`.
+    bool moveAtRunEnd = false;
+    std::array<double, 6> endJoints{}, endPose{};
 
     QStringList received; ///< every request line, in order (passwords too: it is a test)
     int connections = 0;
@@ -194,8 +198,12 @@ private:
         if (w[1] == "program_line")
             return "PROGRAM_LINE " + QByteArray::number(m_running > 0 ? 3 : 0) + "\r\n";
         if (w[1] == "program_status") {
-            if (m_running > 0)
-                --m_running;
+            if (m_running > 0 && m_paused)
+                return "PROGRAM_STATUS PAUSED\r\n";
+            if (m_running > 0 && --m_running == 0 && moveAtRunEnd) {
+                joints = endJoints;
+                pose = endPose;
+            }
             return m_running > 0 ? "PROGRAM_STATUS RUNNING\r\n" : "PROGRAM_STATUS IDLE\r\n";
         }
         if (w[1] == "program")
@@ -244,8 +252,13 @@ private:
             if (m_program.isEmpty() || m_running > 0)
                 return setReply(what, false);
             m_running = runPolls + 1;
+            m_paused = false;
         } else if (what == "abort")
             m_running = 0;
+        else if (what == "pause")
+            m_paused = m_running > 0;
+        else if (what == "resume")
+            m_paused = false;
         return setReply(what, true);
     }
 
@@ -260,4 +273,5 @@ private:
     QByteArray m_mode = "MANUAL";
     QByteArray m_program;
     int m_running = 0;
+    bool m_paused = false;
 };

@@ -77,6 +77,8 @@ private slots:
     void garbageAndUnaskedLines();
     void noResendAfterDrop();
     void pollingRate();
+    void pipelinedPollIsOneRoundTrip();
+    void faultsMidPipelinedPoll();
     void consistencyCheck();
     void followingMatchesThePlan();
     void runHappyPath();
@@ -383,6 +385,81 @@ void TestLinuxcncClient::pollingRate()
     QVERIFY2(updates.size() >= 20, QByteArray::number(updates.size()));
     QVERIFY(std::abs(machine.status().joints[2] - homeJoints()[2]) < 1e-6);
     QVERIFY(machine.status().allHomed());
+}
+
+/// A poll's requests go out together (pipelineDepth) and are matched in order: with every
+/// reply 100 ms late a poll takes ~100 ms, not 11 × 100 ms; one at a time (depth 1) it does.
+void TestLinuxcncClient::pipelinedPollIsOneRoundTrip()
+{
+    for (const int depth : {16, 1}) {
+        FakeRshServer server;
+        server.joints = homeJoints();
+        server.pose = homePose();
+        LinuxcncMachine machine;
+        QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+        QSignalSpy down(&machine, &LinuxcncMachine::linkDown);
+        RshSettings s = settingsFor(server);
+        s.pipelineDepth = depth;
+        machine.connectToServer(s);
+        QVERIFY(ready.wait(2000));
+        server.delayMs = 100;
+        server.setFault(FakeRshServer::Fault::Slow);
+        QSignalSpy updates(&machine, &LinuxcncMachine::statusUpdated);
+        machine.startPolling(40);
+        QTest::qWait(1500);
+        machine.stopPolling();
+        QCOMPARE(down.size(), 0);
+        qInfo("pipeline depth %d: %lld polls in 1.5 s at 100 ms per reply", depth,
+              static_cast<long long>(updates.size()));
+        if (depth > 1) {
+            QVERIFY2(updates.size() >= 8, QByteArray::number(updates.size()));
+            // Each snapshot is whole and right (every reply matched to its request).
+            QVERIFY(std::abs(machine.status().joints[5] - homeJoints()[5]) < 1e-6);
+            QVERIFY(std::abs(machine.status().pose[2] - homePose()[2]) < 1e-6);
+            QVERIFY(machine.status().allHomed());
+            QCOMPARE(machine.status().program, ProgramStatus::Idle);
+        } else {
+            QVERIFY2(updates.size() <= 2, QByteArray::number(updates.size()));
+        }
+    }
+}
+
+/// The fault rules hold with requests sent ahead: a fault in the middle of a poll ends the
+/// link, every request out or queued is answered failed, and no snapshot is made of it.
+void TestLinuxcncClient::faultsMidPipelinedPoll()
+{
+    using Fault = FakeRshServer::Fault;
+    const std::pair<Fault, const char *> cases[] = {
+        {Fault::Garbage, "garbage"},
+        {Fault::LongLine, "longer than 4096"},
+        {Fault::Unasked, "does not answer"},
+        {Fault::Close, "closed"},
+        {Fault::Hang, "no reply to 'get abs_act_pos' within 900 ms"},
+    };
+    for (const auto &[fault, reason] : cases) {
+        FakeRshServer server;
+        server.joints = homeJoints();
+        server.pose = homePose();
+        server.longLineBytes = 1 << 16;
+        LinuxcncMachine machine;
+        QSignalSpy ready(&machine, &LinuxcncMachine::ready);
+        QSignalSpy down(&machine, &LinuxcncMachine::linkDown);
+        machine.connectToServer(settingsFor(server));
+        QVERIFY(ready.wait(2000));
+        machine.startPolling(40);
+        QTRY_VERIFY_WITH_TIMEOUT(machine.polls() >= 3, 2000);
+        // The 6th of the poll's 11 requests (joint_pos, the 5th, is answered).
+        server.setFault(fault, "get abs_act_pos");
+        QVERIFY(down.wait(3000));
+        const int polls = machine.polls();
+        QVERIFY2(down.front().front().toString().contains(QLatin1String(reason)),
+                 qPrintable(down.front().front().toString()));
+        QCOMPARE(machine.client().pendingRequests(), 0);
+        QCOMPARE(machine.client().state(), RshClient::State::Disconnected);
+        QTest::qWait(200);
+        QCOMPARE(machine.polls(), polls);
+        QCOMPARE(server.connections, 1);
+    }
 }
 
 void TestLinuxcncClient::consistencyCheck()
