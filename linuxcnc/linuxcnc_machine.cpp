@@ -93,8 +93,12 @@ void LinuxcncMachine::setFeedOverride(double percent, Done done)
 
 void LinuxcncMachine::poll()
 {
-    if (!m_polling || m_pollInFlight || m_client.state() != RshClient::State::Ready)
+    if (!m_polling || m_pollInFlight)
         return;
+    if (m_client.state() != RshClient::State::Ready) {
+        m_pollTimer.start(m_intervalMs); // (started before the login ended: polls once it has)
+        return;
+    }
     m_pollInFlight = true;
     const double startS = clockS();
     // Filled in place; LinuxCNC answers in order, so the last reply completes one snapshot.
