@@ -98,6 +98,11 @@ void RshClient::connectToServer(const RshSettings &settings)
     m_settings.maxLineBytes = std::max(64, m_settings.maxLineBytes);
     m_settings.replyTimeoutMs = std::max(1, m_settings.replyTimeoutMs);
     m_settings.loginTimeoutMs = std::max(m_settings.replyTimeoutMs, m_settings.loginTimeoutMs);
+#ifndef __linux__
+    // Without TCP_QUICKACK (quickAck) a batch waits ~40 ms for the delayed ACK: one at a time
+    // is faster there.
+    m_settings.pipelineDepth = 1;
+#endif
     m_partial.clear();
     m_sentEchoes.clear();
     m_secretLines.clear();
