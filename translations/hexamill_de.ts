@@ -1377,7 +1377,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
         <source>the link to LinuxCNC dropped: %1</source>
         <translation>die Verbindung zu LinuxCNC ist abgebrochen: %1</translation>
     </message>
@@ -1387,18 +1387,18 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC getrennt: %1</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+32"/>
         <source>disconnected from LinuxCNC</source>
         <translation>von LinuxCNC getrennt</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+195"/>
+        <location line="+254"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="-180"/>
+        <location line="-239"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill verweigert den Lauf auf LinuxCNC: %1</translation>
@@ -1419,7 +1419,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+157"/>
         <source>LinuxCNC is not connected.</source>
         <translation>LinuxCNC ist nicht verbunden.</translation>
     </message>
@@ -1474,7 +1474,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hielt %1 vor dem Ziel an</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+45"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC ist nicht verbunden</translation>
     </message>
@@ -2221,7 +2221,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+754"/>
+        <location filename="../ui/main_window.cpp" line="+766"/>
         <source>The budget needs a valid program.</source>
         <translation>Das Budget braucht ein gültiges Programm.</translation>
     </message>
@@ -2474,7 +2474,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>Maschine</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-206"/>
+        <location filename="../ui/main_window.cpp" line="-214"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Maschine</translation>
@@ -2489,7 +2489,7 @@ Doppelklick: alles einpassen.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-455"/>
+        <location filename="../ui/main_window.cpp" line="-459"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Zeile %1</translation>
@@ -2511,8 +2511,8 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1:%2 (eine Unterprogrammdatei, schreibgeschützt gezeigt)</translation>
     </message>
     <message>
-        <location line="+167"/>
-        <location line="+78"/>
+        <location line="+170"/>
+        <location line="+79"/>
         <source>Validating %1…</source>
         <translation>%1 wird geprüft…</translation>
     </message>
@@ -2656,7 +2656,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
     </message>
@@ -2685,12 +2685,12 @@ Doppelklick: alles einpassen.</translation>
         <translation>Die Maschine kann nicht gewechselt werden, während ein Programm läuft.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>NC-Start ist gesperrt: %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+62"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>in Zeile %1 nach %2 gestoppt, nicht beendet</translation>
@@ -2702,7 +2702,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>%1 / noch %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -2953,7 +2953,7 @@ Möchten Sie sie wiederherstellen? Sie werden als ungespeicherte Änderungen ge�
         <translation>G54 ... G59.3 und G92: bearbeiten, Werkstück antasten</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-378"/>
+        <location filename="../ui/main_window.cpp" line="-386"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>die Maschine ist nicht referenziert: bitte zuerst „Alle referenzieren“</translation>
     </message>
@@ -3028,7 +3028,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
     </message>
@@ -3044,6 +3044,16 @@ Als G54 für dieses Programm verwenden? %3</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>LinuxCNC: Chec&amp;k the Configuration Again</source>
+        <translation>LinuxCNC: &amp;Konfiguration erneut prüfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Compare LinuxCNC&apos;s joints with the machine file again (after a refusal), without reconnecting</source>
+        <translation>Die Gelenke von LinuxCNC erneut mit der Maschinendatei vergleichen (nach einer Ablehnung), ohne neu zu verbinden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Disconnect from LinuxCNC</source>
         <translation>Verbindung zu LinuxCNC &amp;beenden</translation>
     </message>
@@ -3059,33 +3069,38 @@ Als G54 für dieses Programm verwenden? %3</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+72"/>
+        <location line="+101"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-71"/>
+        <location line="-100"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Vor dem Verbinden mit LinuxCNC die Simulation stoppen.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>the built-in machine</source>
         <translation>die eingebaute Maschine</translation>
     </message>
     <message>
         <location line="+8"/>
+        <source>LinuxCNC&apos;s configuration is checked again once it is homed</source>
+        <translation>Die Konfiguration von LinuxCNC wird erneut geprüft, sobald es referenziert ist</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Disconnected from LinuxCNC</source>
         <translation>Von LinuxCNC getrennt</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: getrennt</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: verbinde…</translation>
     </message>
@@ -3132,7 +3147,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>LinuxCNC %1: %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>LinuxCNC %1 matches the machine file: programs run on it</source>
         <translation>LinuxCNC %1 passt zur Maschinendatei: Programme laufen darauf</translation>
     </message>
@@ -3146,14 +3161,14 @@ Als G54 für dieses Programm verwenden? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+79"/>
         <source>LinuxCNC error: %1</source>
         <translation>LinuxCNC-Fehler: %1</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
-        <translation>das Programm wurde von der Stelle aus geprüft, an der die simulierte Maschine steht, und LinuxCNC steht woanders: zuerst dorthin fahren</translation>
+        <location line="+23"/>
+        <source>LinuxCNC stands elsewhere than where the program was validated from; it is validated again from there once LinuxCNC stands still</source>
+        <translation>LinuxCNC steht woanders als dort, von wo das Programm geprüft wurde; es wird von dort erneut geprüft, sobald LinuxCNC stillsteht</translation>
     </message>
     <message>
         <location line="+3"/>

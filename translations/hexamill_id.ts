@@ -1369,7 +1369,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+37"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
         <source>the link to LinuxCNC dropped: %1</source>
         <translation>tautan ke LinuxCNC terputus: %1</translation>
     </message>
@@ -1379,18 +1379,18 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC terputus: %1</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+32"/>
         <source>disconnected from LinuxCNC</source>
         <translation>terputus dari LinuxCNC</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+195"/>
+        <location line="+254"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
     <message>
-        <location line="-180"/>
+        <location line="-239"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill menolak berjalan di LinuxCNC: %1</translation>
@@ -1411,7 +1411,7 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC membuka &apos;%1&apos;, bukan %2</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+157"/>
         <source>LinuxCNC is not connected.</source>
         <translation>LinuxCNC tidak terhubung.</translation>
     </message>
@@ -1466,7 +1466,7 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC berhenti %1 dari target</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+45"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC tidak tersambung</translation>
     </message>
@@ -2213,7 +2213,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+754"/>
+        <location filename="../ui/main_window.cpp" line="+766"/>
         <source>The budget needs a valid program.</source>
         <translation>Anggaran memerlukan program yang valid.</translation>
     </message>
@@ -2466,7 +2466,7 @@ Klik ganda: paskan semua.</translation>
         <translation>Mesin</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-206"/>
+        <location filename="../ui/main_window.cpp" line="-214"/>
         <location filename="../ui/main_window_layout.cpp" line="+25"/>
         <source>Machine</source>
         <translation>Mesin</translation>
@@ -2481,7 +2481,7 @@ Klik ganda: paskan semua.</translation>
 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-455"/>
+        <location filename="../ui/main_window.cpp" line="-459"/>
         <source>Line %1</source>
         <comment>status bar: the program line executing</comment>
         <translation>Baris %1</translation>
@@ -2503,8 +2503,8 @@ Klik ganda: paskan semua.</translation>
         <translation>%1:%2 (berkas subrutin, ditampilkan hanya baca)</translation>
     </message>
     <message>
-        <location line="+167"/>
-        <location line="+78"/>
+        <location line="+170"/>
+        <location line="+79"/>
         <source>Validating %1…</source>
         <translation>Memvalidasi %1…</translation>
     </message>
@@ -2647,7 +2647,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+240"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
     </message>
@@ -2675,12 +2675,12 @@ Klik ganda: paskan semua.</translation>
         <translation>Mesin tidak dapat diganti selama program berjalan.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>Cycle Start is disabled: %1</source>
         <translation>Mulai Siklus dinonaktifkan: %1</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+62"/>
         <source>stopped at line %1 after %2, not finished</source>
         <comment>status bar: a program ended by Stop</comment>
         <translation>dihentikan di baris %1 setelah %2, tidak selesai</translation>
@@ -2692,7 +2692,7 @@ Klik ganda: paskan semua.</translation>
         <translation>%1 / sisa %2</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>ALARM: %1</source>
         <translation>ALARM: %1</translation>
     </message>
@@ -2943,7 +2943,7 @@ Pulihkan? Perubahan itu dibuka sebagai perubahan yang belum disimpan; berkas di 
         <translation>G54 ... G59.3 dan G92: ubah, sentuh benda kerja (touch off)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="-378"/>
+        <location filename="../ui/main_window.cpp" line="-386"/>
         <source>the machine is not homed: press Home all first</source>
         <translation>mesin belum di posisi awal (home): tekan “Ke posisi awal” dulu</translation>
     </message>
@@ -3017,7 +3017,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Ditolak: mesin belum di posisi awal (home). Tekan “Ke posisi awal” dulu.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-170"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
     </message>
@@ -3033,6 +3033,16 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>LinuxCNC: Chec&amp;k the Configuration Again</source>
+        <translation>LinuxCNC: Periksa &amp;Konfigurasi Lagi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Compare LinuxCNC&apos;s joints with the machine file again (after a refusal), without reconnecting</source>
+        <translation>Bandingkan lagi sendi LinuxCNC dengan berkas mesin (setelah penolakan), tanpa menyambung ulang</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Disconnect from LinuxCNC</source>
         <translation>Putuskan &amp;dari LinuxCNC</translation>
     </message>
@@ -3048,33 +3058,38 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+72"/>
+        <location line="+101"/>
         <source>LinuxCNC</source>
         <translation>LinuxCNC</translation>
     </message>
     <message>
-        <location line="-71"/>
+        <location line="-100"/>
         <source>Stop the simulation before connecting to LinuxCNC.</source>
         <translation>Hentikan simulasi sebelum menyambung ke LinuxCNC.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>the built-in machine</source>
         <translation>mesin bawaan</translation>
     </message>
     <message>
         <location line="+8"/>
+        <source>LinuxCNC&apos;s configuration is checked again once it is homed</source>
+        <translation>Konfigurasi LinuxCNC diperiksa lagi setelah di-home</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Disconnected from LinuxCNC</source>
         <translation>Terputus dari LinuxCNC</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+55"/>
+        <location line="+56"/>
         <source>LinuxCNC %1: disconnected</source>
         <translation>LinuxCNC %1: terputus</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>LinuxCNC %1: connecting…</source>
         <translation>LinuxCNC %1: menyambung…</translation>
     </message>
@@ -3121,7 +3136,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>LinuxCNC %1: %2</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>LinuxCNC %1 matches the machine file: programs run on it</source>
         <translation>LinuxCNC %1 cocok dengan berkas mesin: program berjalan di sana</translation>
     </message>
@@ -3135,14 +3150,14 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+79"/>
         <source>LinuxCNC error: %1</source>
         <translation>Kesalahan LinuxCNC: %1</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <source>the program was validated from where the simulated machine stands, and LinuxCNC stands elsewhere: move it there first</source>
-        <translation>program divalidasi dari posisi mesin simulasi, dan LinuxCNC berada di tempat lain: pindahkan ke sana dahulu</translation>
+        <location line="+23"/>
+        <source>LinuxCNC stands elsewhere than where the program was validated from; it is validated again from there once LinuxCNC stands still</source>
+        <translation>LinuxCNC berada di tempat lain daripada tempat program divalidasi; program divalidasi lagi dari sana setelah LinuxCNC diam</translation>
     </message>
     <message>
         <location line="+3"/>

@@ -57,6 +57,10 @@ public:
     int mdiPolls = 3; ///< `get program_status` answers RUNNING this many times after `set mdi`
     /// Where an MDI command takes the fake (X Y Z A B C); unset: it stays where it is.
     std::optional<std::array<double, 6>> mdiPose;
+    /// Where a program leaves the machine: at the end of a run (not at abort) the joints and
+    /// pose become these, when `moveAtRunEnd`.
+    bool moveAtRunEnd = false;
+    std::array<double, 6> endJoints{}, endPose{};
 
     QStringList received; ///< every request line, in order (passwords too: it is a test)
     int connections = 0;
@@ -199,8 +203,12 @@ private:
         if (w[1] == "program_line")
             return "PROGRAM_LINE " + QByteArray::number(m_running > 0 ? 3 : 0) + "\r\n";
         if (w[1] == "program_status") {
-            if (m_running > 0)
-                --m_running;
+            if (m_running > 0 && m_paused)
+                return "PROGRAM_STATUS PAUSED\r\n";
+            if (m_running > 0 && --m_running == 0 && moveAtRunEnd) {
+                joints = endJoints;
+                pose = endPose;
+            }
             if (m_mdiRunning > 0)
                 --m_mdiRunning;
             return m_running > 0 || m_mdiRunning > 0 ? "PROGRAM_STATUS RUNNING\r\n"
@@ -271,10 +279,14 @@ private:
             if (m_program.isEmpty() || m_running > 0)
                 return setReply(what, false);
             m_running = runPolls + 1;
+            m_paused = false;
         } else if (what == "abort") {
             m_running = 0;
             m_mdiRunning = 0;
-        }
+        } else if (what == "pause")
+            m_paused = m_running > 0;
+        else if (what == "resume")
+            m_paused = false;
         return setReply(what, true);
     }
 
@@ -290,4 +302,5 @@ private:
     QByteArray m_program;
     int m_running = 0;
     int m_mdiRunning = 0; ///< polls an MDI command still "runs"
+    bool m_paused = false;
 };
