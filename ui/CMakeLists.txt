@@ -56,9 +56,11 @@ target_link_libraries(hexamill_ui
            QCustomPlotQt6::QCustomPlotQt6
     PRIVATE hexamill::warnings hexamill::sanitizers hexamill_qt_strict
             hexamill::core_internal) # the Help menu lists the interpreter's code table
-# The welcome page of a development build finds the examples in the source tree.
-target_compile_definitions(hexamill_ui PRIVATE
-    HEXAMILL_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+# The welcome page of a development build finds the examples in the source tree. Only on that
+# file (which leaves the unity batches): an absolute path on the whole target would make every
+# unit's ccache key depend on where the checkout is, so no clone or worktree could share objects.
+set_source_files_properties(help/welcome_page.cpp PROPERTIES
+    COMPILE_DEFINITIONS "HEXAMILL_SOURCE_EXAMPLES_DIR=\"${PROJECT_SOURCE_DIR}/resources/examples\"")
 set_target_properties(hexamill_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 # LinuxCNC as a back-end (Machine ▸ Connect to LinuxCNC…): the linuxcncrsh client of linuxcnc/.
 target_link_libraries(hexamill_ui PUBLIC hexamill::linuxcnc)
