@@ -182,7 +182,13 @@ ExitCode runValidate(const std::vector<std::string> &tokens, std::ostream &out, 
         po.workOffsets[0] = place.offset;
     }
 
-    const validate::Report report = validate::validateFile(file, *machine, po, vo).report;
+    // Only the report is needed: planned and checked in bounded windows (memory does not grow
+    // with the program beyond the Program).
+    validate::StreamReportStats stats;
+    const validate::Report report = validate::validateFileReport(file, *machine, po, vo, &stats);
+    if (stats.fellBack)
+        err << "hexamill validate: note: the streamed plan was not confirmed; validated on the "
+               "whole trajectory instead (please report this program)\n";
 
     if (args->has("--json")) {
         nlohmann::json j = nlohmann::json::parse(validate::reportToJson(report));

@@ -137,41 +137,48 @@ void TrajectoryBuilder::collectSegments()
     m_segments.reserve(prog.motionCount());
 
     for (std::uint32_t i = 0; i < prog.commands.size(); ++i) {
-        const gcode::Command &cmd = prog.commands[i];
         if ((i & 0xFFFF) == 0 && !progress(0.2 * double(i) / double(prog.commands.size())))
             return;
-        // Commands that stop the motion (dwell, stop, tool change, ...) break the blending.
-        switch (cmd.kind) {
-        case gcode::CommandKind::Motion:
-            addSegment(i, cmd, state);
-            break;
-        case gcode::CommandKind::ToolOffset:
-            changeToolOffset(i, cmd, state);
-            break;
-        case gcode::CommandKind::PathMode:
-            state.tolerance = cmd.value < 0.0 ? m_machine.planner.blendToleranceMm : cmd.value;
-            break;
-        case gcode::CommandKind::Dwell:
-            addEvent(i, PieceKind::Dwell, cmd.value, state.tool);
-            state.broken = true;
-            break;
-        case gcode::CommandKind::Stop:
-            addEvent(i, PieceKind::Stop, 0.0, state.tool);
-            state.broken = true;
-            break;
-        case gcode::CommandKind::End:
-            addEvent(i, PieceKind::End, 0.0, state.tool);
+        if (!collectCommand(i, state))
             return;
-        case gcode::CommandKind::Spindle:
-        case gcode::CommandKind::ToolChange:
-            addEvent(i, PieceKind::Event, 0.0, state.tool);
-            state.broken = true;
-            break;
-        case gcode::CommandKind::Message:
-            // Messages do not stop the motion (the text is in the program listing).
-            break;
-        }
     }
+}
+
+bool TrajectoryBuilder::collectCommand(std::uint32_t i, CollectState &state)
+{
+    const gcode::Command &cmd = m_traj->m_program->commands[i];
+    // Commands that stop the motion (dwell, stop, tool change, ...) break the blending.
+    switch (cmd.kind) {
+    case gcode::CommandKind::Motion:
+        addSegment(i, cmd, state);
+        break;
+    case gcode::CommandKind::ToolOffset:
+        changeToolOffset(i, cmd, state);
+        break;
+    case gcode::CommandKind::PathMode:
+        state.tolerance = cmd.value < 0.0 ? m_machine.planner.blendToleranceMm : cmd.value;
+        break;
+    case gcode::CommandKind::Dwell:
+        addEvent(i, PieceKind::Dwell, cmd.value, state.tool);
+        state.broken = true;
+        break;
+    case gcode::CommandKind::Stop:
+        addEvent(i, PieceKind::Stop, 0.0, state.tool);
+        state.broken = true;
+        break;
+    case gcode::CommandKind::End:
+        addEvent(i, PieceKind::End, 0.0, state.tool);
+        return false;
+    case gcode::CommandKind::Spindle:
+    case gcode::CommandKind::ToolChange:
+        addEvent(i, PieceKind::Event, 0.0, state.tool);
+        state.broken = true;
+        break;
+    case gcode::CommandKind::Message:
+        // Messages do not stop the motion (the text is in the program listing).
+        break;
+    }
+    return true;
 }
 
 namespace {
@@ -252,34 +259,8 @@ void TrajectoryBuilder::computeBlends()
     std::vector<double> trims(n - 1, 0.0);
     std::atomic<bool> cancel{false};
     parallelFor(n - 1, m_options.threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end && !cancel; ++k) {
-            const SegmentInfo &a = m_segments[k];
-            const SegmentInfo &b = m_segments[k + 1];
-            if (b.breakBefore || a.tolerance <= 0.0 || a.rotaryOnly || b.rotaryOnly)
-                continue;
-            const Curve from = m_traj->segmentCurve(k);
-            const Curve to = m_traj->segmentCurve(k + 1);
-            // Corners sharper than 120° (reversals) stop exactly: a blend inside the tolerance
-            // would be a tiny loop taken at a crawl, no faster than stopping.
-            const Eigen::Vector3d tIn = from.jet(from.length).dp.normalized();
-            const Eigen::Vector3d tOut = to.jet(0.0).dp.normalized();
-            if (tIn.dot(tOut) < std::cos(kMaxBlendedTurnRad))
-                continue;
-            const double tol = a.tolerance;
-            const double angleTol = tol / 50.0; // a point 50 mm up the tool stays within tol
-            double d = 0.5 * std::min(from.length, to.length);
-            for (int it = 0; it < 12 && d > 1e-6; ++it) {
-                const Blend blend = makeCornerBlend(from, d, to, d);
-                const Deviation dev = blendDeviation(blend, from, d, to, d);
-                const double ratio
-                    = std::max(dev.position / (0.85 * tol), dev.angle / (0.85 * angleTol));
-                if (ratio <= 1.0) {
-                    trims[k] = d; // each junction writes only its own element
-                    break;
-                }
-                d *= std::clamp(0.95 / ratio, 0.05, 0.9);
-            }
-        }
+        for (std::size_t k = begin; k < end && !cancel; ++k)
+            trims[k] = blendTrim(k); // each junction writes only its own element
     });
     auto &blends = m_traj->m_blends;
     std::size_t count = 0;
@@ -291,14 +272,77 @@ void TrajectoryBuilder::computeBlends()
             blends.push_back({std::uint32_t(k), trims[k]});
 }
 
+double TrajectoryBuilder::blendTrim(std::size_t k) const
+{
+    const SegmentInfo &a = m_segments[k];
+    const SegmentInfo &b = m_segments[k + 1];
+    if (b.breakBefore || a.tolerance <= 0.0 || a.rotaryOnly || b.rotaryOnly)
+        return 0.0;
+    const Curve from = m_traj->segmentCurve(k);
+    const Curve to = m_traj->segmentCurve(k + 1);
+    // Corners sharper than 120° (reversals) stop exactly: a blend inside the tolerance
+    // would be a tiny loop taken at a crawl, no faster than stopping.
+    const Eigen::Vector3d tIn = from.jet(from.length).dp.normalized();
+    const Eigen::Vector3d tOut = to.jet(0.0).dp.normalized();
+    if (tIn.dot(tOut) < std::cos(kMaxBlendedTurnRad))
+        return 0.0;
+    const double tol = a.tolerance;
+    const double angleTol = tol / 50.0; // a point 50 mm up the tool stays within tol
+    double d = 0.5 * std::min(from.length, to.length);
+    for (int it = 0; it < 12 && d > 1e-6; ++it) {
+        const Blend blend = makeCornerBlend(from, d, to, d);
+        const Deviation dev = blendDeviation(blend, from, d, to, d);
+        const double ratio = std::max(dev.position / (0.85 * tol), dev.angle / (0.85 * angleTol));
+        if (ratio <= 1.0)
+            return d;
+        d *= std::clamp(0.95 / ratio, 0.05, 0.9);
+    }
+    return 0.0;
+}
+
+int TrajectoryBuilder::partsOf(double u0, double u1) const
+{
+    const double maxLen = std::max(1e-3, m_options.maxPieceLength);
+    return u1 - u0 > kMinParameterLength ? int(std::min(1000.0, std::ceil((u1 - u0) / maxLen))) : 0;
+}
+
+void TrajectoryBuilder::pushSegmentPieces(std::size_t k, double u0, double u1, std::ptrdiff_t blend)
+{
+    auto &pieces = m_traj->m_pieces;
+    const SegmentInfo &s = m_segments[k];
+    const std::uint32_t command = m_traj->m_segmentCommands[k];
+    if (const int parts = partsOf(u0, u1); parts > 0) {
+        for (int p = 0; p < parts; ++p) {
+            Piece piece;
+            piece.kind = PieceKind::Segment;
+            piece.curve = std::uint32_t(k);
+            piece.command = command;
+            piece.tool = s.tool;
+            piece.u0 = u0 + (u1 - u0) * double(p) / parts;
+            piece.u1 = p + 1 == parts ? u1 : u0 + (u1 - u0) * double(p + 1) / parts;
+            storeFeed(piece, s.feed, s.feedKind);
+            pieces.push_back(piece);
+        }
+    }
+    if (blend >= 0) {
+        Piece piece;
+        piece.kind = PieceKind::Blend;
+        piece.curve = std::uint32_t(blend);
+        // The blend belongs to the line it leads into.
+        piece.command = m_traj->m_segmentCommands[k + 1];
+        piece.tool = s.tool;
+        piece.u0 = 0.0;
+        piece.u1 = 1.0;
+        // The slower of the two segments' feeds.
+        const SegmentInfo &b = m_segments[k + 1];
+        storeFeed(piece, std::min(s.feed, b.feed), s.feed <= b.feed ? s.feedKind : b.feedKind);
+        pieces.push_back(piece);
+    }
+}
+
 void TrajectoryBuilder::buildPieces()
 {
     auto &pieces = m_traj->m_pieces;
-    const double maxLen = std::max(1e-3, m_options.maxPieceLength);
-    auto partsOf = [maxLen](double u0, double u1) {
-        return u1 - u0 > kMinParameterLength ? int(std::min(1000.0, std::ceil((u1 - u0) / maxLen)))
-                                             : 0;
-    };
     // Each segment's parameter range without its blends' trims: blends are in segment order, at
     // most one after each segment (blend b leads from segment blends[b].from into the next).
     const std::vector<BlendRef> &blends = m_traj->m_blends;
@@ -328,35 +372,7 @@ void TrajectoryBuilder::buildPieces()
     };
     forEachRange([&](std::size_t k, double u0, double u1, std::ptrdiff_t blend) {
         flushEvents(k);
-        const SegmentInfo &s = m_segments[k];
-        const std::uint32_t command = m_traj->m_segmentCommands[k];
-        if (const int parts = partsOf(u0, u1); parts > 0) {
-            for (int p = 0; p < parts; ++p) {
-                Piece piece;
-                piece.kind = PieceKind::Segment;
-                piece.curve = std::uint32_t(k);
-                piece.command = command;
-                piece.tool = s.tool;
-                piece.u0 = u0 + (u1 - u0) * double(p) / parts;
-                piece.u1 = p + 1 == parts ? u1 : u0 + (u1 - u0) * double(p + 1) / parts;
-                storeFeed(piece, s.feed, s.feedKind);
-                pieces.push_back(piece);
-            }
-        }
-        if (blend >= 0) {
-            Piece piece;
-            piece.kind = PieceKind::Blend;
-            piece.curve = std::uint32_t(blend);
-            // The blend belongs to the line it leads into.
-            piece.command = m_traj->m_segmentCommands[k + 1];
-            piece.tool = s.tool;
-            piece.u0 = 0.0;
-            piece.u1 = 1.0;
-            // The slower of the two segments' feeds.
-            const SegmentInfo &b = m_segments[k + 1];
-            storeFeed(piece, std::min(s.feed, b.feed), s.feed <= b.feed ? s.feedKind : b.feedKind);
-            pieces.push_back(piece);
-        }
+        pushSegmentPieces(k, u0, u1, blend);
     });
     flushEvents(std::numeric_limits<std::size_t>::max());
     // Everything the bounds need is in the pieces now. (Swapped with empty vectors: `v = {}`
@@ -393,11 +409,11 @@ void TrajectoryBuilder::computeBounds()
         m_cancelled = true;
 }
 
-void TrajectoryBuilder::planPaperSpeeds()
+void TrajectoryBuilder::planPaperSpeeds(std::size_t count)
 {
     // The paper: constant programmed speed on every segment, velocity jumps between.
     auto &pieces = m_traj->m_pieces;
-    for (std::size_t p = 0; p < pieces.size(); ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
         Piece &piece = pieces[p];
         if (!piece.moves())
             continue;
@@ -429,18 +445,39 @@ double TrajectoryBuilder::kappa(std::size_t p) const
     return boundOf(pieces[p]).scale / boundOf(pieces[p + 1]).scale;
 }
 
+double TrajectoryBuilder::backwardIn(std::size_t p, double after) const
+{
+    const Piece &piece = m_traj->m_pieces[p];
+    const PieceBound b = boundOf(piece);
+    const double out = after / kappa(p);
+    return reachableVelocity(out, piece.u1 - piece.u0, b.a, b.j, b.v);
+}
+
+double TrajectoryBuilder::forwardOut(std::size_t p, double before) const
+{
+    const Piece &piece = m_traj->m_pieces[p];
+    const PieceBound b = boundOf(piece);
+    const double out = reachableVelocity(before, piece.u1 - piece.u0, b.a, b.j, b.v);
+    return out * kappa(p);
+}
+
+double TrajectoryBuilder::junctionBound(std::size_t p) const
+{
+    const auto &pieces = m_traj->m_pieces;
+    if (!connected(p) || m_options.paperMode)
+        return 0.0;
+    return std::min(boundOf(pieces[p]).v * kappa(p), boundOf(pieces[p + 1]).v);
+}
+
 void TrajectoryBuilder::lookAhead(std::vector<double> &junction) const
 {
     const auto &pieces = m_traj->m_pieces;
     const std::size_t n = pieces.size();
-    auto length = [&](std::size_t p) { return pieces[p].u1 - pieces[p].u0; };
     // Backward: every piece must be able to slow down to what follows.
     for (std::size_t p = n; p-- > 0;) {
         if (!pieces[p].moves())
             continue;
-        const PieceBound b = boundOf(pieces[p]);
-        const double out = junction[p] / kappa(p);
-        const double in = reachableVelocity(out, length(p), b.a, b.j, b.v);
+        const double in = backwardIn(p, junction[p]);
         if (p > 0)
             junction[p - 1] = std::min(junction[p - 1], in);
     }
@@ -448,30 +485,29 @@ void TrajectoryBuilder::lookAhead(std::vector<double> &junction) const
     for (std::size_t p = 0; p < n; ++p) {
         if (!pieces[p].moves())
             continue;
-        const PieceBound b = boundOf(pieces[p]);
         const double in = p > 0 ? junction[p - 1] : 0.0;
-        const double out = reachableVelocity(in, length(p), b.a, b.j, b.v);
-        junction[p] = std::min(junction[p], out * kappa(p));
+        junction[p] = std::min(junction[p], forwardOut(p, in));
     }
 }
 
-void TrajectoryBuilder::planProfiles(const std::vector<double> &junction)
+bool TrajectoryBuilder::planProfiles(const std::vector<double> &junction, std::size_t count,
+                                     double in0)
 {
     auto &pieces = m_traj->m_pieces;
     // Each piece's end speed in its own units, in place of its scale (kappa(p) reads the next
     // piece's scale, which a parallel neighbour would overwrite; in order, nothing is read
     // after it is written).
-    for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (std::size_t p = 0; p < count; ++p)
         if (pieces[p].moves())
             pieces[p].profile.v1 = junction[p] / kappa(p);
     std::atomic<bool> infeasible{false};
-    parallelFor(pieces.size(), m_options.threads, [&](std::size_t begin, std::size_t end) {
+    parallelFor(count, m_options.threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t p = begin; p < end; ++p) {
             Piece &piece = pieces[p];
             if (!piece.moves())
                 continue;
             const PieceBound b = boundOf(piece);
-            const double in = p > 0 ? junction[p - 1] : 0.0;
+            const double in = p > 0 ? junction[p - 1] : in0;
             const double out = piece.profile.v1;
             bool ok = true;
             piece.profile = planProfile(piece.u1 - piece.u0, in, out, b.v, b.a, b.j, &ok);
@@ -483,12 +519,14 @@ void TrajectoryBuilder::planProfiles(const std::vector<double> &junction)
             piece.overrideHeadroom = accelerates ? b.headAccel : b.headCruise;
         }
     });
-    if (infeasible) {
-        m_diagnostics.push_back({m_traj->m_program->fileName, 0, 0, Severity::Error,
-                                 codes::kInternal,
-                                 "internal planner error: a profile could not meet its end "
-                                 "speed (please report this program)"});
-    }
+    return !infeasible;
+}
+
+void TrajectoryBuilder::addInfeasibleError()
+{
+    m_diagnostics.push_back({m_traj->m_program->fileName, 0, 0, Severity::Error, codes::kInternal,
+                             "internal planner error: a profile could not meet its end "
+                             "speed (please report this program)"});
 }
 
 void TrajectoryBuilder::planSpeeds()
@@ -500,20 +538,16 @@ void TrajectoryBuilder::planSpeeds()
     // J[p]: speed at the junction after piece p, in units of piece p+1's parameter (kappa(p)
     // converts from piece p's).
     std::vector<double> junction(n, 0.0);
-    for (std::size_t p = 0; p + 1 < n; ++p) {
-        if (!connected(p) || m_options.paperMode) {
-            junction[p] = 0.0;
-            continue;
-        }
-        junction[p] = std::min(boundOf(pieces[p]).v * kappa(p), boundOf(pieces[p + 1]).v);
-    }
+    for (std::size_t p = 0; p + 1 < n; ++p)
+        junction[p] = junctionBound(p);
     junction[n - 1] = 0.0;
 
     if (m_options.paperMode) {
-        planPaperSpeeds();
+        planPaperSpeeds(n);
     } else {
         lookAhead(junction);
-        planProfiles(junction);
+        if (!planProfiles(junction, n, 0.0))
+            addInfeasibleError();
     }
     double t = 0.0;
     for (Piece &piece : pieces) {

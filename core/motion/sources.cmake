@@ -7,5 +7,6 @@ set(HEXAMILL_MOTION_SOURCES
     motion/path_sampler.cpp
     motion/planner.cpp
     motion/planner_bounds.cpp
+    motion/planner_stream.cpp
     motion/run_from_line.cpp
 )

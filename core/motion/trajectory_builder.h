@@ -27,6 +27,8 @@ public:
     }
 
     PlanResult run();
+    /// planStreaming(): the same plan in windows (planner_stream.cpp).
+    StreamResult runStreaming(const StreamOptions &stream, PlanSink &sink);
 
 private:
     /// Per-segment data needed while planning (transient: freed once the pieces are made).
@@ -70,6 +72,8 @@ private:
     struct PieceRates;
 
     void collectSegments();
+    /// One command of collectSegments(); false at the program's end (M2/M30).
+    bool collectCommand(std::uint32_t index, CollectState &state);
     /// One motion command: a SegmentInfo (nothing for a move of zero length).
     void addSegment(std::uint32_t index, const gcode::Command &cmd, CollectState &state);
     /// A tool offset change: the tool tip is reinterpreted, the platform stays.
@@ -77,15 +81,32 @@ private:
     /// A non-motion piece to insert before the next segment.
     void addEvent(std::uint32_t index, PieceKind kind, double seconds, std::uint16_t tool);
     void computeBlends();
+    /// How much the blend at the corner after segment k trims from both segments (0: none).
+    double blendTrim(std::size_t k) const;
+    /// Pieces a segment's range [u0, u1] is planned as.
+    int partsOf(double u0, double u1) const;
+    /// The pieces of segment k over [u0, u1], then its blend into k + 1 (blend ≥ 0).
+    void pushSegmentPieces(std::size_t k, double u0, double u1, std::ptrdiff_t blend);
     void buildPieces();
     void computeBounds();
     /// Junction speeds, then the profiles (or the paper's constant speeds), then the times.
     void planSpeeds();
-    void planPaperSpeeds();
+    void planPaperSpeeds(std::size_t count);
     /// Backward and forward passes: junction speeds every piece can reach and leave from.
     void lookAhead(std::vector<double> &junction) const;
-    /// The S-curve profile of every moving piece between its junction speeds (in parallel).
-    void planProfiles(const std::vector<double> &junction);
+    /// The S-curve profile of moving pieces [0, count) between their junction speeds (in
+    /// parallel); `in0` is the speed at the start of piece 0. False: a profile could not meet
+    /// its end speed.
+    bool planProfiles(const std::vector<double> &junction, std::size_t count, double in0);
+    /// The look-ahead's steps on moving piece p: the speed it may start with to end at
+    /// `after` (backward), and the speed it can reach at its end from `before` (forward; in
+    /// piece p + 1's units, as the junction after it).
+    double backwardIn(std::size_t p, double after) const;
+    double forwardOut(std::size_t p, double before) const;
+    /// The junction speed after piece p before the look-ahead (p + 1 must exist).
+    double junctionBound(std::size_t p) const;
+    /// The error for a profile that could not meet its end speed (once per plan).
+    void addInfeasibleError();
     /// Pieces p and p + 1 join without a stop (one segment's parts, or a blend and its
     /// segments).
     bool connected(std::size_t p) const;
@@ -135,6 +156,38 @@ private:
     double speedBound(Piece &piece, const PieceCurve &pc, const PieceRates &rates) const;
     /// The acceleration and jerk bounds at speed bound v, and the feed-override headroom.
     void accelerationBounds(const PieceRates &rates, PieceBound &out) const;
+
+    // planner_stream.cpp: the window's state (local indices; the window's segment k is the
+    // program's segment m_segBase + k, its blend b the program's blend m_blendBase + b).
+    struct Stream
+    {
+        std::uint32_t command = 0; ///< next command to collect
+        CollectState collect;
+        bool collected = false;  ///< every command collected (or the program ended)
+        std::size_t blended = 0; ///< junctions after segments [0, blended) decided
+        std::size_t pieced = 0;  ///< segments [0, pieced) made into pieces
+        std::size_t nextBlend = 0, nextEvent = 0;
+        double trimStart = 0.0;  ///< trim at the start of segment `pieced`
+        std::size_t bounded = 0; ///< window pieces [0, bounded) bounded
+        std::size_t segBase = 0, blendBase = 0, pieceBase = 0;
+        double time = 0.0;      ///< start time of the window's first piece
+        double in0 = 0.0;       ///< final junction speed before the window's first piece
+        double closedAt = -1.0; ///< backward speed assumed there by the last window (< 0: none)
+        bool infeasible = false;
+    };
+    bool streamStep(const StreamOptions &stream, PlanSink &sink, StreamResult &result);
+    void streamCollect(std::size_t batch);
+    void streamBlend();
+    void streamPieces();
+    void streamBound(PlanSink &sink);
+    /// The last junction of the window whose backward speed does not depend on what follows
+    /// (−1: none within `scan` pieces of its end); `exact`: proven without the reach bound.
+    std::ptrdiff_t closingJunction(std::size_t scan, bool &exact) const;
+    /// Plans window pieces [0, last] (junction speed `closing` after `last`) and hands them
+    /// over; false when the window's start contradicts the last window's closing speed.
+    bool streamPlan(std::size_t last, double closing, PlanSink &sink);
+    void streamDrop(std::size_t count);
+    Stream m_stream;
 
     const MachineModel &m_machine;
     PlanOptions m_options;

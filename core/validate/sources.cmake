@@ -7,6 +7,7 @@ set(HEXAMILL_VALIDATE_SOURCES
     validate/stock_comment.cpp
     validate/report_json.cpp
     validate/validator.cpp
+    validate/validator_stream.cpp
     validate/worker_checks.cpp
     validate/workspace.cpp
 )

@@ -6,6 +6,7 @@
 #include "validate/clearance.h"
 #include "validate/codes.h"
 #include "validate/piece_check.h"
+#include "validate/report_parts.h"
 #include "validate/worker_checks.h"
 
 #include <algorithm>
@@ -25,7 +26,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string mm(double v, int decimals = 3)
+std::string decimalText(double v, int decimals = 3)
 {
     std::ostringstream s;
     s.setf(std::ios::fixed);
@@ -37,11 +38,13 @@ std::string mm(double v, int decimals = 3)
 /// An angle [rad] as message text in degrees (the display edge).
 std::string degrees(double rad, int decimals)
 {
-    return mm(radToDeg(rad), decimals);
+    return decimalText(radToDeg(rad), decimals);
 }
 
-CheckContext checkContext(const gcode::Program &program, const MachineModel &machine,
-                          const ValidateOptions &options)
+} // namespace
+
+CheckContext detail::checkContext(const gcode::Program &program, const MachineModel &machine,
+                                  const ValidateOptions &options)
 {
     CheckContext c;
     c.program = &program;
@@ -59,36 +62,41 @@ CheckContext checkContext(const gcode::Program &program, const MachineModel &mac
     return c;
 }
 
-/// Source positions of the trajectory's pieces, and diagnostics placed there.
+namespace {} // namespace
+
+namespace detail {
+
+std::uint32_t CommandLines::programLine(std::uint32_t command) const
+{
+    if (program.runs.empty())
+        return line(command);
+    const gcode::SourceRun run = program.runOf(command);
+    return run.file != 0 ? run.callLine : line(command);
+}
+
+Diagnostic CommandLines::at(std::uint32_t command, Severity severity, const char *code,
+                            std::string message) const
+{
+    const gcode::Command &c = program.commands[command];
+    return {program.fileOf(command), c.line, c.column, severity, code, std::move(message)};
+}
+
+} // namespace detail
+
+namespace {
+
+using detail::CommandFinding;
+using detail::CommandLines;
+
+/// Source positions of the trajectory's pieces.
 struct PieceLines
 {
-    const gcode::Program &program;
+    CommandLines commands;
     const std::vector<motion::Piece> &pieces;
 
-    const gcode::Command &command(std::uint32_t piece) const
-    {
-        return program.commands[pieces[piece].command];
-    }
-    std::uint32_t line(std::uint32_t piece) const { return command(piece).line; }
-    /// The line of the program's own file (files[0]): for a command of a subroutine file, the
-    /// line of the call that led there (the summary's lines name no file).
     std::uint32_t programLine(std::uint32_t piece) const
     {
-        if (program.runs.empty())
-            return line(piece);
-        const gcode::SourceRun run = program.runOf(pieces[piece].command);
-        return run.file != 0 ? run.callLine : line(piece);
-    }
-    Diagnostic at(std::uint32_t piece, Severity severity, const char *code,
-                  std::string message) const
-    {
-        const gcode::Command &c = command(piece);
-        return {program.fileOf(pieces[piece].command),
-                c.line,
-                c.column,
-                severity,
-                code,
-                std::move(message)};
+        return commands.programLine(pieces[piece].command);
     }
 };
 
@@ -127,163 +135,173 @@ std::string otherLegs(std::uint8_t mask, int worst)
     return list.empty() ? std::string() : " (actuators " + list + " too)";
 }
 
+} // namespace
+
+namespace detail {
+
 /// The error for the worst finding of one command and kind; `mask`: every leg with it.
-Diagnostic findingDiagnostic(const Finding &worst, std::uint8_t mask, const PieceLines &lines,
-                             const MachineModel &machine)
+Diagnostic findingDiagnostic(const Finding &worst, std::uint32_t command, std::uint8_t mask,
+                             const CommandLines &lines, const MachineModel &machine)
 {
     const int leg = worst.leg;
     const std::string actuator = std::to_string(leg + 1);
     const ActuatorLimits &a = machine.actuators[leg];
     const PlannerParameters &pp = machine.planner;
     auto error = [&](const char *code, std::string message) {
-        return lines.at(worst.piece, Severity::Error, code, std::move(message));
+        return lines.at(command, Severity::Error, code, std::move(message));
     };
     switch (worst.kind) {
     case Finding::Kind::StrokeMax:
         return error(codes::kStrokeMax, "out of reach: actuator " + actuator + " would need "
-                                            + mm(worst.value) + " mm, "
-                                            + mm(worst.value - a.strokeMaxMm)
+                                            + decimalText(worst.value) + " mm, "
+                                            + decimalText(worst.value - a.strokeMaxMm)
                                             + " mm beyond its stroke maximum "
-                                            + mm(a.strokeMaxMm, 1) + " mm" + otherLegs(mask, leg));
+                                            + decimalText(a.strokeMaxMm, 1) + " mm"
+                                            + otherLegs(mask, leg));
     case Finding::Kind::StrokeMin:
         return error(codes::kStrokeMin, "out of reach: actuator " + actuator + " would need "
-                                            + mm(worst.value) + " mm, "
-                                            + mm(a.strokeMinMm - worst.value)
-                                            + " mm below its stroke minimum " + mm(a.strokeMinMm, 1)
-                                            + " mm" + otherLegs(mask, leg));
-    case Finding::Kind::BaseJoint:
-        return error(codes::kJointBase, "the base joint of actuator " + actuator + " would tilt "
-                                            + degrees(worst.value, 1) + "°, beyond its limit of "
-                                            + mm(degreesOf(machine.jointLimits.baseMaxRad), 1) + "°"
+                                            + decimalText(worst.value) + " mm, "
+                                            + decimalText(a.strokeMinMm - worst.value)
+                                            + " mm below its stroke minimum "
+                                            + decimalText(a.strokeMinMm, 1) + " mm"
                                             + otherLegs(mask, leg));
+    case Finding::Kind::BaseJoint:
+        return error(codes::kJointBase,
+                     "the base joint of actuator " + actuator + " would tilt "
+                         + degrees(worst.value, 1) + "°, beyond its limit of "
+                         + decimalText(degreesOf(machine.jointLimits.baseMaxRad), 1) + "°"
+                         + otherLegs(mask, leg));
     case Finding::Kind::PlatformJoint:
         return error(codes::kJointPlatform,
                      "the platform joint of actuator " + actuator + " would tilt "
                          + degrees(worst.value, 1) + "°, beyond its limit of "
-                         + mm(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°"
+                         + decimalText(degreesOf(machine.jointLimits.platformMaxRad), 1) + "°"
                          + otherLegs(mask, leg));
     case Finding::Kind::Rate:
-        return error(codes::kRateStrict,
-                     "the programmed feed asks actuator " + actuator + " for " + mm(worst.value, 2)
-                         + " mm/s; its limit is " + mm(a.maxVelocityMmPerS, 2)
-                         + " mm/s (strict mode"
-                         + ((lines.command(worst.piece).flags & gcode::kInverseTime) ? ", G93" : "")
-                         + ")" + otherLegs(mask, leg));
-    case Finding::Kind::Singular:
         return error(
-            codes::kSingularity,
-            "too close to a singularity: Jacobian condition number "
-                + (std::isfinite(worst.value) ? mm(worst.value, 1) : std::string("infinite"))
-                + " exceeds " + mm(pp.maxConditionNumber, 1)
-                + "; the platform would lose stiffness");
+            codes::kRateStrict,
+            "the programmed feed asks actuator " + actuator + " for " + decimalText(worst.value, 2)
+                + " mm/s; its limit is " + decimalText(a.maxVelocityMmPerS, 2)
+                + " mm/s (strict mode"
+                + ((lines.program.commands[command].flags & gcode::kInverseTime) ? ", G93" : "")
+                + ")" + otherLegs(mask, leg));
+    case Finding::Kind::Singular:
+        return error(codes::kSingularity,
+                     "too close to a singularity: Jacobian condition number "
+                         + (std::isfinite(worst.value) ? decimalText(worst.value, 1)
+                                                       : std::string("infinite"))
+                         + " exceeds " + decimalText(pp.maxConditionNumber, 1)
+                         + "; the platform would lose stiffness");
     case Finding::Kind::Clearance:
         return error(codes::kClearance,
                      "legs " + std::to_string(worst.leg + 1) + " and "
-                         + std::to_string(worst.other + 1) + " come within " + mm(worst.value, 1)
+                         + std::to_string(worst.other + 1) + " come within "
+                         + decimalText(worst.value, 1)
                          + " mm of each other (surface to surface); the minimum is "
-                         + mm(pp.minLegClearanceMm, 1) + " mm");
+                         + decimalText(pp.minLegClearanceMm, 1) + " mm");
     }
     return error(codes::kStrokeMax, {}); // not reached: every kind is handled above
 }
 
 /// One error per command and kind of finding: the worst piece of that command.
-void findingsToDiagnostics(std::vector<Finding> &findings, const PieceLines &lines,
+void findingsToDiagnostics(std::vector<CommandFinding> &findings, const CommandLines &lines,
                            const MachineModel &machine, std::vector<Diagnostic> &diags)
 {
-    const std::vector<motion::Piece> &pieces = lines.pieces;
     // By command, then kind, then piece: the merge below joins the findings of one command and
     // kind into one diagnostic, so they must be next to each other even when the command has
     // several pieces (sorting by piece first interleaved the kinds and repeated diagnostics).
-    std::sort(findings.begin(), findings.end(), [&](const Finding &a, const Finding &b) {
-        const std::uint32_t ca = pieces[a.piece].command, cb = pieces[b.piece].command;
-        if (ca != cb)
-            return ca < cb;
-        return a.kind != b.kind ? a.kind < b.kind : a.piece < b.piece;
-    });
+    std::sort(findings.begin(), findings.end(),
+              [](const CommandFinding &a, const CommandFinding &b) {
+                  if (a.command != b.command)
+                      return a.command < b.command;
+                  return a.finding.kind != b.finding.kind ? a.finding.kind < b.finding.kind
+                                                          : a.finding.piece < b.finding.piece;
+              });
     for (std::size_t k = 0; k < findings.size();) {
         std::size_t e = k + 1;
-        Finding worst = findings[k];
-        std::uint8_t mask = findings[k].legsMask;
-        const std::uint32_t command = pieces[findings[k].piece].command;
-        while (e < findings.size() && pieces[findings[e].piece].command == command
-               && findings[e].kind == findings[k].kind) {
-            mask |= findings[e].legsMask;
-            if (findings[e].severity > worst.severity)
-                worst = findings[e];
+        Finding worst = findings[k].finding;
+        std::uint8_t mask = findings[k].finding.legsMask;
+        const std::uint32_t command = findings[k].command;
+        while (e < findings.size() && findings[e].command == command
+               && findings[e].finding.kind == findings[k].finding.kind) {
+            mask |= findings[e].finding.legsMask;
+            if (findings[e].finding.severity > worst.severity)
+                worst = findings[e].finding;
             ++e;
         }
-        diags.push_back(findingDiagnostic(worst, mask, lines, machine));
+        diags.push_back(findingDiagnostic(worst, command, mask, lines, machine));
         k = e;
     }
 }
 
 /// How many moving pieces each limit bound, and for how long.
-std::map<motion::LimitKey, LimitUse> bindingLimitUse(const std::vector<motion::Piece> &pieces)
+void addBindingLimit(const motion::Piece &piece, std::map<motion::LimitKey, LimitUse> &uses)
 {
-    std::map<motion::LimitKey, LimitUse> uses;
-    for (const motion::Piece &piece : pieces) {
-        if (!piece.moves())
-            continue;
-        LimitUse &use = uses[motion::LimitKey(piece.limit, piece.actuator)];
-        ++use.pieces;
-        use.seconds += piece.duration();
-    }
-    return uses;
+    if (!piece.moves())
+        return;
+    LimitUse &use = uses[motion::LimitKey(piece.limit, piece.actuator)];
+    ++use.pieces;
+    use.seconds += piece.duration();
 }
 
-/// Planner slow-downs: a warning per run of consecutive segment pieces that an actuator limit
-/// held below the programmed feed (corner blends slow down by nature and rapids have no
-/// programmed feed; in strict mode speed violations are errors of their own). Returns the
-/// time in such runs [s].
-double slowdownWarnings(const PieceLines &lines, bool strict, std::vector<Diagnostic> &diags)
+bool SlowdownRuns::slowed(const motion::Piece &piece) const
 {
-    const std::vector<motion::Piece> &pieces = lines.pieces;
-    auto slowed = [&](const motion::Piece &piece) {
-        return motion::isActuatorLimit(piece.limit) && piece.kind == motion::PieceKind::Segment
-               && piece.feedRatio < 0.98f
-               && lines.program.commands[piece.command].motion != gcode::MotionKind::Rapid;
-    };
-    double slowedSeconds = 0.0;
-    for (std::size_t p = 0; p < pieces.size();) {
-        if (!slowed(pieces[p])) {
-            ++p;
-            continue;
-        }
-        // A run: consecutive slowed pieces, joined while they share the limit or the line.
-        std::size_t e = p + 1, tightest = p;
-        double weighted = pieces[p].feedRatio * pieces[p].duration(),
-               seconds = pieces[p].duration();
-        while (e < pieces.size() && slowed(pieces[e])
-               && ((pieces[e].limit == pieces[e - 1].limit
-                    && pieces[e].actuator == pieces[e - 1].actuator)
-                   || pieces[e].command == pieces[e - 1].command)) {
-            if (pieces[e].feedRatio < pieces[tightest].feedRatio)
-                tightest = e;
-            weighted += pieces[e].feedRatio * pieces[e].duration();
-            seconds += pieces[e].duration();
-            ++e;
-        }
-        slowedSeconds += seconds;
-        const motion::Piece &worst = pieces[tightest];
-        if (!(strict && worst.limit == motion::LimitKind::ActuatorSpeed)) {
-            const double minRatio = worst.feedRatio;
-            const double mean = seconds > 0.0 ? weighted / seconds : minRatio;
-            const std::uint32_t first = lines.line(std::uint32_t(p));
-            const std::uint32_t last = lines.line(std::uint32_t(e - 1));
-            const std::string where = last != first ? "lines " + std::to_string(first) + "-"
-                                                          + std::to_string(last) + ": "
-                                                    : std::string();
-            diags.push_back(lines.at(
-                std::uint32_t(p), Severity::Warning, codes::kFeedLimited,
-                where + "feed reduced to " + mm(100.0 * mean, 0) + " % of the programmed feed"
-                    + (minRatio < mean - 0.005 ? " (down to " + mm(100.0 * minRatio, 0) + " %)"
-                                               : std::string())
-                    + ", limited by " + motion::limitName(worst.limit, worst.actuator)));
-        }
-        p = e;
-    }
-    return slowedSeconds;
+    return motion::isActuatorLimit(piece.limit) && piece.kind == motion::PieceKind::Segment
+           && piece.feedRatio < 0.98f
+           && m_lines.program.commands[piece.command].motion != gcode::MotionKind::Rapid;
 }
+
+void SlowdownRuns::add(const motion::Piece &piece, std::vector<Diagnostic> &diags)
+{
+    // A run: consecutive slowed pieces, joined while they share the limit or the line.
+    if (m_open) {
+        if (slowed(piece)
+            && ((piece.limit == m_last.limit && piece.actuator == m_last.actuator)
+                || piece.command == m_last.command)) {
+            if (piece.feedRatio < m_tightest.feedRatio)
+                m_tightest = piece;
+            m_weighted += piece.feedRatio * piece.duration();
+            m_seconds += piece.duration();
+            m_last = piece;
+            return;
+        }
+        finish(diags);
+    }
+    if (!slowed(piece))
+        return;
+    m_open = true;
+    m_first = m_last = m_tightest = piece;
+    m_weighted = piece.feedRatio * piece.duration();
+    m_seconds = piece.duration();
+}
+
+void SlowdownRuns::finish(std::vector<Diagnostic> &diags)
+{
+    if (!m_open)
+        return;
+    m_open = false;
+    slowedSeconds += m_seconds;
+    const motion::Piece &worst = m_tightest;
+    if (m_strict && worst.limit == motion::LimitKind::ActuatorSpeed)
+        return;
+    const double minRatio = worst.feedRatio;
+    const double mean = m_seconds > 0.0 ? m_weighted / m_seconds : minRatio;
+    const std::uint32_t first = m_lines.line(m_first.command);
+    const std::uint32_t last = m_lines.line(m_last.command);
+    const std::string where
+        = last != first ? "lines " + std::to_string(first) + "-" + std::to_string(last) + ": "
+                        : std::string();
+    diags.push_back(m_lines.at(
+        m_first.command, Severity::Warning, codes::kFeedLimited,
+        where + "feed reduced to " + decimalText(100.0 * mean, 0) + " % of the programmed feed"
+            + (minRatio < mean - 0.005 ? " (down to " + decimalText(100.0 * minRatio, 0) + " %)"
+                                       : std::string())
+            + ", limited by " + motion::limitName(worst.limit, worst.actuator)));
+}
+
+} // namespace detail
+
+namespace {
 
 /// Sorts by line (file-level diagnostics first), counts into `s`, then caps each code for
 /// listing: a capped class of errors still counts, truncation never hides invalidity.
@@ -311,19 +329,24 @@ void finishDiagnostics(std::vector<Diagnostic> &diags, std::size_t maxPerCode,
     diags.shrink_to_fit(); // reserved for all of them, capped to a few hundred per code
 }
 
+} // namespace
+
+namespace detail {
+
 /// Envelope, angles and legs from the merged extremes; a program that does not move has
 /// those of its start pose.
-void summarizeExtremes(const Partial &total, const motion::Trajectory &traj,
-                       const PieceLines &lines, const MachineModel &machine, Summary &s)
+void summarizeExtremes(const Partial &total, const Pose &startPose, const LegGeometry &geometry,
+                       const std::function<std::uint32_t(std::uint32_t)> &programLine,
+                       const MachineModel &machine, Summary &s)
 {
     const bool any = std::isfinite(total.envMin.x());
-    const Eigen::Vector3d start = traj.startPose().position;
+    const Eigen::Vector3d start = startPose.position;
     s.envelopeMin = any ? total.envMin : start;
     s.envelopeMax = any ? total.envMax : start;
-    const Eigen::Vector3d startAngles = traj.startPose().angles;
+    const Eigen::Vector3d startAngles = startPose.angles;
     s.anglesMinRad = any ? total.angMin : startAngles;
     s.anglesMaxRad = any ? total.angMax : startAngles;
-    const LegVector home = inverseKinematics(traj.geometry(0), traj.startPose());
+    const LegVector home = inverseKinematics(geometry, startPose);
     s.worstStrokeMarginMm = kInf;
     for (int i = 0; i < kLegCount; ++i) {
         LegSummary &leg = s.legs[i];
@@ -332,7 +355,7 @@ void summarizeExtremes(const Partial &total, const motion::Trajectory &traj,
         leg.marginMm = any ? total.legMargin[i]
                            : std::min(home[i] - machine.actuators[i].strokeMinMm,
                                       machine.actuators[i].strokeMaxMm - home[i]);
-        leg.marginLine = any ? lines.programLine(total.legMarginPiece[i]) : 0;
+        leg.marginLine = any ? programLine(total.legMarginPiece[i]) : 0;
         if (leg.marginMm < s.worstStrokeMarginMm) {
             s.worstStrokeMarginMm = leg.marginMm;
             s.worstStrokeLeg = i;
@@ -343,7 +366,8 @@ void summarizeExtremes(const Partial &total, const motion::Trajectory &traj,
 
 /// Joint margin, condition number and leg clearance from the merged extremes (at the start
 /// pose when no piece was evaluated).
-void summarizeMargins(const Partial &total, const motion::Trajectory &traj, const PieceLines &lines,
+void summarizeMargins(const Partial &total, const Pose &startPose, const LegGeometry &geometry,
+                      const std::function<std::uint32_t(std::uint32_t)> &programLine,
                       const CheckContext &context, Summary &s)
 {
     // The smaller of the two margins (base, platform joints), each at its largest angle.
@@ -362,26 +386,25 @@ void summarizeMargins(const Partial &total, const motion::Trajectory &traj, cons
         }
     }
     s.worstJointMarginRad = std::isfinite(jointMargin) ? jointMargin : 0.0;
-    s.worstJointLine = std::isfinite(jointMargin) ? lines.programLine(jointMarginPiece) : 0;
+    s.worstJointLine = std::isfinite(jointMargin) ? programLine(jointMarginPiece) : 0;
     if (total.maxCondition > 0.0) {
         s.maxConditionNumber = total.maxCondition;
-        s.maxConditionLine = lines.programLine(total.maxConditionPiece);
+        s.maxConditionLine = programLine(total.maxConditionPiece);
     } else {
-        s.maxConditionNumber
-            = conditionNumber(traj.geometry(0), traj.startPose(), context.lengthScale);
+        s.maxConditionNumber = conditionNumber(geometry, startPose, context.lengthScale);
     }
     if (std::isfinite(total.minClearance)) {
         s.minLegClearanceMm = total.minClearance;
-        s.minLegClearanceLine = lines.programLine(total.minClearancePiece);
+        s.minLegClearanceLine = programLine(total.minClearancePiece);
         s.minLegClearancePair = total.minClearancePair;
     } else {
-        const LegClearance lc = legClearance(traj.geometry(0), traj.startPose());
+        const LegClearance lc = legClearance(geometry, startPose);
         s.minLegClearanceMm = lc.distanceMm - context.machine->planner.legDiameterMm;
         s.minLegClearancePair = {lc.legA, lc.legB};
     }
 }
 
-} // namespace
+} // namespace detail
 
 std::vector<std::pair<motion::LimitKey, LimitUse>> bindingLimitsInReportOrder(const Summary &s)
 {
@@ -410,7 +433,7 @@ Validation validateProgram(std::shared_ptr<const gcode::Program> program,
     Report &report = out.report;
     report.program = program;
     const gcode::Program &prog = *program;
-    const CheckContext context = checkContext(prog, machine, options);
+    const CheckContext context = detail::checkContext(prog, machine, options);
 
     // The checks run inside the planner, on every moving piece as soon as it is bounded, with
     // the curve and the samples the planner has already made (no second pass over the path).
@@ -435,7 +458,7 @@ Validation validateProgram(std::shared_ptr<const gcode::Program> program,
     out.trajectory = planned.trajectory;
     report.planned = true;
     const motion::Trajectory &traj = *planned.trajectory;
-    const PieceLines lines{prog, traj.pieces()};
+    const PieceLines lines{CommandLines{prog}, traj.pieces()};
     report.pieceStrokeMargin = pieceStrokeMargins(workers, traj.pieces());
 
     // Merge the workers in order (deterministic whatever the split).
@@ -448,9 +471,21 @@ Validation validateProgram(std::shared_ptr<const gcode::Program> program,
     std::vector<Diagnostic> &diags = report.diagnostics;
     diags = prog.diagnostics;
     diags.insert(diags.end(), planned.diagnostics.begin(), planned.diagnostics.end());
-    findingsToDiagnostics(total.findings, lines, machine, diags);
-    s.bindingLimits = bindingLimitUse(traj.pieces());
-    s.slowedSeconds = slowdownWarnings(lines, options.strict, diags);
+    {
+        std::vector<CommandFinding> findings;
+        findings.reserve(total.findings.size());
+        for (const Finding &f : total.findings)
+            findings.push_back({traj.pieces()[f.piece].command, f});
+        std::vector<Finding>().swap(total.findings);
+        detail::findingsToDiagnostics(findings, lines.commands, machine, diags);
+    }
+    detail::SlowdownRuns slowdowns(lines.commands, options.strict);
+    for (const motion::Piece &piece : traj.pieces()) {
+        detail::addBindingLimit(piece, s.bindingLimits);
+        slowdowns.add(piece, diags);
+    }
+    slowdowns.finish(diags);
+    s.slowedSeconds = slowdowns.slowedSeconds;
     finishDiagnostics(diags, options.maxDiagnosticsPerCode, prog.fileName, s);
     s.valid = s.errors == 0 && !prog.cancelled;
 
@@ -458,8 +493,9 @@ Validation validateProgram(std::shared_ptr<const gcode::Program> program,
     s.pathLengthMm = traj.pathLengthMm();
     s.lines = prog.lineCount;
     s.motions = prog.motionCount();
-    summarizeExtremes(total, traj, lines, machine, s);
-    summarizeMargins(total, traj, lines, context, s);
+    const auto programLine = [&](std::uint32_t piece) { return lines.programLine(piece); };
+    detail::summarizeExtremes(total, traj.startPose(), traj.geometry(0), programLine, machine, s);
+    detail::summarizeMargins(total, traj.startPose(), traj.geometry(0), programLine, context, s);
     return out;
 }
 

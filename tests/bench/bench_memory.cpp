@@ -2,7 +2,10 @@
 // five-axis program of N lines once, as BM_Validate does, and print as JSON the bytes per
 // area (what each structure holds, from its capacity) and the heap's peaks per stage (this
 // executable counts every allocation), with the process's peak RSS.
-//   bench_memory [lines]        (default 10^6)
+//   bench_memory [lines] [--stream]        (default 10^6)
+// With --stream, validateReport() (planned and checked in windows, what `hexamill validate`
+// runs) instead of validateProgram(); "reportDigest" is over the report alone in both modes,
+// so the two can be compared.
 
 #include "hexamill/gcode/parser.h"
 #include "hexamill/validate/validator.h"
@@ -158,6 +161,32 @@ std::uint64_t planDigest(const motion::Trajectory &t, const validate::Report &r)
     return d.value();
 }
 
+std::uint64_t reportDigest(const validate::Report &r)
+{
+    Digest d;
+    for (const Diagnostic &diag : r.diagnostics)
+        d.add(diag.file)
+            .add(diag.line)
+            .add(diag.column)
+            .add(diag.severity)
+            .add(diag.code)
+            .add(diag.message);
+    const validate::Summary &s = r.summary;
+    d.add(s.valid).add(s.errors).add(s.warnings).add(s.cycleTimeS).add(s.pathLengthMm);
+    d.add(s.lines).add(s.motions);
+    for (int i = 0; i < 3; ++i)
+        d.add(s.envelopeMin[i]).add(s.envelopeMax[i]).add(s.anglesMinRad[i]).add(s.anglesMaxRad[i]);
+    for (const validate::LegSummary &l : s.legs)
+        d.add(l.minMm).add(l.maxMm).add(l.marginMm).add(l.marginLine);
+    d.add(s.worstStrokeMarginMm).add(s.worstStrokeLeg).add(s.worstStrokeLine);
+    d.add(s.worstJointMarginRad).add(s.worstJointLine).add(s.maxConditionNumber);
+    d.add(s.maxConditionLine).add(s.minLegClearanceMm).add(s.minLegClearanceLine);
+    d.add(s.minLegClearancePair[0]).add(s.minLegClearancePair[1]).add(s.slowedSeconds);
+    for (const auto &[key, use] : s.bindingLimits)
+        d.add(key.kind).add(key.actuator).add(use.pieces).add(use.seconds);
+    return d.value();
+}
+
 double peakRssMb()
 {
     rusage u{};
@@ -178,7 +207,14 @@ void printRows(const std::vector<Row> &rows, double lines)
 
 int main(int argc, char **argv)
 {
-    const std::size_t lines = argc > 1 ? std::size_t(std::strtoull(argv[1], nullptr, 10)) : 1000000;
+    std::size_t lines = 1000000;
+    bool stream = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--stream")
+            stream = true;
+        else
+            lines = std::size_t(std::strtoull(argv[i], nullptr, 10));
+    }
     bench::GeneratorOptions go;
     go.lines = lines;
     std::string text = bench::generateProgram(go);
@@ -208,6 +244,38 @@ int main(int argc, char **argv)
             stages.push_back({f, g_live.load(), g_peak.load()});
         return true;
     };
+    if (stream) {
+        validate::StreamReportStats stats;
+        validate::Report r = validate::validateReport(prog, m, vo, &stats);
+        const std::size_t afterValidate = g_live.load(), validatePeak = g_peak.load();
+        const double n = double(prog->lineCount);
+        const std::vector<Row> rows{
+            {"program text (the file's bytes)", textBytes, text.size()},
+            {"Program::commands", bytesOf(prog->commands), prog->commands.size()},
+            {"Program::arcs", bytesOf(prog->arcs), prog->arcs.size()},
+            {"Report::diagnostics", heapOf(r.diagnostics), r.diagnostics.size()},
+        };
+        std::printf("{\n  \"mode\": \"stream\",\n  \"lines\": %u,\n  \"pieces\": %zu,\n"
+                    "  \"areas\": [\n",
+                    prog->lineCount, std::size_t(0));
+        printRows(rows, n);
+        std::printf("  ],\n  \"heap\": {\"text\": %zu, \"afterParse\": %zu, \"parsePeak\": %zu, "
+                    "\"afterValidate\": %zu, \"validatePeak\": %zu, \"validatePeakPerLine\": %.1f, "
+                    "\"beyondProgramPerLine\": %.1f},\n",
+                    textBytes, afterParse, parsePeak, afterValidate, validatePeak,
+                    double(validatePeak - textBytes) / n, double(validatePeak - afterParse) / n);
+        const motion::StreamStats &ps = stats.plan;
+        std::printf(
+            "  \"stream\": {\"windows\": %zu, \"largestWindow\": %zu, \"grownWindows\": %zu, "
+            "\"oversizedWindows\": %zu, \"exactClosures\": %zu, \"boundClosures\": %zu, "
+            "\"fellBack\": %s},\n",
+            ps.windows, ps.largestWindow, ps.grownWindows, ps.oversizedWindows, ps.exactClosures,
+            ps.boundClosures, stats.fellBack ? "true" : "false");
+        std::printf("  \"cycleTimeS\": %.17g,\n  \"reportDigest\": \"%016llx\",\n",
+                    r.summary.cycleTimeS, static_cast<unsigned long long>(reportDigest(r)));
+        std::printf("  \"peakRssMB\": %.1f\n}\n", peakRssMb());
+        return 0;
+    }
     validate::Validation v = validate::validateProgram(prog, m, vo);
     const std::size_t afterValidate = g_live.load(), validatePeak = g_peak.load();
 
@@ -231,8 +299,8 @@ int main(int argc, char **argv)
         {"Report::diagnostics", heapOf(v.report.diagnostics), v.report.diagnostics.size()},
     };
     const double n = double(p.lineCount);
-    std::printf("{\n  \"lines\": %u,\n  \"pieces\": %zu,\n  \"areas\": [\n", p.lineCount,
-                t.pieces().size());
+    std::printf("{\n  \"mode\": \"whole\",\n  \"lines\": %u,\n  \"pieces\": %zu,\n  \"areas\": [\n",
+                p.lineCount, t.pieces().size());
     printRows(rows, n);
     std::printf("  ],\n  \"heap\": {\"text\": %zu, \"afterParse\": %zu, \"parsePeak\": %zu, "
                 "\"afterValidate\": %zu, \"validatePeak\": %zu, \"validatePeakPerLine\": %.1f},\n",
@@ -247,9 +315,11 @@ int main(int argc, char **argv)
                 "\"Diagnostic\": %zu},\n",
                 sizeof(gcode::Command), sizeof(motion::Piece), sizeof(motion::BlendRef),
                 sizeof(Diagnostic));
-    std::printf("  \"cycleTimeS\": %.17g,\n  \"digest\": \"%016llx\",\n",
+    std::printf("  \"cycleTimeS\": %.17g,\n  \"digest\": \"%016llx\",\n  \"reportDigest\": "
+                "\"%016llx\",\n",
                 v.report.summary.cycleTimeS,
-                static_cast<unsigned long long>(planDigest(t, v.report)));
+                static_cast<unsigned long long>(planDigest(t, v.report)),
+                static_cast<unsigned long long>(reportDigest(v.report)));
     std::printf("  \"peakRssMB\": %.1f\n}\n", peakRssMb());
     return 0;
 }

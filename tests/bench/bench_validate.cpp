@@ -72,6 +72,55 @@ BENCHMARK(BM_Validate)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
+/// The same through validateReport(): planned and checked in windows, nothing kept per piece
+/// (what `hexamill validate` runs).
+void BM_ValidateStream(benchmark::State &state)
+{
+    const std::size_t lines = std::size_t(state.range(0));
+    const std::string &text = program(lines);
+    const MachineModel &m = defaultMachine();
+    std::size_t errors = 0;
+    validate::StreamReportStats stats;
+    for (auto _ : state) {
+        gcode::ParseOptions po = validate::parseOptionsFor(m);
+        auto prog = std::make_shared<gcode::Program>(gcode::parseProgram(text, po));
+        validate::ValidateOptions vo;
+        vo.threads = 0; // both cores
+        const validate::Report r = validate::validateReport(prog, m, vo, &stats);
+        errors = r.summary.errors;
+        benchmark::DoNotOptimize(r.summary.cycleTimeS);
+    }
+    state.counters["lines"] = double(lines);
+    state.counters["errors"] = double(errors);
+    state.counters["windows"] = double(stats.plan.windows);
+    state.counters["largestWindow"] = double(stats.plan.largestWindow);
+    state.counters["fellBack"] = stats.fellBack ? 1.0 : 0.0;
+    state.counters["linesPerS"]
+        = benchmark::Counter(double(lines), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["peakRssMB"] = peakRssMb();
+}
+BENCHMARK(BM_ValidateStream)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_ValidateStreamHuge(benchmark::State &state)
+{
+    if (!std::getenv("HEXAMILL_BENCH_HUGE")) {
+        state.SkipWithError("set HEXAMILL_BENCH_HUGE=1 for 10^7 lines");
+        return;
+    }
+    BM_ValidateStream(state);
+}
+BENCHMARK(BM_ValidateStreamHuge)
+    ->Arg(10000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
 /// Rows of G81 holes 0.1 mm apart, 1000 per line (G91 L1000), 100 rows: 10^5 holes; or
 /// (`explicitPath`) the same path written out as the G0/G1 lines the cycle expands to.
 std::string drillProgram(std::size_t holes, bool explicitPath)

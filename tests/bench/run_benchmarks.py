@@ -29,6 +29,10 @@ BENCHMARKS = [
     ("bench_validate", "BM_Validate/100000/"),
     ("bench_validate", "BM_Validate/1000000/"),
     ("bench_validate", "BM_ValidateHuge/"),
+    # Streamed (validateReport(), what `hexamill validate` runs): the memory targets.
+    ("bench_validate", "BM_ValidateStream/100000/"),
+    ("bench_validate", "BM_ValidateStream/1000000/"),
+    ("bench_validate", "BM_ValidateStreamHuge/"),
     ("bench_validate", "BM_Workspace"),
     # Canned cycles against plain G1 moves: one process, so that the ratio compares like with like.
     ("bench_validate", "BM_Validate(DrillCycles|DrillExplicit|PlainG1)/"),
@@ -113,9 +117,10 @@ def run_memory(bench_dir, sizes, env, failed):
         failed.append("bench_memory: not built")
         return {}
     memory = {}
-    for lines in sizes:
-        print(f"run_benchmarks: bench_memory {lines} ...", file=sys.stderr, flush=True)
-        code, out, err, rss, wall = run_measured([exe, str(lines)], env)
+    for lines, mode in [(n, m) for n in sizes for m in ("whole", "stream")]:
+        print(f"run_benchmarks: bench_memory {lines} {mode} ...", file=sys.stderr, flush=True)
+        code, out, err, rss, wall = run_measured(
+            [exe, str(lines)] + (["--stream"] if mode == "stream" else []), env)
         try:
             data = json.loads(out)
         except json.JSONDecodeError:
@@ -126,7 +131,7 @@ def run_memory(bench_dir, sizes, env, failed):
         # Its own figure (getrusage at the end): wait4's counts the forked Python before exec.
         data["peak_rss_MB"] = data.get("peakRssMB", rss)
         data["wall_s"] = wall
-        memory[str(lines)] = data
+        memory[str(lines) if mode == "whole" else f"{lines} stream"] = data
     return memory
 
 
@@ -182,11 +187,23 @@ def summarise(results, gui, memory=None):
             row["validate_cpu_s"] = to_seconds(v, "cpu_time")
             row["validate_us_per_line"] = row["validate_s"] / lines * 1e6
             row["validate_peak_rss_MB"] = v.get("peakRssMB")
+        vs = find(results, "bench_validate", f"BM_ValidateStream/{lines}") or find(
+            results, "bench_validate", f"BM_ValidateStreamHuge/{lines}")
+        if vs:
+            row["stream_validate_s"] = to_seconds(vs)
+            row["stream_validate_cpu_s"] = to_seconds(vs, "cpu_time")
+            row["stream_validate_peak_rss_MB"] = vs.get("peakRssMB")
+            row["stream_largest_window_pieces"] = vs.get("largestWindow")
         scaling.append(row)
     s["scaling"] = scaling
     v1m = next((r for r in scaling if r["lines"] == 1000000 and "validate_s" in r), None)
     s["validate_1M_lines_s"] = v1m and v1m["validate_s"]
-    s["validate_1M_lines_peak_rss_MB"] = v1m and v1m["validate_peak_rss_MB"]
+    s["validate_1M_lines_whole_peak_rss_MB"] = v1m and v1m["validate_peak_rss_MB"]
+    # The memory targets are for `hexamill validate`, which streams (validateReport()).
+    v1s = next((r for r in scaling if r["lines"] == 1000000 and "stream_validate_s" in r), None)
+    s["validate_1M_lines_peak_rss_MB"] = v1s and v1s["stream_validate_peak_rss_MB"]
+    s["validate_1M_lines_stream_over_whole_cpu"] = v1m and v1s and (
+        v1s["stream_validate_cpu_s"] / v1m["validate_cpu_s"])
     # Canned cycles: CPU time per motion against plain G1 in the same process (a ratio, so that
     # a loaded machine does not matter much); per hole too (a G81 hole is three motions here).
     drill = find(results, "bench_validate", "BM_ValidateDrillCycles/100000")
@@ -236,11 +253,22 @@ def summarise(results, gui, memory=None):
             "heap_peak_bytes_per_line_beyond_text": m["heap"]["validatePeakPerLine"],
             "bytes_per_line": {a["area"]: a["bytesPerLine"] for a in m["areas"]},
             "sizeof": m.get("sizeof"),
+            "stream": m.get("stream"),
+            "report_digest": m.get("reportDigest"),
         }
-    m1 = (memory or {}).get("1000000")
+    m1 = (memory or {}).get("1000000 stream")
     s["validate_1M_lines_heap_bytes_per_line"] = m1 and m1["heap"]["validatePeakPerLine"]
+    mw = (memory or {}).get("1000000")
+    s["validate_1M_lines_whole_heap_bytes_per_line"] = mw and mw["heap"]["validatePeakPerLine"]
+    s["validate_1M_lines_stream_report_equal"] = mw and m1 and (
+        mw.get("reportDigest") == m1.get("reportDigest"))
+    v10s = next((r for r in scaling if r["lines"] == 10000000 and "stream_validate_s" in r),
+                None)
+    m10 = (memory or {}).get("10000000 stream")
+    s["validate_10M_lines_peak_rss_MB"] = (v10s and v10s["stream_validate_peak_rss_MB"]) or (
+        m10 and m10["peak_rss_MB"])
     v10m = next((r for r in scaling if r["lines"] == 10000000 and "validate_s" in r), None)
-    s["validate_10M_lines_peak_rss_MB"] = v10m and v10m["validate_peak_rss_MB"]
+    s["validate_10M_lines_whole_peak_rss_MB"] = v10m and v10m["validate_peak_rss_MB"]
     if gui:
         s["gui"] = gui
 
@@ -254,10 +282,15 @@ def summarise(results, gui, memory=None):
     target("parse [MB/s]", s["parse_MB_per_s"], 300, "higher")
     target("language: 10^6-move while loop [s]", s["language_while_1M_moves_s"], 0.3)
     target("validate 10^6 lines [s]", s["validate_1M_lines_s"], 2.0)
-    target("validate 10^6 lines peak RSS [MB]", s["validate_1M_lines_peak_rss_MB"], 150)
-    target("validate 10^6 lines: peak heap per line beyond the file [B]",
+    target("validate 10^6 lines peak RSS, streamed [MB]", s["validate_1M_lines_peak_rss_MB"], 150)
+    target("validate 10^6 lines, streamed: peak heap per line beyond the file [B]",
            s["validate_1M_lines_heap_bytes_per_line"], 150)
-    target("validate 10^7 lines peak RSS [MB]", s["validate_10M_lines_peak_rss_MB"], 1500)
+    target("validate 10^7 lines peak RSS, streamed [MB]", s["validate_10M_lines_peak_rss_MB"],
+           1500)
+    target("validate 10^6 lines: streamed report = whole report (digest)",
+           1 if s["validate_1M_lines_stream_report_equal"] else 0, 1, "higher")
+    target("validate 10^6 lines: streamed / whole CPU time",
+           s["validate_1M_lines_stream_over_whole_cpu"], 1.05)
     target("10^5 G81 holes: validation CPU per motion / plain G1",
            s["drill_per_motion_over_g1"], 2.0)
     target("10^5 G81 holes: validation CPU per hole / plain G1 move",
@@ -300,7 +333,7 @@ def main():
     results = {}
     failed = []
     for name, bench_filter in BENCHMARKS:
-        if bench_filter == "BM_ValidateHuge/" and not args.huge:
+        if bench_filter in ("BM_ValidateHuge/", "BM_ValidateStreamHuge/") and not args.huge:
             continue
         exe = os.path.join(bench_dir, name)
         key = f"{name}[{bench_filter}]" if bench_filter else name

@@ -90,6 +90,83 @@ struct PlanResult
     bool cancelled = false;
 };
 
+/// What a streaming plan (planStreaming()) hands its consumer, window by window. Every call
+/// comes from the planning thread; the pointers are valid during the call only.
+class PlanSink
+{
+public:
+    virtual ~PlanSink() = default;
+    /// Pieces [first, first + count) (global indices) have been bounded and checked by the
+    /// PieceCheckers: kind, command, tool, limit, actuator and feedRatio are final, the profile
+    /// and t0 are not yet. In order, each piece once.
+    virtual void bounded(std::size_t first, const Piece *pieces, std::size_t count)
+    {
+        (void) first;
+        (void) pieces;
+        (void) count;
+    }
+    /// Pieces [first, first + count) are final (profile, t0; `curve` is the whole program's
+    /// segment or blend index): exactly what planTrajectory() gives them. In order, each once.
+    virtual void planned(std::size_t first, const Piece *pieces, std::size_t count) = 0;
+    /// The planner's diagnostics, in the order planTrajectory() lists them.
+    virtual void diagnostic(Diagnostic &&d) = 0;
+
+protected:
+    PlanSink() = default;
+    PlanSink(const PlanSink &) = default;
+    PlanSink &operator=(const PlanSink &) = default;
+};
+
+/// How planStreaming() windows the plan (ARCHITECTURE.md §5, "Streaming").
+struct StreamOptions
+{
+    /// Segments collected (and so, about, pieces bounded) per step; a window is planned once
+    /// it holds a closing junction.
+    std::size_t batchSegments = 1u << 15;
+    /// How far back from a window's end a closing junction is looked for [pieces] (0: twice
+    /// the pieces of a step). No closing junction there: the window grows by another step.
+    std::size_t scanPieces = 0;
+    /// A window beyond this many pieces is counted in StreamStats::oversizedWindows (it keeps
+    /// growing: in the worst case to the whole plan).
+    std::size_t largeWindowPieces = 1u << 20;
+    /// Tests only: close every window at its last known junction whatever it depends on, so
+    /// that the verification must catch the wrong guesses (StreamResult::verified false).
+    bool closeAnywhere = false;
+};
+
+/// What a streaming plan found about its own windows.
+struct StreamStats
+{
+    std::size_t windows = 0;          ///< windows planned
+    std::size_t largestWindow = 0;    ///< most pieces held at once
+    std::size_t grownWindows = 0;     ///< steps that found no closing junction
+    std::size_t oversizedWindows = 0; ///< steps with more than largeWindowPieces held
+    std::size_t exactClosures = 0;    ///< closed where the speed is proven in floating point
+    std::size_t boundClosures = 0;    ///< closed on the reach bound (checked afterwards)
+};
+
+struct StreamResult
+{
+    bool cancelled = false;
+    /// Every window's closing speed was confirmed by the next window (always, unless the
+    /// reach bound was wrong): the plan is planTrajectory()'s. False: stopped, nothing valid.
+    bool verified = true;
+    double duration = 0.0;     ///< Trajectory::duration()
+    double pathLengthMm = 0.0; ///< Trajectory::pathLengthMm()
+    Pose startPose;            ///< Trajectory::startPose()
+    LegGeometry startGeometry; ///< Trajectory::geometry(0)
+    std::size_t pieces = 0;
+    StreamStats stats;
+};
+
+/// The plan of planTrajectory(), bit for bit, made in bounded windows and handed to `sink`
+/// piece by piece instead of kept: memory does not grow with the program (beyond the
+/// Program). Windows close at junctions whose speed does not depend on what follows
+/// (ARCHITECTURE.md §5, "Streaming"); each is confirmed by the next window.
+StreamResult planStreaming(std::shared_ptr<const gcode::Program> program,
+                           const MachineModel &machine, const PlanOptions &options,
+                           const StreamOptions &stream, PlanSink &sink);
+
 /// Time-parameterises a whole program within every actuator's velocity, acceleration and
 /// jerk limit (ARCHITECTURE.md §5): segments -> G64 blends -> pieces with speed bounds mapped
 /// through the kinematics -> look-ahead (backward and forward passes) -> S-curve profiles.

@@ -28,6 +28,8 @@ struct ValidateOptions
     /// Diagnostics of one code beyond this are counted in a final note, not listed.
     std::size_t maxDiagnosticsPerCode = 200;
     std::function<bool(double)> progress; ///< fraction done; return false to cancel
+    /// validateReport() only: how the plan is windowed (motion::StreamOptions).
+    motion::StreamOptions stream;
 };
 
 /// Extremes of one leg over the whole program.
@@ -109,6 +111,27 @@ struct Validation
 /// slow-downs. Cancelled through ValidateOptions::progress: no trajectory, report.cancelled.
 Validation validateProgram(std::shared_ptr<const gcode::Program> program,
                            const MachineModel &machine, const ValidateOptions &options = {});
+
+/// How validateReport() went: the planner's windows, and whether it fell back to the whole
+/// trajectory (a window's closing speed was not confirmed: never seen, see ARCHITECTURE §5).
+struct StreamReportStats
+{
+    motion::StreamStats plan;
+    bool fellBack = false;
+};
+
+/// The report of validateProgram(), identical in every field but pieceStrokeMargin (left
+/// empty), made by planning and checking in bounded windows (motion::planStreaming()): beyond
+/// the Program it keeps only the summary, the diagnostics it lists (capped per code), the open
+/// slow-down run and the findings of the command being checked. For everything that needs only
+/// the report (`hexamill validate`).
+Report validateReport(std::shared_ptr<const gcode::Program> program, const MachineModel &machine,
+                      const ValidateOptions &options = {}, StreamReportStats *stats = nullptr);
+
+/// Parses a file and validateReport()s it. An unreadable file gives a report with one error.
+Report validateFileReport(const std::string &path, const MachineModel &machine,
+                          const gcode::ParseOptions &parseOptions,
+                          const ValidateOptions &options = {}, StreamReportStats *stats = nullptr);
 
 /// Parse options for a machine: start and G28 at the machine's home, its tool offset, and
 /// the work offset (G54) given from outside (X Y Z [mm], A B C [deg]).
