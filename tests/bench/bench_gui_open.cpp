@@ -352,6 +352,7 @@ int main(int argc, char **argv)
             run[QStringLiteral("error_bound_mm")] = shown.toleranceMm;
             run[QStringLiteral("error_bound_px")] = shown.errorPx();
             run[QStringLiteral("error_bound_capped")] = shown.capped;
+            run[QStringLiteral("workspace_triangles")] = double(view->workspaceTriangles());
         }
         runs.append(run);
         // The next run opens the same file again: give the window a fresh start.

@@ -121,6 +121,7 @@ private slots:
 
     // Workspace and camera.
     void workspaceHull();
+    void workspaceHullWithinATriangleBudget();
     void orbitCameraFit();
 
     // The widget offscreen.
@@ -742,6 +743,73 @@ void TestView3D::pathEntityPassLimits()
     QCOMPARE(entity->feedThickeningPasses(), 2);
     QVERIFY(entity->xrayEnabled());
     QCOMPARE(enabledPasses(), 4); // three feed passes and the x-ray pass
+}
+
+void TestView3D::workspaceHullWithinATriangleBudget()
+{
+    validate::WorkspaceOptions options;
+    options.stepMm = 20.0;
+    options.threads = 2;
+    const validate::Workspace ws = validate::computeWorkspace(defaultMachine(), options);
+    const WorkspaceMesh full = buildWorkspaceMesh(ws);
+    QCOMPARE(full.stride, 1);
+    // No limit, or one the full mesh fits: the full mesh.
+    QCOMPARE(buildWorkspaceMesh(ws, 0.0, 0).triangleCount(), full.triangleCount());
+    QCOMPARE(buildWorkspaceMesh(ws, 0.0, full.triangleCount()).triangleCount(),
+             full.triangleCount());
+
+    // The grid sampled every third point: the same origin, the step three times larger, the
+    // far end covered by unreachable points.
+    const validate::Workspace coarse = subsampledWorkspace(ws, 3);
+    QCOMPARE(coarse.stepMm, 60.0);
+    QVERIFY(coarse.origin == ws.origin);
+    QCOMPARE(coarse.nx, (ws.nx + 1) / 3 + 1);
+    QVERIFY(3 * (coarse.nx - 1) >= ws.nx - 1 && 3 * (coarse.nx - 2) < ws.nx - 1);
+    std::uint64_t reachable = 0;
+    for (int z = 0; z < coarse.nz; ++z)
+        for (int y = 0; y < coarse.ny; ++y)
+            for (int x = 0; x < coarse.nx; ++x) {
+                const float m = coarse.margin[coarse.index(x, y, z)];
+                if (3 * x >= ws.nx || 3 * y >= ws.ny || 3 * z >= ws.nz) {
+                    QVERIFY(std::isnan(m));
+                    continue;
+                }
+                const float f = ws.margin[ws.index(3 * x, 3 * y, 3 * z)];
+                QVERIFY((std::isnan(m) && std::isnan(f)) || m == f);
+                reachable += m >= 0.0f;
+            }
+    QCOMPARE(coarse.reachableCount, reachable);
+    QVERIFY(reachable > 0);
+
+    // A quarter of the triangles: meshed from a coarser grid, still a closed surface around
+    // about the same volume.
+    const std::size_t budget = full.triangleCount() / 4;
+    const WorkspaceMesh mesh = buildWorkspaceMesh(ws, 0.0, budget);
+    qInfo("hull: %zu triangles in full, %zu at stride %d (budget %zu)", full.triangleCount(),
+          mesh.triangleCount(), mesh.stride, budget);
+    QVERIFY(mesh.stride >= 2);
+    QVERIFY(mesh.triangleCount() <= budget && mesh.triangleCount() > 20);
+    QCOMPARE(mesh.contourSpacingMm, full.contourSpacingMm);
+    QVERIFY(mesh.contourSegmentCount() > 10);
+    const float pad = float(mesh.stride * ws.stepMm);
+    double area = 0.0, volume = 0.0;
+    Eigen::Vector3d flux = Eigen::Vector3d::Zero();
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        Eigen::Vector3d p[3];
+        for (int k = 0; k < 3; ++k) {
+            const float *v = mesh.surface.data() + (3 * t + k) * kSurfaceFloatsPerVertex;
+            p[k] = Eigen::Vector3d(v[0], v[1], v[2]);
+            for (int a = 0; a < 3; ++a)
+                QVERIFY(v[a] >= float(ws.min[a]) - pad && v[a] <= float(ws.max[a]) + pad);
+        }
+        const Eigen::Vector3d n = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]);
+        area += n.norm();
+        flux += n;
+        volume += p[0].dot(p[1].cross(p[2])) / 6.0;
+    }
+    QVERIFY2(flux.norm() < 1e-3 * area, qPrintable(QString::number(flux.norm() / area)));
+    QVERIFY2(std::abs(volume - ws.volumeMm3) < 0.35 * ws.volumeMm3,
+             qPrintable(QStringLiteral("%1 vs %2").arg(volume).arg(ws.volumeMm3)));
 }
 
 void TestView3D::workspaceHull()

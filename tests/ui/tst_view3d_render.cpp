@@ -226,6 +226,15 @@ void TestView3DRender::rendersTheMachineAndThePath()
             orange += nearColor(shot.pixel(x, y), qRgb(236, 142, 36), 60);
     qInfo("joint pixels %d", orange);
     QVERIFY2(orange > 30, "no joints drawn");
+    // The workspace hull is meshed (in the background); a software rasteriser gets one of at
+    // most 4,000 triangles from a coarser sample of the 10 mm grid.
+    QTRY_VERIFY_WITH_TIMEOUT(view.workspaceTriangles() > 0, 20000);
+    qInfo("workspace hull: %zu triangles (software rendering: %d)", view.workspaceTriangles(),
+          int(view.softwareRendering()));
+    if (view.softwareRendering())
+        QVERIFY(view.workspaceTriangles() <= 4000);
+    else
+        QVERIFY(view.workspaceTriangles() > 4000);
 
     // Zoomed on the program from the front, under the platform: the feeds' colour and the
     // highlighted line are there.

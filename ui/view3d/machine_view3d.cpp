@@ -76,6 +76,10 @@ constexpr std::size_t kSoftwareMaxVertices = 30'000;
 constexpr std::size_t kSoftwareMotionVertices = 8'000;
 constexpr std::size_t kSoftwareThickFeedVertices = 4'000;
 constexpr std::size_t kSoftwareXrayVertices = 4'000;
+/// With a software rasteriser: the most triangles of the workspace hull. The analysis's grid
+/// (~1.6 M points) gives a hull whose translucent frame costs ~140 ms under llvmpipe; this one
+/// is meshed from the grid sampled every few points (buildWorkspaceMesh()), off the GUI thread.
+constexpr std::size_t kSoftwareHullTriangles = 4'000;
 /// Mouse travel below which a press-release is a click, not a drag [px].
 constexpr int kClickSlopPx = 4;
 /// How near the cursor a path point must be to be picked [px].
@@ -605,6 +609,11 @@ bool MachineView3D::softwareRendering() const
     return d->software;
 }
 
+std::size_t MachineView3D::workspaceTriangles() const
+{
+    return d->workspace ? d->workspace->triangleCount() : 0;
+}
+
 MachineView3D::PathDisplay MachineView3D::pathDisplay() const
 {
     PathDisplay out;
@@ -700,8 +709,9 @@ void MachineView3D::setWorkspace(std::shared_ptr<const validate::Workspace> work
     d->shownWorkspace = workspace;
     const int job = ++d->workspaceGeneration;
     // A tiny grid is meshed at once; a larger one in the background.
+    const std::size_t maxTriangles = d->software ? kSoftwareHullTriangles : 0;
     if (workspace->margin.size() <= 2000) {
-        d->workspace->setWorkspace(*workspace);
+        d->workspace->setMesh(buildWorkspaceMesh(*workspace, 0.0, maxTriangles));
         return;
     }
     auto *watcher = new QFutureWatcher<std::shared_ptr<const WorkspaceMesh>>(this);
@@ -710,10 +720,12 @@ void MachineView3D::setWorkspace(std::shared_ptr<const validate::Workspace> work
         if (job == d->workspaceGeneration && d->workspace)
             d->workspace->setMesh(*watcher->result());
     });
-    watcher->setFuture(QtConcurrent::run([workspace]() -> std::shared_ptr<const WorkspaceMesh> {
-        lowerBackgroundThreadPriority();
-        return std::make_shared<const WorkspaceMesh>(buildWorkspaceMesh(*workspace));
-    }));
+    watcher->setFuture(
+        QtConcurrent::run([workspace, maxTriangles]() -> std::shared_ptr<const WorkspaceMesh> {
+            lowerBackgroundThreadPriority();
+            return std::make_shared<const WorkspaceMesh>(
+                buildWorkspaceMesh(*workspace, 0.0, maxTriangles));
+        }));
 }
 
 void MachineView3D::setWorkspaceVisible(bool visible)

@@ -126,6 +126,9 @@ public:
     PathDisplay pathDisplay() const;
     /// Whether a software rasteriser draws the view (softwareOpenGL(): less is drawn).
     bool softwareRendering() const;
+    /// Triangles of the workspace hull as meshed now (0: none yet, or no scene). With a
+    /// software rasteriser at most 4,000, meshed from a coarser sample of the grid.
+    std::size_t workspaceTriangles() const;
     /// The most vertices drawn: a larger path is drawn at a level of detail (default
     /// kLodDefaultMaxVertices, 200,000; 60,000 with a software rasteriser, which also draws a
     /// level of at most 12,000 while the camera moves). Rebuilds the path shown.

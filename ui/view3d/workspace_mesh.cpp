@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace hexamill::ui {
 
@@ -200,6 +201,67 @@ WorkspaceMesh buildWorkspaceMesh(const validate::Workspace &ws, double contourSp
     }
     addContours(mesh, contourSpacingMm > 0.0 ? contourSpacingMm : std::max(10.0, 2.0 * ws.stepMm));
     return mesh;
+}
+
+validate::Workspace subsampledWorkspace(const validate::Workspace &ws, int stride)
+{
+    stride = std::max(1, stride);
+    validate::Workspace out;
+    out.origin = ws.origin;
+    out.stepMm = ws.stepMm * stride;
+    out.volumeMm3 = ws.volumeMm3;
+    out.min = ws.min;
+    out.max = ws.max;
+    out.tooLarge = ws.tooLarge;
+    if (ws.nx <= 0 || ws.ny <= 0 || ws.nz <= 0
+        || ws.margin.size() != std::size_t(ws.nx) * ws.ny * ws.nz)
+        return out;
+    const auto coarse = [stride](int n) { return (n - 1 + stride - 1) / stride + 1; };
+    out.nx = coarse(ws.nx);
+    out.ny = coarse(ws.ny);
+    out.nz = coarse(ws.nz);
+    out.margin.assign(std::size_t(out.nx) * out.ny * out.nz,
+                      std::numeric_limits<float>::quiet_NaN());
+    for (int z = 0; z < out.nz; ++z) {
+        const int fz = z * stride;
+        for (int y = 0; y < out.ny; ++y) {
+            const int fy = y * stride;
+            for (int x = 0; x < out.nx; ++x) {
+                const int fx = x * stride;
+                if (fx >= ws.nx || fy >= ws.ny || fz >= ws.nz)
+                    continue;
+                const float m = ws.margin[ws.index(fx, fy, fz)];
+                out.margin[out.index(x, y, z)] = m;
+                if (m >= 0.0f)
+                    ++out.reachableCount;
+            }
+        }
+    }
+    return out;
+}
+
+WorkspaceMesh buildWorkspaceMesh(const validate::Workspace &ws, double contourSpacingMm,
+                                 std::size_t maxTriangles)
+{
+    double ratio = 0.0, spacing = 0.0;
+    {
+        WorkspaceMesh mesh = buildWorkspaceMesh(ws, contourSpacingMm);
+        if (maxTriangles == 0 || mesh.triangleCount() <= maxTriangles)
+            return mesh;
+        ratio = double(mesh.triangleCount()) / double(maxTriangles);
+        spacing = mesh.contourSpacingMm; // the full mesh's contours, for the same look
+    }
+    // The surface's triangles go with the square of the grid's resolution: start at the
+    // stride that should fit, then coarsen until it does.
+    int stride = std::max(2, int(std::ceil(std::sqrt(ratio))));
+    const int largest = std::max({ws.nx, ws.ny, ws.nz, 2});
+    for (;; ++stride) {
+        const validate::Workspace coarse = subsampledWorkspace(ws, stride);
+        WorkspaceMesh m = buildWorkspaceMesh(coarse, spacing);
+        m.stride = stride;
+        if (m.triangleCount() <= maxTriangles || stride >= largest)
+            return m;
+    }
 }
 
 } // namespace hexamill::ui

@@ -20,6 +20,8 @@ struct WorkspaceMesh
     /// end point, two end points per segment.
     std::vector<float> contours;
     double contourSpacingMm = 0.0;
+    /// The grid was sampled at every `stride`-th point along each axis (1: the whole grid).
+    int stride = 1;
     std::size_t triangleCount() const { return surface.size() / (3 * kSurfaceFloatsPerVertex); }
     std::size_t pointCount() const { return points.size() / 3; }
     std::size_t contourSegmentCount() const { return contours.size() / 6; }
@@ -33,5 +35,16 @@ struct WorkspaceMesh
 /// 10 mm), at multiples of the spacing.
 WorkspaceMesh buildWorkspaceMesh(const validate::Workspace &workspace,
                                  double contourSpacingMm = 0.0);
+
+/// The same with at most `maxTriangles` triangles (0: no limit): meshed from the grid sampled
+/// at the smallest stride (subsampledWorkspace()) whose surface fits, so it lies within about
+/// a stride's steps of the full one. For a software rasteriser, which pays per vertex.
+WorkspaceMesh buildWorkspaceMesh(const validate::Workspace &workspace, double contourSpacingMm,
+                                 std::size_t maxTriangles);
+
+/// `workspace` at every `stride`-th grid point along each axis (the step `stride` times
+/// larger, the same origin); points past the grid's far end count as unreachable (NaN), so
+/// the coarse grid covers the whole box. The volume and bounds are the original's.
+validate::Workspace subsampledWorkspace(const validate::Workspace &workspace, int stride);
 
 } // namespace hexamill::ui
