@@ -481,27 +481,43 @@ HEXAMILL_PHASE LegVector MachineSimulation::controlLaw(const SetPoint &sp,
     LegVector takeUpRate = LegVector::Zero(), takeUpAcceleration = LegVector::Zero();
     if (takeUp)
         takeUpBacklash(sp, takeUpRate, takeUpAcceleration);
+    if (!drivesOn)
+        return voltage;
+    // The feed-forward terms first, in loops over the legs without branches: they vectorise
+    // (the divisions two legs at a time), where inside the controller's loop each leg's five
+    // divisions ran one after the other. The same operations per leg: the same results.
+    double rateFeedForward[kLegCount] = {}, voltageFeedForward[kLegCount] = {};
+    // The rate is measured as the difference of two readings, i.e. the mean rate over the last
+    // period; feed forward the planned rate over the same period, so that following the plan
+    // exactly leaves no rate error for the integrator to wind up on.
+    if (rateFF && m_havePrevious) {
+        for (int i = 0; i < kLegCount; ++i)
+            rateFeedForward[i] = (ts.length[i] - m_previousDesired[i]) / dt;
+    } else if (rateFF) {
+        for (int i = 0; i < kLegCount; ++i)
+            rateFeedForward[i] = sp.rate[i];
+    }
+    // The voltage is held for the whole period: feed forward what the motion needs at the
+    // middle of it, not at its start (halves the hold's lag).
+    const DriveParameters &drive = m_machine.drive;
+    if (voltageFF) {
+        for (int i = 0; i < kLegCount; ++i)
+            voltageFeedForward[i]
+                = feedForwardVoltage(drive, sp.rate[i] + 0.5 * dt * sp.acceleration[i],
+                                     sp.acceleration[i] + 0.5 * dt * sp.jerk[i], sp.jerk[i]);
+    }
+    if (takeUp) { // feedForwardVoltage is affine: this adds the take-up's share only
+        for (int i = 0; i < kLegCount; ++i)
+            voltageFeedForward[i]
+                += feedForwardVoltage(drive, takeUpRate[i], takeUpAcceleration[i], 0.0)
+                   - feedForwardVoltage(drive, 0.0, 0.0, 0.0);
+    }
     const double rateAlpha = m_sensor.rateFilterAlpha();
-    for (int i = 0; i < kLegCount && drivesOn; ++i) {
+    for (int i = 0; i < kLegCount; ++i) {
         CascadePiInput in;
         in.lengthSet = ts.length[i];
-        // The rate is measured as the difference of two readings, i.e. the mean rate over the
-        // last period; feed forward the planned rate over the same period, so that following
-        // the plan exactly leaves no rate error for the integrator to wind up on.
-        in.rateFeedForward
-            = rateFF ? (m_havePrevious ? (ts.length[i] - m_previousDesired[i]) / dt : sp.rate[i])
-                     : 0.0;
-        // The voltage is held for the whole period: feed forward what the motion needs at the
-        // middle of it, not at its start (halves the hold's lag).
-        in.voltageFeedForward
-            = voltageFF
-                  ? feedForwardVoltage(m_machine.drive, sp.rate[i] + 0.5 * dt * sp.acceleration[i],
-                                       sp.acceleration[i] + 0.5 * dt * sp.jerk[i], sp.jerk[i])
-                  : 0.0;
-        if (takeUp) // feedForwardVoltage is affine: this adds the take-up's share only
-            in.voltageFeedForward
-                += feedForwardVoltage(m_machine.drive, takeUpRate[i], takeUpAcceleration[i], 0.0)
-                   - feedForwardVoltage(m_machine.drive, 0.0, 0.0, 0.0);
+        in.rateFeedForward = rateFeedForward[i];
+        in.voltageFeedForward = voltageFeedForward[i];
         in.measured = measured[i];
         in.rateFilterAlpha = rateAlpha;
         voltage[i] = cascadePiStep(c, vmax, dt, in, m_controller[i]);
