@@ -101,6 +101,9 @@ LegSensor::LegSensor(const SensorParameters &p, const std::array<ActuatorLimits,
         m_invQ[i] = p.adcBits > 0 ? 1.0 / m_q[i] : 0.0;
         m_sigma[i] = p.noiseStdDevMm > 0.0 ? p.noiseStdDevMm : p.noiseLsb * m_q[i];
     }
+    m_uniform = p.adcBits > 0 && p.adcBits <= 30;
+    for (int i = 0; i < kLegCount; ++i)
+        m_uniform = m_uniform && m_sigma[i] > 0.0 && m_q[i] > 0.0;
     m_ideal = p.offsetMm == 0.0 && p.gainError == 0.0 && !(m_sigma[0] > 0.0) && p.adcBits <= 0
               && !m_filter;
 }

@@ -93,6 +93,27 @@ public:
         if (m_ideal)
             return lengths;
         LegVector out;
+        if (m_uniform) {
+            // Every leg noisy and quantised: the six deviates first (the same stream in the
+            // same order), then readOne's arithmetic in loops without branches, which
+            // vectorise; the ADC count in 32 bits (it is below 2³⁰), so that it does too.
+            double m[kLegCount];
+            for (int i = 0; i < kLegCount; ++i)
+                m[i] = m_noise.next();
+            for (int i = 0; i < kLegCount; ++i)
+                m[i] = (lengths[i] + m_offset) * m_gain + m_sigma[i] * m[i];
+            if (m_filter) {
+                for (int i = 0; i < kLegCount; ++i) {
+                    m_state[i] += m_alpha * (m[i] - m_state[i]);
+                    m[i] = m_state[i];
+                }
+            }
+            for (int i = 0; i < kLegCount; ++i) {
+                const double steps = std::clamp(m[i] - m_lo[i], 0.0, m_span[i]) * m_invQ[i];
+                out[i] = m_lo[i] + double(std::int32_t(steps + 0.5)) * m_q[i];
+            }
+            return out;
+        }
         for (int i = 0; i < kLegCount; ++i)
             out[i] = readOne(i, lengths[i]);
         return out;
@@ -118,6 +139,8 @@ private:
 
     bool m_ideal = true;
     bool m_filter = false;
+    bool m_uniform = false; ///< every leg with noise and an ADC of at most 30 bits
+
     double m_offset = 0.0, m_gain = 1.0;
     double m_alpha = 1.0, m_rateAlpha = 1.0;
     std::uint64_t m_seed = 1;
