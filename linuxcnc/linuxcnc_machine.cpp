@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 namespace hexamill::linuxcnc {
@@ -28,6 +29,26 @@ bool parseNumbers(const RshReply &reply, double *out, int count)
             return false;
     }
     return true;
+}
+
+QString coordSystemName(int index)
+{
+    if (index >= 0 && index <= 5)
+        return QStringLiteral("G%1").arg(54 + index);
+    if (index >= 6 && index <= 8)
+        return QStringLiteral("G59.%1").arg(index - 5);
+    return QStringLiteral("?");
+}
+
+int parseCoordSystem(const RshReply &reply)
+{
+    if (!reply.ok)
+        return -1;
+    for (const QString &w : reply.values())
+        for (int i = 0; i < 9; ++i)
+            if (w.compare(coordSystemName(i), Qt::CaseInsensitive) == 0)
+                return i;
+    return -1;
 }
 
 ProgramStatus parseProgramStatus(const RshReply &reply)
@@ -101,6 +122,34 @@ void LinuxcncMachine::jogIncrement(int axis, double distance, double speedPerMin
                 .arg(distance < 0 ? -speedPerMin : speedPerMin, 0, 'f', 3)
                 .arg(std::abs(distance), 0, 'f', 6),
             std::move(done));
+}
+
+void LinuxcncMachine::readOffsets(std::function<void(bool, const LinuxcncOffsets &)> done)
+{
+    struct Reading
+    {
+        LinuxcncOffsets offsets;
+        std::array<double, 6> abs{}, rel{};
+        bool ok = true;
+    };
+    auto r = std::make_shared<Reading>();
+    m_client.get(QStringLiteral("program_codes"), [r](const RshReply &reply) {
+        r->offsets.coordSystem = parseCoordSystem(reply);
+        r->ok = r->ok && r->offsets.coordSystem >= 0;
+    });
+    m_client.get(QStringLiteral("pos_offset"), [r](const RshReply &reply) {
+        r->ok = parseNumbers(reply, r->offsets.offset.data(), 6) && r->ok;
+    });
+    m_client.get(QStringLiteral("abs_act_pos"), [r](const RshReply &reply) {
+        r->ok = parseNumbers(reply, r->abs.data(), 6) && r->ok;
+    });
+    m_client.get(QStringLiteral("rel_act_pos"), [r, done = std::move(done)](const RshReply &reply) {
+        r->ok = parseNumbers(reply, r->rel.data(), 6) && r->ok;
+        for (std::size_t k = 0; k < 6; ++k)
+            r->offsets.total[k] = r->abs[k] - r->rel[k];
+        if (done)
+            done(r->ok, r->offsets);
+    });
 }
 
 void LinuxcncMachine::poll()

@@ -37,6 +37,27 @@ struct LinuxcncStatus
     bool allHomed() const;
 };
 
+/// The offsets LinuxCNC applies (issue 18): read at rest by LinuxcncMachine::readOffsets().
+struct LinuxcncOffsets
+{
+    /// The active coordinate system from `get program_codes` ("G54" ... "G59.3"): 0 ... 8,
+    /// -1 when the reply names none.
+    int coordSystem = -1;
+    /// `get pos_offset`: the origin of the active system plus the G92/G52 offset, X Y Z [mm]
+    /// A B C [deg] (LinuxCNC 2.9: "POS_OFFSET 5.000000 -2.000000 ...").
+    std::array<double, 6> offset{};
+    /// abs_act_pos - rel_act_pos: the whole offset in effect, the tool length offset (on Z)
+    /// included (rel_act_pos "including tool length offset", man linuxcncrsh).
+    std::array<double, 6> total{};
+    /// LinuxCNC's tool length offset on Z [mm] (total - offset).
+    double toolLengthMm() const { return total[2] - offset[2]; }
+};
+
+/// "G54" ... "G59", "G59.1" ... "G59.3" for 0 ... 8.
+QString coordSystemName(int index);
+/// The coordinate system among a `get program_codes` reply's words (-1: none).
+int parseCoordSystem(const RshReply &reply);
+
 /// Parses "KEYWORD v1 v2 ..." into `out` (exactly out.size() numbers, finite); false when
 /// the reply has fewer or a word is not a number.
 bool parseNumbers(const RshReply &reply, double *out, int count);
@@ -112,6 +133,10 @@ public:
     /// Reads LinuxCNC's queued messages (`get error`, `get operator_text`,
     /// `get operator_display`, each until "OK", at most 20) into linuxcncMessage(), then `done`.
     void drainMessages(std::function<void()> done);
+    /// Reads the offsets in effect (`get program_codes`, `pos_offset`, `abs_act_pos`,
+    /// `rel_act_pos`, sent together); meaningful only while LinuxCNC stands still. `done` gets
+    /// ok = false when a reply could not be read or the link dropped.
+    void readOffsets(std::function<void(bool ok, const LinuxcncOffsets &offsets)> done);
     /// One `get`, for what the poll does not cover.
     void get(const QString &what, RshClient::Callback done) { m_client.get(what, std::move(done)); }
 

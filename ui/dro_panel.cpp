@@ -337,7 +337,7 @@ void DroPanel::setSample(const control::ControlSample &s)
 void DroPanel::setWorkFrame(const WorkFrame &frame)
 {
     m_frame = frame;
-    m_system->setText(frame.name());
+    showSystem();
     showAxes();
 }
 
@@ -379,6 +379,20 @@ void DroPanel::showAxes()
 QString DroPanel::toGoText(int axis) const
 {
     return m_toGo[std::size_t(axis)]->text();
+}
+
+void DroPanel::setLinuxcncSystem(const QString &name)
+{
+    m_lcncSystem = name;
+    showSystem();
+}
+
+void DroPanel::showSystem()
+{
+    m_system->setText(m_lcncSystem.isEmpty()
+                          ? m_frame.name()
+                          : tr("%1 · LinuxCNC %2", "HexaMill's system, LinuxCNC's active one")
+                                .arg(m_frame.name(), m_lcncSystem));
 }
 
 QString DroPanel::systemText() const

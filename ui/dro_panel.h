@@ -77,6 +77,9 @@ public:
     /// The frame of the work coordinates (the executing command's, or at rest the one MDI
     /// would move in).
     void setWorkFrame(const WorkFrame &frame);
+    /// LinuxCNC's active system ("G55"), shown beside the frame's while connected; empty:
+    /// none.
+    void setLinuxcncSystem(const QString &name);
     /// Distance to go of the executing move per axis (end - commanded) [mm, deg]; empty: none
     /// (at rest, or not a move), shown as zero.
     void setDistanceToGo(const std::optional<gcode::Position> &toGo);
@@ -110,6 +113,8 @@ private:
     QLabel *m_system, *m_toGoHeader;
     Pose m_shownCommanded, m_shownActual;
     WorkFrame m_frame;
+    QString m_lcncSystem;
+    void showSystem();
     std::optional<gcode::Position> m_toGoValue;
     bool m_work = true;
     std::array<QLabel *, 6> m_legLength{}, m_legRate{};

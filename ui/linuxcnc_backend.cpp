@@ -36,6 +36,7 @@ LinuxcncBackend::LinuxcncBackend(QObject *parent)
     });
     connect(&m_lcnc, &linuxcnc::LinuxcncMachine::linkDown, this, [this](const QString &reason) {
         m_runStarted = false;
+        forgetOffsets();
         // An MDI command or a jog in progress is not sent again; LinuxCNC may still finish it.
         endManual(false, tr("the link to LinuxCNC dropped: %1").arg(reason));
         setLink(Link::Offline);
@@ -61,6 +62,7 @@ void LinuxcncBackend::connectTo(const LinuxcncConnection &connection, const Mach
     m_haveLast = false;
     m_runEnded = false;
     m_stillPolls = 0;
+    forgetOffsets();
     setLink(Link::Connecting);
     m_lcnc.connectToServer(connection.rsh);
 }
@@ -177,6 +179,13 @@ void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
                        ? m_stillPolls + 1
                        : 0;
     m_restPose = s.pose;
+    // The offsets are read once each time LinuxCNC comes to rest, not on every poll.
+    if (!atRest())
+        forgetOffsets();
+    else if (!m_offsetsFresh && !m_offsetsReading) {
+        m_offsetsReading = true;
+        readOffsets([this](bool, const auto &) { m_offsetsReading = false; });
+    }
     const control::ControlSample sample = toSample(s);
     if (m_runStarted) {
         ++m_runPolls;
@@ -197,6 +206,72 @@ void LinuxcncBackend::onStatus(const LinuxcncStatus &s)
     m_lastPollS = s.pollTimeS;
     m_haveLast = true;
     emit sampleReady(sample);
+}
+
+void LinuxcncBackend::forgetOffsets()
+{
+    ++m_offsetsEpoch;
+    if (!m_offsetsFresh)
+        return;
+    m_offsetsFresh = false;
+    emit offsetsChanged();
+}
+
+void LinuxcncBackend::readOffsets(
+    std::function<void(bool ok, const linuxcnc::LinuxcncOffsets &)> done)
+{
+    const quint64 epoch = m_offsetsEpoch;
+    m_lcnc.readOffsets(
+        [this, epoch, done = std::move(done)](bool ok, const linuxcnc::LinuxcncOffsets &o) {
+            // (Kept only when nothing moved or ran meanwhile.)
+            if (ok && epoch == m_offsetsEpoch) {
+                const bool changed = !m_offsetsFresh || o.coordSystem != m_offsets.coordSystem
+                                     || o.offset != m_offsets.offset || o.total != m_offsets.total;
+                m_offsets = o;
+                m_offsetsFresh = true;
+                if (changed)
+                    emit offsetsChanged();
+            }
+            if (done)
+                done(ok, o);
+        });
+}
+
+QString LinuxcncBackend::activeSystemName() const
+{
+    return m_offsetsFresh ? linuxcnc::coordSystemName(m_offsets.coordSystem) : QString();
+}
+
+QString LinuxcncBackend::offsetMismatch(const linuxcnc::LinuxcncOffsets &lcnc, int system,
+                                        const std::array<double, 6> &offset, double toolLengthMm)
+{
+    const QString fix = tr("Set the same offsets in Machine ▸ Work Offsets, or in LinuxCNC.");
+    const QString name = linuxcnc::coordSystemName(system);
+    if (lcnc.coordSystem != system)
+        return tr("LinuxCNC's active coordinate system is %1, HexaMill validated in %2. Select "
+                  "%2 on LinuxCNC (MDI %2) or the program's system in HexaMill.")
+            .arg(linuxcnc::coordSystemName(lcnc.coordSystem), name);
+    static const char kAxes[] = "XYZABC";
+    for (std::size_t k = 0; k < 6; ++k) {
+        const double want = offset[k] + (k == 2 ? toolLengthMm : 0.0);
+        if (std::abs(lcnc.total[k] - want) <= kOffsetToleranceMm)
+            continue;
+        const QString unit = k < 3 ? tr("mm") : tr("°");
+        if (k == 2 && std::abs(lcnc.toolLengthMm() - toolLengthMm) > kOffsetToleranceMm)
+            return tr("LinuxCNC's tool length offset is %1 mm, HexaMill validated with %2 mm "
+                      "(G43/G49, the tool table). %3")
+                .arg(lcnc.toolLengthMm(), 0, 'f', 4)
+                .arg(toolLengthMm, 0, 'f', 4)
+                .arg(fix);
+        return tr("LinuxCNC's %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the "
+                  "origin of %1 plus G92/G52). %6")
+            .arg(name, QString(QLatin1Char(kAxes[k])))
+            .arg(k == 2 ? lcnc.offset[k] : lcnc.total[k], 0, 'f', 4)
+            .arg(unit)
+            .arg(offset[k], 0, 'f', 4)
+            .arg(fix);
+    }
+    return {};
 }
 
 void LinuxcncBackend::trackTimes(const LinuxcncStatus &s, double plannedS)
@@ -427,6 +502,7 @@ void LinuxcncBackend::endManual(bool ok, const QString &message)
 {
     if (m_manual == Manual::None)
         return;
+    forgetOffsets(); // (MDI G55, G10, G92 change them without moving)
     m_manual = Manual::None;
     m_manualSent = false;
     emit manualFinished(ok, message);

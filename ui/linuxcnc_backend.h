@@ -7,6 +7,8 @@
 #include "linuxcnc/linuxcnc_machine.h"
 #include "ui/machine_backend.h"
 
+#include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -93,6 +95,26 @@ public:
     /// machine file to check it against now.
     void checkAgain(const MachineModel &machine, const QString &machineName);
 
+    /// Reads LinuxCNC's offsets now (LinuxcncMachine::readOffsets) and keeps them
+    /// (offsets()) unless LinuxCNC moved meanwhile; `done` gets this reading, ok = false
+    /// when it could not be read.
+    void readOffsets(std::function<void(bool ok, const linuxcnc::LinuxcncOffsets &)> done);
+    /// The offsets of the last reading at rest (or before a Cycle Start or MDI motion);
+    /// null before the first one, and from the moment LinuxCNC moves or runs a command.
+    const linuxcnc::LinuxcncOffsets *offsets() const
+    {
+        return m_offsetsFresh ? &m_offsets : nullptr;
+    }
+    /// LinuxCNC's active system's name ("G55") while its offsets are known, else empty.
+    QString activeSystemName() const;
+    /// Empty when LinuxCNC applies what HexaMill validated with: coordinate system `system`
+    /// (0 = G54 ... 8 = G59.3), the offset `offset` (its origin plus G92/G52, X Y Z mm, A B C
+    /// deg) and the tool length `toolLengthMm` on Z, each axis within kOffsetToleranceMm.
+    /// Otherwise the refusal: the system or axis, both values, and how to make them agree.
+    static QString offsetMismatch(const linuxcnc::LinuxcncOffsets &lcnc, int system,
+                                  const std::array<double, 6> &offset, double toolLengthMm);
+    static constexpr double kOffsetToleranceMm = 1e-3; ///< (and degrees)
+
     /// A manual command on LinuxCNC (issue 18): an MDI line or an incremental jog.
     enum class Manual { None, Mdi, Jog };
     Manual manualRunning() const { return m_manual; }
@@ -120,6 +142,8 @@ public:
     MachineStatus machineStatus() const override;
 
 signals:
+    /// The offsets were read (offsets()) or became unknown.
+    void offsetsChanged();
     void linkChanged(hexamill::ui::LinuxcncBackend::Link link);
     /// One per poll: LinuxCNC's joints against the planned legs (desired = actual when no
     /// program runs).
@@ -168,6 +192,11 @@ private:
     control::ControlSample m_last;
     double m_lastPollS = 0.0;
     bool m_haveLast = false;
+    linuxcnc::LinuxcncOffsets m_offsets;
+    bool m_offsetsFresh = false;   ///< m_offsets hold since LinuxCNC last moved or ran
+    bool m_offsetsReading = false; ///< a reading at rest is out
+    quint64 m_offsetsEpoch = 0;    ///< bumped whenever they may have changed
+    void forgetOffsets();
     Manual m_manual = Manual::None;
     bool m_manualSent = false;  ///< its last `set` was acknowledged
     bool m_manualMoves = false; ///< an MDI line with motion (or a jog)

@@ -233,6 +233,9 @@ private:
     // MDI and jog on LinuxCNC (main_window_linuxcnc_manual.cpp).
     void connectLinuxcncManual();
     void runMdiOnLinuxcnc(const QString &command);
+    /// Sends a validated MDI line to LinuxCNC (its offsets checked when it moves).
+    void sendMdiToLinuxcnc(const QString &command, std::shared_ptr<const ManualMove> move,
+                           const std::array<double, 6> &target);
     void jogOnLinuxcnc(int axis, int sign);
     void onLinuxcncManualFinished(bool ok, const QString &message);
     void updateManualStateLinuxcnc();

@@ -85,6 +85,11 @@ void MainWindow::createLinuxcncActions(QMenu *machine)
     });
     connect(m_lcnc, &LinuxcncBackend::linkChanged, this, &MainWindow::onLinuxcncLink);
     connect(m_lcnc, &LinuxcncBackend::sampleReady, this, &MainWindow::onLinuxcncSample);
+    // LinuxCNC's active system beside the read-out's (the last one read at rest).
+    connect(m_lcnc, &LinuxcncBackend::offsetsChanged, this, [this] {
+        if (m_lcnc->offsets() && linuxcncConnected())
+            m_dro->setLinuxcncSystem(m_lcnc->activeSystemName());
+    });
     connect(m_lcnc, &LinuxcncBackend::message, this, &MainWindow::onMachineMessage);
     connect(m_simBackend, &MachineBackend::message, this, &MainWindow::onMachineMessage);
     connect(m_lcnc, &LinuxcncBackend::runEnded, this, [this](const control::Metrics &metrics) {
@@ -225,6 +230,7 @@ void MainWindow::onLinuxcncLink()
         // The displays return to the simulated machine, where it stands, and the program is
         // validated from there again.
         m_readout->showAtRest(m_session->machine(), m_manual->pose());
+        m_dro->setLinuxcncSystem({});
         showHomed(m_manual->homed());
         m_dro->setStatus(m_sim->status());
         m_timeLabel->setText(timeLabelText(m_sim->status()));
@@ -326,9 +332,30 @@ void MainWindow::cycleStartOnLinuxcnc()
             tr("HexaMill refuses to send the program to LinuxCNC: %1").arg(refusal), 8000);
         return;
     }
-    m_charts->clear();
-    m_lcnc->startProgram(QFileInfo(m_document->filePath()).absoluteFilePath(),
-                         m_session->trajectory());
+    // LinuxCNC runs the program with its own offsets: they must be the ones HexaMill
+    // validated with (the system and offset of the first move; no tool length offset at the
+    // start, as HexaMill starts in G49), read now, or nothing is sent.
+    const auto &result = m_session->result();
+    const int system = result->coordSystem;
+    const gcode::Position offset = result->workOffset;
+    QPointer<MainWindow> self(this);
+    m_lcnc->readOffsets([self, system, offset,
+                         validated = result](bool ok, const linuxcnc::LinuxcncOffsets &o) {
+        if (!self)
+            return;
+        QString mismatch = !ok ? tr("LinuxCNC's offsets could not be read")
+                               : LinuxcncBackend::offsetMismatch(o, system, offset, 0.0);
+        if (mismatch.isEmpty() && self->m_session->result() != validated)
+            mismatch = tr("the program was validated again meanwhile: press Cycle Start again");
+        if (!mismatch.isEmpty()) {
+            self->statusBar()->showMessage(
+                tr("HexaMill refuses to send the program to LinuxCNC: %1").arg(mismatch), 15000);
+            return;
+        }
+        self->m_charts->clear();
+        self->m_lcnc->startProgram(QFileInfo(self->m_document->filePath()).absoluteFilePath(),
+                                   self->m_session->trajectory());
+    });
 }
 
 } // namespace hexamill::ui

@@ -12,9 +12,11 @@
 #include "ui/manual_control.h"
 #include "ui/mdi_panel.h"
 #include "ui/modal_state_bar.h"
+#include "ui/program_session.h"
 #include "ui/run_controls.h"
 #include "ui/simulation_controller.h"
 
+#include <QPointer>
 #include <QStatusBar>
 
 namespace hexamill::ui {
@@ -86,6 +88,47 @@ void MainWindow::runMdiOnLinuxcnc(const QString &command)
                   end.pose.position.z(),         radToDeg(end.pose.angles.x()),
                   radToDeg(end.pose.angles.y()), radToDeg(end.pose.angles.z())};
     }
+    if (!moves) {
+        sendMdiToLinuxcnc(command, move, target);
+        return;
+    }
+    // A move runs with LinuxCNC's offsets: they must be the ones HexaMill validated it with
+    // (the MDI modal state's system, its origin plus G92, its tool length), read now.
+    const gcode::ModalState &modal = m_manual->modal();
+    if (move->endModal.coordSystem != modal.coordSystem) {
+        m_mdi->refused(tr("Select %1 on a line of its own first: LinuxCNC's offsets of a system "
+                          "are compared only while it is active.")
+                           .arg(linuxcnc::coordSystemName(move->endModal.coordSystem)),
+                       0);
+        return;
+    }
+    const int system = modal.coordSystem;
+    gcode::Position offset = m_session->workOffsets()[std::size_t(system)];
+    for (std::size_t k = 0; k < offset.size(); ++k)
+        offset[k] += m_session->g92()[k];
+    const double toolLength = modal.toolLengthMm;
+    QPointer<MainWindow> self(this);
+    m_lcnc->readOffsets([self, command, move, target, system, offset,
+                         toolLength](bool ok, const linuxcnc::LinuxcncOffsets &o) {
+        if (!self)
+            return;
+        const QString mismatch
+            = !ok ? tr("LinuxCNC's offsets could not be read")
+                  : LinuxcncBackend::offsetMismatch(o, system, offset, toolLength);
+        if (!mismatch.isEmpty()) {
+            self->m_mdi->refused(tr("Not sent to LinuxCNC: %1").arg(mismatch), 0);
+            self->statusBar()->showMessage(tr("MDI on LinuxCNC: %1").arg(mismatch), 15000);
+            return;
+        }
+        self->sendMdiToLinuxcnc(command, move, target);
+    });
+}
+
+void MainWindow::sendMdiToLinuxcnc(const QString &command, std::shared_ptr<const ManualMove> move,
+                                   const std::array<double, 6> &target)
+{
+    QString error;
+    const bool moves = move->trajectory && !move->trajectory->pieces().empty();
     if (!m_lcnc->sendMdi(command, moves, target, &error)) {
         m_mdi->refused(error, 0);
         return;

@@ -22,6 +22,7 @@
 #include "ui/manual_control.h"
 #include "ui/mdi_panel.h"
 #include "ui/password_store.h"
+#include "ui/program_session.h"
 #include "ui/run_controls.h"
 #include "ui/settings/linuxcnc_dialog.h"
 #include "ui/simulation_backend.h"
@@ -191,6 +192,7 @@ private slots:
     void refusesWhenMovedAfterValidation();
     void showsLinuxcncRunTimes();
     void checksRefusedConfigurationAgain();
+    void refusesOtherOffsets();
     void realLinuxcnc();
 };
 
@@ -863,6 +865,90 @@ void TestLinuxcncGui::checksRefusedConfigurationAgain()
 /// program in HEXAMILL_LINUXCNC_PROGRAM, which ends HEXAMILL_LINUXCNC_PROGRAM_DX mm in X away
 /// from its start): the operator's whole flow, twice - the second run from where the first
 /// ended, validated from there. Skipped without it.
+/// LinuxCNC applies offsets other than HexaMill validated with (another active system, another
+/// origin, a tool length offset): Cycle Start and an MDI move are refused, naming the system
+/// or axis and both values, and nothing is sent; once both agree, they run (issue 18).
+void TestLinuxcncGui::refusesOtherOffsets()
+{
+    FakeRshServer server;
+    matchHome(server);
+    QTemporaryDir dir;
+    const QString path = writeProgram(dir, QStringLiteral("ok.nc"), kValidProgram);
+    Window win;
+    MainWindow &w = *win.w;
+    QVERIFY(connectReady(w, server));
+    QVERIFY(openAndValidate(w, path));
+    QTRY_VERIFY2(w.runControls()->cycleStart()->isEnabled(), qPrintable(w.notReadyReason()));
+    const auto nothingSent = [&] {
+        return server.count(QStringLiteral("set mode auto")) == 0
+               && server.count(QStringLiteral("set open")) == 0
+               && server.count(QStringLiteral("set run")) == 0
+               && server.count(QStringLiteral("set mode mdi")) == 0
+               && server.count(QStringLiteral("set mdi")) == 0;
+    };
+    const auto refused = [&](const QStringList &words) {
+        const qsizetype asked = server.count(QStringLiteral("get pos_offset"));
+        w.statusBar()->clearMessage();
+        w.runControls()->cycleStart()->trigger();
+        if (!QTest::qWaitFor([&] { return !w.statusBar()->currentMessage().isEmpty(); }, 3000))
+            return QStringLiteral("Cycle Start: no message");
+        const QString run = w.statusBar()->currentMessage();
+        const QString last = w.mdi()->message(); // (each case refuses with another message)
+        enterMdi(w, QStringLiteral("G91 G1 X0.5 F600"));
+        if (!QTest::qWaitFor(
+                [&] {
+                    return w.mdi()->message() != last
+                           && w.mdi()->message().contains(QStringLiteral("Not sent"));
+                },
+                3000))
+            return QStringLiteral("MDI: ") + w.mdi()->message();
+        const QString mdi = w.mdi()->message();
+        QTest::qWait(200);
+        for (const QString &word : words)
+            if (!run.contains(word) || !mdi.contains(word))
+                return QStringLiteral("'%1' missing: %2 | %3").arg(word, run, mdi);
+        if (server.count(QStringLiteral("get pos_offset")) < asked + 2)
+            return QStringLiteral("the offsets were not read before each");
+        return nothingSent() ? QString()
+                             : QStringLiteral("sent: ") + setsAfterLogin(server).join('|');
+    };
+    // Another active system.
+    server.coordSystem = "G55";
+    QString why = refused({QStringLiteral("G55"), QStringLiteral("G54")});
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    QTRY_COMPARE(w.dro()->systemText(), QStringLiteral("G54 · LinuxCNC G55"));
+    // Another origin in X.
+    server.coordSystem = "G54";
+    server.posOffset[0] = 5.0;
+    why = refused({QStringLiteral("G54"), QStringLiteral("X"), QStringLiteral("5.0000"),
+                   QStringLiteral("0.0000"), QStringLiteral("Work Offsets")});
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    // A tool length offset HexaMill does not have.
+    server.posOffset[0] = 0.0;
+    server.toolLengthZ = 2.5;
+    why = refused({QStringLiteral("tool length"), QStringLiteral("2.5000")});
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    // The same offsets on both sides: the program and the MDI move run.
+    server.toolLengthZ = 0.0;
+    server.posOffset[0] = 5.0;
+    ProgramSession::WorkOffsets table = w.session()->workOffsets();
+    table[0][0] = 5.0;
+    w.setWorkOffsets(table, w.session()->g92());
+    QTRY_VERIFY_WITH_TIMEOUT(w.analysisResult()
+                                 && std::abs(w.analysisResult()->workOffset[0] - 5.0) < 1e-9
+                                 && w.runControls()->cycleStart()->isEnabled(),
+                             20000);
+    w.runControls()->cycleStart()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(server.count(QStringLiteral("set run")), 1, 3000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.linuxcnc()->running(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->manualRefusal().isEmpty(), 3000);
+    std::array<double, 6> target = homePose();
+    target[0] += 0.5;
+    server.mdiPose = target;
+    enterMdi(w, QStringLiteral("G91 G1 X0.5 F600"));
+    QTRY_COMPARE_WITH_TIMEOUT(server.count(QStringLiteral("set mdi G91 G1 X0.5 F600")), 1, 3000);
+}
+
 void TestLinuxcncGui::realLinuxcnc()
 {
     const int port = qEnvironmentVariableIntValue("HEXAMILL_LINUXCNC_PORT");
@@ -974,13 +1060,18 @@ void TestLinuxcncGui::realLinuxcnc()
         {QStringLiteral("G90 G1 X1 Y-1 F300"), {1, -1, h[2], 0, 0, 0}},
         {QStringLiteral("G1 Z%1 A0.5 B-0.4").arg(h[2] - 1.0), {1, -1, h[2] - 1.0, 0.5, -0.4, 0}},
         {QStringLiteral("G21 G55"), {1, -1, h[2] - 1.0, 0.5, -0.4, 0}}, // modal only
-        {QStringLiteral("G54 G0 X0 Y0 Z%1 A0 B0 C0").arg(h[2]), h},
+        // (A move in another system goes on a line after it: its offsets are compared once
+        // it is active on LinuxCNC.)
+        {QStringLiteral("G54"), {1, -1, h[2] - 1.0, 0.5, -0.4, 0}},
+        {QStringLiteral("G0 X0 Y0 Z%1 A0 B0 C0").arg(h[2]), h},
     };
     for (const MdiCase &c : cases) {
         QTRY_VERIFY_WITH_TIMEOUT(w.mdi()->line()->isEnabled(), 5000);
         enterMdi(w, c.line);
-        QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Running on LinuxCNC")),
-                 qPrintable(c.line + QStringLiteral(": ") + w.mdi()->message()));
+        // (A move is sent once LinuxCNC's offsets are read and agree.)
+        QTRY_VERIFY2_WITH_TIMEOUT(
+            w.mdi()->message().startsWith(QStringLiteral("Running on LinuxCNC")),
+            qPrintable(c.line + QStringLiteral(": ") + w.mdi()->message()), 3000);
         QTRY_VERIFY_WITH_TIMEOUT(w.linuxcnc()->manualRunning() == LinuxcncBackend::Manual::None,
                                  30000);
         QVERIFY2(w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC")),
@@ -1009,6 +1100,46 @@ void TestLinuxcncGui::realLinuxcnc()
         qInfo("jog axis %d by %+d: |LinuxCNC - IK of the target| %.2e mm (%s)", j.axis, j.sign,
               worst, qPrintable(w.statusBar()->currentMessage()));
         QVERIFY(worst <= 1e-3);
+    }
+    // LinuxCNC's offsets against HexaMill's: G55 with X5 set on LinuxCNC by MDI refuses a
+    // move (LinuxCNC does not move) until HexaMill's G55 has the same origin.
+    const auto mdiDone = [&](const QString &line) {
+        if (!QTest::qWaitFor([&] { return w.mdi()->line()->isEnabled(); }, 5000))
+            return QStringLiteral("MDI not available: ") + w.mdi()->toolTip();
+        enterMdi(w, line);
+        if (!QTest::qWaitFor(
+                [&] {
+                    return w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC"))
+                           || w.mdi()->message().contains(QStringLiteral("Not sent"));
+                },
+                30000))
+            return line + QStringLiteral(": ") + w.mdi()->message();
+        QTest::qWait(100);
+        return w.mdi()->message();
+    };
+    QString m = mdiDone(QStringLiteral("G55"));
+    QVERIFY2(m.startsWith(QStringLiteral("Done")), qPrintable(m));
+    m = mdiDone(QStringLiteral("G10 L2 P2 X5"));
+    QVERIFY2(m.startsWith(QStringLiteral("Done")), qPrintable(m));
+    const auto before = w.linuxcnc()->lcncStatus().pose;
+    m = mdiDone(QStringLiteral("G91 G1 X0.5 F300"));
+    qInfo("LinuxCNC in G55 with X5, HexaMill's G55 at 0: '%s'", qPrintable(m));
+    QVERIFY2(m.contains(QStringLiteral("Not sent")) && m.contains(QStringLiteral("G55"))
+                 && m.contains(QStringLiteral("5.0000")) && m.contains(QStringLiteral("0.0000")),
+             qPrintable(m));
+    QTest::qWait(300);
+    QCOMPARE(w.linuxcnc()->lcncStatus().pose, before);
+    QTRY_VERIFY2(w.dro()->systemText().contains(QStringLiteral("LinuxCNC G55")),
+                 qPrintable(w.dro()->systemText()));
+    ProgramSession::WorkOffsets table = w.session()->workOffsets();
+    table[1][0] += 5.0;
+    w.setWorkOffsets(table, w.session()->g92());
+    m = mdiDone(QStringLiteral("G91 G1 X0.5 F300"));
+    QVERIFY2(m.startsWith(QStringLiteral("Done")), qPrintable(m));
+    QVERIFY(std::abs(w.linuxcnc()->lcncStatus().pose[0] - before[0] - 0.5) < 1e-3);
+    for (const char *line : {"G1 X-0.5", "G10 L2 P2 X0", "G90 G54"}) {
+        m = mdiDone(QString::fromLatin1(line));
+        QVERIFY2(m.startsWith(QStringLiteral("Done")), qPrintable(m));
     }
     QCOMPARE(w.diagnosticsPanel()->model()->count(Severity::Error), 0);
     w.disconnectLinuxcnc();
