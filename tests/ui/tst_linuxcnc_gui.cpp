@@ -1106,11 +1106,14 @@ void TestLinuxcncGui::realLinuxcnc()
     const auto mdiDone = [&](const QString &line) {
         if (!QTest::qWaitFor([&] { return w.mdi()->line()->isEnabled(); }, 5000))
             return QStringLiteral("MDI not available: ") + w.mdi()->toolTip();
+        const QString last = w.mdi()->message(); // (a refusal comes after a reading)
         enterMdi(w, line);
         if (!QTest::qWaitFor(
                 [&] {
-                    return w.mdi()->message().startsWith(QStringLiteral("Done on LinuxCNC"))
-                           || w.mdi()->message().contains(QStringLiteral("Not sent"));
+                    const QString now = w.mdi()->message();
+                    return now != last
+                           && (now.startsWith(QStringLiteral("Done on LinuxCNC"))
+                               || now.contains(QStringLiteral("Not sent")));
                 },
                 30000))
             return line + QStringLiteral(": ") + w.mdi()->message();
