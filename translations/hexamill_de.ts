@@ -753,7 +753,13 @@ Doppelklick: alles einpassen.</translation>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="+126"/>
+        <source>%1 · LinuxCNC %2</source>
+        <comment>HexaMill&apos;s system, LinuxCNC&apos;s active one</comment>
+        <translation>%1 · LinuxCNC %2</translation>
+    </message>
+    <message>
+        <location line="-149"/>
         <source>Tool (work coordinates)</source>
         <translation>Werkzeug (Werkstückkoordinaten)</translation>
     </message>
@@ -1377,7 +1383,7 @@ Doppelklick: alles einpassen.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+41"/>
         <source>the link to LinuxCNC dropped: %1</source>
         <translation>die Verbindung zu LinuxCNC ist abgebrochen: %1</translation>
     </message>
@@ -1387,18 +1393,18 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC getrennt: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>disconnected from LinuxCNC</source>
         <translation>von LinuxCNC getrennt</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+254"/>
+        <location line="+327"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-312"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill verweigert den Lauf auf LinuxCNC: %1</translation>
@@ -1419,7 +1425,37 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hat „%1“ geöffnet, nicht %2</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+100"/>
+        <source>Set the same offsets in Machine ▸ Work Offsets, or in LinuxCNC.</source>
+        <translation>Stellen Sie dieselben Nullpunktverschiebungen in Maschine ▸ Nullpunktverschiebungen oder in LinuxCNC ein.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC&apos;s active coordinate system is %1, HexaMill validated in %2. Select %2 on LinuxCNC (MDI %2) or the program&apos;s system in HexaMill.</source>
+        <translation>Das aktive Koordinatensystem von LinuxCNC ist %1, HexaMill hat in %2 geprüft. Wählen Sie %2 in LinuxCNC (MDI %2) oder das System des Programms in HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s tool length offset is %1 mm, HexaMill validated with %2 mm (G43/G49, the tool table). %3</source>
+        <translation>Die Werkzeuglängenkorrektur von LinuxCNC ist %1 mm, HexaMill hat mit %2 mm geprüft (G43/G49, die Werkzeugtabelle). %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>LinuxCNC&apos;s %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the origin of %1 plus G92/G52). %6</source>
+        <translation>Der %1-Nullpunkt von LinuxCNC in %2 ist %3 %4, HexaMill hat mit %5 %4 geprüft (der Ursprung von %1 plus G92/G52). %6</translation>
+    </message>
+    <message>
+        <location line="+112"/>
         <source>LinuxCNC is not connected.</source>
         <translation>LinuxCNC ist nicht verbunden.</translation>
     </message>
@@ -1474,7 +1510,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>LinuxCNC hielt %1 vor dem Ziel an</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC ist nicht verbunden</translation>
     </message>
@@ -2656,7 +2692,7 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+319"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Die Konfiguration von LinuxCNC passt nicht zur Maschinendatei</translation>
     </message>
@@ -2855,7 +2891,7 @@ Nicht erreichbare Zeilen: %2</translation>
     </message>
     <message>
         <location line="+67"/>
-        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+122"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+165"/>
         <location line="+18"/>
         <source>Jog: %1</source>
         <translation>Tippen: %1</translation>
@@ -3028,7 +3064,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Abgelehnt: die Maschine ist nicht referenziert. Bitte zuerst „Alle referenzieren“.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-244"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Programme auf einer echten Maschine ausführen: LinuxCNC bewegt, HexaMill prüft</translation>
     </message>
@@ -3058,7 +3094,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Verbindung zu LinuxCNC &amp;beenden</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>LinuxCNC finished the program</source>
         <translation>LinuxCNC hat das Programm beendet</translation>
     </message>
@@ -3161,7 +3197,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+80"/>
         <source>LinuxCNC error: %1</source>
         <translation>LinuxCNC-Fehler: %1</translation>
     </message>
@@ -3177,8 +3213,20 @@ Als G54 für dieses Programm verwenden? %3</translation>
     </message>
     <message>
         <location line="+3"/>
+        <location line="+20"/>
         <source>HexaMill refuses to send the program to LinuxCNC: %1</source>
         <translation>HexaMill verweigert das Senden des Programms an LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-45"/>
+        <source>LinuxCNC&apos;s offsets could not be read</source>
+        <translation>die Nullpunkte von LinuxCNC konnten nicht gelesen werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the program was validated again meanwhile: press Cycle Start again</source>
+        <translation>das Programm wurde inzwischen erneut geprüft: drücken Sie NC-Start noch einmal</translation>
     </message>
     <message>
         <location filename="../ui/main_window_layout.cpp" line="-25"/>
@@ -3211,7 +3259,7 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Rohteil aus dem Programm.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-64"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-60"/>
         <source>The simulation&apos;s: not available while connected to LinuxCNC, which runs the program whole</source>
         <translation>Gehört zur Simulation: nicht verfügbar, solange LinuxCNC verbunden ist, das das Programm als Ganzes ausführt</translation>
     </message>
@@ -3221,7 +3269,17 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>Nicht, solange LinuxCNC verbunden ist: eine Dauer-Tippbewegung ließe sich bei einem Verbindungsabbruch nicht sicher stoppen; LinuxCNC tippt in Schritten</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
+        <source>Select %1 on a line of its own first: LinuxCNC&apos;s offsets of a system are compared only while it is active.</source>
+        <translation>Wählen Sie zuerst %1 in einer eigenen Zeile: die Nullpunkte eines Systems in LinuxCNC werden nur verglichen, solange es aktiv ist.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Not sent to LinuxCNC: %1</source>
+        <translation>Nicht an LinuxCNC gesendet: %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Running on LinuxCNC: %1</source>
         <translation>Läuft auf LinuxCNC: %1</translation>
     </message>
@@ -3241,7 +3299,8 @@ Als G54 für dieses Programm verwenden? %3</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-58"/>
+        <location line="+63"/>
         <source>MDI on LinuxCNC: %1</source>
         <translation>MDI auf LinuxCNC: %1</translation>
     </message>

@@ -745,7 +745,13 @@ Klik ganda: paskan semua.</translation>
         <translation>Siaga</translation>
     </message>
     <message>
-        <location line="-23"/>
+        <location line="+126"/>
+        <source>%1 · LinuxCNC %2</source>
+        <comment>HexaMill&apos;s system, LinuxCNC&apos;s active one</comment>
+        <translation>%1 · LinuxCNC %2</translation>
+    </message>
+    <message>
+        <location line="-149"/>
         <source>Tool (work coordinates)</source>
         <translation>Pahat (koordinat benda kerja)</translation>
     </message>
@@ -1369,7 +1375,7 @@ Klik ganda: paskan semua.</translation>
 <context>
     <name>hexamill::ui::LinuxcncBackend</name>
     <message>
-        <location filename="../ui/linuxcnc_backend.cpp" line="+40"/>
+        <location filename="../ui/linuxcnc_backend.cpp" line="+41"/>
         <source>the link to LinuxCNC dropped: %1</source>
         <translation>tautan ke LinuxCNC terputus: %1</translation>
     </message>
@@ -1379,18 +1385,18 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC terputus: %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>disconnected from LinuxCNC</source>
         <translation>terputus dari LinuxCNC</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+254"/>
+        <location line="+327"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-312"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill menolak berjalan di LinuxCNC: %1</translation>
@@ -1411,7 +1417,37 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC membuka &apos;%1&apos;, bukan %2</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+100"/>
+        <source>Set the same offsets in Machine ▸ Work Offsets, or in LinuxCNC.</source>
+        <translation>Atur offset yang sama di Mesin ▸ Offset Benda Kerja, atau di LinuxCNC.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LinuxCNC&apos;s active coordinate system is %1, HexaMill validated in %2. Select %2 on LinuxCNC (MDI %2) or the program&apos;s system in HexaMill.</source>
+        <translation>Sistem koordinat aktif LinuxCNC adalah %1, HexaMill memvalidasi dalam %2. Pilih %2 di LinuxCNC (MDI %2) atau sistem program di HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>LinuxCNC&apos;s tool length offset is %1 mm, HexaMill validated with %2 mm (G43/G49, the tool table). %3</source>
+        <translation>Offset panjang pahat LinuxCNC adalah %1 mm, HexaMill memvalidasi dengan %2 mm (G43/G49, tabel pahat). %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>LinuxCNC&apos;s %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the origin of %1 plus G92/G52). %6</source>
+        <translation>Offset %1 LinuxCNC pada %2 adalah %3 %4, HexaMill memvalidasi dengan %5 %4 (titik asal %1 ditambah G92/G52). %6</translation>
+    </message>
+    <message>
+        <location line="+112"/>
         <source>LinuxCNC is not connected.</source>
         <translation>LinuxCNC tidak terhubung.</translation>
     </message>
@@ -1466,7 +1502,7 @@ Klik ganda: paskan semua.</translation>
         <translation>LinuxCNC berhenti %1 dari target</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>LinuxCNC is not connected</source>
         <translation>LinuxCNC tidak tersambung</translation>
     </message>
@@ -2647,7 +2683,7 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+16"/>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="+313"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="+319"/>
         <source>LinuxCNC&apos;s configuration does not match the machine file</source>
         <translation>Konfigurasi LinuxCNC tidak cocok dengan berkas mesin</translation>
     </message>
@@ -2845,7 +2881,7 @@ Baris di luar jangkauan: %2</translation>
     </message>
     <message>
         <location line="+67"/>
-        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+122"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="+165"/>
         <location line="+18"/>
         <source>Jog: %1</source>
         <translation>Jog: %1</translation>
@@ -3017,7 +3053,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Ditolak: mesin belum di posisi awal (home). Tekan “Ke posisi awal” dulu.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc.cpp" line="-238"/>
+        <location filename="../ui/main_window_linuxcnc.cpp" line="-244"/>
         <source>Run programs on a real machine: LinuxCNC moves, HexaMill validates</source>
         <translation>Jalankan program di mesin nyata: LinuxCNC menggerakkan, HexaMill memvalidasi</translation>
     </message>
@@ -3047,7 +3083,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Putuskan &amp;dari LinuxCNC</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>LinuxCNC finished the program</source>
         <translation>LinuxCNC selesai menjalankan program</translation>
     </message>
@@ -3150,7 +3186,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+80"/>
         <source>LinuxCNC error: %1</source>
         <translation>Kesalahan LinuxCNC: %1</translation>
     </message>
@@ -3166,8 +3202,20 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
     </message>
     <message>
         <location line="+3"/>
+        <location line="+20"/>
         <source>HexaMill refuses to send the program to LinuxCNC: %1</source>
         <translation>HexaMill menolak mengirim program ke LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-45"/>
+        <source>LinuxCNC&apos;s offsets could not be read</source>
+        <translation>offset LinuxCNC tidak dapat dibaca</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the program was validated again meanwhile: press Cycle Start again</source>
+        <translation>program telah divalidasi ulang sementara itu: tekan Mulai Siklus lagi</translation>
     </message>
     <message>
         <location filename="../ui/main_window_layout.cpp" line="-25"/>
@@ -3200,7 +3248,7 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Bahan baku diambil dari program.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-64"/>
+        <location filename="../ui/main_window_linuxcnc_manual.cpp" line="-60"/>
         <source>The simulation&apos;s: not available while connected to LinuxCNC, which runs the program whole</source>
         <translation>Milik simulasi: tidak tersedia selama terhubung ke LinuxCNC, yang menjalankan program secara utuh</translation>
     </message>
@@ -3210,7 +3258,17 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>Tidak selama terhubung ke LinuxCNC: jog kontinu tidak dapat dihentikan dengan pasti bila tautan terputus; LinuxCNC melakukan jog per langkah</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
+        <source>Select %1 on a line of its own first: LinuxCNC&apos;s offsets of a system are compared only while it is active.</source>
+        <translation>Pilih %1 pada baris tersendiri terlebih dahulu: offset suatu sistem di LinuxCNC hanya dibandingkan selama sistem itu aktif.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Not sent to LinuxCNC: %1</source>
+        <translation>Tidak dikirim ke LinuxCNC: %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Running on LinuxCNC: %1</source>
         <translation>Berjalan di LinuxCNC: %1</translation>
     </message>
@@ -3230,7 +3288,8 @@ Gunakan sebagai G54 untuk program ini? %3</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-58"/>
+        <location line="+63"/>
         <source>MDI on LinuxCNC: %1</source>
         <translation>MDI di LinuxCNC: %1</translation>
     </message>
