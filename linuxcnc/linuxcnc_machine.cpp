@@ -51,6 +51,14 @@ int parseCoordSystem(const RshReply &reply)
     return -1;
 }
 
+bool parseToolLength(const RshReply &reply)
+{
+    for (const QString &w : reply.values())
+        if (w.startsWith(QLatin1String("G43"), Qt::CaseInsensitive))
+            return true;
+    return false;
+}
+
 ProgramStatus parseProgramStatus(const RshReply &reply)
 {
     const QStringList words = reply.values();
@@ -135,6 +143,7 @@ void LinuxcncMachine::readOffsets(std::function<void(bool, const LinuxcncOffsets
     auto r = std::make_shared<Reading>();
     m_client.get(QStringLiteral("program_codes"), [r](const RshReply &reply) {
         r->offsets.coordSystem = parseCoordSystem(reply);
+        r->offsets.toolLength = parseToolLength(reply);
         r->ok = r->ok && r->offsets.coordSystem >= 0;
     });
     m_client.get(QStringLiteral("pos_offset"), [r](const RshReply &reply) {

@@ -46,17 +46,21 @@ struct LinuxcncOffsets
     /// `get pos_offset`: the origin of the active system plus the G92/G52 offset, X Y Z [mm]
     /// A B C [deg] (LinuxCNC 2.9: "POS_OFFSET 5.000000 -2.000000 ...").
     std::array<double, 6> offset{};
-    /// abs_act_pos - rel_act_pos: the whole offset in effect, the tool length offset (on Z)
-    /// included (rel_act_pos "including tool length offset", man linuxcncrsh).
+    /// abs_act_pos - rel_act_pos: the offset in effect (with a G10 L2 R rotation it differs
+    /// from `offset` in X and Y). LinuxCNC 2.9's rel_act_pos leaves a G43/G43.1 tool length
+    /// offset out, and `get tool_offset` answers garbage ("TOOL_OFFSET 115"), so its value is
+    /// not readable: only whether one is in effect (`toolLength`).
     std::array<double, 6> total{};
-    /// LinuxCNC's tool length offset on Z [mm] (total - offset).
-    double toolLengthMm() const { return total[2] - offset[2]; }
+    /// A tool length offset is in effect (G43, G43.1 or G43.2 among the program codes).
+    bool toolLength = false;
 };
 
 /// "G54" ... "G59", "G59.1" ... "G59.3" for 0 ... 8.
 QString coordSystemName(int index);
 /// The coordinate system among a `get program_codes` reply's words (-1: none).
 int parseCoordSystem(const RshReply &reply);
+/// Whether a `get program_codes` reply has G43, G43.1 or G43.2 (a tool length offset).
+bool parseToolLength(const RshReply &reply);
 
 /// Parses "KEYWORD v1 v2 ..." into `out` (exactly out.size() numbers, finite); false when
 /// the reply has fewer or a word is not a number.

@@ -1399,12 +1399,12 @@ Doppelklick: alles einpassen.</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+327"/>
+        <location line="+330"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC hat „set %1“ abgelehnt: %2</translation>
     </message>
     <message>
-        <location line="-312"/>
+        <location line="-315"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill verweigert den Lauf auf LinuxCNC: %1</translation>
@@ -1435,7 +1435,17 @@ Doppelklick: alles einpassen.</translation>
         <translation>Das aktive Koordinatensystem von LinuxCNC ist %1, HexaMill hat in %2 geprüft. Wählen Sie %2 in LinuxCNC (MDI %2) oder das System des Programms in HexaMill.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
+        <source>LinuxCNC has a tool length offset in effect (G43), HexaMill validated without one (G49). Send G49 on LinuxCNC, or G43 in HexaMill&apos;s MDI.</source>
+        <translation>In LinuxCNC ist eine Werkzeuglängenkorrektur aktiv (G43), HexaMill hat ohne geprüft (G49). Senden Sie G49 an LinuxCNC oder G43 im MDI von HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>HexaMill validated with a tool length offset of %1 mm (G43), LinuxCNC has none (G49). Send G43 on LinuxCNC, or G49 in HexaMill&apos;s MDI.</source>
+        <translation>HexaMill hat mit einer Werkzeuglängenkorrektur von %1 mm geprüft (G43), LinuxCNC hat keine (G49). Senden Sie G43 an LinuxCNC oder G49 im MDI von HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -1445,12 +1455,7 @@ Doppelklick: alles einpassen.</translation>
         <translation>°</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>LinuxCNC&apos;s tool length offset is %1 mm, HexaMill validated with %2 mm (G43/G49, the tool table). %3</source>
-        <translation>Die Werkzeuglängenkorrektur von LinuxCNC ist %1 mm, HexaMill hat mit %2 mm geprüft (G43/G49, die Werkzeugtabelle). %3</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>LinuxCNC&apos;s %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the origin of %1 plus G92/G52). %6</source>
         <translation>Der %1-Nullpunkt von LinuxCNC in %2 ist %3 %4, HexaMill hat mit %5 %4 geprüft (der Ursprung von %1 plus G92/G52). %6</translation>
     </message>

@@ -1391,12 +1391,12 @@ Klik ganda: paskan semua.</translation>
     </message>
     <message>
         <location line="+25"/>
-        <location line="+327"/>
+        <location line="+330"/>
         <source>LinuxCNC refused &apos;set %1&apos;: %2</source>
         <translation>LinuxCNC menolak &apos;set %1&apos;: %2</translation>
     </message>
     <message>
-        <location line="-312"/>
+        <location line="-315"/>
         <location line="+8"/>
         <source>HexaMill refuses to run on LinuxCNC: %1</source>
         <translation>HexaMill menolak berjalan di LinuxCNC: %1</translation>
@@ -1427,7 +1427,17 @@ Klik ganda: paskan semua.</translation>
         <translation>Sistem koordinat aktif LinuxCNC adalah %1, HexaMill memvalidasi dalam %2. Pilih %2 di LinuxCNC (MDI %2) atau sistem program di HexaMill.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
+        <source>LinuxCNC has a tool length offset in effect (G43), HexaMill validated without one (G49). Send G49 on LinuxCNC, or G43 in HexaMill&apos;s MDI.</source>
+        <translation>LinuxCNC memiliki offset panjang pahat yang berlaku (G43), HexaMill memvalidasi tanpanya (G49). Kirim G49 ke LinuxCNC, atau G43 di MDI HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>HexaMill validated with a tool length offset of %1 mm (G43), LinuxCNC has none (G49). Send G43 on LinuxCNC, or G49 in HexaMill&apos;s MDI.</source>
+        <translation>HexaMill memvalidasi dengan offset panjang pahat %1 mm (G43), LinuxCNC tidak memilikinya (G49). Kirim G43 ke LinuxCNC, atau G49 di MDI HexaMill.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>mm</source>
         <translation>mm</translation>
     </message>
@@ -1437,12 +1447,7 @@ Klik ganda: paskan semua.</translation>
         <translation>°</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>LinuxCNC&apos;s tool length offset is %1 mm, HexaMill validated with %2 mm (G43/G49, the tool table). %3</source>
-        <translation>Offset panjang pahat LinuxCNC adalah %1 mm, HexaMill memvalidasi dengan %2 mm (G43/G49, tabel pahat). %3</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>LinuxCNC&apos;s %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the origin of %1 plus G92/G52). %6</source>
         <translation>Offset %1 LinuxCNC pada %2 adalah %3 %4, HexaMill memvalidasi dengan %5 %4 (titik asal %1 ditambah G92/G52). %6</translation>
     </message>

@@ -251,22 +251,25 @@ QString LinuxcncBackend::offsetMismatch(const linuxcnc::LinuxcncOffsets &lcnc, i
         return tr("LinuxCNC's active coordinate system is %1, HexaMill validated in %2. Select "
                   "%2 on LinuxCNC (MDI %2) or the program's system in HexaMill.")
             .arg(linuxcnc::coordSystemName(lcnc.coordSystem), name);
+    const bool want = std::abs(toolLengthMm) > kOffsetToleranceMm;
+    if (lcnc.toolLength && !want)
+        return tr("LinuxCNC has a tool length offset in effect (G43), HexaMill validated "
+                  "without one (G49). Send G49 on LinuxCNC, or G43 in HexaMill's MDI.");
+    if (!lcnc.toolLength && want)
+        return tr("HexaMill validated with a tool length offset of %1 mm (G43), LinuxCNC has "
+                  "none (G49). Send G43 on LinuxCNC, or G49 in HexaMill's MDI.")
+            .arg(toolLengthMm, 0, 'f', 4);
     static const char kAxes[] = "XYZABC";
     for (std::size_t k = 0; k < 6; ++k) {
-        const double want = offset[k] + (k == 2 ? toolLengthMm : 0.0);
-        if (std::abs(lcnc.total[k] - want) <= kOffsetToleranceMm)
+        // (Z under G43: pos_offset's, as abs - rel may or may not hold the tool length.)
+        const double have = k == 2 && lcnc.toolLength ? lcnc.offset[k] : lcnc.total[k];
+        if (std::abs(have - offset[k]) <= kOffsetToleranceMm)
             continue;
         const QString unit = k < 3 ? tr("mm") : tr("°");
-        if (k == 2 && std::abs(lcnc.toolLengthMm() - toolLengthMm) > kOffsetToleranceMm)
-            return tr("LinuxCNC's tool length offset is %1 mm, HexaMill validated with %2 mm "
-                      "(G43/G49, the tool table). %3")
-                .arg(lcnc.toolLengthMm(), 0, 'f', 4)
-                .arg(toolLengthMm, 0, 'f', 4)
-                .arg(fix);
         return tr("LinuxCNC's %1 offset in %2 is %3 %4, HexaMill validated with %5 %4 (the "
                   "origin of %1 plus G92/G52). %6")
             .arg(name, QString(QLatin1Char(kAxes[k])))
-            .arg(k == 2 ? lcnc.offset[k] : lcnc.total[k], 0, 'f', 4)
+            .arg(have, 0, 'f', 4)
             .arg(unit)
             .arg(offset[k], 0, 'f', 4)
             .arg(fix);

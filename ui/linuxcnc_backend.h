@@ -109,7 +109,8 @@ public:
     QString activeSystemName() const;
     /// Empty when LinuxCNC applies what HexaMill validated with: coordinate system `system`
     /// (0 = G54 ... 8 = G59.3), the offset `offset` (its origin plus G92/G52, X Y Z mm, A B C
-    /// deg) and the tool length `toolLengthMm` on Z, each axis within kOffsetToleranceMm.
+    /// deg) each axis within kOffsetToleranceMm, and a tool length offset in effect (G43) on
+    /// both sides or neither (`toolLengthMm` non-zero; its value is not readable from LinuxCNC).
     /// Otherwise the refusal: the system or axis, both values, and how to make them agree.
     static QString offsetMismatch(const linuxcnc::LinuxcncOffsets &lcnc, int system,
                                   const std::array<double, 6> &offset, double toolLengthMm);

@@ -55,7 +55,8 @@ public:
     std::array<double, 6> pose{0, 0, 500, 0, 0, 0};
     bool homed = true;
     /// The offsets it applies: the active system (in `get program_codes`), `get pos_offset`
-    /// (origin + G92) and the tool length offset on Z; rel_act_pos = pose - both.
+    /// (origin + G92) and a tool length offset on Z (G43 in the program codes when not 0;
+    /// like LinuxCNC 2.9, rel_act_pos = pose - posOffset leaves it out).
     QByteArray coordSystem = "G54";
     std::array<double, 6> posOffset{};
     double toolLengthZ = 0.0;
@@ -198,13 +199,14 @@ private:
             return numbers("ABS_ACT_POS", pose);
         if (w[1] == "program_codes")
             return "PROGRAM_CODES G80 G17 G40 G21 G90 G94 " + coordSystem
-                   + " G49 G99 G64 G97 G91.1 G8 G92.2 F0 S0\r\n";
+                   + (toolLengthZ != 0.0 ? " G43" : " G49")
+                   + " G99 G64 G97 G91.1 G8 G92.2 F0 S0\r\n";
         if (w[1] == "pos_offset")
             return numbers("POS_OFFSET", posOffset);
         if (w[1] == "rel_act_pos") {
             std::array<double, 6> rel = pose;
             for (std::size_t k = 0; k < 6; ++k)
-                rel[k] -= posOffset[k] + (k == 2 ? toolLengthZ : 0.0);
+                rel[k] -= posOffset[k];
             return numbers("REL_ACT_POS", rel);
         }
         if (w[1] == "estop")

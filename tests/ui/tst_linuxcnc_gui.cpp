@@ -926,7 +926,7 @@ void TestLinuxcncGui::refusesOtherOffsets()
     // A tool length offset HexaMill does not have.
     server.posOffset[0] = 0.0;
     server.toolLengthZ = 2.5;
-    why = refused({QStringLiteral("tool length"), QStringLiteral("2.5000")});
+    why = refused({QStringLiteral("tool length"), QStringLiteral("G43"), QStringLiteral("G49")});
     QVERIFY2(why.isEmpty(), qPrintable(why));
     // The same offsets on both sides: the program and the MDI move run.
     server.toolLengthZ = 0.0;
