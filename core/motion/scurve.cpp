@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace hexamill::motion {
@@ -55,7 +56,7 @@ double reachableVelocity(double v0, double distance, double amax, double jmax, d
     double v = std::min(vcap, v0 + dv);
     // Never return a velocity that needs more than `distance` (rounding in the formulas).
     for (int i = 0; i < 60 && velocityChangeDistance(v0, v, amax, jmax) > distance; ++i)
-        v = v0 + (v - v0) * (1.0 - 1e-12 * double(1 << std::min(i, 40)));
+        v = v0 + (v - v0) * (1.0 - 1e-12 * double(std::uint64_t{1} << std::min(i, 40)));
     return std::max(v0, v);
 }
 
