@@ -165,7 +165,8 @@ FkResult FkTracker::solve(const LegGeometry &geometry, const LegVector &lengths,
         else
             jitter.setZero();
         double previous = std::numeric_limits<double>::infinity();
-        Vector6d step, fPrevious;
+        Vector6d step = Vector6d::Zero(),
+                 fPrevious = Vector6d::Zero(); // (set at it = 0, used from 1)
         for (int it = 0; it < 4; ++it) {
             const Vector6d f = inverseKinematics(geometry, Pose::fromVector(q)) - lengths;
             const double residual = f.cwiseAbs().maxCoeff();
